@@ -1,0 +1,106 @@
+//! Typed errors of the model crate.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when building or evaluating a model.
+///
+/// Each variant carries the context a user needs to fix the input: the field
+/// name and the offending value, or the frequency at which a solve failed.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ModelError {
+    /// A physical value that must be finite and strictly positive is not.
+    #[error("{field}: must be finite and positive (got {value})")]
+    NotPositive {
+        /// Name of the field, e.g. `ms` or `design.xi`.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// A physical value that must be finite and non-negative is not.
+    #[error("{field}: must be finite and non-negative (got {value})")]
+    Negative {
+        /// Name of the field.
+        field: &'static str,
+        /// The value that was given.
+        value: f64,
+    },
+    /// A road class letter outside A–H.
+    #[error("road class: must be one of A, B, C, D, E, F, G, H (got {got:?})")]
+    UnknownRoadClass {
+        /// The letter that was given.
+        got: String,
+    },
+    /// A frequency band or grid that cannot be integrated over.
+    #[error("frequency grid: {reason}")]
+    InvalidGrid {
+        /// What is wrong with the grid.
+        reason: String,
+    },
+    /// The dynamic stiffness matrix could not be inverted.
+    #[error("the network is singular at {frequency_hz} Hz")]
+    Singular {
+        /// Frequency of the failed solve, Hz.
+        frequency_hz: f64,
+    },
+    /// The network has no stationary white-noise response (no damping path,
+    /// or an unstable configuration).
+    #[error("the network has no stationary white-noise response: {reason}")]
+    NotStationary {
+        /// Why the Lyapunov equation has no admissible solution.
+        reason: String,
+    },
+    /// The requested output has a direct feed-through of road velocity, so its
+    /// white-noise variance over an infinite band is infinite.
+    #[error(
+        "output `{output}` has a direct road-velocity feed-through: infinite white-noise variance"
+    )]
+    NotStrictlyProper {
+        /// Name of the output.
+        output: &'static str,
+    },
+    /// The network has no element with the role an output needs.
+    #[error("output `{output}` needs a {role} that this network does not have")]
+    MissingElement {
+        /// Name of the output.
+        output: &'static str,
+        /// The role of the missing element.
+        role: &'static str,
+    },
+    /// A metric came out infinite or NaN (a singular or unstable design).
+    #[error("{configuration}: {metric} is not finite (singular or unstable design)")]
+    NotFinite {
+        /// Which configuration.
+        configuration: &'static str,
+        /// Which metric.
+        metric: &'static str,
+    },
+    /// A one-dimensional search (root, peak) failed.
+    #[error("{what}: {reason}")]
+    Search {
+        /// What was searched for.
+        what: &'static str,
+        /// Why it failed.
+        reason: String,
+    },
+}
+
+/// Result type of the model crate.
+pub type Result<T, E = ModelError> = std::result::Result<T, E>;
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::NotPositive { field, value })
+    }
+}
+
+/// Checks that `value` is finite and non-negative.
+pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(ModelError::Negative { field, value })
+    }
+}

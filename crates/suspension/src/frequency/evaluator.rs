@@ -1,0 +1,186 @@
+//! One design in the frequency domain: both configurations, every metric,
+//! the blend. The fast path and the readable reference give the same numbers.
+
+use super::blend::{Blend, Peak, blend_magnitudes, reference_peak};
+use super::fast::{BandSums, pair_sums};
+use super::grid::FrequencyGrid;
+use super::spectral::{DamperCoefficients, Magnitudes, metrics};
+use super::transfer::TransferSet;
+use crate::design::Design;
+use crate::error::{ModelError, Result};
+use crate::metrics::Metrics;
+use crate::network::{Network, OutputKind};
+use crate::road::Road;
+use crate::vehicle::Vehicle;
+
+/// Metrics of one design: the traditional suspension at the same ξ, the HVRS
+/// under the model's blend, and the unblended (physical, linear) HVRS.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairMetrics {
+    /// Traditional 2-DOF suspension with cs = 2ξ√(ks·ms).
+    pub traditional: Metrics,
+    /// HVRS under the model's blend (equal to `hvrs_linear` with [`Blend::None`]).
+    pub hvrs: Metrics,
+    /// The linear HVRS 3-DOF model, no blend.
+    pub hvrs_linear: Metrics,
+}
+
+/// A frequency-domain model: vehicle, road, grid and blend, with the blend's
+/// reference peak M computed once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyModel {
+    vehicle: Vehicle,
+    road: Road,
+    grid: FrequencyGrid,
+    blend: Blend,
+    peak: Option<Peak>,
+}
+
+impl FrequencyModel {
+    /// Builds the model; with a blend, finds M (the first peak of the
+    /// traditional deflection response at ξ = 0.25) once.
+    pub fn new(vehicle: Vehicle, road: Road, grid: FrequencyGrid, blend: Blend) -> Result<Self> {
+        let peak = match blend {
+            Blend::None => None,
+            reading => Some(reference_peak(&vehicle, reading)?),
+        };
+        Ok(Self {
+            vehicle,
+            road,
+            grid,
+            blend,
+            peak,
+        })
+    }
+
+    /// The paper's model: Table 1 vehicle, class D at 60 km/h, 0.1–100 Hz grid,
+    /// velocity reading of P(H).
+    pub fn paper() -> Result<Self> {
+        Self::new(
+            Vehicle::paper(),
+            Road::paper(),
+            FrequencyGrid::paper(),
+            Blend::Velocity,
+        )
+    }
+
+    /// The same model with another road (the blend's M does not depend on it).
+    pub fn with_road(&self, road: Road) -> Self {
+        Self {
+            road,
+            ..self.clone()
+        }
+    }
+
+    /// The vehicle.
+    pub fn vehicle(&self) -> &Vehicle {
+        &self.vehicle
+    }
+    /// The road.
+    pub fn road(&self) -> &Road {
+        &self.road
+    }
+    /// The grid.
+    pub fn grid(&self) -> &FrequencyGrid {
+        &self.grid
+    }
+    /// The blend.
+    pub fn blend(&self) -> Blend {
+        self.blend
+    }
+    /// The blend's reference peak M (None without blend).
+    pub fn peak(&self) -> Option<Peak> {
+        self.peak
+    }
+
+    /// Mh = u_h·M, the blend's amplitude limit (0 without blend).
+    pub fn mh(&self, design: &Design) -> f64 {
+        self.peak.map_or(0.0, |p| design.u_h() * p.amplitude)
+    }
+
+    /// The traditional and the HVRS networks of a design.
+    pub fn networks(&self, design: &Design) -> Result<(Network, Network)> {
+        let e = design.physical(&self.vehicle);
+        Ok((
+            Network::traditional(&self.vehicle, e.cs)?,
+            Network::hvrs(&self.vehicle, &e)?,
+        ))
+    }
+
+    /// Every metric of a design by the fast polynomial path.
+    pub fn evaluate(&self, design: &Design) -> Result<PairMetrics> {
+        let (trad, hvrs) = self.networks(design)?;
+        let (tt, th) = (TransferSet::new(&trad), TransferSet::new(&hvrs));
+        let sums = pair_sums(&tt, &th, &self.grid, self.blend, self.mh(design));
+        let gv = self.road.velocity_psd();
+        let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
+        finite(PairMetrics {
+            traditional: from_sums(&sums.traditional, ct, gv),
+            hvrs: from_sums(&sums.blended, ch, gv),
+            hvrs_linear: from_sums(&sums.hvrs, ch, gv),
+        })
+    }
+
+    /// Every metric of a design by complex solves per frequency (readable, slow).
+    pub fn evaluate_reference(&self, design: &Design) -> Result<PairMetrics> {
+        let (trad, hvrs) = self.networks(design)?;
+        let (mt, mh) = self.magnitudes(&trad, &hvrs, design)?;
+        let gv = self.road.velocity_psd();
+        let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
+        finite(PairMetrics {
+            traditional: metrics(&mt, ct, &self.grid, gv),
+            hvrs: metrics(&mh.1, ch, &self.grid, gv),
+            hvrs_linear: metrics(&mh.0, ch, &self.grid, gv),
+        })
+    }
+
+    /// |H| on the grid of the traditional suspension, and of the HVRS unblended
+    /// and blended, by the reference path (for plots and checks).
+    pub fn magnitudes(
+        &self,
+        trad: &Network,
+        hvrs: &Network,
+        design: &Design,
+    ) -> Result<(Magnitudes, (Magnitudes, Magnitudes))> {
+        let mt = Magnitudes::reference(trad, &self.grid)?;
+        let mh = Magnitudes::reference(hvrs, &self.grid)?;
+        let blended = blend_magnitudes(&mh, &mt, &self.grid, self.blend, self.mh(design));
+        Ok((mt, (mh, blended)))
+    }
+}
+
+fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
+    let sq = |k: OutputKind| gv * s.squares[k as usize];
+    let power_damper = c.cs * sq(OutputKind::ShockAbsorberVelocity);
+    let power_tyre = c.cu * sq(OutputKind::WheelDeformationVelocity);
+    let power_hvrs = c.ch * sq(OutputKind::HvrsVelocity);
+    Metrics {
+        power_total: power_damper + power_tyre + power_hvrs,
+        power_damper,
+        power_tyre,
+        power_hvrs,
+        accel_rms: sq(OutputKind::SprungAcceleration).sqrt(),
+        dyn_load_rms: sq(OutputKind::RelativeDynamicLoad).sqrt(),
+        deflection_rms: sq(OutputKind::Deflection).sqrt(),
+        accel_avg: s.means[OutputKind::SprungAcceleration as usize],
+        dyn_load_avg: s.means[OutputKind::RelativeDynamicLoad as usize],
+        deflection_avg: s.means[OutputKind::Deflection as usize],
+        hvrs_stroke_rms: sq(OutputKind::HvrsDeformation).sqrt(),
+    }
+}
+
+fn finite(p: PairMetrics) -> Result<PairMetrics> {
+    for (name, m) in [
+        ("traditional", &p.traditional),
+        ("hvrs", &p.hvrs),
+        ("hvrs_linear", &p.hvrs_linear),
+    ] {
+        if let Some(metric) = m.first_non_finite() {
+            return Err(ModelError::NotFinite {
+                configuration: name,
+                metric: metric.name(),
+            });
+        }
+    }
+    Ok(p)
+}

@@ -1,0 +1,149 @@
+//! Frequency grids and their quadrature weights.
+
+use crate::error::{ModelError, Result};
+use std::f64::consts::PI;
+
+/// Lanes per block in the fast evaluation loop; grids are padded to a multiple.
+pub const LANES: usize = 8;
+
+/// A set of frequencies with trapezoid-rule weights, padded to whole blocks
+/// of [`LANES`] for the fast path (padding has zero weight).
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrequencyGrid {
+    hz: Vec<f64>,
+    /// ω² per point, rad²/s², padded.
+    pub(crate) x: Vec<f64>,
+    /// 1/ω², padded.
+    pub(crate) inv_x: Vec<f64>,
+    /// Trapezoid weights in Hz, padded with zeros.
+    pub(crate) trapezoid: Vec<f64>,
+    /// 1/N for real points, 0 for padding (the arithmetic mean).
+    pub(crate) mean: Vec<f64>,
+}
+
+impl FrequencyGrid {
+    /// Builds a grid from strictly increasing, finite, positive frequencies in Hz
+    /// (at least two).
+    pub fn from_hz(hz: Vec<f64>) -> Result<Self> {
+        if hz.len() < 2 {
+            return Err(ModelError::InvalidGrid {
+                reason: format!("needs at least 2 frequencies (got {})", hz.len()),
+            });
+        }
+        if let Some(&bad) = hz.iter().find(|f| !(f.is_finite() && **f > 0.0)) {
+            return Err(ModelError::InvalidGrid {
+                reason: format!("frequencies must be finite and positive (got {bad})"),
+            });
+        }
+        if let Some(w) = hz.windows(2).find(|w| w[1] <= w[0]) {
+            return Err(ModelError::InvalidGrid {
+                reason: format!("frequencies must increase (got {} then {})", w[0], w[1]),
+            });
+        }
+        let n = hz.len();
+        let padded = n.div_ceil(LANES) * LANES;
+        let last = hz[n - 1];
+        let mut trapezoid = vec![0.0; padded];
+        let x: Vec<f64> = hz
+            .iter()
+            .copied()
+            .chain(std::iter::repeat(last))
+            .take(padded)
+            .map(|f| (2.0 * PI * f).powi(2))
+            .collect();
+        for i in 0..n - 1 {
+            let h = 0.5 * (hz[i + 1] - hz[i]);
+            trapezoid[i] += h;
+            trapezoid[i + 1] += h;
+        }
+        let inv_x = x.iter().map(|v| 1.0 / v).collect();
+        let mean = (0..padded)
+            .map(|i| if i < n { 1.0 / n as f64 } else { 0.0 })
+            .collect();
+        Ok(Self {
+            hz,
+            x,
+            inv_x,
+            trapezoid,
+            mean,
+        })
+    }
+
+    /// `n` points linearly spaced from `f_min` to `f_max` Hz inclusive.
+    pub fn linear(f_min: f64, f_max: f64, n: usize) -> Result<Self> {
+        if n < 2 || !(f_min > 0.0 && f_max > f_min && f_max.is_finite()) {
+            return Err(ModelError::InvalidGrid {
+                reason: format!(
+                    "linear grid needs 0 < f_min < f_max and n ≥ 2 (got {f_min}, {f_max}, {n})"
+                ),
+            });
+        }
+        let step = (f_max - f_min) / (n - 1) as f64;
+        Self::from_hz((0..n).map(|i| f_min + step * i as f64).collect())
+    }
+
+    /// `n` points logarithmically spaced from `f_min` to `f_max` Hz inclusive.
+    pub fn logarithmic(f_min: f64, f_max: f64, n: usize) -> Result<Self> {
+        if n < 2 || !(f_min > 0.0 && f_max > f_min && f_max.is_finite()) {
+            return Err(ModelError::InvalidGrid {
+                reason: format!(
+                    "log grid needs 0 < f_min < f_max and n ≥ 2 (got {f_min}, {f_max}, {n})"
+                ),
+            });
+        }
+        let r = (f_max / f_min).ln() / (n - 1) as f64;
+        Self::from_hz((0..n).map(|i| f_min * (r * i as f64).exp()).collect())
+    }
+
+    /// The paper's grid: 1000 points from 0.1 to 100 Hz (step 0.1 Hz).
+    pub fn paper() -> Self {
+        // Exact multiples of 0.1 Hz, as the paper's tools produce them.
+        Self::from_hz((1..=1000).map(|i| i as f64 / 10.0).collect())
+            .expect("the paper grid is valid")
+    }
+
+    /// The frequencies, Hz.
+    pub fn hz(&self) -> &[f64] {
+        &self.hz
+    }
+    /// Number of frequencies (without padding).
+    pub fn len(&self) -> usize {
+        self.hz.len()
+    }
+    /// Always false: a grid has at least two points.
+    pub fn is_empty(&self) -> bool {
+        self.hz.is_empty()
+    }
+    /// Trapezoid weights of the real points, Hz.
+    pub fn weights(&self) -> &[f64] {
+        &self.trapezoid[..self.hz.len()]
+    }
+    /// Lowest and highest frequency, Hz.
+    pub fn band(&self) -> (f64, f64) {
+        (self.hz[0], self.hz[self.hz.len() - 1])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paper_grid_is_step_0_1() {
+        let g = FrequencyGrid::paper();
+        assert_eq!(g.len(), 1000);
+        assert_eq!(g.band(), (0.1, 100.0));
+        let total: f64 = g.weights().iter().sum();
+        assert!((total - 99.9).abs() < 1e-12);
+        assert_eq!(g.x.len() % LANES, 0);
+    }
+
+    #[test]
+    fn rejects_bad_grids() {
+        assert!(FrequencyGrid::from_hz(vec![1.0]).is_err());
+        assert!(FrequencyGrid::from_hz(vec![1.0, 1.0]).is_err());
+        assert!(FrequencyGrid::from_hz(vec![0.0, 1.0]).is_err());
+        assert!(FrequencyGrid::from_hz(vec![1.0, f64::NAN]).is_err());
+        assert!(FrequencyGrid::linear(1.0, 0.5, 10).is_err());
+    }
+}

@@ -1,0 +1,113 @@
+//! Readable spectral metrics: magnitudes on a grid → RMS values, damper powers
+//! and average amplitudes (the reference the fast path is tested against).
+
+use super::grid::FrequencyGrid;
+use super::reference::{apply, node_response};
+use crate::error::Result;
+use crate::metrics::Metrics;
+use crate::network::{Network, OutputKind, Role};
+
+/// |H| per unit road velocity on a grid, for every output a network has.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Magnitudes {
+    by_kind: [Option<Vec<f64>>; 7],
+}
+
+impl Magnitudes {
+    /// Computes every output of `network` on `grid` by complex linear solves.
+    pub fn reference(network: &Network, grid: &FrequencyGrid) -> Result<Self> {
+        let outputs: Vec<_> = OutputKind::ALL
+            .iter()
+            .map(|k| network.output(*k).ok())
+            .collect();
+        let mut by_kind: [Option<Vec<f64>>; 7] = Default::default();
+        for (slot, o) in by_kind.iter_mut().zip(&outputs) {
+            if o.is_some() {
+                *slot = Some(Vec::with_capacity(grid.len()));
+            }
+        }
+        for &f in grid.hz() {
+            let z = node_response(network, f)?;
+            for (slot, o) in by_kind.iter_mut().zip(&outputs) {
+                if let (Some(v), Some(o)) = (slot.as_mut(), o) {
+                    v.push(apply(o, &z, f).norm());
+                }
+            }
+        }
+        Ok(Self { by_kind })
+    }
+
+    /// |H| of one output, if present.
+    pub fn get(&self, kind: OutputKind) -> Option<&[f64]> {
+        self.by_kind[kind as usize].as_deref()
+    }
+
+    /// Sets |H| of one output.
+    pub fn set(&mut self, kind: OutputKind, values: Vec<f64>) {
+        self.by_kind[kind as usize] = Some(values);
+    }
+}
+
+/// Damper coefficients by role, N·s/m: the first damper of each role.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct DamperCoefficients {
+    /// Shock absorber cs.
+    pub cs: f64,
+    /// HVRS damper ch (0 when absent).
+    pub ch: f64,
+    /// Tyre damper cu.
+    pub cu: f64,
+}
+
+impl DamperCoefficients {
+    /// Reads the coefficients off a network.
+    pub fn of(network: &Network) -> Self {
+        let first = |role| {
+            network
+                .dampers()
+                .iter()
+                .find(|l| l.role == role)
+                .map_or(0.0, |l| l.value)
+        };
+        Self {
+            cs: first(Role::Suspension),
+            ch: first(Role::Hvrs),
+            cu: first(Role::Tyre),
+        }
+    }
+}
+
+/// Band metrics from magnitudes: RMS = √(Gv ∫|H|² df), P = c·Gv ∫|H_v|² df
+/// (trapezoid rule on the grid), averages = arithmetic mean of |H|.
+/// `gv` is the one-sided road-velocity PSD, (m/s)²/Hz.
+pub fn metrics(m: &Magnitudes, c: DamperCoefficients, grid: &FrequencyGrid, gv: f64) -> Metrics {
+    let integral = |k: OutputKind| {
+        m.get(k).map_or(0.0, |v| {
+            gv * v
+                .iter()
+                .zip(grid.weights())
+                .map(|(a, w)| w * a * a)
+                .sum::<f64>()
+        })
+    };
+    let mean = |k: OutputKind| {
+        m.get(k)
+            .map_or(0.0, |v| v.iter().sum::<f64>() / v.len() as f64)
+    };
+    let power_damper = c.cs * integral(OutputKind::ShockAbsorberVelocity);
+    let power_tyre = c.cu * integral(OutputKind::WheelDeformationVelocity);
+    let power_hvrs = c.ch * integral(OutputKind::HvrsVelocity);
+    Metrics {
+        power_total: power_damper + power_tyre + power_hvrs,
+        power_damper,
+        power_tyre,
+        power_hvrs,
+        accel_rms: integral(OutputKind::SprungAcceleration).sqrt(),
+        dyn_load_rms: integral(OutputKind::RelativeDynamicLoad).sqrt(),
+        deflection_rms: integral(OutputKind::Deflection).sqrt(),
+        accel_avg: mean(OutputKind::SprungAcceleration),
+        dyn_load_avg: mean(OutputKind::RelativeDynamicLoad),
+        deflection_avg: mean(OutputKind::Deflection),
+        hvrs_stroke_rms: integral(OutputKind::HvrsDeformation).sqrt(),
+    }
+}

@@ -1,0 +1,119 @@
+//! Transfer functions of a network as ratios of real polynomials in s, and
+//! their squared magnitudes as polynomials in x = ω².
+//!
+//! With unit road velocity, Z_r = 1/s and the node displacements are
+//! Z = adj(D)·r / (s·det D), where D(s) = M s² + C s + K and r(s) = kr + cr s.
+//! An output Σ Pᵢ Zᵢ + P_r Z_r is then N(s) / (s·det D) with
+//! N = Σ Pᵢ (adj(D) r)ᵢ + P_r det D; when every Pᵢ and P_r vanish at s = 0
+//! (velocities, accelerations, forces of dampers) the factor s cancels exactly.
+
+use crate::network::{Network, Output, OutputKind};
+use crate::poly::{Poly, adjugate_entry, determinant};
+use num_complex::Complex64;
+
+/// One output as N(s) / (s^q · det D(s)) with q ∈ {0, 1}.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Transfer {
+    /// Numerator N(s).
+    pub numerator: Poly,
+    /// True when the denominator keeps the factor s (q = 1).
+    pub over_s: bool,
+    /// |N(jω)|² as a polynomial in x = ω².
+    pub numerator_abs2: Vec<f64>,
+}
+
+/// The transfer functions of every output a network has.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TransferSet {
+    /// det D(s).
+    pub determinant: Poly,
+    /// |det D(jω)|² as a polynomial in x = ω².
+    pub determinant_abs2: Vec<f64>,
+    /// (adj(D)·r)ᵢ per mass: s·det·Zᵢ.
+    node_numerators: Vec<Poly>,
+    /// Per [`OutputKind`], in [`OutputKind::ALL`] order; `None` where the
+    /// network lacks the element.
+    outputs: [Option<Transfer>; 7],
+}
+
+impl TransferSet {
+    /// Builds every output's transfer function for `network`.
+    pub fn new(network: &Network) -> Self {
+        let (d, r) = network.dynamic_stiffness();
+        let n = network.dof();
+        let determinant = determinant(&d);
+        let node_numerators: Vec<Poly> = (0..n)
+            .map(|i| {
+                (0..n).fold(Poly::zero(), |acc, j| {
+                    if r[j].is_zero() {
+                        acc
+                    } else {
+                        &acc + &(&adjugate_entry(&d, i, j) * &r[j])
+                    }
+                })
+            })
+            .collect();
+        let mut set = Self {
+            determinant_abs2: determinant.abs2_in_omega2(),
+            determinant,
+            node_numerators,
+            outputs: Default::default(),
+        };
+        for (slot, kind) in OutputKind::ALL.iter().enumerate() {
+            set.outputs[slot] = network.output(*kind).ok().map(|o| set.transfer(&o));
+        }
+        set
+    }
+
+    /// The transfer function of any linear output of the same network.
+    pub fn transfer(&self, output: &Output) -> Transfer {
+        let mut num = &self.determinant * &output.road;
+        let mut proper_at_zero = output.road.coeff(0) == 0.0;
+        for (p, n) in output.nodes.iter().zip(&self.node_numerators) {
+            if !p.is_zero() {
+                num = &num + &(p * n);
+                proper_at_zero &= p.coeff(0) == 0.0;
+            }
+        }
+        let (numerator, over_s) = if proper_at_zero {
+            (num.div_s(), false)
+        } else {
+            (num, true)
+        };
+        Transfer {
+            numerator_abs2: numerator.abs2_in_omega2(),
+            numerator,
+            over_s,
+        }
+    }
+
+    /// The output of this kind, if the network has it.
+    pub fn get(&self, kind: OutputKind) -> Option<&Transfer> {
+        self.outputs[kind as usize].as_ref()
+    }
+
+    /// Complex value H(jω) of an output per unit road velocity.
+    pub fn value(&self, t: &Transfer, omega: f64) -> Complex64 {
+        let s = Complex64::new(0.0, omega);
+        let den = self.determinant.eval(s)
+            * if t.over_s {
+                s
+            } else {
+                Complex64::new(1.0, 0.0)
+            };
+        t.numerator.eval(s) / den
+    }
+
+    /// |H(jω)|² of an output per unit road velocity, from the x-polynomials.
+    pub fn abs2(&self, t: &Transfer, omega: f64) -> f64 {
+        let x = omega * omega;
+        let num = horner(&t.numerator_abs2, x);
+        let den = horner(&self.determinant_abs2, x) * if t.over_s { x } else { 1.0 };
+        num / den
+    }
+}
+
+/// Horner evaluation of ascending coefficients at `x`.
+pub(crate) fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &a| acc * x + a)
+}

@@ -1,0 +1,487 @@
+//! Mechanical networks: masses joined by springs and dampers, or tied to the
+//! road. Assembled into M, C, K and the road input vectors; the traditional
+//! and the HVRS quarter car are two constructors of the same type.
+
+use crate::design::HvrsElements;
+use crate::error::{ModelError, Result, non_negative, positive};
+use crate::poly::Poly;
+use crate::vehicle::Vehicle;
+use nalgebra::{DMatrix, DVector};
+
+/// One end of a spring or damper.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Node {
+    /// The mass with this index in [`Network::masses`].
+    Mass(usize),
+    /// The road surface, whose displacement zr is the input.
+    Road,
+}
+
+/// What a mass is in the quarter car.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MassRole {
+    /// The body (sprung mass) ms.
+    Sprung,
+    /// The HVRS mass mh.
+    Hvrs,
+    /// The wheel (unsprung mass) mu.
+    Wheel,
+}
+
+/// What a spring or damper is in the quarter car; damper powers are grouped by it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The suspension spring ks, or the shock absorber cs.
+    Suspension,
+    /// The HVRS spring kh or damper ch.
+    Hvrs,
+    /// The tyre spring ku or damper cu.
+    Tyre,
+}
+
+/// A mass of the network.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mass {
+    /// Mass, kg.
+    pub value: f64,
+    /// Its role.
+    pub role: MassRole,
+}
+
+/// A spring (value N/m) or a damper (value N·s/m) between two nodes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// First end.
+    pub a: Node,
+    /// Second end.
+    pub b: Node,
+    /// Stiffness N/m or damping N·s/m.
+    pub value: f64,
+    /// Its role.
+    pub role: Role,
+}
+
+/// M q'' + C q' + K q = kr·zr + cr·zr', the assembled equations of motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Matrices {
+    /// Mass matrix, kg.
+    pub m: DMatrix<f64>,
+    /// Damping matrix, N·s/m.
+    pub c: DMatrix<f64>,
+    /// Stiffness matrix, N/m.
+    pub k: DMatrix<f64>,
+    /// Road displacement input vector, N/m.
+    pub kr: DVector<f64>,
+    /// Road velocity input vector, N·s/m.
+    pub cr: DVector<f64>,
+}
+
+/// A linear output Σᵢ Pᵢ(s)·Zᵢ + P_r(s)·Z_r of the node displacements Zᵢ
+/// and the road displacement Z_r (Laplace domain).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Output {
+    /// Name, used in errors and reports.
+    pub name: &'static str,
+    /// One polynomial per mass.
+    pub nodes: Vec<Poly>,
+    /// The polynomial applied to the road displacement.
+    pub road: Poly,
+}
+
+/// The outputs of the paper, each per unit road velocity in the frequency domain.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum OutputKind {
+    /// Sprung-mass acceleration zs'', m/s².
+    SprungAcceleration,
+    /// Relative dynamic tyre load Fd/G, with Fd = ku(zr − zu) + cu(zr' − zu'), –.
+    RelativeDynamicLoad,
+    /// Suspension dynamic deflection sd = zs − zu, m.
+    Deflection,
+    /// Shock-absorber velocity across cs, m/s.
+    ShockAbsorberVelocity,
+    /// HVRS damper velocity zh' − zu', m/s.
+    HvrsVelocity,
+    /// HVRS deformation zh − zu, m.
+    HvrsDeformation,
+    /// Wheel (tyre) deformation velocity zu' − zr', m/s.
+    WheelDeformationVelocity,
+}
+
+impl OutputKind {
+    /// Every output kind, in a fixed order.
+    pub const ALL: [OutputKind; 7] = [
+        OutputKind::SprungAcceleration,
+        OutputKind::RelativeDynamicLoad,
+        OutputKind::Deflection,
+        OutputKind::ShockAbsorberVelocity,
+        OutputKind::HvrsVelocity,
+        OutputKind::HvrsDeformation,
+        OutputKind::WheelDeformationVelocity,
+    ];
+
+    /// A short name.
+    pub fn name(self) -> &'static str {
+        match self {
+            OutputKind::SprungAcceleration => "sprung_acceleration",
+            OutputKind::RelativeDynamicLoad => "relative_dynamic_load",
+            OutputKind::Deflection => "deflection",
+            OutputKind::ShockAbsorberVelocity => "shock_absorber_velocity",
+            OutputKind::HvrsVelocity => "hvrs_velocity",
+            OutputKind::HvrsDeformation => "hvrs_deformation",
+            OutputKind::WheelDeformationVelocity => "wheel_deformation_velocity",
+        }
+    }
+}
+
+/// A quarter-car network.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Network {
+    masses: Vec<Mass>,
+    springs: Vec<Link>,
+    dampers: Vec<Link>,
+    weight: f64,
+}
+
+impl Network {
+    /// Builds a network, checking masses (> 0), springs and dampers (≥ 0), that
+    /// every node index exists, and the static weight G (> 0, N).
+    pub fn new(
+        masses: Vec<Mass>,
+        springs: Vec<Link>,
+        dampers: Vec<Link>,
+        weight: f64,
+    ) -> Result<Self> {
+        for m in &masses {
+            positive("mass", m.value)?;
+        }
+        let n = masses.len();
+        for l in springs.iter().chain(&dampers) {
+            non_negative("link", l.value)?;
+            for node in [l.a, l.b] {
+                if let Node::Mass(i) = node
+                    && i >= n
+                {
+                    return Err(ModelError::MissingElement {
+                        output: "network",
+                        role: "mass index in range",
+                    });
+                }
+            }
+        }
+        positive("weight", weight)?;
+        Ok(Self {
+            masses,
+            springs,
+            dampers,
+            weight,
+        })
+    }
+
+    /// The traditional 2-DOF quarter car: ks ∥ cs between body and wheel,
+    /// ku ∥ cu between wheel and road. `cs` in N·s/m (> 0).
+    pub fn traditional(vehicle: &Vehicle, cs: f64) -> Result<Self> {
+        positive("cs", cs)?;
+        let (body, wheel) = (Node::Mass(0), Node::Mass(1));
+        Self::new(
+            vec![
+                Mass {
+                    value: vehicle.ms(),
+                    role: MassRole::Sprung,
+                },
+                Mass {
+                    value: vehicle.mu(),
+                    role: MassRole::Wheel,
+                },
+            ],
+            vec![
+                Link {
+                    a: body,
+                    b: wheel,
+                    value: vehicle.ks(),
+                    role: Role::Suspension,
+                },
+                Link {
+                    a: wheel,
+                    b: Node::Road,
+                    value: vehicle.ku(),
+                    role: Role::Tyre,
+                },
+            ],
+            vec![
+                Link {
+                    a: body,
+                    b: wheel,
+                    value: cs,
+                    role: Role::Suspension,
+                },
+                Link {
+                    a: wheel,
+                    b: Node::Road,
+                    value: vehicle.cu(),
+                    role: Role::Tyre,
+                },
+            ],
+            vehicle.weight(),
+        )
+    }
+
+    /// The HVRS 3-DOF quarter car (the paper's Eq. 10): ks between body and
+    /// wheel, cs between body and the HVRS mass mh, kh ∥ ch between mh and the
+    /// wheel, ku ∥ cu between wheel and road.
+    pub fn hvrs(vehicle: &Vehicle, e: &HvrsElements) -> Result<Self> {
+        positive("cs", e.cs)?;
+        positive("kh", e.kh)?;
+        non_negative("ch", e.ch)?;
+        positive("mh", e.mh)?;
+        let (body, hvrs, wheel) = (Node::Mass(0), Node::Mass(1), Node::Mass(2));
+        Self::new(
+            vec![
+                Mass {
+                    value: vehicle.ms(),
+                    role: MassRole::Sprung,
+                },
+                Mass {
+                    value: e.mh,
+                    role: MassRole::Hvrs,
+                },
+                Mass {
+                    value: vehicle.mu(),
+                    role: MassRole::Wheel,
+                },
+            ],
+            vec![
+                Link {
+                    a: body,
+                    b: wheel,
+                    value: vehicle.ks(),
+                    role: Role::Suspension,
+                },
+                Link {
+                    a: hvrs,
+                    b: wheel,
+                    value: e.kh,
+                    role: Role::Hvrs,
+                },
+                Link {
+                    a: wheel,
+                    b: Node::Road,
+                    value: vehicle.ku(),
+                    role: Role::Tyre,
+                },
+            ],
+            vec![
+                Link {
+                    a: body,
+                    b: hvrs,
+                    value: e.cs,
+                    role: Role::Suspension,
+                },
+                Link {
+                    a: hvrs,
+                    b: wheel,
+                    value: e.ch,
+                    role: Role::Hvrs,
+                },
+                Link {
+                    a: wheel,
+                    b: Node::Road,
+                    value: vehicle.cu(),
+                    role: Role::Tyre,
+                },
+            ],
+            vehicle.weight(),
+        )
+    }
+
+    /// The masses.
+    pub fn masses(&self) -> &[Mass] {
+        &self.masses
+    }
+    /// The springs.
+    pub fn springs(&self) -> &[Link] {
+        &self.springs
+    }
+    /// The dampers.
+    pub fn dampers(&self) -> &[Link] {
+        &self.dampers
+    }
+    /// Number of degrees of freedom (masses).
+    pub fn dof(&self) -> usize {
+        self.masses.len()
+    }
+    /// Static weight G, N, the reference of the relative dynamic load.
+    pub fn weight(&self) -> f64 {
+        self.weight
+    }
+
+    /// Assembles M, C, K and the road vectors.
+    pub fn matrices(&self) -> Matrices {
+        let n = self.dof();
+        let m = DMatrix::from_diagonal(&DVector::from_iterator(
+            n,
+            self.masses.iter().map(|m| m.value),
+        ));
+        let (k, kr) = stamp(n, &self.springs);
+        let (c, cr) = stamp(n, &self.dampers);
+        Matrices { m, c, k, kr, cr }
+    }
+
+    /// The dynamic stiffness D(s) = M s² + C s + K as a matrix of polynomials,
+    /// and the road input vector r(s) = kr + cr s.
+    pub fn dynamic_stiffness(&self) -> (Vec<Vec<Poly>>, Vec<Poly>) {
+        let mats = self.matrices();
+        let n = self.dof();
+        let d = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| Poly(vec![mats.k[(i, j)], mats.c[(i, j)], mats.m[(i, j)]]))
+                    .collect()
+            })
+            .collect();
+        let r = (0..n)
+            .map(|i| Poly::linear(mats.kr[i], mats.cr[i]))
+            .collect();
+        (d, r)
+    }
+
+    fn mass_with(&self, role: MassRole) -> Option<usize> {
+        self.masses.iter().position(|m| m.role == role)
+    }
+
+    fn link_with(links: &[Link], role: Role) -> impl Iterator<Item = &Link> {
+        links.iter().filter(move |l| l.role == role)
+    }
+
+    /// The relative displacement Z_a − Z_b of a link, times `p(s)`.
+    fn across(&self, name: &'static str, a: Node, b: Node, p: &Poly) -> Output {
+        let mut out = Output::zeros(name, self.dof());
+        out.add(a, p);
+        out.add(b, &-p);
+        out
+    }
+
+    /// One of the paper's outputs as a linear combination of node and road
+    /// displacements.
+    pub fn output(&self, kind: OutputKind) -> Result<Output> {
+        let name = kind.name();
+        let s = Poly::linear(0.0, 1.0);
+        let one = Poly::constant(1.0);
+        let missing = |role| ModelError::MissingElement { output: name, role };
+        match kind {
+            OutputKind::SprungAcceleration => {
+                let i = self
+                    .mass_with(MassRole::Sprung)
+                    .ok_or(missing("sprung mass"))?;
+                let mut out = Output::zeros(name, self.dof());
+                out.nodes[i] = Poly::monomial(1.0, 2);
+                Ok(out)
+            }
+            OutputKind::Deflection => {
+                let i = self
+                    .mass_with(MassRole::Sprung)
+                    .ok_or(missing("sprung mass"))?;
+                let j = self
+                    .mass_with(MassRole::Wheel)
+                    .ok_or(missing("wheel mass"))?;
+                Ok(self.across(name, Node::Mass(i), Node::Mass(j), &one))
+            }
+            OutputKind::RelativeDynamicLoad => {
+                // Force on the wheel from every tyre link: Σ (k or c·s)(Z_road-side − Z_wheel-side).
+                let mut out = Output::zeros(name, self.dof());
+                let g = self.weight;
+                let mut any = false;
+                for l in Self::link_with(&self.springs, Role::Tyre) {
+                    out.add(l.b, &Poly::constant(l.value / g));
+                    out.add(l.a, &Poly::constant(-l.value / g));
+                    any = true;
+                }
+                for l in Self::link_with(&self.dampers, Role::Tyre) {
+                    out.add(l.b, &Poly::linear(0.0, l.value / g));
+                    out.add(l.a, &Poly::linear(0.0, -l.value / g));
+                }
+                if any {
+                    Ok(out)
+                } else {
+                    Err(missing("tyre spring"))
+                }
+            }
+            OutputKind::ShockAbsorberVelocity => {
+                let l = Self::link_with(&self.dampers, Role::Suspension)
+                    .next()
+                    .ok_or(missing("shock absorber"))?;
+                Ok(self.across(name, l.a, l.b, &s))
+            }
+            OutputKind::HvrsVelocity => {
+                let l = Self::link_with(&self.dampers, Role::Hvrs)
+                    .next()
+                    .ok_or(missing("HVRS damper"))?;
+                Ok(self.across(name, l.a, l.b, &s))
+            }
+            OutputKind::HvrsDeformation => {
+                let l = Self::link_with(&self.springs, Role::Hvrs)
+                    .next()
+                    .ok_or(missing("HVRS spring"))?;
+                Ok(self.across(name, l.a, l.b, &one))
+            }
+            OutputKind::WheelDeformationVelocity => {
+                let l = Self::link_with(&self.dampers, Role::Tyre)
+                    .next()
+                    .ok_or(missing("tyre damper"))?;
+                Ok(self.across(name, l.a, l.b, &s))
+            }
+        }
+    }
+
+    /// The relative velocity across damper `index` (in [`Network::dampers`]).
+    pub fn damper_velocity(&self, index: usize) -> Option<Output> {
+        let l = self.dampers.get(index)?;
+        Some(self.across("damper_velocity", l.a, l.b, &Poly::linear(0.0, 1.0)))
+    }
+
+    /// True when the network has a link with this role among its dampers.
+    pub fn has_damper(&self, role: Role) -> bool {
+        self.dampers.iter().any(|l| l.role == role)
+    }
+}
+
+impl Output {
+    /// The zero output over `n` masses.
+    pub fn zeros(name: &'static str, n: usize) -> Self {
+        Self {
+            name,
+            nodes: vec![Poly::zero(); n],
+            road: Poly::zero(),
+        }
+    }
+
+    fn add(&mut self, node: Node, p: &Poly) {
+        match node {
+            Node::Mass(i) => self.nodes[i] = &self.nodes[i] + p,
+            Node::Road => self.road = &self.road + p,
+        }
+    }
+}
+
+/// Stamps links into a symmetric matrix and a road vector (for springs: K
+/// and kr; for dampers: C and cr).
+fn stamp(n: usize, links: &[Link]) -> (DMatrix<f64>, DVector<f64>) {
+    let mut mat = DMatrix::zeros(n, n);
+    let mut road = DVector::zeros(n);
+    for l in links {
+        let v = l.value;
+        match (l.a, l.b) {
+            (Node::Mass(i), Node::Mass(j)) => {
+                mat[(i, i)] += v;
+                mat[(j, j)] += v;
+                mat[(i, j)] -= v;
+                mat[(j, i)] -= v;
+            }
+            (Node::Mass(i), Node::Road) | (Node::Road, Node::Mass(i)) => {
+                mat[(i, i)] += v;
+                road[i] += v;
+            }
+            (Node::Road, Node::Road) => {}
+        }
+    }
+    (mat, road)
+}

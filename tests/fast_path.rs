@@ -1,0 +1,71 @@
+//! The fast polynomial path against the readable complex-solve reference.
+
+use suspension::samples::random_designs;
+use suspension::{Blend, Design, FrequencyGrid, FrequencyModel, Metric, Metrics, Road, Vehicle};
+
+/// Relative agreement of every metric; zero metrics must be exactly zero in both.
+fn close(a: &Metrics, b: &Metrics, tol: f64) -> Result<(), String> {
+    for m in Metric::ALL {
+        let (x, y) = (m.get(a), m.get(b));
+        let scale = x.abs().max(y.abs());
+        if (x - y).abs() > tol * scale {
+            return Err(format!("{}: fast {x} vs reference {y}", m.name()));
+        }
+    }
+    Ok(())
+}
+
+#[test]
+fn fast_path_equals_reference_to_1e_12() {
+    let mut designs = random_designs(40, 7);
+    designs.push(Design::paper());
+    for blend in [Blend::None, Blend::Velocity, Blend::Displacement] {
+        let model = FrequencyModel::new(
+            Vehicle::paper(),
+            Road::paper(),
+            FrequencyGrid::paper(),
+            blend,
+        )
+        .unwrap();
+        let mut blended = 0;
+        for d in &designs {
+            let fast = model.evaluate(d).unwrap();
+            let slow = model.evaluate_reference(d).unwrap();
+            for (name, a, b) in [
+                ("traditional", &fast.traditional, &slow.traditional),
+                ("hvrs", &fast.hvrs, &slow.hvrs),
+                ("hvrs_linear", &fast.hvrs_linear, &slow.hvrs_linear),
+            ] {
+                close(a, b, 1e-12).unwrap_or_else(|e| panic!("{blend:?} {d:?} {name}: {e}"));
+            }
+            if fast.hvrs != fast.hvrs_linear {
+                blended += 1;
+            }
+        }
+        // The comparison must exercise the blend, not only the P = 1 branch.
+        if blend != Blend::None {
+            assert!(
+                blended > 20,
+                "{blend:?}: only {blended} designs touched by the blend"
+            );
+        }
+    }
+}
+
+#[test]
+fn fast_path_on_other_grids_and_vehicles() {
+    let vehicle = Vehicle::new(400.0, 45.0, 25_000.0, 250_000.0, 120.0, 9.81).unwrap();
+    let road = Road::from_kmh(suspension::RoadClass::B, 90.0).unwrap();
+    for grid in [
+        FrequencyGrid::logarithmic(0.05, 200.0, 777).unwrap(),
+        FrequencyGrid::linear(0.5, 30.0, 13).unwrap(),
+    ] {
+        let model = FrequencyModel::new(vehicle, road, grid, Blend::Velocity).unwrap();
+        for d in random_designs(10, 3) {
+            let fast = model.evaluate(&d).unwrap();
+            let slow = model.evaluate_reference(&d).unwrap();
+            close(&fast.hvrs, &slow.hvrs, 1e-12).unwrap();
+            close(&fast.traditional, &slow.traditional, 1e-12).unwrap();
+        }
+    }
+}

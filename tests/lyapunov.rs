@@ -1,0 +1,140 @@
+//! Exact white-noise responses (Lyapunov) against quadrature, and the
+//! closed-form energy input of a pure-spring tyre.
+
+use suspension::frequency::reference::output_response;
+use suspension::samples::random_designs;
+use suspension::{Design, ModelError, Network, OutputKind, Road, Vehicle, WhiteNoiseResponse};
+
+/// ∫₀^∞ Gv |H(f)|² df by Simpson's rule in u = ln f over 1e-6…1e9 Hz
+/// (60 000 intervals), with |H| from complex solves: independent of both the
+/// polynomial path and the Lyapunov solution. The slowest-decaying outputs
+/// (velocities across a damper next to the tyre) fall as 1/f² above the wheel
+/// mode, so the cut above 1e9 Hz loses about f_wheel/1e9 ≈ 2e-8 of them; the
+/// test's 1e-7 is that bound with margin (the issue asks for 1e-6; the
+/// accelerations agree to 1e-11).
+fn quadrature(net: &Network, kind: OutputKind, gv: f64) -> f64 {
+    let out = net.output(kind).unwrap();
+    let (a, b) = ((1e-6f64).ln(), (1e9f64).ln());
+    let n = 60_000;
+    let h = (b - a) / n as f64;
+    let g = |u: f64| {
+        let f = u.exp();
+        output_response(net, &out, f).unwrap().norm_sqr() * f
+    };
+    let mut s = g(a) + g(b);
+    for i in 1..n {
+        s += g(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    gv * s * h / 3.0
+}
+
+fn networks(vehicle: &Vehicle, d: &Design) -> [Network; 2] {
+    let e = d.physical(vehicle);
+    [
+        Network::traditional(vehicle, e.cs).unwrap(),
+        Network::hvrs(vehicle, &e).unwrap(),
+    ]
+}
+
+#[test]
+fn mean_squares_equal_wide_band_quadrature() {
+    let gv = Road::paper().velocity_psd();
+    let vehicle = Vehicle::paper();
+    let mut designs = random_designs(3, 11);
+    designs.push(Design::paper());
+    for d in &designs {
+        for net in networks(&vehicle, d) {
+            let exact = WhiteNoiseResponse::new(&net, gv).unwrap();
+            for kind in [
+                OutputKind::SprungAcceleration,
+                OutputKind::Deflection,
+                OutputKind::ShockAbsorberVelocity,
+                OutputKind::HvrsVelocity,
+                OutputKind::HvrsDeformation,
+            ] {
+                let Ok(out) = net.output(kind) else { continue };
+                let e = exact.mean_square(&out).unwrap();
+                let q = quadrature(&net, kind, gv);
+                assert!(
+                    (e - q).abs() <= 1e-7 * e,
+                    "{kind:?} {d:?}: Lyapunov {e} vs quadrature {q}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn feed_through_outputs_are_refused() {
+    let net = Network::traditional(&Vehicle::paper(), 9613.0).unwrap();
+    let exact = WhiteNoiseResponse::new(&net, 1e-3).unwrap();
+    for kind in [
+        OutputKind::RelativeDynamicLoad,
+        OutputKind::WheelDeformationVelocity,
+    ] {
+        let err = exact.mean_square(&net.output(kind).unwrap()).unwrap_err();
+        assert!(
+            matches!(err, ModelError::NotStrictlyProper { .. }),
+            "{kind:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn pure_spring_tyre_takes_in_ku_gv_over_4() {
+    // Karnopp: with cu = 0 and an infinite band, the road's mean power input
+    // is ku·Gv/4 whatever sits above the wheel.
+    let gv = Road::paper().velocity_psd();
+    let vehicle = Vehicle::paper().with_cu(0.0).unwrap();
+    let expected = vehicle.ku() * gv / 4.0;
+    for d in random_designs(20, 5) {
+        let mut e = d.physical(&vehicle);
+        // ch = χ·cu would vanish with cu = 0: give the HVRS damper a real value.
+        e.ch = d.chi() * 786.0;
+        for net in [
+            Network::traditional(&vehicle, e.cs).unwrap(),
+            Network::hvrs(&vehicle, &e).unwrap(),
+        ] {
+            let total = WhiteNoiseResponse::new(&net, gv)
+                .unwrap()
+                .total_power()
+                .unwrap();
+            assert!(
+                (total - expected).abs() <= 1e-9 * expected,
+                "{d:?}: {total} W vs ku·Gv/4 = {expected} W"
+            );
+        }
+    }
+    // With cu = 0 the dynamic load is strictly proper and has a finite variance.
+    let net = Network::traditional(&vehicle, 9613.0).unwrap();
+    let ms = WhiteNoiseResponse::new(&net, gv)
+        .unwrap()
+        .mean_square(&net.output(OutputKind::RelativeDynamicLoad).unwrap())
+        .unwrap();
+    assert!(ms.is_finite() && ms > 0.0);
+}
+
+#[test]
+fn undamped_network_has_no_stationary_response() {
+    let vehicle = Vehicle::paper().with_cu(0.0).unwrap();
+    let mut e = Design::paper().physical(&vehicle);
+    e.ch = 0.0;
+    // cs > 0 is required by the constructor; an undamped HVRS mass and wheel
+    // remain damped through cs, so build a fully undamped network by hand.
+    let net = Network::hvrs(&vehicle, &e).unwrap();
+    assert!(WhiteNoiseResponse::new(&net, 1e-3).is_ok());
+    let free = Network::new(
+        net.masses().to_vec(),
+        net.springs().to_vec(),
+        net.dampers()
+            .iter()
+            .map(|l| suspension::network::Link { value: 0.0, ..*l })
+            .collect(),
+        net.weight(),
+    )
+    .unwrap();
+    assert!(matches!(
+        WhiteNoiseResponse::new(&free, 1e-3),
+        Err(ModelError::NotStationary { .. })
+    ));
+}

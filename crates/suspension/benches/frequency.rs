@@ -1,1 +1,82 @@
-fn main() {}
+//! The hot path of the tool: one design in the frequency domain, both
+//! configurations, every metric and the blend on the paper's 1000-point grid.
+//! The complex-solve reference path is the baseline measured in the same run.
+//!
+//! `cargo bench -p suspension --bench frequency` (or `just bench`).
+
+use divan::{Bencher, black_box};
+use suspension::samples::random_designs;
+use suspension::{Design, FrequencyModel, Network, Road, WhiteNoiseResponse};
+
+fn main() {
+    divan::main();
+}
+
+/// Fast path, paper design (velocity blend).
+#[divan::bench]
+fn fast_paper_design(b: Bencher) {
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    b.bench(|| model.evaluate(black_box(&d)).unwrap());
+}
+
+/// Fast path over 64 random designs within the study bounds (per design).
+#[divan::bench]
+fn fast_random_designs(b: Bencher) {
+    let model = FrequencyModel::paper().unwrap();
+    let designs = random_designs(64, 1);
+    b.counter(divan::counter::ItemsCount::new(designs.len()))
+        .bench(|| {
+            for d in &designs {
+                black_box(model.evaluate(black_box(d)).unwrap());
+            }
+        });
+}
+
+/// Baseline: complex LU solve per frequency (nalgebra), same metrics.
+#[divan::bench(sample_count = 20)]
+fn reference_paper_design(b: Bencher) {
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    b.bench(|| model.evaluate_reference(black_box(&d)).unwrap());
+}
+
+/// Exact infinite-band covariance of both networks of one design (Lyapunov).
+#[divan::bench]
+fn lyapunov_both_networks(b: Bencher) {
+    let model = FrequencyModel::paper().unwrap();
+    let (trad, hvrs) = model.networks(&Design::paper()).unwrap();
+    let gv = Road::paper().velocity_psd();
+    b.bench(|| {
+        let t = WhiteNoiseResponse::new(black_box(&trad), gv).unwrap();
+        let h = WhiteNoiseResponse::new(black_box(&hvrs), gv).unwrap();
+        (
+            t.damper_power(0).unwrap(),
+            h.damper_power(0).unwrap(),
+            h.damper_power(1).unwrap(),
+        )
+    });
+}
+
+/// Exact infinite-band covariance of the HVRS network alone.
+#[divan::bench]
+fn lyapunov_hvrs(b: Bencher) {
+    let v = suspension::Vehicle::paper();
+    let net = Network::hvrs(&v, &Design::paper().physical(&v)).unwrap();
+    let gv = Road::paper().velocity_psd();
+    b.bench(|| WhiteNoiseResponse::new(black_box(&net), gv).unwrap());
+}
+
+/// Building the polynomial transfer functions of both networks (per design set-up).
+#[divan::bench]
+fn transfer_sets(b: Bencher) {
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    b.bench(|| {
+        let (t, h) = model.networks(black_box(&d)).unwrap();
+        (
+            suspension::frequency::TransferSet::new(&t),
+            suspension::frequency::TransferSet::new(&h),
+        )
+    });
+}

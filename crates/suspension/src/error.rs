@@ -30,6 +30,12 @@ pub enum ModelError {
         /// The letter that was given.
         got: String,
     },
+    /// A network that cannot be built (no masses, too many, a dangling link).
+    #[error("network: {reason}")]
+    InvalidNetwork {
+        /// What is wrong.
+        reason: String,
+    },
     /// A frequency band or grid that cannot be integrated over.
     #[error("frequency grid: {reason}")]
     InvalidGrid {

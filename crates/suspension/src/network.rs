@@ -4,7 +4,7 @@
 
 use crate::design::HvrsElements;
 use crate::error::{ModelError, Result, non_negative, positive};
-use crate::poly::Poly;
+use crate::poly::{MAX_DOF, Poly, PolyMatrix};
 use crate::vehicle::Vehicle;
 use nalgebra::{DMatrix, DVector};
 
@@ -155,15 +155,19 @@ impl Network {
             positive("mass", m.value)?;
         }
         let n = masses.len();
+        if n == 0 || n > MAX_DOF {
+            return Err(ModelError::InvalidNetwork {
+                reason: format!("needs 1 to {MAX_DOF} masses (got {n})"),
+            });
+        }
         for l in springs.iter().chain(&dampers) {
             non_negative("link", l.value)?;
             for node in [l.a, l.b] {
                 if let Node::Mass(i) = node
                     && i >= n
                 {
-                    return Err(ModelError::MissingElement {
-                        output: "network",
-                        role: "mass index in range",
+                    return Err(ModelError::InvalidNetwork {
+                        reason: format!("a link names mass {i}, but there are {n}"),
                     });
                 }
             }
@@ -327,20 +331,35 @@ impl Network {
     }
 
     /// The dynamic stiffness D(s) = M s² + C s + K as a matrix of polynomials,
-    /// and the road input vector r(s) = kr + cr s.
-    pub fn dynamic_stiffness(&self) -> (Vec<Vec<Poly>>, Vec<Poly>) {
-        let mats = self.matrices();
+    /// and the road input vector r(s) = kr + cr s, stamped straight from the
+    /// links (no dense matrices: this runs once per design in the fast path).
+    pub fn dynamic_stiffness(&self) -> (PolyMatrix, Vec<Poly>) {
         let n = self.dof();
-        let d = (0..n)
-            .map(|i| {
-                (0..n)
-                    .map(|j| Poly(vec![mats.k[(i, j)], mats.c[(i, j)], mats.m[(i, j)]]))
-                    .collect()
-            })
-            .collect();
-        let r = (0..n)
-            .map(|i| Poly::linear(mats.kr[i], mats.cr[i]))
-            .collect();
+        // coefficients [k, c, m] per entry, and [kr, cr] per row
+        let mut e = vec![[0.0f64; 3]; n * n];
+        let mut r = vec![[0.0f64; 2]; n];
+        for (i, m) in self.masses.iter().enumerate() {
+            e[i * n + i][2] = m.value;
+        }
+        for (order, links) in [(0, &self.springs), (1, &self.dampers)] {
+            for l in links {
+                match (l.a, l.b) {
+                    (Node::Mass(i), Node::Mass(j)) => {
+                        e[i * n + i][order] += l.value;
+                        e[j * n + j][order] += l.value;
+                        e[i * n + j][order] -= l.value;
+                        e[j * n + i][order] -= l.value;
+                    }
+                    (Node::Mass(i), Node::Road) | (Node::Road, Node::Mass(i)) => {
+                        e[i * n + i][order] += l.value;
+                        r[i][order] += l.value;
+                    }
+                    (Node::Road, Node::Road) => {}
+                }
+            }
+        }
+        let d = PolyMatrix::from_fn(n, |i, j| Poly::from_coeffs(&e[i * n + j]));
+        let r = r.iter().map(|&[k, c]| Poly::linear(k, c)).collect();
         (d, r)
     }
 

@@ -47,71 +47,100 @@ pub struct PairSums {
     pub blended_points: usize,
 }
 
+/// Σ cₖ xᵏ from precomputed powers `pw[k] = xᵏ`: independent products and two
+/// partial sums, so the evaluation is not one long multiply-add dependency
+/// chain (as Horner's rule is) and many polynomials share the powers.
 #[inline(always)]
-fn horner(c: &[f64], x: &Block) -> Block {
-    let mut acc = [0.0; LANES];
-    for &a in c.iter().rev() {
+fn eval_powers(c: &[f64], pw: &[Block]) -> Block {
+    let mut even = [0.0; LANES];
+    let mut odd = [0.0; LANES];
+    let mut pairs = c.chunks_exact(2);
+    for (k, pair) in pairs.by_ref().enumerate() {
+        let (p0, p1) = (&pw[2 * k], &pw[2 * k + 1]);
         for l in 0..LANES {
-            acc[l] = acc[l] * x[l] + a;
+            even[l] += pair[0] * p0[l];
+            odd[l] += pair[1] * p1[l];
         }
     }
-    acc
+    if let [last] = pairs.remainder() {
+        let p = &pw[c.len() - 1];
+        for l in 0..LANES {
+            even[l] += last * p[l];
+        }
+    }
+    for l in 0..LANES {
+        even[l] += odd[l];
+    }
+    even
 }
 
-/// Per-lane accumulators of one network.
-struct Accumulator {
+/// Per-lane accumulators of one network, and its outputs flattened for the loop.
+struct Accumulator<'a> {
+    den: &'a [f64],
+    outputs: Vec<(usize, &'a [f64], bool)>,
     squares: [Block; KINDS],
     means: [Block; AVERAGED],
 }
 
-impl Accumulator {
-    fn new() -> Self {
+impl<'a> Accumulator<'a> {
+    fn new(set: &'a TransferSet) -> Self {
+        let outputs = OutputKind::ALL
+            .iter()
+            .enumerate()
+            .filter_map(|(k, kind)| {
+                set.get(*kind)
+                    .map(|t| (k, t.numerator_abs2.coeffs(), t.over_s))
+            })
+            .collect();
         Self {
+            den: set.determinant_abs2.coeffs(),
+            outputs,
             squares: [[0.0; LANES]; KINDS],
             means: [[0.0; LANES]; AVERAGED],
         }
     }
 
-    /// Evaluates |H|² of every output of `set` on one block, accumulates, and
-    /// returns the |H|² values for the blend.
+    /// Evaluates |H|² of every output on one block into `h2`, and accumulates.
     #[inline(always)]
     fn block(
         &mut self,
-        set: &TransferSet,
-        x: &Block,
+        pw: &[Block],
         inv_x: &Block,
         w: &Block,
         wm: &Block,
-    ) -> [Block; KINDS] {
-        let den = horner(&set.determinant_abs2, x);
+        h2: &mut [Block; KINDS],
+    ) {
+        let den = eval_powers(self.den, pw);
         let mut inv = [0.0; LANES];
+        let mut inv_s = [0.0; LANES];
         for l in 0..LANES {
             inv[l] = 1.0 / den[l];
+            inv_s[l] = inv[l] * inv_x[l];
         }
-        let mut out = [[0.0; LANES]; KINDS];
-        for (k, kind) in OutputKind::ALL.iter().enumerate() {
-            let Some(t) = set.get(*kind) else { continue };
-            let mut h2 = horner(&t.numerator_abs2, x);
-            if t.over_s {
-                for l in 0..LANES {
-                    h2[l] *= inv[l] * inv_x[l];
-                }
-            } else {
-                for l in 0..LANES {
-                    h2[l] *= inv[l];
-                }
-            }
+        for &(k, num, over_s) in &self.outputs {
+            let scale = if over_s { &inv_s } else { &inv };
+            let v = eval_powers(num, pw);
+            let out = &mut h2[k];
+            let sq = &mut self.squares[k];
             for l in 0..LANES {
-                self.squares[k][l] += w[l] * h2[l];
+                out[l] = v[l] * scale[l];
+                sq[l] += w[l] * out[l];
             }
             if k < AVERAGED {
+                let mean = &mut self.means[k];
                 for l in 0..LANES {
-                    self.means[k][l] += wm[l] * h2[l].sqrt();
+                    mean[l] += wm[l] * out[l].sqrt();
                 }
             }
-            out[k] = h2;
         }
-        out
+    }
+
+    /// The longest coefficient list of this network.
+    fn max_len(&self) -> usize {
+        self.outputs
+            .iter()
+            .map(|o| o.1.len())
+            .fold(self.den.len(), usize::max)
     }
 
     fn reduce(&self) -> BandSums {
@@ -136,8 +165,12 @@ pub fn pair_sums(
     blend: Blend,
     mh: f64,
 ) -> PairSums {
-    let mut at = Accumulator::new();
-    let mut ah = Accumulator::new();
+    let mut at = Accumulator::new(traditional);
+    let mut ah = Accumulator::new(hvrs);
+    let powers = at.max_len().max(ah.max_len()).max(1);
+    let mut pw = vec![[1.0; LANES]; powers];
+    let mut ht = [[0.0; LANES]; KINDS];
+    let mut hh = [[0.0; LANES]; KINDS];
     let mut corr = BandSums::default();
     let mut blended_points = 0;
     let mh2 = mh * mh;
@@ -152,8 +185,14 @@ pub fn pair_sums(
         let ix = chunk(&grid.inv_x, b);
         let w = chunk(&grid.trapezoid, b);
         let wm = chunk(&grid.mean, b);
-        let ht = at.block(traditional, &x, &ix, &w, &wm);
-        let hh = ah.block(hvrs, &x, &ix, &w, &wm);
+        for k in 1..powers {
+            let (lo, hi) = pw.split_at_mut(k);
+            for l in 0..LANES {
+                hi[0][l] = lo[k - 1][l] * x[l];
+            }
+        }
+        at.block(&pw, &ix, &w, &wm, &mut ht);
+        ah.block(&pw, &ix, &w, &wm, &mut hh);
         if blend == Blend::None {
             continue;
         }

@@ -134,7 +134,8 @@ mod tests {
         assert_eq!(g.len(), 1000);
         assert_eq!(g.band(), (0.1, 100.0));
         let total: f64 = g.weights().iter().sum();
-        assert!((total - 99.9).abs() < 1e-12);
+        // 1000 additions to a running sum below 100: rounding ≤ 1000·100·2⁻⁵³ ≈ 1.1e-11.
+        assert!((total - 99.9).abs() < 1.2e-11, "{total}");
         assert_eq!(g.x.len() % LANES, 0);
     }
 

@@ -4,11 +4,14 @@
 //! With unit road velocity, Z_r = 1/s and the node displacements are
 //! Z = adj(D)·r / (s·det D), where D(s) = M s² + C s + K and r(s) = kr + cr s.
 //! An output Σ Pᵢ Zᵢ + P_r Z_r is then N(s) / (s·det D) with
-//! N = Σ Pᵢ (adj(D) r)ᵢ + P_r det D; when every Pᵢ and P_r vanish at s = 0
-//! (velocities, accelerations, forces of dampers) the factor s cancels exactly.
+//! N = Σ Pᵢ (adj(D) r)ᵢ + P_r det D. The factor s cancels in two cases:
+//! every Pᵢ and P_r vanish at s = 0 (velocities, accelerations), or the output
+//! is relative, Σ Pᵢ(0) + P_r(0) = 0 (deflection, tyre load, HVRS stroke):
+//! since K·1 = kr, (adj(K)·kr)ᵢ = det K for every i, so N(0) = det K · 0. The
+//! constant term is then rounding noise and is dropped.
 
 use crate::network::{Network, Output, OutputKind};
-use crate::poly::{Poly, adjugate_entry, determinant};
+use crate::poly::Poly;
 use num_complex::Complex64;
 
 /// One output as N(s) / (s^q · det D(s)) with q ∈ {0, 1}.
@@ -19,7 +22,7 @@ pub struct Transfer {
     /// True when the denominator keeps the factor s (q = 1).
     pub over_s: bool,
     /// |N(jω)|² as a polynomial in x = ω².
-    pub numerator_abs2: Vec<f64>,
+    pub numerator_abs2: Poly,
 }
 
 /// The transfer functions of every output a network has.
@@ -28,7 +31,7 @@ pub struct TransferSet {
     /// det D(s).
     pub determinant: Poly,
     /// |det D(jω)|² as a polynomial in x = ω².
-    pub determinant_abs2: Vec<f64>,
+    pub determinant_abs2: Poly,
     /// (adj(D)·r)ᵢ per mass: s·det·Zᵢ.
     node_numerators: Vec<Poly>,
     /// Per [`OutputKind`], in [`OutputKind::ALL`] order; `None` where the
@@ -41,14 +44,14 @@ impl TransferSet {
     pub fn new(network: &Network) -> Self {
         let (d, r) = network.dynamic_stiffness();
         let n = network.dof();
-        let determinant = determinant(&d);
+        let determinant = d.determinant();
         let node_numerators: Vec<Poly> = (0..n)
             .map(|i| {
                 (0..n).fold(Poly::zero(), |acc, j| {
                     if r[j].is_zero() {
                         acc
                     } else {
-                        &acc + &(&adjugate_entry(&d, i, j) * &r[j])
+                        &acc + &(&d.adjugate_entry(i, j) * &r[j])
                     }
                 })
             })
@@ -68,14 +71,17 @@ impl TransferSet {
     /// The transfer function of any linear output of the same network.
     pub fn transfer(&self, output: &Output) -> Transfer {
         let mut num = &self.determinant * &output.road;
-        let mut proper_at_zero = output.road.coeff(0) == 0.0;
+        let mut constant_sum = output.road.coeff(0);
+        let mut constant_scale = constant_sum.abs();
         for (p, n) in output.nodes.iter().zip(&self.node_numerators) {
             if !p.is_zero() {
                 num = &num + &(p * n);
-                proper_at_zero &= p.coeff(0) == 0.0;
+                constant_sum += p.coeff(0);
+                constant_scale += p.coeff(0).abs();
             }
         }
-        let (numerator, over_s) = if proper_at_zero {
+        let cancels = constant_sum.abs() <= 1e-14 * constant_scale;
+        let (numerator, over_s) = if cancels {
             (num.div_s(), false)
         } else {
             (num, true)
@@ -107,8 +113,8 @@ impl TransferSet {
     /// |H(jω)|² of an output per unit road velocity, from the x-polynomials.
     pub fn abs2(&self, t: &Transfer, omega: f64) -> f64 {
         let x = omega * omega;
-        let num = horner(&t.numerator_abs2, x);
-        let den = horner(&self.determinant_abs2, x) * if t.over_s { x } else { 1.0 };
+        let num = horner(t.numerator_abs2.coeffs(), x);
+        let den = horner(self.determinant_abs2.coeffs(), x) * if t.over_s { x } else { 1.0 };
         num / den
     }
 }

@@ -1,1 +1,61 @@
-fn main() {}
+//! The `optimize` binary: parse arguments, run the study, map errors to exit
+//! codes (2: bad input, 1: a failed run).
+
+use anyhow::Context;
+use clap::Parser;
+use optimize::cli::Args;
+use optimize::error::StudyError;
+use optimize::output::{default_output, write_atomic};
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.downcast_ref::<StudyError>().is_some() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::from(1)
+            }
+        }
+    }
+}
+
+fn run(args: &Args) -> anyhow::Result<()> {
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_output(&args.study));
+    if out.is_dir() {
+        return Err(StudyError::Value {
+            path: args.study.clone(),
+            field: "--out".into(),
+            message: "is a directory".into(),
+            got: format!("{:?}", out.display().to_string()),
+        }
+        .into());
+    }
+    let outcome = optimize::run_file(&args.study)?;
+    if args.markdown.is_some() && outcome.markdown.is_none() {
+        return Err(StudyError::Value {
+            path: args.study.clone(),
+            field: "--markdown".into(),
+            message: "only reproduce studies have a Markdown table".into(),
+            got: format!("{:?}", outcome.json["kind"].as_str().unwrap_or("")),
+        }
+        .into());
+    }
+    let mut text = serde_json::to_string_pretty(&outcome.json).context("serialising the result")?;
+    text.push('\n');
+    write_atomic(&out, text.as_bytes())?;
+    if let (Some(path), Some(md)) = (&args.markdown, &outcome.markdown) {
+        write_atomic(path, md.as_bytes())?;
+    }
+    if !args.quiet {
+        print!("{}", outcome.summary);
+        println!("wrote {}", out.display());
+    }
+    Ok(())
+}

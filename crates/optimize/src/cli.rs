@@ -1,0 +1,26 @@
+//! Command-line arguments.
+
+use clap::Parser;
+use std::path::PathBuf;
+
+/// Suspension design-space exploration: evaluate, reproduce and optimise
+/// quarter-car suspensions with and without an HVRS, from one JSON study file.
+///
+/// Examples:
+///   optimize studies/paper.json                 reproduce the paper's tables
+///   optimize studies/evaluate.json --out r.json evaluate designs, write JSON
+#[derive(Debug, Parser)]
+#[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
+pub struct Args {
+    /// The study file (JSON); its "kind" selects the job.
+    pub study: PathBuf,
+    /// Where to write the result JSON [default: results/<study file stem>.json].
+    #[arg(long, value_name = "PATH")]
+    pub out: Option<PathBuf>,
+    /// Also write the reproduction table as Markdown (reproduce studies only).
+    #[arg(long, value_name = "PATH")]
+    pub markdown: Option<PathBuf>,
+    /// Print nothing but errors.
+    #[arg(long)]
+    pub quiet: bool,
+}

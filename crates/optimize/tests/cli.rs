@@ -1,0 +1,243 @@
+//! The `optimize` binary on good and bad studies: exit codes, one-line
+//! errors naming the field, results written whole or not at all.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn optimize(args: &[&str], cwd: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_optimize"))
+        .args(args)
+        .current_dir(cwd)
+        .output()
+        .expect("the binary runs")
+}
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn reproduce_writes_json_and_markdown() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = repo().join("studies/paper.json");
+    let out = dir.path().join("r.json");
+    let md = dir.path().join("r.md");
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--markdown",
+            md.to_str().unwrap(),
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let rows = v["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), v["total"].as_u64().unwrap() as usize);
+    for r in rows {
+        for key in ["source", "quantity", "paper", "ours", "status", "reason"] {
+            assert!(!r[key].is_null(), "{key} missing in {r}");
+        }
+    }
+    assert!(
+        std::fs::read_to_string(&md)
+            .unwrap()
+            .starts_with("# Reproduction")
+    );
+    assert!(String::from_utf8_lossy(&o.stdout).contains("numbers reproduced"));
+}
+
+#[test]
+fn evaluate_writes_every_metric_to_the_default_path() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::copy(
+        repo().join("studies/evaluate.json"),
+        dir.path().join("ev.json"),
+    )
+    .unwrap();
+    let o = optimize(&["ev.json", "--quiet"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(o.stdout.is_empty(), "--quiet prints nothing");
+    let text = std::fs::read_to_string(dir.path().join("results/ev.json")).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let results = v["results"].as_array().unwrap();
+    assert_eq!(results.len(), 3);
+    let names = [
+        "power_total",
+        "power_damper",
+        "power_tyre",
+        "power_hvrs",
+        "accel_rms",
+        "dyn_load_rms",
+        "deflection_rms",
+        "accel_avg",
+        "dyn_load_avg",
+        "deflection_avg",
+    ];
+    for r in results {
+        for config in ["traditional", "hvrs", "hvrs_linear"] {
+            for n in names {
+                assert!(r[config][n].as_f64().unwrap().is_finite(), "{config}.{n}");
+            }
+        }
+    }
+    // The first design is the paper's (at ξ = 0.25 exactly: cs = 9612.5 N·s/m).
+    let first = &results[0];
+    assert!((first["hvrs"]["power_total"].as_f64().unwrap() - 3717.5).abs() < 0.1);
+    assert_eq!(first["design"]["chi"].as_f64(), Some(5.0));
+}
+
+/// Every bad study: exit 2, one line on stderr naming what is wrong, no panic,
+/// no output file, an existing output file untouched.
+#[test]
+fn bad_studies_fail_cleanly() {
+    let design = r#"{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}"#;
+    let cases: Vec<(&str, String, &str)> = vec![
+        ("malformed", "{\"kind\": \"evaluate\", ".into(), "line 1 column"),
+        ("trailing comma", format!("{{\"kind\": \"evaluate\", \"designs\": [{design},]}}"), "trailing comma"),
+        ("empty file", String::new(), "EOF"),
+        ("array", "[]".into(), "a study must be a JSON object"),
+        ("no kind", "{}".into(), "kind: missing"),
+        ("misspelt kind", "{\"kind\": \"evaluat\"}".into(), "kind: unknown study kind"),
+        ("unknown key", format!("{{\"kind\": \"evaluate\", \"designz\": [{design}]}}"), "unknown field `designz`"),
+        (
+            "unknown nested key",
+            format!("{{\"kind\": \"evaluate\", \"road\": {{\"clas\": \"D\"}}, \"designs\": [{design}]}}"),
+            "road.clas: unknown field",
+        ),
+        (
+            "string for number",
+            "{\"kind\": \"evaluate\", \"designs\": [{\"delta\": \"1.5\", \"chi\": 5, \"varsigma\": 0.01, \"u_h\": 0.1, \"xi\": 0.25}]}".into(),
+            "designs[0].delta: invalid type: string",
+        ),
+        (
+            "null",
+            format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"ms\": null}}, \"designs\": [{design}]}}"),
+            "vehicle.ms: invalid type: null",
+        ),
+        (
+            "too large",
+            format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"ms\": 1e999}}, \"designs\": [{design}]}}"),
+            "number out of range",
+        ),
+        (
+            "negative mass",
+            format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"mu\": -125}}, \"designs\": [{design}]}}"),
+            "vehicle.mu: must be finite and positive (got -125.0)",
+        ),
+        (
+            "zero stiffness",
+            format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"ks\": 0}}, \"designs\": [{design}]}}"),
+            "vehicle.ks: must be finite and positive (got 0.0)",
+        ),
+        (
+            "negative damping",
+            format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"cu\": -1}}, \"designs\": [{design}]}}"),
+            "vehicle.cu: must be finite and non-negative (got -1.0)",
+        ),
+        (
+            "zero speed",
+            format!("{{\"kind\": \"evaluate\", \"road\": {{\"speed_kmh\": 0}}, \"designs\": [{design}]}}"),
+            "road.speed_kmh: must be finite and positive (got 0.0)",
+        ),
+        (
+            "road class",
+            format!("{{\"kind\": \"evaluate\", \"road\": {{\"class\": \"J\"}}, \"designs\": [{design}]}}"),
+            "road.class: must be an ISO 8608 class",
+        ),
+        (
+            "xi zero",
+            "{\"kind\": \"evaluate\", \"designs\": [{\"delta\": 1.5, \"chi\": 5, \"varsigma\": 0.01, \"u_h\": 0.1, \"xi\": 0}]}".into(),
+            "designs[0].xi: must be finite and positive (got 0.0)",
+        ),
+        ("no designs", "{\"kind\": \"evaluate\", \"designs\": []}".into(), "designs: needs at least one design"),
+        (
+            "inverted grid",
+            format!("{{\"kind\": \"evaluate\", \"model\": {{\"grid\": {{\"f_min_hz\": 10, \"f_max_hz\": 1}}}}, \"designs\": [{design}]}}"),
+            "model.grid.f_max_hz: must be finite and above f_min_hz",
+        ),
+        (
+            "unknown blend",
+            format!("{{\"kind\": \"evaluate\", \"model\": {{\"blend\": \"probability\"}}, \"designs\": [{design}]}}"),
+            "model.blend: unknown variant `probability`",
+        ),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let existing = dir.path().join("existing.json");
+    for (name, text, expected) in &cases {
+        let study = dir.path().join("s.json");
+        std::fs::write(&study, text).unwrap();
+        // Fresh output path: must not be created.
+        let fresh = dir.path().join("fresh.json");
+        let o = optimize(
+            &[study.to_str().unwrap(), "--out", fresh.to_str().unwrap()],
+            dir.path(),
+        );
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert_eq!(
+            err.lines().count(),
+            1,
+            "{name}: one line expected, got {err}"
+        );
+        assert!(
+            err.starts_with("error: ") && err.contains("s.json: "),
+            "{name}: {err}"
+        );
+        assert!(
+            err.contains(expected),
+            "{name}: expected {expected:?} in {err}"
+        );
+        assert!(!err.contains("panicked"), "{name}: {err}");
+        assert!(!fresh.exists(), "{name}: output created");
+        // Existing output: left untouched.
+        std::fs::write(&existing, "keep me").unwrap();
+        let o = optimize(
+            &[study.to_str().unwrap(), "--out", existing.to_str().unwrap()],
+            dir.path(),
+        );
+        assert_eq!(o.status.code(), Some(2), "{name}");
+        assert_eq!(
+            std::fs::read_to_string(&existing).unwrap(),
+            "keep me",
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn missing_file_directory_study_and_directory_out() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = optimize(&["nope.json"], dir.path());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("nope.json: cannot read"),
+        "{}",
+        stderr(&o)
+    );
+    let o = optimize(&[dir.path().to_str().unwrap()], dir.path());
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let study = repo().join("studies/paper.json");
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            dir.path().to_str().unwrap(),
+        ],
+        dir.path(),
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("--out: is a directory"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!dir.path().join("results").exists());
+}

@@ -1,0 +1,24 @@
+# Conveniences on top of cargo (`pip install rust-just` installs `just`).
+
+default: test
+
+# The README's test command.
+test:
+    cargo test --workspace --release
+
+# The main job. Until the optimiser lands, the paper reproduction.
+run:
+    cargo run --release -p optimize -- studies/paper.json
+
+# Regenerate docs/reproduction.md from the reproduce study (a test checks it is current).
+repro:
+    cargo run --release -p optimize -- studies/paper.json --markdown docs/reproduction.md
+
+# Benchmarks (divan): the frequency-domain hot path beside its complex-solve baseline.
+bench:
+    cargo bench -p suspension --bench frequency
+
+# Formatting and lints, as CI runs them.
+lint:
+    cargo fmt --all --check
+    cargo clippy --workspace --all-targets -- -D warnings

@@ -69,3 +69,20 @@ fn fast_path_on_other_grids_and_vehicles() {
         }
     }
 }
+
+#[test]
+fn dispatched_kernel_is_bitwise_the_portable_one() {
+    // The AVX2 build of the kernel must compute exactly what the baseline
+    // build computes (no FMA, no reassociation): results do not depend on the
+    // machine's vector width.
+    use suspension::frequency::TransferSet;
+    use suspension::frequency::fast::{pair_sums, pair_sums_portable};
+    let model = FrequencyModel::paper().unwrap();
+    for d in random_designs(20, 9) {
+        let (t, h) = model.networks(&d).unwrap();
+        let (st, sh) = (TransferSet::new(&t), TransferSet::new(&h));
+        let a = pair_sums(&st, &sh, model.grid(), model.blend(), model.mh(&d));
+        let b = pair_sums_portable(&st, &sh, model.grid(), model.blend(), model.mh(&d));
+        assert_eq!(a, b, "{d:?}");
+    }
+}

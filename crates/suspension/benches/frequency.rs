@@ -80,3 +80,31 @@ fn transfer_sets(b: Bencher) {
         )
     });
 }
+
+/// The band-sum kernel alone (transfer functions built outside the timing),
+/// dispatched (AVX2 where available) and portable.
+#[divan::bench(args = ["dispatched", "portable"])]
+fn kernel_only(b: Bencher, which: &str) {
+    use suspension::frequency::fast::{pair_sums, pair_sums_portable};
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let (t, h) = model.networks(&d).unwrap();
+    let (st, sh) = (
+        suspension::frequency::TransferSet::new(&t),
+        suspension::frequency::TransferSet::new(&h),
+    );
+    let f = if which == "portable" {
+        pair_sums_portable
+    } else {
+        pair_sums
+    };
+    b.bench(|| {
+        f(
+            black_box(&st),
+            black_box(&sh),
+            model.grid(),
+            model.blend(),
+            model.mh(&d),
+        )
+    });
+}

@@ -1,19 +1,28 @@
-//! Evaluates the paper design many times (for profilers).
-//! `cargo run --release -p suspension --example hot_loop -- 20000`
+//! Evaluates the paper design many times, for profilers:
+//! `cargo run --release -p suspension --example hot_loop -- 20000 [setup]`
+//! (`setup` times only the per-design set-up of the fast path).
 fn main() {
-    let n: usize = std::env::args()
-        .nth(1)
-        .and_then(|s| s.parse().ok())
-        .unwrap_or(20_000);
+    let mut args = std::env::args().skip(1);
+    let n: usize = args.next().and_then(|s| s.parse().ok()).unwrap_or(20_000);
+    let setup_only = args.next().as_deref() == Some("setup");
     let model = suspension::FrequencyModel::paper().expect("paper model");
     let d = suspension::Design::paper();
     let mut acc = 0.0;
     for _ in 0..n {
-        acc += model
-            .evaluate(std::hint::black_box(&d))
-            .expect("evaluates")
-            .hvrs
-            .power_total;
+        if setup_only {
+            let (t, h) = model.networks(std::hint::black_box(&d)).expect("networks");
+            let (st, sh) = (
+                suspension::frequency::TransferSet::new(&t),
+                suspension::frequency::TransferSet::new(&h),
+            );
+            acc += st.determinant.coeff(0) + sh.determinant.coeff(0);
+        } else {
+            acc += model
+                .evaluate(std::hint::black_box(&d))
+                .expect("evaluates")
+                .hvrs
+                .power_total;
+        }
     }
     println!("{acc}");
 }

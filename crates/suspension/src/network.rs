@@ -86,6 +86,22 @@ pub struct Output {
     pub nodes: Vec<Poly>,
     /// The polynomial applied to the road displacement.
     pub road: Poly,
+    /// The same output as multiplier(s) × (Z_a − Z_b) (or × Z_a), when it has
+    /// that form: outputs sharing a base share its transfer function in the
+    /// fast path.
+    pub factor: Option<Factor>,
+}
+
+/// An output written as `multiplier(s) · (Z_a − Z_b)`, or `multiplier(s) · Z_a`
+/// when `b` is `None` (an absolute motion).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Factor {
+    /// First node.
+    pub a: Node,
+    /// Second node, if the base is relative.
+    pub b: Option<Node>,
+    /// The multiplier polynomial.
+    pub multiplier: Poly,
 }
 
 /// The outputs of the paper, each per unit road velocity in the frequency domain.
@@ -376,6 +392,11 @@ impl Network {
         let mut out = Output::zeros(name, self.dof());
         out.add(a, p);
         out.add(b, &-p);
+        out.factor = Some(Factor {
+            a,
+            b: Some(b),
+            multiplier: *p,
+        });
         out
     }
 
@@ -393,6 +414,11 @@ impl Network {
                     .ok_or(missing("sprung mass"))?;
                 let mut out = Output::zeros(name, self.dof());
                 out.nodes[i] = Poly::monomial(1.0, 2);
+                out.factor = Some(Factor {
+                    a: Node::Mass(i),
+                    b: None,
+                    multiplier: out.nodes[i],
+                });
                 Ok(out)
             }
             OutputKind::Deflection => {
@@ -405,24 +431,36 @@ impl Network {
                 Ok(self.across(name, Node::Mass(i), Node::Mass(j), &one))
             }
             OutputKind::RelativeDynamicLoad => {
-                // Force on the wheel from every tyre link: Σ (k or c·s)(Z_road-side − Z_wheel-side).
+                // Force on the wheel from every tyre link: Σ (k or c·s)(Z_b − Z_a)/G
+                // with a the wheel side, b the road side.
                 let mut out = Output::zeros(name, self.dof());
                 let g = self.weight;
-                let mut any = false;
-                for l in Self::link_with(&self.springs, Role::Tyre) {
-                    out.add(l.b, &Poly::constant(l.value / g));
-                    out.add(l.a, &Poly::constant(-l.value / g));
-                    any = true;
+                let tyre: Vec<(&Link, Poly)> = Self::link_with(&self.springs, Role::Tyre)
+                    .map(|l| (l, Poly::constant(l.value / g)))
+                    .chain(
+                        Self::link_with(&self.dampers, Role::Tyre)
+                            .map(|l| (l, Poly::linear(0.0, l.value / g))),
+                    )
+                    .collect();
+                let Some(&(first, _)) = tyre.first() else {
+                    return Err(missing("tyre spring"));
+                };
+                let mut multiplier = Poly::zero();
+                let mut shared_ends = true;
+                for (l, p) in &tyre {
+                    out.add(l.b, p);
+                    out.add(l.a, &-p);
+                    multiplier = &multiplier + p;
+                    shared_ends &= (l.a, l.b) == (first.a, first.b);
                 }
-                for l in Self::link_with(&self.dampers, Role::Tyre) {
-                    out.add(l.b, &Poly::linear(0.0, l.value / g));
-                    out.add(l.a, &Poly::linear(0.0, -l.value / g));
+                if shared_ends {
+                    out.factor = Some(Factor {
+                        a: first.b,
+                        b: Some(first.a),
+                        multiplier,
+                    });
                 }
-                if any {
-                    Ok(out)
-                } else {
-                    Err(missing("tyre spring"))
-                }
+                Ok(out)
             }
             OutputKind::ShockAbsorberVelocity => {
                 let l = Self::link_with(&self.dampers, Role::Suspension)
@@ -451,6 +489,16 @@ impl Network {
         }
     }
 
+    /// The base motion Z_a − Z_b (or Z_a alone when `b` is `None`), unscaled.
+    pub fn base_output(&self, a: Node, b: Option<Node>) -> Output {
+        let mut out = Output::zeros("base", self.dof());
+        out.add(a, &Poly::constant(1.0));
+        if let Some(b) = b {
+            out.add(b, &Poly::constant(-1.0));
+        }
+        out
+    }
+
     /// The relative velocity across damper `index` (in [`Network::dampers`]).
     pub fn damper_velocity(&self, index: usize) -> Option<Output> {
         let l = self.dampers.get(index)?;
@@ -470,6 +518,7 @@ impl Output {
             name,
             nodes: vec![Poly::zero(); n],
             road: Poly::zero(),
+            factor: None,
         }
     }
 

@@ -9,11 +9,11 @@ use num_complex::Complex64;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// Maximum number of coefficients (degree + 1) of any polynomial.
-pub const CAPACITY: usize = 20;
+pub const CAPACITY: usize = 12;
 
 /// Largest network (masses) whose transfer functions fit in [`CAPACITY`]:
 /// numerators reach degree 2n + 1.
-pub const MAX_DOF: usize = 8;
+pub const MAX_DOF: usize = 5;
 
 /// A real polynomial Σ aₖ sᵏ, coefficients in ascending powers.
 #[derive(Debug, Clone, Copy, PartialEq)]

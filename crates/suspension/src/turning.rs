@@ -3,7 +3,7 @@
 
 use crate::error::{ModelError, Result};
 use crate::frequency::grid::FrequencyGrid;
-use crate::frequency::transfer::TransferSet;
+use crate::frequency::transfer::{Transfer, TransferSet};
 use crate::network::{Network, OutputKind};
 use crate::vehicle::Vehicle;
 use argmin::core::{CostFunction, Executor, State};
@@ -30,27 +30,18 @@ pub fn turning_frequencies(
     band: (f64, f64),
     scan_points: usize,
 ) -> Result<Vec<f64>> {
-    let set = |xi: f64| -> Result<TransferSet> {
+    let set = |xi: f64| -> Result<(TransferSet, Transfer)> {
         let cs = vehicle.shock_absorber_for(crate::error::positive("xi", xi)?);
         let v = match tyre {
             TyreDamping::RatioFixed(eps) => vehicle.with_cu(eps * cs)?,
             TyreDamping::Fixed => *vehicle,
         };
-        Ok(TransferSet::new(&Network::traditional(&v, cs)?))
+        let net = Network::traditional(&v, cs)?;
+        let set = TransferSet::new(&net);
+        let t = set.output(&net, OutputKind::SprungAcceleration)?;
+        Ok((set, t))
     };
-    let (s1, s3) = (set(xi1)?, set(xi3)?);
-    let missing = ModelError::MissingElement {
-        output: "sprung_acceleration",
-        role: "sprung mass",
-    };
-    let t1 = s1
-        .get(OutputKind::SprungAcceleration)
-        .ok_or(missing.clone())?
-        .clone();
-    let t3 = s3
-        .get(OutputKind::SprungAcceleration)
-        .ok_or(missing)?
-        .clone();
+    let ((s1, t1), (s3, t3)) = (set(xi1)?, set(xi3)?);
     let diff = move |hz: f64| {
         let w = 2.0 * PI * hz;
         s1.abs2(&t1, w).sqrt() - s3.abs2(&t3, w).sqrt()

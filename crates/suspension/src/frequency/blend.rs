@@ -55,13 +55,7 @@ pub struct Peak {
 pub fn reference_peak(vehicle: &Vehicle, reading: Blend) -> Result<Peak> {
     let net = Network::traditional(vehicle, vehicle.shock_absorber_for(REFERENCE_XI))?;
     let set = TransferSet::new(&net);
-    let defl = set
-        .get(OutputKind::Deflection)
-        .ok_or(ModelError::MissingElement {
-            output: "deflection",
-            role: "wheel",
-        })?
-        .clone();
+    let defl = set.output(&net, OutputKind::Deflection)?;
     let by_displacement = reading == Blend::Displacement;
     let amplitude = move |hz: f64| {
         let w = 2.0 * PI * hz;

@@ -74,56 +74,99 @@ fn eval_powers(c: &[f64], pw: &[Block]) -> Block {
     even
 }
 
-/// Per-lane accumulators of one network, and its outputs flattened for the loop.
-struct Accumulator<'a> {
+/// One network's polynomials, flattened for the loop.
+struct Plan<'a> {
     den: &'a [f64],
-    outputs: Vec<(usize, &'a [f64], bool)>,
+    /// Base |N|² coefficients and whether the denominator keeps a factor s.
+    bases: Vec<(&'a [f64], bool)>,
+    /// Per output: (base index, multiplier |m|² coefficients); `None` if absent.
+    outputs: [Option<(usize, &'a [f64])>; KINDS],
+}
+
+impl<'a> Plan<'a> {
+    fn new(set: &'a TransferSet) -> Self {
+        let mut outputs = [None; KINDS];
+        for (k, kind) in OutputKind::ALL.iter().enumerate() {
+            outputs[k] = set
+                .factored(*kind)
+                .map(|f| (f.base, f.multiplier_abs2.coeffs()));
+        }
+        Self {
+            den: set.determinant_abs2.coeffs(),
+            bases: set
+                .bases()
+                .iter()
+                .map(|b| (b.numerator_abs2.coeffs(), b.over_s))
+                .collect(),
+            outputs,
+        }
+    }
+
+    /// The longest coefficient list.
+    fn max_len(&self) -> usize {
+        self.bases
+            .iter()
+            .map(|b| b.0.len())
+            .chain(self.outputs.iter().flatten().map(|o| o.1.len()))
+            .fold(self.den.len(), usize::max)
+    }
+}
+
+/// Per-lane accumulators of one network.
+struct Accumulator {
     squares: [Block; KINDS],
     means: [Block; AVERAGED],
 }
 
-impl<'a> Accumulator<'a> {
-    fn new(set: &'a TransferSet) -> Self {
-        let outputs = OutputKind::ALL
-            .iter()
-            .enumerate()
-            .filter_map(|(k, kind)| {
-                set.get(*kind)
-                    .map(|t| (k, t.numerator_abs2.coeffs(), t.over_s))
-            })
-            .collect();
+impl Accumulator {
+    fn new() -> Self {
         Self {
-            den: set.determinant_abs2.coeffs(),
-            outputs,
             squares: [[0.0; LANES]; KINDS],
             means: [[0.0; LANES]; AVERAGED],
         }
     }
 
-    /// Evaluates |H|² of every output on one block into `h2`, and accumulates.
+    /// Evaluates |H|² of every output of `plan` on one block into `h2`, and accumulates.
     #[inline(always)]
     fn block(
         &mut self,
+        plan: &Plan,
         pw: &[Block],
         inv_x: &Block,
         w: &Block,
         wm: &Block,
         h2: &mut [Block; KINDS],
     ) {
-        let den = eval_powers(self.den, pw);
+        let den = eval_powers(plan.den, pw);
         let mut inv = [0.0; LANES];
         let mut inv_s = [0.0; LANES];
         for l in 0..LANES {
             inv[l] = 1.0 / den[l];
             inv_s[l] = inv[l] * inv_x[l];
         }
-        for &(k, num, over_s) in &self.outputs {
+        let mut base = [[0.0; LANES]; MAX_BASES];
+        for (b, &(c, over_s)) in base.iter_mut().zip(&plan.bases) {
+            let v = eval_powers(c, pw);
             let scale = if over_s { &inv_s } else { &inv };
-            let v = eval_powers(num, pw);
+            for l in 0..LANES {
+                b[l] = v[l] * scale[l];
+            }
+        }
+        for k in 0..KINDS {
+            let Some((j, mult)) = plan.outputs[k] else {
+                continue;
+            };
             let out = &mut h2[k];
+            if mult == [1.0] {
+                *out = base[j];
+            } else {
+                let m = eval_powers(mult, pw);
+                for l in 0..LANES {
+                    out[l] = base[j][l] * m[l];
+                }
+            }
             let sq = &mut self.squares[k];
             for l in 0..LANES {
-                out[l] = v[l] * scale[l];
                 sq[l] += w[l] * out[l];
             }
             if k < AVERAGED {
@@ -133,14 +176,6 @@ impl<'a> Accumulator<'a> {
                 }
             }
         }
-    }
-
-    /// The longest coefficient list of this network.
-    fn max_len(&self) -> usize {
-        self.outputs
-            .iter()
-            .map(|o| o.1.len())
-            .fold(self.den.len(), usize::max)
     }
 
     fn reduce(&self) -> BandSums {
@@ -155,9 +190,15 @@ impl<'a> Accumulator<'a> {
     }
 }
 
+/// Most distinct base motions a network may have in the fast path (one per output).
+const MAX_BASES: usize = KINDS;
+
 /// Band sums of the traditional suspension, the HVRS and the blend, in one pass.
 ///
 /// `mh` = u_h·M is the blend's amplitude limit (ignored with [`Blend::None`]).
+/// On x86-64 processors with AVX2 the same code runs with 256-bit vectors
+/// (no FMA, so every lane computes exactly what the portable build computes:
+/// results are bitwise identical, see [`pair_sums_portable`]).
 pub fn pair_sums(
     traditional: &TransferSet,
     hvrs: &TransferSet,
@@ -165,9 +206,49 @@ pub fn pair_sums(
     blend: Blend,
     mh: f64,
 ) -> PairSums {
-    let mut at = Accumulator::new(traditional);
-    let mut ah = Accumulator::new(hvrs);
-    let powers = at.max_len().max(ah.max_len()).max(1);
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the processor supports AVX2, checked just above.
+        return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh) };
+    }
+    pair_sums_portable(traditional, hvrs, grid, blend, mh)
+}
+
+/// [`pair_sums`] compiled for the baseline instruction set only.
+pub fn pair_sums_portable(
+    traditional: &TransferSet,
+    hvrs: &TransferSet,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn pair_sums_avx2(
+    traditional: &TransferSet,
+    hvrs: &TransferSet,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh)
+}
+
+#[inline(always)]
+fn kernel(
+    traditional: &TransferSet,
+    hvrs: &TransferSet,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+) -> PairSums {
+    let (pt, ph) = (Plan::new(traditional), Plan::new(hvrs));
+    let mut at = Accumulator::new();
+    let mut ah = Accumulator::new();
+    let powers = pt.max_len().max(ph.max_len()).max(1);
     let mut pw = vec![[1.0; LANES]; powers];
     let mut ht = [[0.0; LANES]; KINDS];
     let mut hh = [[0.0; LANES]; KINDS];
@@ -191,8 +272,8 @@ pub fn pair_sums(
                 hi[0][l] = lo[k - 1][l] * x[l];
             }
         }
-        at.block(&pw, &ix, &w, &wm, &mut ht);
-        ah.block(&pw, &ix, &w, &wm, &mut hh);
+        at.block(&pt, &pw, &ix, &w, &wm, &mut ht);
+        ah.block(&ph, &pw, &ix, &w, &wm, &mut hh);
         if blend == Blend::None {
             continue;
         }

@@ -10,6 +10,7 @@
 //! since K·1 = kr, (adj(K)·kr)ᵢ = det K for every i, so N(0) = det K · 0. The
 //! constant term is then rounding noise and is dropped.
 
+use crate::error::Result;
 use crate::network::{Network, Output, OutputKind};
 use crate::poly::Poly;
 use num_complex::Complex64;
@@ -25,6 +26,15 @@ pub struct Transfer {
     pub numerator_abs2: Poly,
 }
 
+/// An output in factored form for the fast path: |H|² = |m(jω)|² · |H_base|².
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FactoredOutput {
+    /// Index into [`TransferSet::bases`].
+    pub base: usize,
+    /// |m(jω)|² of the multiplier, as a polynomial in x = ω².
+    pub multiplier_abs2: Poly,
+}
+
 /// The transfer functions of every output a network has.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TransferSet {
@@ -34,9 +44,10 @@ pub struct TransferSet {
     pub determinant_abs2: Poly,
     /// (adj(D)·r)ᵢ per mass: s·det·Zᵢ.
     node_numerators: Vec<Poly>,
-    /// Per [`OutputKind`], in [`OutputKind::ALL`] order; `None` where the
-    /// network lacks the element.
-    outputs: [Option<Transfer>; 7],
+    /// Distinct base motions (Z_a − Z_b or Z_a) of the outputs.
+    bases: Vec<Transfer>,
+    /// Per [`OutputKind`]: the output as multiplier × base.
+    factored: [Option<FactoredOutput>; 7],
 }
 
 impl TransferSet {
@@ -60,12 +71,46 @@ impl TransferSet {
             determinant_abs2: determinant.abs2_in_omega2(),
             determinant,
             node_numerators,
-            outputs: Default::default(),
+            bases: Vec::new(),
+            factored: Default::default(),
         };
+        let mut keys = Vec::new();
         for (slot, kind) in OutputKind::ALL.iter().enumerate() {
-            set.outputs[slot] = network.output(*kind).ok().map(|o| set.transfer(&o));
+            let Ok(o) = network.output(*kind) else {
+                continue;
+            };
+            let (key, base, multiplier) = match o.factor {
+                Some(f) => (
+                    Some((f.a, f.b)),
+                    network.base_output(f.a, f.b),
+                    f.multiplier,
+                ),
+                None => (None, o.clone(), Poly::constant(1.0)),
+            };
+            let index = match keys.iter().position(|k| key.is_some() && *k == key) {
+                Some(i) => i,
+                None => {
+                    keys.push(key);
+                    set.bases.push(set.transfer(&base));
+                    set.bases.len() - 1
+                }
+            };
+            set.factored[slot] = Some(FactoredOutput {
+                base: index,
+                multiplier_abs2: multiplier.abs2_in_omega2(),
+            });
         }
         set
+    }
+
+    /// The distinct base motions of the outputs.
+    pub fn bases(&self) -> &[Transfer] {
+        &self.bases
+    }
+
+    /// The output of this kind in factored form, if the network has it.
+    pub fn factored(&self, kind: OutputKind) -> Option<&FactoredOutput> {
+        self.factored[kind as usize].as_ref()
     }
 
     /// The transfer function of any linear output of the same network.
@@ -93,9 +138,10 @@ impl TransferSet {
         }
     }
 
-    /// The output of this kind, if the network has it.
-    pub fn get(&self, kind: OutputKind) -> Option<&Transfer> {
-        self.outputs[kind as usize].as_ref()
+    /// The transfer function of one of `network`'s outputs (the network this
+    /// set was built from).
+    pub fn output(&self, network: &Network, kind: OutputKind) -> Result<Transfer> {
+        Ok(self.transfer(&network.output(kind)?))
     }
 
     /// Complex value H(jω) of an output per unit road velocity.

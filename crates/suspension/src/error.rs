@@ -80,6 +80,20 @@ pub enum ModelError {
         /// Which metric.
         metric: &'static str,
     },
+    /// The fixed time step is too long for the model's fastest mode.
+    #[error("dt_s: too long for this design: RK4 needs dt < {limit:.3e} s (got {dt})")]
+    StepTooLong {
+        /// The step given, s.
+        dt: f64,
+        /// The largest stable step, s.
+        limit: f64,
+    },
+    /// The adaptive integrator's step collapsed.
+    #[error("the adaptive step became too small at t = {time} s")]
+    StepTooSmall {
+        /// Simulated time, s.
+        time: f64,
+    },
     /// A one-dimensional search (root, peak) failed.
     #[error("{what}: {reason}")]
     Search {

@@ -26,6 +26,7 @@ pub mod network;
 pub mod poly;
 pub mod road;
 pub mod samples;
+pub mod time;
 pub mod turning;
 pub mod vehicle;
 
@@ -33,7 +34,7 @@ pub use design::{Design, HvrsElements};
 pub use error::{ModelError, Result};
 pub use frequency::{Blend, FrequencyGrid, FrequencyModel, PairMetrics};
 pub use lyapunov::WhiteNoiseResponse;
-pub use metrics::{Metric, Metrics};
+pub use metrics::{Metric, Metrics, TimeMetric, TimeMetrics};
 pub use network::{Network, OutputKind};
 pub use road::{ClassValue, Road, RoadClass};
 pub use vehicle::Vehicle;

@@ -1,52 +1,57 @@
 //! The one set of named metrics used everywhere (JSON, CSV, studies, docs).
 
 macro_rules! define_metrics {
-    ($( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal; )+) => {
-        /// The metrics of one suspension under one road, SI units.
+    ($(#[doc = $sdoc:literal])+ $Metrics:ident, $(#[doc = $edoc:literal])+ $Metric:ident;
+     $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal; )+) => {
+        $(#[doc = $sdoc])+
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
-        pub struct Metrics {
+        pub struct $Metrics {
             $( $(#[doc = $doc])+ #[doc = concat!("Unit: ", $unit, ".")] pub $field: f64, )+
         }
 
-        /// The name of one field of [`Metrics`].
+        $(#[doc = $edoc])+
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-        pub enum Metric {
+        pub enum $Metric {
             $( $(#[doc = $doc])+ $variant, )+
         }
 
-        impl Metric {
-            /// Every metric, in the order of [`Metrics`]' fields.
-            pub const ALL: &'static [Metric] = &[ $( Metric::$variant, )+ ];
+        impl $Metric {
+            /// Every metric, in the order of the struct's fields.
+            pub const ALL: &'static [$Metric] = &[ $( $Metric::$variant, )+ ];
 
             /// The metric's name, as written in study files and results.
             pub fn name(self) -> &'static str {
-                match self { $( Metric::$variant => stringify!($field), )+ }
+                match self { $( $Metric::$variant => stringify!($field), )+ }
             }
 
             /// The metric's SI unit.
             pub fn unit(self) -> &'static str {
-                match self { $( Metric::$variant => $unit, )+ }
+                match self { $( $Metric::$variant => $unit, )+ }
             }
 
             /// A one-line description.
             pub fn description(self) -> &'static str {
-                match self { $( Metric::$variant => concat!($($doc),+).trim_ascii(), )+ }
+                match self { $( $Metric::$variant => concat!($($doc),+).trim_ascii(), )+ }
             }
 
             /// The metric with this name, if any.
-            pub fn from_name(name: &str) -> Option<Metric> {
-                match name { $( stringify!($field) => Some(Metric::$variant), )+ _ => None }
+            pub fn from_name(name: &str) -> Option<$Metric> {
+                match name { $( stringify!($field) => Some($Metric::$variant), )+ _ => None }
             }
 
-            /// Reads this metric from a [`Metrics`].
-            pub fn get(self, m: &Metrics) -> f64 {
-                match self { $( Metric::$variant => m.$field, )+ }
+            /// Reads this metric.
+            pub fn get(self, m: &$Metrics) -> f64 {
+                match self { $( $Metric::$variant => m.$field, )+ }
             }
         }
     };
 }
 
 define_metrics! {
+    /// The frequency-domain metrics of one suspension under one road, SI units.
+    Metrics,
+    /// The name of one field of [`Metrics`].
+    Metric;
     /// Total mean power dissipated by every damper (shock absorber + tyre + HVRS).
     power_total => PowerTotal, "W";
     /// Mean power dissipated by the shock absorber cs.
@@ -69,6 +74,38 @@ define_metrics! {
     deflection_avg => DeflectionAvg, "s";
     /// RMS HVRS stroke zh - zu (zero without HVRS).
     hvrs_stroke_rms => HvrsStrokeRms, "m";
+}
+
+define_metrics! {
+    /// The time-domain metrics of one simulation, SI units. Names shared with
+    /// [`Metrics`] mean the same quantities.
+    TimeMetrics,
+    /// The name of one field of [`TimeMetrics`].
+    TimeMetric;
+    /// Total mean power dissipated by every damper (shock absorber + tyre + HVRS).
+    power_total => PowerTotal, "W";
+    /// Mean power dissipated by the shock absorber cs.
+    power_damper => PowerDamper, "W";
+    /// Mean power dissipated by the tyre damping cu.
+    power_tyre => PowerTyre, "W";
+    /// Mean power dissipated by the HVRS damper (zero without HVRS).
+    power_hvrs => PowerHvrs, "W";
+    /// RMS sprung-mass acceleration.
+    accel_rms => AccelRms, "m/s^2";
+    /// RMS relative dynamic tyre load Fd/G.
+    dyn_load_rms => DynLoadRms, "1";
+    /// RMS suspension dynamic deflection zs - zu.
+    deflection_rms => DeflectionRms, "m";
+    /// Mean power delivered by the road through the tyre.
+    power_road => PowerRoad, "W";
+    /// Energy balance residual (road input - dissipation - change of stored energy) / road input.
+    energy_residual => EnergyResidual, "1";
+    /// Peak HVRS stroke |zh - zu| (zero without HVRS).
+    hvrs_stroke_peak => HvrsStrokePeak, "m";
+    /// RMS HVRS stroke zh - zu (zero without HVRS).
+    hvrs_stroke_rms => HvrsStrokeRms, "m";
+    /// Fraction of the time the HVRS end-stop is engaged.
+    endstop_fraction => EndstopFraction, "1";
 }
 
 impl Metrics {

@@ -1,0 +1,352 @@
+//! Time domain against independent evidence: the frequency domain on the
+//! same periodic road, the energy balance, the integrators' order, the
+//! reference figures of NOTES section 7, and the road generator's spectrum.
+
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+use suspension::frequency::reference::output_response;
+use suspension::time::welch::{Window, welch, welch_with};
+use suspension::time::{
+    EndStop, GasSpring, Generator, HvrsElement, Integrator, ProfileSpec, RoadSamples,
+    SimulationConfig, TimeModel, simulate,
+};
+use suspension::{Design, FrequencyModel, Network, OutputKind, Road, TimeMetrics};
+
+fn paper_road() -> &'static RoadSamples {
+    static ROAD: OnceLock<RoadSamples> = OnceLock::new();
+    ROAD.get_or_init(|| RoadSamples::generate(&ProfileSpec::paper(), 5e-5).unwrap())
+}
+
+fn networks() -> (Network, Network) {
+    FrequencyModel::paper()
+        .unwrap()
+        .networks(&Design::paper())
+        .unwrap()
+}
+
+fn run(model: &TimeModel, road: &RoadSamples, cfg: &SimulationConfig) -> TimeMetrics {
+    simulate(model, road, cfg).unwrap().metrics
+}
+
+/// Σₖ |H(fₖ)|² |Vₖ|²/2 over the road's harmonics: the exact steady-state mean
+/// square of an output (per unit road velocity H) on a periodic road.
+fn harmonic_mean_square(net: &Network, kind: OutputKind, road: &RoadSamples) -> f64 {
+    let out = net.output(kind).unwrap();
+    road.harmonics()
+        .iter()
+        .map(|&(f, z)| {
+            let v = z.norm() * 2.0 * PI * f;
+            output_response(net, &out, f).unwrap().norm_sqr() * v * v / 2.0
+        })
+        .sum()
+}
+
+#[test]
+fn linear_models_equal_the_frequency_domain_on_a_periodic_road() {
+    let road = paper_road();
+    let (trad, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let cfg = SimulationConfig::default();
+    let element = TimeModel::with_element(&hvrs, HvrsElement::linear(e.kh, e.ch).unwrap()).unwrap();
+    for (name, net, model) in [
+        ("traditional", &trad, TimeModel::linear(&trad)),
+        ("hvrs", &hvrs, TimeModel::linear(&hvrs)),
+        ("hvrs as element", &hvrs, element),
+    ] {
+        let m = run(&model, road, &cfg);
+        let c = suspension::frequency::spectral::DamperCoefficients::of(net);
+        let ms = |k| harmonic_mean_square(net, k, road);
+        let mut pairs = vec![
+            (
+                "accel_rms",
+                m.accel_rms,
+                ms(OutputKind::SprungAcceleration).sqrt(),
+            ),
+            (
+                "dyn_load_rms",
+                m.dyn_load_rms,
+                ms(OutputKind::RelativeDynamicLoad).sqrt(),
+            ),
+            (
+                "deflection_rms",
+                m.deflection_rms,
+                ms(OutputKind::Deflection).sqrt(),
+            ),
+            (
+                "power_damper",
+                m.power_damper,
+                c.cs * ms(OutputKind::ShockAbsorberVelocity),
+            ),
+            (
+                "power_tyre",
+                m.power_tyre,
+                c.cu * ms(OutputKind::WheelDeformationVelocity),
+            ),
+        ];
+        if c.ch > 0.0 {
+            pairs.push((
+                "power_hvrs",
+                m.power_hvrs,
+                c.ch * ms(OutputKind::HvrsVelocity),
+            ));
+            pairs.push((
+                "hvrs_stroke_rms",
+                m.hvrs_stroke_rms,
+                ms(OutputKind::HvrsDeformation).sqrt(),
+            ));
+        }
+        for (metric, time, freq) in pairs {
+            // RK4 at 1e-4 s on modes up to ~70 Hz: (ω dt)⁴ ≈ 4e-6 per period.
+            assert!(
+                (time - freq).abs() <= 1e-5 * freq,
+                "{name} {metric}: time {time} vs frequency {freq}"
+            );
+        }
+    }
+}
+
+#[test]
+fn energy_balance_linear_gas_spring_end_stop() {
+    let road = paper_road();
+    let (_, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let cfg = SimulationConfig::default();
+    let gas = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap();
+    let models = [
+        ("linear", TimeModel::linear(&hvrs)),
+        ("gas spring", TimeModel::with_element(&hvrs, gas).unwrap()),
+        (
+            "linear with end-stop",
+            TimeModel::with_element(
+                &hvrs,
+                HvrsElement::linear(e.kh, e.ch)
+                    .unwrap()
+                    .with_endstop(EndStop::new(0.00629, 10.0 * e.kh).unwrap()),
+            )
+            .unwrap(),
+        ),
+    ];
+    for (name, model) in models {
+        let m = run(&model, road, &cfg);
+        assert!(
+            m.energy_residual.abs() < 1e-4,
+            "{name}: residual {}",
+            m.energy_residual
+        );
+        if name.contains("end-stop") {
+            assert!(
+                m.endstop_fraction > 0.01,
+                "{name}: the stop must engage ({})",
+                m.endstop_fraction
+            );
+            assert!(m.hvrs_stroke_peak > 0.00629);
+        }
+    }
+}
+
+#[test]
+fn rk4_converges_at_fourth_order_and_matches_the_adaptive_integrator() {
+    let spec = ProfileSpec {
+        duration_s: 20.0,
+        ..ProfileSpec::paper()
+    };
+    let (_, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let model = TimeModel::with_element(
+        &hvrs,
+        HvrsElement::gas(GasSpring::paper(), e.ch, 1.0).unwrap(),
+    )
+    .unwrap();
+    let at = |dt: f64| {
+        let road = RoadSamples::generate(&spec, dt / 2.0).unwrap();
+        let cfg = SimulationConfig {
+            integrator: Integrator::Rk4 { dt },
+            warmup_s: 2.0,
+            ..SimulationConfig::default()
+        };
+        run(&model, &road, &cfg).power_damper
+    };
+    // Successive differences of a C·h⁴ error halve by 2⁴: the observed order
+    // log2((p(h) − p(h/2))/(p(h/2) − p(h/4))) is 4 up to higher-order terms
+    // (the HVRS mass's fast mode, |λ|·dt ≈ 1.1 at 1e-4 s, adds some).
+    let (p1, p2, p4) = (at(1e-4), at(5e-5), at(2.5e-5));
+    let order = ((p1 - p2) / (p2 - p4)).abs().log2();
+    assert!(
+        (3.7..4.7).contains(&order),
+        "observed order {order} ({p1}, {p2}, {p4})"
+    );
+    let road = RoadSamples::generate(&spec, 5e-5).unwrap();
+    let cfg = SimulationConfig {
+        integrator: Integrator::Adaptive {
+            rtol: 1e-9,
+            atol: 1e-12,
+            dt_max: 1e-3,
+        },
+        warmup_s: 2.0,
+        ..SimulationConfig::default()
+    };
+    let adaptive = simulate(&model, &road, &cfg).unwrap();
+    let rel = (adaptive.metrics.power_damper - p4).abs() / p4;
+    assert!(
+        rel < 1e-5,
+        "adaptive {} vs RK4 {p4}",
+        adaptive.metrics.power_damper
+    );
+    assert!(adaptive.metrics.energy_residual.abs() < 1e-4);
+}
+
+#[test]
+fn paper_point_matches_the_reference_time_domain_line() {
+    // NOTES section 7: traditional 2.624 m/s², 0.4067, 0.02098 m, 3039 / 705 W;
+    // gas-spring HVRS (r = 0.1): 2.622 m/s², 0.4559, 0.02156 m, 2322 / 903 / 519 W,
+    // road input 3744 W, peak stroke 11.7 mm. Other road realisations: within 1 %.
+    let road = paper_road();
+    let (trad, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let cfg = SimulationConfig::default();
+    let t = run(&TimeModel::linear(&trad), road, &cfg);
+    let gas = TimeModel::with_element(
+        &hvrs,
+        HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap(),
+    )
+    .unwrap();
+    let h = run(&gas, road, &cfg);
+    let within = |what: &str, ours: f64, reference: f64, tol: f64| {
+        assert!(
+            (ours / reference - 1.0).abs() < tol,
+            "{what}: ours {ours} vs reference {reference}"
+        );
+    };
+    for (what, ours, reference) in [
+        ("traditional accel", t.accel_rms, 2.624),
+        ("traditional load", t.dyn_load_rms, 0.4067),
+        ("traditional deflection", t.deflection_rms, 0.02098),
+        ("traditional damper", t.power_damper, 3039.0),
+        ("traditional tyre", t.power_tyre, 705.0),
+        ("gas accel", h.accel_rms, 2.622),
+        ("gas load", h.dyn_load_rms, 0.4559),
+        ("gas deflection", h.deflection_rms, 0.02156),
+        ("gas damper", h.power_damper, 2322.0),
+        ("gas tyre", h.power_tyre, 903.0),
+        ("gas hvrs", h.power_hvrs, 519.0),
+        ("gas road input", h.power_road, 3744.0),
+    ] {
+        within(what, ours, reference, 0.01);
+    }
+    // A peak is an extreme of one realisation: it moves by a few per cent between roads.
+    within("gas peak stroke", h.hvrs_stroke_peak, 0.0117, 0.05);
+}
+
+#[test]
+fn seeds_move_results_by_well_under_one_percent() {
+    let (_, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let gas = TimeModel::with_element(
+        &hvrs,
+        HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap(),
+    )
+    .unwrap();
+    let cfg = SimulationConfig::default();
+    let runs: Vec<TimeMetrics> = (1..=3)
+        .map(|seed| {
+            let road = RoadSamples::generate(
+                &ProfileSpec {
+                    seed,
+                    ..ProfileSpec::paper()
+                },
+                5e-5,
+            )
+            .unwrap();
+            run(&gas, &road, &cfg)
+        })
+        .collect();
+    for m in suspension::TimeMetric::ALL {
+        if matches!(
+            m.name(),
+            "energy_residual" | "hvrs_stroke_peak" | "endstop_fraction"
+        ) {
+            continue;
+        }
+        let v: Vec<f64> = runs.iter().map(|r| m.get(r)).collect();
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+        // The valve's HVRS power moves most (0.64 % over seeds 1–3).
+        assert!(hi / lo - 1.0 < 0.01, "{}: {v:?}", m.name());
+    }
+}
+
+#[test]
+fn road_velocity_psd_matches_the_class_psd_per_octave() {
+    let road = paper_road();
+    let gv = Road::paper().velocity_psd();
+    // Decimate to 1 kHz (the profile holds nothing above 100 Hz).
+    let fs = 1000.0;
+    let step = (1.0 / fs / road.spacing()).round() as usize;
+    let v: Vec<f64> = road.velocities().iter().step_by(step).copied().collect();
+    let octaves = |f: &[f64], p: &[f64], from: f64| {
+        let mut lo = from;
+        let mut worst: f64 = 0.0;
+        while lo < 100.0 {
+            let hi = (2.0 * lo).min(100.0);
+            let band: Vec<f64> = f
+                .iter()
+                .zip(p)
+                .filter(|(f, _)| **f >= lo && **f < hi)
+                .map(|(_, p)| *p)
+                .collect();
+            let mean = band.iter().sum::<f64>() / band.len() as f64;
+            worst = worst.max((mean / gv - 1.0).abs());
+            lo *= 2.0;
+        }
+        worst
+    };
+    // One rectangular segment over the whole period: the periodogram of a
+    // periodic record is exact, so every octave of the band is Gv to rounding.
+    let (f, p) = welch_with(&v, fs, v.len(), Window::Rectangular);
+    let exact = octaves(&f, &p, 0.1);
+    assert!(
+        exact < 1e-9,
+        "rectangular, one period: worst octave off by {exact}"
+    );
+    // Welch as a user would run it (Hann, 10 s segments, 50 % overlap): its own
+    // scatter is about 1/√(bins·segments) per octave, 8 % for the 0.8–1.6 Hz
+    // octave (8 bins, 19 segments) and under 4 % from 3.2 Hz up.
+    let (f, p) = welch(&v, fs, 10_000);
+    let welch_worst = octaves(&f, &p, 3.2);
+    assert!(
+        welch_worst < 0.05,
+        "Welch, Hann: worst octave off by {welch_worst}"
+    );
+    // The filtered-noise generator: same white level on average over 1–100 Hz.
+    let noise = RoadSamples::generate(
+        &ProfileSpec {
+            generator: Generator::FilteredNoise,
+            ..ProfileSpec::paper()
+        },
+        5e-5,
+    )
+    .unwrap();
+    let ms: f64 = noise
+        .harmonics()
+        .iter()
+        .filter(|(f, _)| *f >= 1.0)
+        .map(|(f, z)| (z.norm() * 2.0 * PI * f).powi(2) / 2.0)
+        .sum();
+    assert!(
+        (ms / (gv * 99.0) - 1.0).abs() < 0.03,
+        "filtered noise: {ms} vs {}",
+        gv * 99.0
+    );
+}
+
+#[test]
+fn gas_spring_stiffness_at_rest() {
+    let g = GasSpring::paper();
+    let expected = PI * g.d * g.d * g.m * g.p0 / (4.0 * g.l0);
+    let s = 1e-10;
+    let k = g.force_energy(s).0 / s;
+    assert!((k / expected - 1.0).abs() < 1e-6, "{k} vs {expected}");
+    // NOTES: 2.76 ks.
+    assert!((expected / 154_000.0 - 2.76).abs() < 0.005);
+}

@@ -10,13 +10,19 @@ test:
 run:
     cargo run --release -p optimize -- studies/paper.json
 
+# The paper's Section 4 run in the time domain.
+simulate:
+    cargo run --release -p optimize -- studies/time-domain.json
+
 # Regenerate docs/reproduction.md from the reproduce study (a test checks it is current).
 repro:
     cargo run --release -p optimize -- studies/paper.json --markdown docs/reproduction.md
 
-# Benchmarks (divan): the frequency-domain hot path beside its complex-solve baseline.
+# Benchmarks (divan): the frequency-domain hot path beside its complex-solve baseline,
+# and 1e6 RK4 steps beside a plain nalgebra RK4.
 bench:
     cargo bench -p suspension --bench frequency
+    cargo bench -p suspension --bench time_domain
 
 # Formatting and lints, as CI runs them.
 lint:

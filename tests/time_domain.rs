@@ -4,7 +4,7 @@
 
 use std::f64::consts::PI;
 use std::sync::OnceLock;
-use suspension::frequency::reference::output_response;
+use suspension::time::road::periodic_mean_square;
 use suspension::time::welch::{Window, welch, welch_with};
 use suspension::time::{
     EndStop, GasSpring, Generator, HvrsElement, Integrator, ProfileSpec, RoadSamples,
@@ -31,14 +31,7 @@ fn run(model: &TimeModel, road: &RoadSamples, cfg: &SimulationConfig) -> TimeMet
 /// Σₖ |H(fₖ)|² |Vₖ|²/2 over the road's harmonics: the exact steady-state mean
 /// square of an output (per unit road velocity H) on a periodic road.
 fn harmonic_mean_square(net: &Network, kind: OutputKind, road: &RoadSamples) -> f64 {
-    let out = net.output(kind).unwrap();
-    road.harmonics()
-        .iter()
-        .map(|&(f, z)| {
-            let v = z.norm() * 2.0 * PI * f;
-            output_response(net, &out, f).unwrap().norm_sqr() * v * v / 2.0
-        })
-        .sum()
+    periodic_mean_square(net, &net.output(kind).unwrap(), road).unwrap()
 }
 
 #[test]

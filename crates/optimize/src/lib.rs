@@ -4,7 +4,7 @@
 //! the jobs they select, result files written atomically, and the CLI.
 //!
 //! Study kinds: `reproduce` (the paper's tables beside ours) and `evaluate`
-//! (every metric of a list of designs).
+//! (every metric of a list of designs), `simulate` (the time domain).
 
 pub mod cli;
 pub mod error;
@@ -12,6 +12,7 @@ pub mod evaluate;
 pub mod output;
 pub mod report;
 pub mod reproduce;
+pub mod simulate;
 pub mod study;
 
 use error::RunError;
@@ -30,8 +31,29 @@ pub struct Outcome {
     pub markdown: Option<String>,
 }
 
-/// Runs a parsed study. `study_text` is hashed into the provenance.
-pub fn run(study: &Study, study_text: &str) -> Result<Outcome, RunError> {
+/// How a run reports progress.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunOptions {
+    /// No progress bars (they also hide themselves when stderr is not a terminal).
+    pub quiet: bool,
+}
+
+fn progress(opts: RunOptions) -> indicatif::ProgressBar {
+    if opts.quiet {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(0)
+    }
+}
+
+/// Runs a parsed study. `study_text` is hashed into the provenance; `path`
+/// names the study in errors.
+pub fn run(
+    study: &Study,
+    study_text: &str,
+    path: &Path,
+    opts: RunOptions,
+) -> anyhow::Result<Outcome> {
     let hash = report::content_hash(study_text);
     match study {
         Study::Reproduce(s) => {
@@ -64,15 +86,37 @@ pub fn run(study: &Study, study_text: &str) -> Result<Outcome, RunError> {
                 markdown: None,
             })
         }
+        Study::Simulate(s) => {
+            let road =
+                suspension::time::RoadSamples::generate(&s.profile, simulate::road_spacing(s))
+                    .map_err(|source| RunError::Model {
+                        context: "generating the road profile".into(),
+                        source,
+                    })?;
+            simulate::check(s, &road, path)?;
+            let runs = simulate::run(s, &road, &progress(opts));
+            Ok(Outcome {
+                json: json!({
+                    "kind": "simulate",
+                    "description": s.description,
+                    "results": simulate::results_json(s, &runs),
+                    "conventions": report::simulate_conventions_json(s),
+                    "evaluations": 2 * s.designs.len(),
+                    "provenance": report::provenance_json("simulate", &hash),
+                }),
+                summary: simulate::summary(s, &runs),
+                markdown: None,
+            })
+        }
     }
 }
 
 /// Loads a study file and runs it.
-pub fn run_file(path: &Path) -> anyhow::Result<Outcome> {
+pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
     let text = std::fs::read_to_string(path).map_err(|source| error::StudyError::Read {
         path: path.to_path_buf(),
         source,
     })?;
     let study = study::parse(&text, path)?;
-    Ok(run(&study, &text)?)
+    run(&study, &text, path, opts)
 }

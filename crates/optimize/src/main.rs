@@ -37,7 +37,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
         }
         .into());
     }
-    let outcome = optimize::run_file(&args.study)?;
+    let outcome = optimize::run_file(&args.study, optimize::RunOptions { quiet: args.quiet })?;
     if args.markdown.is_some() && outcome.markdown.is_none() {
         return Err(StudyError::Value {
             path: args.study.clone(),

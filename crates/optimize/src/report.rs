@@ -67,3 +67,44 @@ pub fn content_hash(text: &str) -> String {
 pub fn blend_name(b: Blend) -> &'static str {
     b.name()
 }
+
+/// The conventions of a simulate study.
+pub fn simulate_conventions_json(s: &crate::study::SimulateStudy) -> Value {
+    let mut c = conventions_json(&s.model);
+    let p = &s.profile;
+    c["grid"] = Value::Null;
+    c["blend"] = Value::Null;
+    c["blend_reference_peak"] = Value::Null;
+    c["profile"] = json!({
+        "generator": match p.generator {
+            suspension::time::Generator::Harmonic => "harmonic",
+            suspension::time::Generator::FilteredNoise => "filtered_noise",
+        },
+        "band_hz": [p.band_hz.0, p.band_hz.1],
+        "duration_s": p.duration_s,
+        "periodic": true,
+        "seed": p.seed,
+    });
+    c["integrator"] = match s.config.integrator {
+        suspension::time::Integrator::Rk4 { dt } => {
+            json!({"method": "rk4", "dt_s": dt, "road_sampling": "samples at dt/2"})
+        }
+        suspension::time::Integrator::Adaptive { rtol, atol, dt_max } => json!({
+            "method": "adaptive", "scheme": "Dormand-Prince 5(4)", "rtol": rtol, "atol": atol, "dt_max_s": dt_max,
+            "road_sampling": "cubic Hermite between samples 5e-5 s apart"}),
+    };
+    c["warmup_s"] = json!(s.config.warmup_s);
+    c["hvrs_element"] = match s.element {
+        crate::study::ElementChoice::Linear => json!({"type": "linear"}),
+        crate::study::ElementChoice::GasSpring { gas, return_ratio } => json!({
+            "type": "gas_spring", "m": gas.m, "p0_pa": gas.p0, "l0_m": gas.l0, "d_m": gas.d,
+            "return_ratio": return_ratio, "stiffness_at_rest_n_m": gas.stiffness_at_rest()}),
+    };
+    c["endstop"] = match s.endstop {
+        None => Value::Null,
+        Some(e) => {
+            json!({"suspension_stroke_m": e.suspension_stroke_m, "stiffness_n_m": e.stiffness_n_m})
+        }
+    };
+    c
+}

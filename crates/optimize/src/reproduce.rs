@@ -7,9 +7,15 @@
 
 use crate::error::RunError;
 use serde::Serialize;
+use suspension::frequency::spectral::DamperCoefficients;
+use suspension::time::road::periodic_mean_square;
+use suspension::time::{
+    GasSpring, HvrsElement, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
+};
 use suspension::turning::{TyreDamping, turning_frequencies};
 use suspension::{
-    Blend, Design, FrequencyGrid, FrequencyModel, PairMetrics, Road, RoadClass, Vehicle,
+    Blend, Design, FrequencyGrid, FrequencyModel, OutputKind, PairMetrics, Road, RoadClass,
+    TimeMetrics, Vehicle,
 };
 
 /// Whether a paper number is reproduced.
@@ -53,11 +59,30 @@ pub struct Row {
     pub reason: String,
 }
 
+/// One line of the time-domain against frequency-domain comparison.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Agreement {
+    /// Configuration.
+    pub configuration: &'static str,
+    /// Metric name.
+    pub metric: &'static str,
+    /// Unit.
+    pub unit: &'static str,
+    /// Time domain (RK4 1e-4 s, 100 s periodic road after 10 s warm-up).
+    pub time_domain: f64,
+    /// Frequency domain over the same road's harmonics.
+    pub same_harmonics: f64,
+    /// Frequency domain on the paper's grid (trapezoid, 0.1–100 Hz).
+    pub paper_grid: f64,
+}
+
 /// The whole table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Reproduction {
     /// Rows in paper order.
     pub rows: Vec<Row>,
+    /// Linear models: time domain against frequency domain.
+    pub agreement: Vec<Agreement>,
 }
 
 /// True when `ours` rounds to the printed `paper` value (half a unit of its
@@ -350,7 +375,234 @@ pub fn reproduce() -> Result<Reproduction, RunError> {
             ),
         ));
     }
-    Ok(Reproduction { rows })
+    // Table 6: the time domain, gas-spring HVRS.
+    let time = time_domain(&velocity)?;
+    let (t, h) = (&time.traditional, &time.gas);
+    let t6 = [
+        (
+            "RMS zs''",
+            "m/s²",
+            "3.3484",
+            "3.1126",
+            "-7.04",
+            t.accel_rms,
+            h.accel_rms,
+        ),
+        (
+            "RMS Fd/G",
+            "–",
+            "0.4161",
+            "0.4241",
+            "+1.92",
+            t.dyn_load_rms,
+            h.dyn_load_rms,
+        ),
+        (
+            "RMS sd",
+            "m",
+            "0.0314",
+            "0.0319",
+            "+1.59",
+            t.deflection_rms,
+            h.deflection_rms,
+        ),
+        (
+            "suspension power Ps",
+            "W",
+            "4508",
+            "4036",
+            "-10.47",
+            t.power_total,
+            h.power_total,
+        ),
+        (
+            "shock-absorber power Pc",
+            "W",
+            "4284",
+            "3134",
+            "-26.84",
+            t.power_damper,
+            h.power_damper,
+        ),
+        (
+            "tyre power Pu",
+            "W",
+            "225",
+            "304",
+            "+35.11",
+            t.power_tyre,
+            h.power_tyre,
+        ),
+        (
+            "HVRS power Ph",
+            "W",
+            "",
+            "598",
+            "",
+            t.power_hvrs,
+            h.power_hvrs,
+        ),
+    ];
+    let fit = format!(
+        "the paper's without-HVRS row fits no white road on the Table 1 model (ours: {:.4} m/s², {:.1} W in the tyre, same model as Table 3)",
+        t.accel_rms, t.power_tyre
+    );
+    for (q, unit, p_without, p_with, p_change, ours_t, ours_h) in t6 {
+        if !p_without.is_empty() {
+            rows.push(row(
+                "Table 6",
+                format!("{q}, without HVRS"),
+                unit,
+                p_without,
+                ours_t,
+                "",
+                fit.clone(),
+            ));
+        }
+        rows.push(row(
+            "Table 6",
+            format!("{q}, with gas-spring HVRS"),
+            unit,
+            p_with,
+            ours_h,
+            "",
+            "follows the without-HVRS row; valve return ratio 0.1 is our assumption (the paper gives none)".into(),
+        ));
+        if !p_change.is_empty() {
+            let reason = if q.starts_with("suspension power") {
+                format!(
+                    "breaks the energy balance: the road puts in {:.1} W with the HVRS against {:.1} W without, and dissipation equals it (residual {:.1e})",
+                    h.power_road, t.power_road, h.energy_residual
+                )
+            } else {
+                "follows the rows above".into()
+            };
+            rows.push(row(
+                "Table 6",
+                format!("{q}, change"),
+                "%",
+                p_change.trim_start_matches('+'),
+                change(ours_h, ours_t),
+                "",
+                reason,
+            ));
+        }
+    }
+    Ok(Reproduction {
+        rows,
+        agreement: time.agreement,
+    })
+}
+
+/// The Section 4 runs and the time/frequency comparison.
+struct TimeDomain {
+    traditional: TimeMetrics,
+    gas: TimeMetrics,
+    agreement: Vec<Agreement>,
+}
+
+fn time_domain(model: &FrequencyModel) -> Result<TimeDomain, RunError> {
+    let err = |context: &str| {
+        let context = context.to_string();
+        move |source| RunError::Model {
+            context: context.clone(),
+            source,
+        }
+    };
+    let design = Design::paper();
+    let road = RoadSamples::generate(&ProfileSpec::paper(), 5e-5).map_err(err("road profile"))?;
+    let cfg = SimulationConfig::default();
+    let (trad, hvrs) = model.networks(&design).map_err(err("paper networks"))?;
+    let e = design.physical(model.vehicle());
+    let gas = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).map_err(err("gas spring"))?;
+    let gas_model = TimeModel::with_element(&hvrs, gas).map_err(err("gas-spring model"))?;
+    let traditional = simulate(&TimeModel::linear(&trad), &road, &cfg)
+        .map_err(err("traditional simulation"))?
+        .metrics;
+    let gas = simulate(&gas_model, &road, &cfg)
+        .map_err(err("gas-spring simulation"))?
+        .metrics;
+    let linear = simulate(&TimeModel::linear(&hvrs), &road, &cfg)
+        .map_err(err("linear HVRS simulation"))?
+        .metrics;
+    let band = model.evaluate(&design).map_err(err("paper design"))?;
+    let mut agreement = Vec::new();
+    for (configuration, net, tm, fm) in [
+        ("traditional", &trad, &traditional, &band.traditional),
+        ("HVRS (linear)", &hvrs, &linear, &band.hvrs_linear),
+    ] {
+        let c = DamperCoefficients::of(net);
+        let ms = |k: OutputKind| -> Result<f64, RunError> {
+            let out = net.output(k).map_err(err("output"))?;
+            periodic_mean_square(net, &out, &road).map_err(err("harmonic sums"))
+        };
+        let lines: [(&'static str, &'static str, f64, f64, f64); 6] = [
+            (
+                "accel_rms",
+                "m/s²",
+                tm.accel_rms,
+                ms(OutputKind::SprungAcceleration)?.sqrt(),
+                fm.accel_rms,
+            ),
+            (
+                "dyn_load_rms",
+                "–",
+                tm.dyn_load_rms,
+                ms(OutputKind::RelativeDynamicLoad)?.sqrt(),
+                fm.dyn_load_rms,
+            ),
+            (
+                "deflection_rms",
+                "m",
+                tm.deflection_rms,
+                ms(OutputKind::Deflection)?.sqrt(),
+                fm.deflection_rms,
+            ),
+            (
+                "power_damper",
+                "W",
+                tm.power_damper,
+                c.cs * ms(OutputKind::ShockAbsorberVelocity)?,
+                fm.power_damper,
+            ),
+            (
+                "power_tyre",
+                "W",
+                tm.power_tyre,
+                c.cu * ms(OutputKind::WheelDeformationVelocity)?,
+                fm.power_tyre,
+            ),
+            (
+                "power_hvrs",
+                "W",
+                tm.power_hvrs,
+                if c.ch > 0.0 {
+                    c.ch * ms(OutputKind::HvrsVelocity)?
+                } else {
+                    0.0
+                },
+                fm.power_hvrs,
+            ),
+        ];
+        for (metric, unit, time_domain, same_harmonics, paper_grid) in lines {
+            if configuration == "traditional" && metric == "power_hvrs" {
+                continue;
+            }
+            agreement.push(Agreement {
+                configuration,
+                metric,
+                unit,
+                time_domain,
+                same_harmonics,
+                paper_grid,
+            });
+        }
+    }
+    Ok(TimeDomain {
+        traditional,
+        gas,
+        agreement,
+    })
 }
 
 impl Reproduction {
@@ -416,10 +668,32 @@ impl Reproduction {
             ));
         }
         out.push_str(&format!(
-            "\n{} of {} numbers reproduced. Table 6 (time domain) joins this table with the time-domain model.\n",
+            "\n{} of {} numbers reproduced.\n",
             self.reproduced(),
             self.rows.len()
         ));
+        out.push_str(
+            "\n## Time domain against frequency domain\n\n\
+             Linear models at the paper's design, class D at 60 km/h. Time domain: RK4 at 1e-4 s on a 100 s\n\
+             periodic road (harmonic superposition, 0.1–100 Hz, seed 1) after a 10 s warm-up. Same harmonics:\n\
+             Σ |H(fₖ)|²|Vₖ|²/2 over that road's harmonics, by complex solves. Paper grid: the trapezoid rule on\n\
+             1000 points (what Tables 3 and 4 use). See `docs/time-domain.md`.\n\n\
+             | configuration | metric | unit | time domain | same harmonics | diff | paper grid | diff |\n\
+             |---|---|---|---:|---:|---:|---:|---:|\n",
+        );
+        for a in &self.agreement {
+            out.push_str(&format!(
+                "| {} | {} | {} | {:.6e} | {:.6e} | {:+.1e} | {:.6e} | {:+.1e} |\n",
+                a.configuration,
+                a.metric,
+                a.unit,
+                a.time_domain,
+                a.same_harmonics,
+                a.time_domain / a.same_harmonics - 1.0,
+                a.paper_grid,
+                a.time_domain / a.paper_grid - 1.0
+            ));
+        }
         out
     }
 }

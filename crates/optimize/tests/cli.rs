@@ -241,3 +241,102 @@ fn missing_file_directory_study_and_directory_out() {
     );
     assert!(!dir.path().join("results").exists());
 }
+
+#[test]
+fn simulate_writes_time_metrics_and_spectra() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = repo().join("studies/time-domain.json");
+    let out = dir.path().join("td.json");
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let r = &v["results"][0];
+    for config in ["traditional", "hvrs"] {
+        for n in [
+            "power_total",
+            "power_damper",
+            "power_tyre",
+            "power_hvrs",
+            "accel_rms",
+            "dyn_load_rms",
+            "deflection_rms",
+            "power_road",
+            "energy_residual",
+            "hvrs_stroke_peak",
+            "hvrs_stroke_rms",
+            "endstop_fraction",
+        ] {
+            assert!(r[config][n].as_f64().unwrap().is_finite(), "{config}.{n}");
+        }
+        assert!(r[config]["energy_residual"].as_f64().unwrap().abs() < 1e-4);
+        let psd = &r["spectra"][config]["psd"];
+        assert_eq!(
+            psd["frequency_hz"].as_array().unwrap().len(),
+            psd["accel"].as_array().unwrap().len()
+        );
+    }
+    assert_eq!(v["conventions"]["hvrs_element"]["type"], "gas_spring");
+}
+
+#[test]
+fn bad_simulate_studies_fail_cleanly() {
+    let design = r#"{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}"#;
+    let cases = [
+        (
+            format!(r#"{{"kind": "simulate", "hvrs_element": {{"type": "air_spring"}}, "designs": [{design}]}}"#),
+            "hvrs_element",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "hvrs_element": {{"type": "gas_spring", "retrun_ratio": 0.1}}, "designs": [{design}]}}"#),
+            "retrun_ratio",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "integrator": {{"method": "rk4", "dt_s": 0}}, "designs": [{design}]}}"#),
+            "integrator.dt_s: must be finite and positive (got 0.0)",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "integrator": {{"method": "rk4", "dt_s": 3e-4}}, "designs": [{design}]}}"#),
+            "integrator.dt_s: must divide road.duration_s",
+        ),
+        (
+            r#"{"kind": "simulate", "designs": [{"delta": 1.5, "chi": 20, "varsigma": 0.002, "u_h": 0.1, "xi": 0.6}]}"#.to_string(),
+            "integrator.dt_s: designs[0]: dt_s: too long for this design",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "road": {{"band_hz": [10, 1]}}, "designs": [{design}]}}"#),
+            "road.band_hz[1]: must be finite and above band_hz[0]",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "hvrs_element": {{"type": "gas_spring", "p0_pa": -4e6}}, "designs": [{design}]}}"#),
+            "gas_spring.p0_pa: must be finite and positive",
+        ),
+        (
+            format!(r#"{{"kind": "simulate", "endstop": {{"suspension_stroke_m": -1}}, "designs": [{design}]}}"#),
+            "endstop.suspension_stroke_m: must be finite and positive",
+        ),
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    for (text, expected) in &cases {
+        let study = dir.path().join("s.json");
+        std::fs::write(&study, text).unwrap();
+        let out = dir.path().join("out.json");
+        let o = optimize(
+            &[study.to_str().unwrap(), "--out", out.to_str().unwrap()],
+            dir.path(),
+        );
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{text}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(expected), "expected {expected:?} in {err}");
+        assert!(!out.exists());
+    }
+}

@@ -1,1 +1,100 @@
-fn main() {}
+//! 100 s of class D road at dt = 1e-4 s (1e6 RK4 steps, no warm-up): the
+//! traditional car, the linear HVRS and the gas-spring HVRS; beside them, as
+//! the baseline measured in the same run, a straightforward RK4 on nalgebra's
+//! dynamic vectors and matrices for the gas-spring model.
+//!
+//! `cargo bench -p suspension --bench time_domain` (or `just bench`).
+
+use divan::{Bencher, black_box};
+use nalgebra::{DMatrix, DVector};
+use suspension::time::{
+    GasSpring, HvrsElement, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
+};
+use suspension::{Design, FrequencyModel, Network};
+
+fn main() {
+    divan::main();
+}
+
+fn setup() -> (Network, Network, RoadSamples, HvrsElement) {
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let (t, h) = model.networks(&d).unwrap();
+    let road = RoadSamples::generate(&ProfileSpec::paper(), 5e-5).unwrap();
+    let e = d.physical(model.vehicle());
+    let gas = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap();
+    (t, h, road, gas)
+}
+
+fn cfg() -> SimulationConfig {
+    SimulationConfig {
+        warmup_s: 0.0,
+        ..SimulationConfig::default()
+    }
+}
+
+#[divan::bench(sample_count = 10)]
+fn traditional(b: Bencher) {
+    let (t, _, road, _) = setup();
+    let m = TimeModel::linear(&t);
+    b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+#[divan::bench(sample_count = 10)]
+fn hvrs_linear(b: Bencher) {
+    let (_, h, road, _) = setup();
+    let m = TimeModel::linear(&h);
+    b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+#[divan::bench(sample_count = 10)]
+fn hvrs_gas_spring(b: Bencher) {
+    let (_, h, road, gas) = setup();
+    let m = TimeModel::with_element(&h, gas).unwrap();
+    b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+/// Baseline: the same gas-spring model and RK4, written plainly with
+/// nalgebra's heap-allocated vectors (what a first implementation looks
+/// like); returns the mean shock-absorber power.
+#[divan::bench(sample_count = 5)]
+fn baseline_nalgebra_gas_spring(b: Bencher) {
+    let (_, h, road, gas) = setup();
+    let lin = TimeModel::with_element(&h, gas).unwrap();
+    let m = lin.network().matrices();
+    let minv = DVector::from_iterator(3, (0..3).map(|i| 1.0 / m.m[(i, i)]));
+    let (k, c, kr, cr) = (m.k.clone(), m.c.clone(), m.kr.clone(), m.cr.clone());
+    let cs = h.dampers()[0].value;
+    let rhs = |x: &DVector<f64>, z: f64, zv: f64| -> DVector<f64> {
+        let q = x.rows(0, 3).into_owned();
+        let v = x.rows(3, 3).into_owned();
+        let mut f: DVector<f64> = -(&k * &q) - (&c * &v) + &kr * z + &cr * zv;
+        let st = gas.state(q[2] - q[1], v[2] - v[1]);
+        f[1] += st.force;
+        f[2] -= st.force;
+        let a = f.component_mul(&minv);
+        let mut out = DVector::zeros(6);
+        out.rows_mut(0, 3).copy_from(&v);
+        out.rows_mut(3, 3).copy_from(&a);
+        out
+    };
+    let dt = 1e-4;
+    let steps = (road.period() / dt).round() as usize;
+    b.bench(|| {
+        let mut x = DVector::zeros(6);
+        let mut power = 0.0;
+        for n in 0..steps {
+            let (z0, v0) = road.at(2 * n);
+            let (zh, vh) = road.at(2 * n + 1);
+            let (z1, v1) = road.at(2 * n + 2);
+            let k1 = rhs(&x, z0, v0);
+            let k2 = rhs(&(&x + &k1 * (dt / 2.0)), zh, vh);
+            let k3 = rhs(&(&x + &k2 * (dt / 2.0)), zh, vh);
+            let k4 = rhs(&(&x + &k3 * dt), z1, v1);
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+            power += cs * (x[3] - x[4]).powi(2);
+        }
+        black_box(power / steps as f64)
+    });
+    let _ = DMatrix::<f64>::zeros(1, 1);
+}

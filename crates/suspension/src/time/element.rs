@@ -69,7 +69,7 @@ impl GasSpring {
         let guard = GAS_GUARD * self.l0;
         let law = |a: f64| {
             let r = self.l0 / (self.l0 - a);
-            let rm1 = r.powf(self.m - 1.0);
+            let rm1 = ((self.m - 1.0) * r.ln()).exp();
             let force = ap * (rm1 * r - 1.0);
             let energy = ap * (self.l0 / (self.m - 1.0) * (rm1 - 1.0) - a);
             (force, energy)

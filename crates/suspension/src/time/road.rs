@@ -17,6 +17,7 @@
 //! seed gives the same road on every machine (ChaCha8).
 
 use crate::error::{ModelError, Result, positive};
+use crate::network::{Network, Output};
 use crate::road::Road;
 use num_complex::Complex64;
 use rand::rngs::ChaCha8Rng;
@@ -214,4 +215,16 @@ impl RoadSamples {
     pub fn velocities(&self) -> &[f64] {
         &self.v
     }
+}
+
+/// The exact steady-state mean square of a linear output on a periodic road:
+/// Σₖ |H(fₖ)|²·|Vₖ|²/2 over the road's harmonics, with H per unit road
+/// velocity from complex solves (the frequency-domain counterpart of a
+/// time-domain run over one full period).
+pub fn periodic_mean_square(network: &Network, output: &Output, road: &RoadSamples) -> Result<f64> {
+    road.harmonics().iter().try_fold(0.0, |acc, &(f, z)| {
+        let v = z.norm() * 2.0 * PI * f;
+        let h = crate::frequency::reference::output_response(network, output, f)?;
+        Ok(acc + h.norm_sqr() * v * v / 2.0)
+    })
 }

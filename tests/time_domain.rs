@@ -119,6 +119,33 @@ fn energy_balance_linear_gas_spring_end_stop() {
             .unwrap(),
         ),
     ];
+    // From rest, without warm-up, over a short road, with a symmetric valve
+    // (smooth, so RK4 keeps its accuracy): the balance holds to about 1e-6,
+    // and only with the change of stored energy counted (leaving out the
+    // gas's own energy alone moves the residual to 6e-5).
+    let short = RoadSamples::generate(
+        &ProfileSpec {
+            duration_s: 10.0,
+            ..ProfileSpec::paper()
+        },
+        5e-5,
+    )
+    .unwrap();
+    let cold = SimulationConfig {
+        warmup_s: 0.0,
+        ..SimulationConfig::default()
+    };
+    let smooth = TimeModel::with_element(
+        &hvrs,
+        HvrsElement::gas(GasSpring::paper(), e.ch, 1.0).unwrap(),
+    )
+    .unwrap();
+    let m = run(&smooth, &short, &cold);
+    assert!(
+        m.energy_residual.abs() < 1e-5,
+        "gas spring from rest: residual {}",
+        m.energy_residual
+    );
     for (name, model) in models {
         let m = run(&model, road, &cfg);
         assert!(

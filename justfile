@@ -6,9 +6,9 @@ default: test
 test:
     cargo test --workspace --release
 
-# The main job. Until the optimiser lands, the paper reproduction.
+# The main job: the Pareto front of the paper's problem.
 run:
-    cargo run --release -p optimize -- studies/paper.json
+    cargo run --release -p optimize -- studies/pareto.json
 
 # The paper's Section 4 run in the time domain.
 simulate:
@@ -28,3 +28,11 @@ bench:
 lint:
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
+
+# Seeds 1–5 of the Pareto study: evaluations, wall time and hypervolume per seed.
+compare:
+    cargo build --release -p optimize
+    for seed in 1 2 3 4 5; do \
+      ./target/release/optimize studies/pareto.json --seed $seed --quiet --out results/compare-$seed.json && \
+      python3 -c "import json,sys; d=json.load(open('results/compare-$seed.json')); print('seed', $seed, 'evaluations', d['evaluations'], 'wall', round(d['provenance']['wall_time_s'],2), 's', 'hypervolume', d['hypervolume']['value'], 'points', len(d['front']))"; \
+    done

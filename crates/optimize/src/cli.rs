@@ -9,6 +9,7 @@ use std::path::PathBuf;
 /// Examples:
 ///   optimize studies/paper.json                 reproduce the paper's tables
 ///   optimize studies/evaluate.json --out r.json evaluate designs, write JSON
+///   optimize studies/pareto.json --threads 2    the Pareto front, on 2 threads
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
 pub struct Args {
@@ -20,7 +21,13 @@ pub struct Args {
     /// Also write the reproduction table as Markdown (reproduce studies only).
     #[arg(long, value_name = "PATH")]
     pub markdown: Option<PathBuf>,
-    /// Print nothing but errors.
+    /// Print nothing but errors (and no progress bars).
     #[arg(long)]
     pub quiet: bool,
+    /// Worker threads [default: all cores]. Results do not depend on it.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u16).range(1..))]
+    pub threads: Option<u16>,
+    /// Seed of the search's sampling, overriding the study's "seed".
+    #[arg(long, value_name = "S")]
+    pub seed: Option<u64>,
 }

@@ -12,6 +12,8 @@ pub mod evaluate;
 pub mod output;
 pub mod report;
 pub mod reproduce;
+pub mod run_search;
+pub mod search;
 pub mod simulate;
 pub mod study;
 
@@ -29,6 +31,8 @@ pub struct Outcome {
     pub summary: String,
     /// Markdown of the reproduction table (reproduce studies).
     pub markdown: Option<String>,
+    /// CSV of a front or a sweep (written beside the JSON).
+    pub csv: Option<String>,
 }
 
 /// How a run reports progress.
@@ -36,6 +40,8 @@ pub struct Outcome {
 pub struct RunOptions {
     /// No progress bars (they also hide themselves when stderr is not a terminal).
     pub quiet: bool,
+    /// Overrides the study's seed (search studies).
+    pub seed: Option<u64>,
 }
 
 fn progress(opts: RunOptions) -> indicatif::ProgressBar {
@@ -69,6 +75,7 @@ pub fn run(
                 }),
                 summary: table.text(),
                 markdown: Some(table.markdown()),
+                csv: None,
             })
         }
         Study::Evaluate(s) => {
@@ -84,6 +91,7 @@ pub fn run(
                 }),
                 summary: ev.summary(s),
                 markdown: None,
+                csv: None,
             })
         }
         Study::Simulate(s) => {
@@ -106,6 +114,34 @@ pub fn run(
                 }),
                 summary: simulate::summary(s, &runs),
                 markdown: None,
+                csv: None,
+            })
+        }
+        Study::Search(s) => {
+            let started = std::time::Instant::now();
+            let out = run_search::run(s, &progress(opts));
+            let mut json = out.json;
+            json["kind"] = json!(study.kind());
+            json["description"] = json!(s.description);
+            json["conventions"] = report::conventions_json(&s.model);
+            json["conventions"]["spectrum"] = json!(match s.problem.evaluator {
+                search::problem::Evaluator::Band(_) => "band",
+                search::problem::Evaluator::Exact { .. } => "exact",
+            });
+            json["conventions"]["configuration"] = json!(match s.problem.configuration {
+                search::problem::Configuration::Hvrs => "hvrs",
+                search::problem::Configuration::Traditional => "traditional",
+            });
+            let mut prov = report::provenance_json(study.kind(), &hash);
+            prov["threads"] = json!(rayon::current_num_threads());
+            prov["evaluations"] = json!(s.problem.evaluations());
+            prov["wall_time_s"] = json!(started.elapsed().as_secs_f64());
+            json["provenance"] = prov;
+            Ok(Outcome {
+                json,
+                summary: out.summary,
+                markdown: None,
+                csv: out.csv,
             })
         }
     }
@@ -117,6 +153,9 @@ pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
         path: path.to_path_buf(),
         source,
     })?;
-    let study = study::parse(&text, path)?;
+    let mut study = study::parse(&text, path)?;
+    if let (Some(seed), Study::Search(s)) = (opts.seed, &mut study) {
+        s.seed = seed;
+    }
     run(&study, &text, path, opts)
 }

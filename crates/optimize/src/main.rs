@@ -37,7 +37,19 @@ fn run(args: &Args) -> anyhow::Result<()> {
         }
         .into());
     }
-    let outcome = optimize::run_file(&args.study, optimize::RunOptions { quiet: args.quiet })?;
+    if let Some(n) = args.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(n))
+            .build_global()
+            .context("setting up the worker threads")?;
+    }
+    let outcome = optimize::run_file(
+        &args.study,
+        optimize::RunOptions {
+            quiet: args.quiet,
+            seed: args.seed,
+        },
+    )?;
     if args.markdown.is_some() && outcome.markdown.is_none() {
         return Err(StudyError::Value {
             path: args.study.clone(),
@@ -52,6 +64,9 @@ fn run(args: &Args) -> anyhow::Result<()> {
     write_atomic(&out, text.as_bytes())?;
     if let (Some(path), Some(md)) = (&args.markdown, &outcome.markdown) {
         write_atomic(path, md.as_bytes())?;
+    }
+    if let Some(csv) = &outcome.csv {
+        write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
     }
     if !args.quiet {
         print!("{}", outcome.summary);

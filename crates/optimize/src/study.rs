@@ -10,10 +10,17 @@ use suspension::{
 };
 
 /// The study kinds this version knows.
-pub const KINDS: &[&str] = &["reproduce", "evaluate", "simulate"];
+pub const KINDS: &[&str] = &[
+    "reproduce",
+    "evaluate",
+    "simulate",
+    "pareto",
+    "optimise",
+    "sweep",
+];
 
 /// A parsed and validated study.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub enum Study {
     /// Reproduce the paper's tables with the paper's vehicle, road and grid.
     Reproduce(ReproduceStudy),
@@ -21,6 +28,85 @@ pub enum Study {
     Evaluate(Box<EvaluateStudy>),
     /// Simulate a list of designs in the time domain.
     Simulate(Box<SimulateStudy>),
+    /// Search: a Pareto front, one optimum, or a sweep.
+    Search(Box<SearchStudy>),
+}
+
+/// What a search study produces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SearchKind {
+    /// A Pareto front of two or three objectives.
+    Pareto,
+    /// The optimum of one objective.
+    Optimise,
+    /// Every metric of a sample of designs.
+    Sweep,
+}
+
+/// How a sweep samples the box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepMethod {
+    /// Scrambled Sobol points.
+    Sobol(usize),
+    /// A full-factorial grid with this many points per free variable.
+    Grid(usize),
+}
+
+/// Time-domain verification of front points.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VerifySpec {
+    /// The HVRS element simulated.
+    pub element: ElementChoice,
+    /// Road length (one period), s.
+    pub duration_s: f64,
+}
+
+/// A constraint as the study wrote it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstraintSpec {
+    /// Metric name.
+    pub metric: String,
+    /// The `max` given.
+    pub max: f64,
+    /// Relative to the traditional reference (ξ = 0.25, cs = 9613 N·s/m).
+    pub relative: bool,
+}
+
+/// `"kind": "pareto" | "optimise" | "sweep"`.
+#[derive(Debug)]
+pub struct SearchStudy {
+    /// Which search.
+    pub kind: SearchKind,
+    /// Free text.
+    pub description: Option<String>,
+    /// The problem (variables, objectives, absolute constraints, evaluator).
+    pub problem: crate::search::problem::Problem,
+    /// The frequency-domain model (vehicle, road; verification uses them).
+    pub model: FrequencyModel,
+    /// Constraints as written.
+    pub constraint_specs: Vec<ConstraintSpec>,
+    /// The traditional reference's metrics (the base of relative constraints).
+    pub reference: suspension::Metrics,
+    /// Seed of the Sobol scrambling.
+    pub seed: u64,
+    /// Exploration sample size.
+    pub samples: usize,
+    /// ε levels per ε-constrained objective.
+    pub levels: usize,
+    /// SQP starts per level.
+    pub starts: usize,
+    /// SQP iteration limit.
+    pub max_iterations: usize,
+    /// Hypervolume reference point, if given.
+    pub reference_point: Option<Vec<f64>>,
+    /// Time-domain verification (None: off).
+    pub verify: Option<VerifySpec>,
+    /// Start design (optimise).
+    pub start: Option<Design>,
+    /// Sweep sampling.
+    pub sweep: SweepMethod,
+    /// Also write CSV.
+    pub csv: bool,
 }
 
 /// The HVRS element of a simulation.
@@ -94,6 +180,11 @@ impl Study {
             Study::Reproduce(_) => "reproduce",
             Study::Evaluate(_) => "evaluate",
             Study::Simulate(_) => "simulate",
+            Study::Search(s) => match s.kind {
+                SearchKind::Pareto => "pareto",
+                SearchKind::Optimise => "optimise",
+                SearchKind::Sweep => "sweep",
+            },
         }
     }
 }
@@ -280,6 +371,203 @@ impl Default for RecordFile {
     }
 }
 
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SearchFile {
+    #[allow(dead_code)]
+    kind: String,
+    description: Option<String>,
+    #[serde(default)]
+    vehicle: VehicleFile,
+    #[serde(default)]
+    road: RoadFile,
+    #[serde(default)]
+    model: SearchModelFile,
+    #[serde(default)]
+    configuration: ConfigurationFile,
+    #[serde(default)]
+    variables: VariablesFile,
+    #[serde(default)]
+    objectives: Vec<String>,
+    #[serde(default)]
+    constraints: Vec<ConstraintFile>,
+    #[serde(default = "default_seed")]
+    seed: u64,
+    #[serde(default)]
+    exploration: ExplorationFile,
+    #[serde(default)]
+    refinement: RefinementFile,
+    hypervolume_reference: Option<Vec<f64>>,
+    #[serde(default)]
+    verify: VerifyFile,
+    start: Option<DesignFile>,
+    #[serde(default)]
+    sweep: SweepFile,
+    #[serde(default)]
+    format: FormatFile,
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+struct SearchModelFile {
+    blend: Option<BlendFile>,
+    grid: GridFile,
+    spectrum: SpectrumFile,
+}
+
+#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+enum SpectrumFile {
+    #[default]
+    Band,
+    Exact,
+}
+
+#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+enum ConfigurationFile {
+    #[default]
+    Hvrs,
+    Traditional,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(untagged)]
+enum VariableFile {
+    Fixed(f64),
+    Range([f64; 2]),
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct VariablesFile {
+    delta: VariableFile,
+    chi: VariableFile,
+    varsigma: VariableFile,
+    u_h: VariableFile,
+    xi: VariableFile,
+}
+
+impl Default for VariablesFile {
+    fn default() -> Self {
+        let d = Design::paper();
+        Self {
+            delta: VariableFile::Fixed(d.delta()),
+            chi: VariableFile::Fixed(d.chi()),
+            varsigma: VariableFile::Fixed(d.varsigma()),
+            u_h: VariableFile::Fixed(d.u_h()),
+            xi: VariableFile::Fixed(d.xi()),
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ConstraintFile {
+    metric: String,
+    max: f64,
+    relative_to: Option<RelativeFile>,
+}
+
+#[derive(Deserialize, Clone, Copy)]
+#[serde(rename_all = "snake_case")]
+enum RelativeFile {
+    TraditionalReference,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct ExplorationFile {
+    samples: usize,
+}
+
+impl Default for ExplorationFile {
+    fn default() -> Self {
+        Self { samples: 16384 }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct RefinementFile {
+    levels: usize,
+    starts: usize,
+    max_iterations: usize,
+}
+
+impl Default for RefinementFile {
+    fn default() -> Self {
+        Self {
+            levels: 24,
+            starts: 2,
+            max_iterations: 40,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum VerifyFile {
+    Switch(bool),
+    Spec(VerifySpecFile),
+}
+
+impl Default for VerifyFile {
+    fn default() -> Self {
+        VerifyFile::Switch(true)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VerifySpecFile {
+    #[serde(default)]
+    hvrs_element: ElementFile,
+    #[serde(default = "default_verify_duration")]
+    duration_s: f64,
+}
+
+fn default_verify_duration() -> f64 {
+    20.0
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct SweepFile {
+    method: SweepMethodFile,
+    samples: usize,
+    points_per_variable: usize,
+}
+
+impl Default for SweepFile {
+    fn default() -> Self {
+        Self {
+            method: SweepMethodFile::Sobol,
+            samples: 1024,
+            points_per_variable: 5,
+        }
+    }
+}
+
+#[derive(Deserialize, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+enum SweepMethodFile {
+    Sobol,
+    Grid,
+}
+
+#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[serde(rename_all = "snake_case")]
+enum FormatFile {
+    #[default]
+    Json,
+    Csv,
+}
+
 /// The vehicle block; every key defaults to the paper's Table 1 (SI units).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -458,6 +746,15 @@ pub fn parse(text: &str, path: &Path) -> Result<Study, StudyError> {
         "simulate" => {
             let f: SimulateFile = typed(text, &ctx)?;
             Ok(Study::Simulate(Box::new(simulate_study(f, &ctx)?)))
+        }
+        "pareto" | "optimise" | "sweep" => {
+            let f: SearchFile = typed(text, &ctx)?;
+            let kind = match kind_str {
+                "pareto" => SearchKind::Pareto,
+                "optimise" => SearchKind::Optimise,
+                _ => SearchKind::Sweep,
+            };
+            Ok(Study::Search(Box::new(search_study(kind, f, &ctx)?)))
         }
         other => Err(ctx.value(
             "kind",
@@ -809,5 +1106,313 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
         },
         export_series,
         designs,
+    })
+}
+
+fn element_choice(f: &ElementFile, prefix: &str, ctx: &Ctx) -> Result<ElementChoice, StudyError> {
+    Ok(match *f {
+        ElementFile::Linear => ElementChoice::Linear,
+        ElementFile::GasSpring {
+            return_ratio,
+            m,
+            p0_pa,
+            l0_m,
+            d_m,
+        } => {
+            if !(return_ratio.is_finite() && return_ratio >= 0.0) {
+                return Err(ctx.value(
+                    &format!("{prefix}.return_ratio"),
+                    "must be finite and non-negative",
+                    &serde_json::json!(return_ratio),
+                ));
+            }
+            let gas = GasSpring::new(m, p0_pa, l0_m, d_m).map_err(|e| ctx.model("", e))?;
+            ElementChoice::GasSpring { gas, return_ratio }
+        }
+    })
+}
+
+fn search_study(kind: SearchKind, f: SearchFile, ctx: &Ctx) -> Result<SearchStudy, StudyError> {
+    use crate::search::problem::{
+        Configuration, Constraint, Evaluator, Problem, Variable, exact_metrics,
+    };
+    let exact = f.model.spectrum == SpectrumFile::Exact;
+    let blend = match (f.model.blend, exact) {
+        (Some(BlendFile::None) | None, true) => BlendFile::None,
+        (Some(b), true) => {
+            let name = match b {
+                BlendFile::Velocity => "velocity",
+                BlendFile::Displacement => "displacement",
+                BlendFile::None => "none",
+            };
+            return Err(ctx.value(
+                "model.blend",
+                "the exact spectrum has no P(H) blend; use \"none\"",
+                &serde_json::Value::String(name.into()),
+            ));
+        }
+        (Some(b), false) => b,
+        (None, false) => BlendFile::Velocity,
+    };
+    let model_file = ModelFile {
+        blend,
+        grid: f.model.grid,
+    };
+    let model = frequency_model(&f.vehicle, &f.road, &model_file, ctx)?;
+    // Variables.
+    let files = [
+        f.variables.delta,
+        f.variables.chi,
+        f.variables.varsigma,
+        f.variables.u_h,
+        f.variables.xi,
+    ];
+    let mut variables = [Variable::Fixed(0.0); 5];
+    for (i, (name, v)) in crate::search::problem::VARIABLES
+        .iter()
+        .zip(files)
+        .enumerate()
+    {
+        let field = format!("variables.{name}");
+        variables[i] = match v {
+            VariableFile::Fixed(x) => {
+                if !(x.is_finite() && x > 0.0) {
+                    return Err(ctx.value(
+                        &field,
+                        "must be finite and positive",
+                        &serde_json::json!(x),
+                    ));
+                }
+                Variable::Fixed(x)
+            }
+            VariableFile::Range([lo, hi]) => {
+                if !(lo.is_finite() && lo > 0.0) {
+                    return Err(ctx.value(
+                        &format!("{field}[0]"),
+                        "lower bound must be finite and positive",
+                        &serde_json::json!(lo),
+                    ));
+                }
+                if !(hi.is_finite() && hi > lo) {
+                    return Err(ctx.value(
+                        &format!("{field}[1]"),
+                        &format!("upper bound must be finite and above the lower bound {lo}"),
+                        &serde_json::json!(hi),
+                    ));
+                }
+                Variable::Range(lo, hi)
+            }
+        };
+    }
+    let configuration = match f.configuration {
+        ConfigurationFile::Hvrs => Configuration::Hvrs,
+        ConfigurationFile::Traditional => Configuration::Traditional,
+    };
+    let evaluator = if exact {
+        Evaluator::Exact {
+            vehicle: *model.vehicle(),
+            road: *model.road(),
+        }
+    } else {
+        Evaluator::Band(model.clone())
+    };
+    // Objectives.
+    let metric = |name: &str, field: &str| -> Result<suspension::Metric, StudyError> {
+        let m = suspension::Metric::from_name(name).ok_or_else(|| {
+            let names: Vec<&str> = suspension::Metric::ALL.iter().map(|m| m.name()).collect();
+            ctx.value(
+                field,
+                &format!("unknown metric; one of {}", names.join(", ")),
+                &serde_json::Value::String(name.into()),
+            )
+        })?;
+        if exact && name.ends_with("_avg") {
+            return Err(ctx.value(
+                field,
+                "average amplitudes are defined on a grid only, not with the exact spectrum",
+                &serde_json::Value::String(name.into()),
+            ));
+        }
+        Ok(m)
+    };
+    let mut objectives = Vec::new();
+    for (i, name) in f.objectives.iter().enumerate() {
+        let m = metric(name, &format!("objectives[{i}]"))?;
+        if objectives.contains(&m) {
+            return Err(ctx.value(
+                &format!("objectives[{i}]"),
+                "duplicate objective",
+                &serde_json::Value::String(name.clone()),
+            ));
+        }
+        objectives.push(m);
+    }
+    let (lo, hi) = match kind {
+        SearchKind::Pareto => (2, 3),
+        SearchKind::Optimise => (1, 1),
+        SearchKind::Sweep => (0, usize::MAX),
+    };
+    if objectives.len() < lo || objectives.len() > hi {
+        let need = match kind {
+            SearchKind::Pareto => "two or three objectives",
+            _ => "exactly one objective",
+        };
+        return Err(ctx.value(
+            "objectives",
+            &format!("needs {need}"),
+            &serde_json::json!(f.objectives),
+        ));
+    }
+    // The traditional reference: ξ = 0.25 with cs = 9613 N·s/m (the paper's design).
+    let reference = if exact {
+        let net = suspension::Network::traditional(model.vehicle(), suspension::design::PAPER_CS)
+            .map_err(|e| ctx.model("vehicle", e))?;
+        exact_metrics(&net, model.road().velocity_psd()).map_err(|e| ctx.model("model", e))?
+    } else {
+        model
+            .evaluate(&Design::paper())
+            .map_err(|e| ctx.model("model", e))?
+            .traditional
+    };
+    let mut constraints = Vec::new();
+    let mut constraint_specs = Vec::new();
+    for (i, c) in f.constraints.iter().enumerate() {
+        let m = metric(&c.metric, &format!("constraints[{i}].metric"))?;
+        if !(c.max.is_finite() && c.max > 0.0) {
+            return Err(ctx.value(
+                &format!("constraints[{i}].max"),
+                "must be finite and positive",
+                &serde_json::json!(c.max),
+            ));
+        }
+        let relative = c.relative_to.is_some();
+        let max = if relative {
+            c.max * m.get(&reference)
+        } else {
+            c.max
+        };
+        if !(max.is_finite() && max > 0.0) {
+            return Err(ctx.value(
+                &format!("constraints[{i}].relative_to"),
+                &format!(
+                    "the reference's {} is {}, so the limit is not positive",
+                    c.metric,
+                    m.get(&reference)
+                ),
+                &serde_json::Value::String("traditional_reference".into()),
+            ));
+        }
+        constraints.push(Constraint { metric: m, max });
+        constraint_specs.push(ConstraintSpec {
+            metric: c.metric.clone(),
+            max: c.max,
+            relative,
+        });
+    }
+    let problem = Problem::new(variables, objectives, constraints, configuration, evaluator);
+    let dim = problem.dim();
+    if dim == 0 && kind != SearchKind::Sweep {
+        return Err(ctx.value(
+            "variables",
+            "needs at least one range to search",
+            &serde_json::Value::Null,
+        ));
+    }
+    if f.exploration.samples == 0 {
+        return Err(ctx.value(
+            "exploration.samples",
+            "must be at least 1",
+            &serde_json::json!(0),
+        ));
+    }
+    if f.refinement.levels < 2 || f.refinement.starts == 0 || f.refinement.max_iterations == 0 {
+        return Err(ctx.value(
+            "refinement",
+            "levels ≥ 2, starts ≥ 1 and max_iterations ≥ 1",
+            &serde_json::json!([
+                f.refinement.levels,
+                f.refinement.starts,
+                f.refinement.max_iterations
+            ]),
+        ));
+    }
+    if let Some(r) = &f.hypervolume_reference
+        && (r.len() != problem.objectives.len() || r.iter().any(|v| !v.is_finite()))
+    {
+        return Err(ctx.value(
+            "hypervolume_reference",
+            &format!(
+                "needs {} finite values, one per objective",
+                problem.objectives.len()
+            ),
+            &serde_json::json!(r),
+        ));
+    }
+    let verify = match &f.verify {
+        VerifyFile::Switch(false) => None,
+        VerifyFile::Switch(true) => Some(VerifySpec {
+            element: ElementChoice::Linear,
+            duration_s: default_verify_duration(),
+        }),
+        VerifyFile::Spec(v) => {
+            if !(v.duration_s.is_finite() && v.duration_s >= 10.0) {
+                return Err(ctx.value(
+                    "verify.duration_s",
+                    "must be at least 10 s (one period of 0.1 Hz)",
+                    &serde_json::json!(v.duration_s),
+                ));
+            }
+            Some(VerifySpec {
+                element: element_choice(&v.hvrs_element, "verify.hvrs_element", ctx)?,
+                duration_s: v.duration_s,
+            })
+        }
+    };
+    let start = match &f.start {
+        Some(d) => Some(design(d, "start", ctx)?),
+        None => None,
+    };
+    let sweep = match f.sweep.method {
+        SweepMethodFile::Sobol => {
+            if f.sweep.samples == 0 {
+                return Err(ctx.value(
+                    "sweep.samples",
+                    "must be at least 1",
+                    &serde_json::json!(0),
+                ));
+            }
+            SweepMethod::Sobol(f.sweep.samples)
+        }
+        SweepMethodFile::Grid => {
+            let k = f.sweep.points_per_variable;
+            if k == 0 || (k as f64).powi(dim as i32) > 1e7 {
+                return Err(ctx.value(
+                    "sweep.points_per_variable",
+                    &format!(
+                        "must be at least 1 and give at most 1e7 designs over {dim} variables"
+                    ),
+                    &serde_json::json!(k),
+                ));
+            }
+            SweepMethod::Grid(k)
+        }
+    };
+    Ok(SearchStudy {
+        kind,
+        description: f.description,
+        problem,
+        model,
+        constraint_specs,
+        reference,
+        seed: f.seed,
+        samples: f.exploration.samples,
+        levels: f.refinement.levels,
+        starts: f.refinement.starts,
+        max_iterations: f.refinement.max_iterations,
+        reference_point: f.hypervolume_reference,
+        verify,
+        start,
+        sweep,
+        csv: f.format == FormatFile::Csv,
     })
 }

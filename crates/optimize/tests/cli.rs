@@ -340,3 +340,36 @@ fn bad_simulate_studies_fail_cleanly() {
         assert!(!out.exists());
     }
 }
+
+#[test]
+fn pareto_front_is_byte_identical_on_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = repo().join("studies/pareto.json");
+    let mut outs = Vec::new();
+    for threads in ["1", "2"] {
+        let out = dir.path().join(format!("p{threads}.json"));
+        let o = optimize(
+            &[
+                study.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--threads",
+                threads,
+                "--quiet",
+            ],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+        // Timing and the thread count itself aside.
+        v["provenance"]["wall_time_s"] = serde_json::Value::Null;
+        v["provenance"]["threads"] = serde_json::Value::Null;
+        outs.push(serde_json::to_string(&v).unwrap());
+    }
+    assert!(outs[0] == outs[1], "results differ between 1 and 2 threads");
+    assert!(
+        outs[0].contains("\"time_domain\""),
+        "front points are verified in the time domain"
+    );
+}

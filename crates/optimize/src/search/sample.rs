@@ -1,0 +1,67 @@
+//! Exploration: an Owen-scrambled Sobol sample of the unit box
+//! (`sobol_burley`), the same for a seed on every machine.
+
+/// `n` points of the d-dimensional unit box, scrambled by `seed`.
+pub fn sobol(n: usize, d: usize, seed: u64) -> Vec<Vec<f64>> {
+    let s = (seed ^ (seed >> 32)) as u32;
+    (0..n)
+        .map(|i| {
+            (0..d)
+                .map(|k| f64::from(sobol_burley::sample(i as u32, k as u32, s)))
+                .collect()
+        })
+        .collect()
+}
+
+/// A full-factorial grid with `per_axis` points per dimension (end points included).
+pub fn grid(per_axis: usize, d: usize) -> Vec<Vec<f64>> {
+    let per_axis = per_axis.max(1);
+    let total = per_axis.pow(d as u32);
+    (0..total)
+        .map(|mut i| {
+            (0..d)
+                .map(|_| {
+                    let k = i % per_axis;
+                    i /= per_axis;
+                    if per_axis == 1 {
+                        0.5
+                    } else {
+                        k as f64 / (per_axis - 1) as f64
+                    }
+                })
+                .collect()
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sobol_is_deterministic_and_fills_the_box() {
+        let a = sobol(256, 5, 1);
+        assert_eq!(a, sobol(256, 5, 1));
+        assert_ne!(a, sobol(256, 5, 2));
+        for k in 0..5 {
+            // Each axis: every 1/16 stratum holds 16 of 256 points (a (0, m, s)-net property).
+            let mut counts = [0; 16];
+            for p in &a {
+                assert!((0.0..1.0).contains(&p[k]));
+                counts[(p[k] * 16.0) as usize] += 1;
+            }
+            assert!(counts.iter().all(|&c| c == 16), "{counts:?}");
+        }
+    }
+
+    #[test]
+    fn grid_has_every_corner() {
+        let g = grid(3, 2);
+        assert_eq!(g.len(), 9);
+        assert!(
+            g.contains(&vec![0.0, 0.0])
+                && g.contains(&vec![1.0, 1.0])
+                && g.contains(&vec![0.5, 0.5])
+        );
+    }
+}

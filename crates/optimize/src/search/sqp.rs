@@ -1,0 +1,323 @@
+//! An SQP for one objective under constraints and bounds, in the problem's
+//! scaled variables x ∈ [0, 1]^d: forward-difference gradients, a damped BFGS
+//! Hessian, at each step a QP (bounds, linearised constraints with elastic
+//! slacks, an ∞-norm trust region) solved with Clarabel, and an ℓ1 merit
+//! function deciding acceptance. The paper's blend makes the functions kinked,
+//! so a rejected step shrinks the trust region, and a run that ends without
+//! converging is polished by Nelder–Mead (argmin) on the same merit.
+
+// Dense small matrices indexed as in the formulas (gⱼ, ∂gⱼ/∂xₖ).
+#![allow(clippy::needless_range_loop)]
+
+use super::problem::{Point, Problem};
+use super::qp::{Qp, dot, quad};
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+
+/// What is minimised: objective `objective` scaled by `scale`, subject to the
+/// problem's constraints and, optionally, objective `k` ≤ level (ε-constraint).
+#[derive(Debug, Clone)]
+pub struct Target<'a> {
+    /// The problem.
+    pub problem: &'a Problem,
+    /// Index of the objective minimised.
+    pub objective: usize,
+    /// ε-constraints: (objective index, level, scale).
+    pub epsilon: Vec<(usize, f64, f64)>,
+    /// Scale of the minimised objective (a typical magnitude, SI).
+    pub scale: f64,
+}
+
+/// Margin (in the constraints' relative units) the SQP keeps inside them.
+pub const MARGIN: f64 = 1e-9;
+
+/// SQP settings.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Iteration limit.
+    pub max_iterations: usize,
+    /// Initial trust-region radius (scaled units).
+    pub radius: f64,
+    /// Smallest radius before giving up.
+    pub min_radius: f64,
+    /// Forward-difference step (scaled units).
+    pub fd_step: f64,
+    /// Converged when the step's ∞-norm falls below this.
+    pub step_tolerance: f64,
+    /// Nelder–Mead iterations of the polish.
+    pub polish_iterations: u64,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            max_iterations: 40,
+            radius: 0.1,
+            min_radius: 1e-7,
+            fd_step: 1e-7,
+            step_tolerance: 1e-7,
+            polish_iterations: 150,
+        }
+    }
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The final point.
+    pub point: Point,
+    /// F and the scaled constraint values there.
+    pub values: (f64, Vec<f64>),
+    /// Gradient of the scaled objective (per scaled variable).
+    pub gradient: Vec<f64>,
+    /// Multipliers of the constraints (problem's, then ε) from the last QP.
+    pub multipliers: Vec<f64>,
+    /// Iterations taken.
+    pub iterations: usize,
+    /// True when the step length converged (not polished).
+    pub converged: bool,
+}
+
+struct Eval {
+    point: Point,
+    f: f64,
+    g: Vec<f64>,
+}
+
+impl Target<'_> {
+    fn eval(&self, x: &[f64]) -> Option<Eval> {
+        let point = self.problem.evaluate(x).ok()?;
+        let f = point.objectives[self.objective] / self.scale;
+        // Aim a margin inside every constraint, so that solutions met to the
+        // QP's accuracy satisfy the true constraints to FEASIBILITY_TOL.
+        let mut g: Vec<f64> = point.constraints.iter().map(|g| g + MARGIN).collect();
+        for &(k, level, scale) in &self.epsilon {
+            g.push((point.objectives[k] - level) / scale + MARGIN);
+        }
+        Some(Eval { point, f, g })
+    }
+
+    fn merit(e: &Eval, mu: f64) -> f64 {
+        e.f + mu * e.g.iter().map(|v| v.max(0.0)).sum::<f64>()
+    }
+
+    /// Forward differences (backward at the upper bound).
+    fn gradients(&self, x: &[f64], e: &Eval, h: f64) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
+        let n = x.len();
+        let m = e.g.len();
+        let mut df = vec![0.0; n];
+        let mut dg = vec![vec![0.0; n]; m];
+        for k in 0..n {
+            let step = if x[k] + h <= 1.0 { h } else { -h };
+            let mut xp = x.to_vec();
+            xp[k] += step;
+            let ep = self.eval(&xp)?;
+            df[k] = (ep.f - e.f) / step;
+            for j in 0..m {
+                dg[j][k] = (ep.g[j] - e.g[j]) / step;
+            }
+        }
+        Some((df, dg))
+    }
+
+    /// Runs the SQP from `x0`.
+    pub fn solve(&self, x0: &[f64], s: &Settings) -> Option<Outcome> {
+        let n = x0.len();
+        let mut x = x0.to_vec();
+        let mut e = self.eval(&x)?;
+        let m = e.g.len();
+        let (mut df, mut dg) = self.gradients(&x, &e, s.fd_step)?;
+        let mut b = identity(n);
+        let mut radius = s.radius;
+        let mut mu = 10.0;
+        let mut lambda = vec![0.0; m];
+        let mut converged = false;
+        let mut iterations = 0;
+        while iterations < s.max_iterations {
+            iterations += 1;
+            // QP in (p, t): ½pᵀBp + ∇fᵀp + μΣt, ∇gⱼᵀp − tⱼ ≤ −gⱼ, t ≥ 0.
+            let nv = n + m;
+            let mut h = vec![0.0; nv * nv];
+            for i in 0..n {
+                for j in 0..n {
+                    h[i * nv + j] = b[i * n + j];
+                }
+            }
+            let mut g = df.clone();
+            g.extend(std::iter::repeat_n(mu, m));
+            let mut a = vec![0.0; m * nv];
+            for j in 0..m {
+                a[j * nv..j * nv + n].copy_from_slice(&dg[j]);
+                a[j * nv + n + j] = -1.0;
+            }
+            let rhs: Vec<f64> = e.g.iter().map(|v| -v).collect();
+            let mut lo: Vec<f64> = x.iter().map(|xi| (-radius).max(-xi)).collect();
+            let mut hi: Vec<f64> = x.iter().map(|xi| radius.min(1.0 - xi)).collect();
+            lo.extend(std::iter::repeat_n(0.0, m));
+            hi.extend(std::iter::repeat_n(1e6, m));
+            let qp = Qp {
+                h,
+                g,
+                a,
+                b: rhs,
+                lo,
+                hi,
+            };
+            let Ok(sol) = qp.solve() else { break };
+            let p = sol.p[..n].to_vec();
+            let step = p.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
+            let qp_lambda = sol.row_multipliers.clone();
+            if let Some(max_l) = qp_lambda.iter().copied().reduce(f64::max)
+                && max_l > 0.5 * mu
+            {
+                mu = 2.0 * max_l;
+            }
+            if step < s.step_tolerance {
+                lambda = qp_lambda;
+                converged = true;
+                break;
+            }
+            let model = |p: &[f64]| {
+                e.f + dot(&df, p)
+                    + 0.5 * quad(&b, p)
+                    + mu * (0..m)
+                        .map(|j| (e.g[j] + dot(&dg[j], p)).max(0.0))
+                        .sum::<f64>()
+            };
+            let predicted = Self::merit(&e, mu) - model(&p);
+            let xn: Vec<f64> = x
+                .iter()
+                .zip(&p)
+                .map(|(a, b)| (a + b).clamp(0.0, 1.0))
+                .collect();
+            let trial = self.eval(&xn);
+            let ratio = match (&trial, predicted > 0.0) {
+                (Some(t), true) => (Self::merit(&e, mu) - Self::merit(t, mu)) / predicted,
+                _ => -1.0,
+            };
+            if ratio > 0.1 {
+                let t = trial?;
+                let Some((dfn, dgn)) = self.gradients(&xn, &t, s.fd_step) else {
+                    break;
+                };
+                // Damped BFGS on the Lagrangian's gradient.
+                let grad_l = |df: &[f64], dg: &[Vec<f64>]| -> Vec<f64> {
+                    (0..n)
+                        .map(|k| df[k] + (0..m).map(|j| qp_lambda[j] * dg[j][k]).sum::<f64>())
+                        .collect()
+                };
+                let (l0, l1) = (grad_l(&df, &dg), grad_l(&dfn, &dgn));
+                let sv: Vec<f64> = xn.iter().zip(&x).map(|(a, b)| a - b).collect();
+                let mut y: Vec<f64> = l1.iter().zip(&l0).map(|(a, b)| a - b).collect();
+                bfgs_damped(&mut b, &sv, &mut y);
+                x = xn;
+                e = t;
+                df = dfn;
+                dg = dgn;
+                lambda = qp_lambda;
+                if ratio > 0.75 && step > 0.9 * radius {
+                    radius = (2.0 * radius).min(0.5);
+                } else if ratio < 0.25 {
+                    radius *= 0.5;
+                }
+            } else {
+                radius = 0.25 * step;
+                if radius < s.min_radius {
+                    break;
+                }
+            }
+        }
+        let mut out = Outcome {
+            values: (e.f, e.g.clone()),
+            point: e.point.clone(),
+            gradient: df.clone(),
+            multipliers: lambda,
+            iterations,
+            converged,
+        };
+        if !converged && let Some(better) = self.polish(&x, mu, s) {
+            let current = Self::merit(&e, mu);
+            if Self::merit(&better, mu) < current - 1e-12 * current.abs() {
+                out.values = (better.f, better.g.clone());
+                out.point = better.point;
+            }
+        }
+        Some(out)
+    }
+
+    /// Nelder–Mead (argmin) on the ℓ1 merit, inside the unit box.
+    fn polish(&self, x: &[f64], mu: f64, s: &Settings) -> Option<Eval> {
+        struct Merit<'a, 'b>(&'a Target<'b>, f64);
+        impl CostFunction for Merit<'_, '_> {
+            type Param = Vec<f64>;
+            type Output = f64;
+            fn cost(&self, p: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+                let outside: f64 = p.iter().map(|v| (v - v.clamp(0.0, 1.0)).abs()).sum();
+                let clamped: Vec<f64> = p.iter().map(|v| v.clamp(0.0, 1.0)).collect();
+                Ok(match self.0.eval(&clamped) {
+                    Some(e) => Target::merit(&e, self.1) + 1e3 * outside,
+                    None => f64::MAX,
+                })
+            }
+        }
+        let n = x.len();
+        let mut simplex = vec![x.to_vec()];
+        for k in 0..n {
+            let mut v = x.to_vec();
+            v[k] = if v[k] + 0.02 <= 1.0 {
+                v[k] + 0.02
+            } else {
+                v[k] - 0.02
+            };
+            simplex.push(v);
+        }
+        let solver = NelderMead::new(simplex).with_sd_tolerance(1e-12).ok()?;
+        let res = Executor::new(Merit(self, mu), solver)
+            .configure(|st| st.max_iters(s.polish_iterations))
+            .run()
+            .ok()?;
+        let best: Vec<f64> = res
+            .state()
+            .get_best_param()?
+            .iter()
+            .map(|v| v.clamp(0.0, 1.0))
+            .collect();
+        self.eval(&best)
+    }
+}
+
+fn identity(n: usize) -> Vec<f64> {
+    let mut b = vec![0.0; n * n];
+    for i in 0..n {
+        b[i * n + i] = 1.0;
+    }
+    b
+}
+
+/// Powell-damped BFGS update of B (row-major n×n) with step s and gradient change y.
+fn bfgs_damped(b: &mut [f64], s: &[f64], y: &mut [f64]) {
+    let n = s.len();
+    let bs: Vec<f64> = (0..n)
+        .map(|i| (0..n).map(|j| b[i * n + j] * s[j]).sum())
+        .collect();
+    let sbs = dot(s, &bs);
+    if sbs <= 1e-300 {
+        return;
+    }
+    let sy = dot(s, y);
+    if sy < 0.2 * sbs {
+        let theta = 0.8 * sbs / (sbs - sy);
+        for i in 0..n {
+            y[i] = theta * y[i] + (1.0 - theta) * bs[i];
+        }
+    }
+    let sy = dot(s, y);
+    if sy <= 1e-300 {
+        return;
+    }
+    for i in 0..n {
+        for j in 0..n {
+            b[i * n + j] += y[i] * y[j] / sy - bs[i] * bs[j] / sbs;
+        }
+    }
+}

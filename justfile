@@ -23,6 +23,7 @@ repro:
 bench:
     cargo bench -p suspension --bench frequency
     cargo bench -p suspension --bench time_domain
+    cargo bench -p optimize --bench front
 
 # Formatting and lints, as CI runs them.
 lint:

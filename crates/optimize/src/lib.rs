@@ -9,6 +9,7 @@
 pub mod cli;
 pub mod error;
 pub mod evaluate;
+pub mod interrupt;
 pub mod output;
 pub mod report;
 pub mod reproduce;
@@ -55,6 +56,28 @@ fn progress(opts: RunOptions) -> indicatif::ProgressBar {
 /// Runs a parsed study. `study_text` is hashed into the provenance; `path`
 /// names the study in errors.
 pub fn run(
+    study: &Study,
+    study_text: &str,
+    path: &Path,
+    opts: RunOptions,
+) -> anyhow::Result<Outcome> {
+    let started = std::time::Instant::now();
+    let mut out = run_kind(study, study_text, path, opts)?;
+    let evaluations = out.json["evaluations"].clone();
+    let prov = &mut out.json["provenance"];
+    prov["threads"] = json!(rayon::current_num_threads());
+    prov["wall_time_s"] = json!(started.elapsed().as_secs_f64());
+    if prov.get("evaluations").is_none() {
+        prov["evaluations"] = evaluations;
+    }
+    out.json["complete"] = json!(!interrupt::interrupted());
+    if interrupt::interrupted() {
+        out.json["reason"] = json!(interrupt::REASON);
+    }
+    Ok(out)
+}
+
+fn run_kind(
     study: &Study,
     study_text: &str,
     path: &Path,
@@ -118,7 +141,6 @@ pub fn run(
             })
         }
         Study::Search(s) => {
-            let started = std::time::Instant::now();
             let out = run_search::run(s, &progress(opts));
             let mut json = out.json;
             json["kind"] = json!(study.kind());
@@ -133,9 +155,8 @@ pub fn run(
                 search::problem::Configuration::Traditional => "traditional",
             });
             let mut prov = report::provenance_json(study.kind(), &hash);
-            prov["threads"] = json!(rayon::current_num_threads());
             prov["evaluations"] = json!(s.problem.evaluations());
-            prov["wall_time_s"] = json!(started.elapsed().as_secs_f64());
+            prov["seed"] = json!(s.seed);
             json["provenance"] = prov;
             Ok(Outcome {
                 json,

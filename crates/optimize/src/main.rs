@@ -10,8 +10,12 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    // Without a handler Ctrl-C still stops the run, just without a partial result.
+    let _ = optimize::interrupt::install();
     match run(&args) {
+        Ok(()) if optimize::interrupt::interrupted() => ExitCode::from(130),
         Ok(()) => ExitCode::SUCCESS,
+        Err(_) if optimize::interrupt::interrupted() => ExitCode::from(130),
         Err(e) => {
             eprintln!("error: {e:#}");
             if e.downcast_ref::<StudyError>().is_some() {
@@ -68,7 +72,9 @@ fn run(args: &Args) -> anyhow::Result<()> {
     if let Some(csv) = &outcome.csv {
         write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
     }
-    if !args.quiet {
+    if optimize::interrupt::interrupted() {
+        eprintln!("interrupted: wrote the partial result to {}", out.display());
+    } else if !args.quiet {
         print!("{}", outcome.summary);
         println!("wrote {}", out.display());
     }

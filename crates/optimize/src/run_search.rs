@@ -153,6 +153,9 @@ fn pareto(s: &SearchStudy, bar: &ProgressBar) -> SearchOutcome {
                 .par_iter()
                 .map(|q| {
                     bar.inc(1);
+                    if crate::interrupt::interrupted() {
+                        return json!({"linear": q.linear.as_ref().map(metrics_json), "time_domain": {"error": "interrupted"}});
+                    }
                     let td = match &road {
                         Ok(r) => match verify::time_domain(&s.model, spec, r, s.seed, &q.design) {
                             Ok((t, h, dt)) => json!({"traditional": time_metrics_json(&t), "hvrs": time_metrics_json(&h),

@@ -97,8 +97,8 @@ fn spectra_json(s: &Simulation, export_series: bool) -> Value {
     Value::Object(out)
 }
 
-/// The outcome of one design: both simulations or the model's reason.
-pub type DesignRun = Result<(Simulation, Simulation), ModelError>;
+/// The outcome of one design: both simulations or the reason there are none.
+pub type DesignRun = Result<(Simulation, Simulation), String>;
 
 /// Checks every design's models against the integrator before any work
 /// (a step too long for a design's fastest mode is a study error).
@@ -147,11 +147,17 @@ pub fn run(study: &SimulateStudy, road: &RoadSamples, progress: &ProgressBar) ->
         .par_iter()
         .progress_with(progress.clone())
         .map(|d| {
-            let (t, h) = time_models(&study.model, study.element, study.endstop, d)?;
-            Ok((
-                simulate(&t, road, &study.config)?,
-                simulate(&h, road, &study.config)?,
-            ))
+            if crate::interrupt::interrupted() {
+                return Err("interrupted".to_string());
+            }
+            let run = || -> Result<(Simulation, Simulation), ModelError> {
+                let (t, h) = time_models(&study.model, study.element, study.endstop, d)?;
+                Ok((
+                    simulate(&t, road, &study.config)?,
+                    simulate(&h, road, &study.config)?,
+                ))
+            };
+            run().map_err(|e| e.to_string())
         })
         .collect();
     progress.finish_and_clear();

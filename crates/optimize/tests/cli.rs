@@ -373,3 +373,31 @@ fn pareto_front_is_byte_identical_on_one_and_two_threads() {
         "front points are verified in the time domain"
     );
 }
+
+#[test]
+fn ctrl_c_writes_a_partial_result_and_exits_130() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = repo().join("studies/shock-absorber.json");
+    let out = dir.path().join("partial.json");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_optimize"))
+        .args([
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ])
+        .current_dir(dir.path())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(400));
+    let pid = child.id().to_string();
+    let killed = Command::new("kill").args(["-INT", &pid]).status().unwrap();
+    assert!(killed.success());
+    let status = child.wait().unwrap();
+    assert_eq!(status.code(), Some(130));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["complete"], false);
+    assert!(v["reason"].as_str().unwrap().contains("interrupted"));
+    assert!(v["provenance"]["wall_time_s"].as_f64().unwrap() < 2.0);
+}

@@ -199,6 +199,9 @@ pub fn refine(
             (found, runs, converged)
         };
     for _ in 0..CONTINUATION_ROUNDS {
+        if crate::interrupt::interrupted() {
+            break;
+        }
         let snapshot = best.clone();
         let ((up, ru, cu), (down, rd, cd)) = rayon::join(
             || sweep((0..n_levels).collect(), &snapshot),
@@ -262,6 +265,9 @@ fn run_level(
     let mut best: Option<Point> = None;
     let mut converged = 0;
     for x0 in x0s {
+        if crate::interrupt::interrupted() {
+            break;
+        }
         if let Some(out) = target.solve(x0, settings) {
             converged += usize::from(out.converged);
             if within(&out.point, eps)

@@ -133,7 +133,7 @@ impl Target<'_> {
         let mut lambda = vec![0.0; m];
         let mut converged = false;
         let mut iterations = 0;
-        while iterations < s.max_iterations {
+        while iterations < s.max_iterations && !crate::interrupt::interrupted() {
             iterations += 1;
             // QP in (p, t): ½pᵀBp + ∇fᵀp + μΣt, ∇gⱼᵀp − tⱼ ≤ −gⱼ, t ≥ 0.
             let nv = n + m;

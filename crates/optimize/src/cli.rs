@@ -10,6 +10,7 @@ use std::path::PathBuf;
 ///   optimize studies/paper.json                 reproduce the paper's tables
 ///   optimize studies/evaluate.json --out r.json evaluate designs, write JSON
 ///   optimize studies/pareto.json --threads 2    the Pareto front, on 2 threads
+///   optimize studies/evaluate.json --plots figs frequency responses and powers as SVG
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
 pub struct Args {
@@ -21,6 +22,9 @@ pub struct Args {
     /// Also write the reproduction table as Markdown (reproduce studies only).
     #[arg(long, value_name = "PATH")]
     pub markdown: Option<PathBuf>,
+    /// Write SVG figures into this directory (created as needed).
+    #[arg(long, value_name = "DIR")]
+    pub plots: Option<PathBuf>,
     /// Print nothing but errors (and no progress bars).
     #[arg(long)]
     pub quiet: bool,

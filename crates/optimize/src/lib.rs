@@ -11,6 +11,7 @@ pub mod error;
 pub mod evaluate;
 pub mod interrupt;
 pub mod output;
+pub mod plot;
 pub mod report;
 pub mod reproduce;
 pub mod run_search;
@@ -170,6 +171,11 @@ fn run_kind(
 
 /// Loads a study file and runs it.
 pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
+    Ok(run_file_with_study(path, opts)?.1)
+}
+
+/// Loads a study file, runs it, and returns the study beside the outcome.
+pub fn run_file_with_study(path: &Path, opts: RunOptions) -> anyhow::Result<(Study, Outcome)> {
     let text = std::fs::read_to_string(path).map_err(|source| error::StudyError::Read {
         path: path.to_path_buf(),
         source,
@@ -178,5 +184,6 @@ pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
     if let (Some(seed), Study::Search(s)) = (opts.seed, &mut study) {
         s.seed = seed;
     }
-    run(&study, &text, path, opts)
+    let outcome = run(&study, &text, path, opts)?;
+    Ok((study, outcome))
 }

@@ -47,7 +47,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .build_global()
             .context("setting up the worker threads")?;
     }
-    let outcome = optimize::run_file(
+    let (study, outcome) = optimize::run_file_with_study(
         &args.study,
         optimize::RunOptions {
             quiet: args.quiet,
@@ -71,6 +71,12 @@ fn run(args: &Args) -> anyhow::Result<()> {
     }
     if let Some(csv) = &outcome.csv {
         write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
+    }
+    if let Some(dir) = &args.plots {
+        let files = optimize::plot::write_plots(&study, &outcome, dir)?;
+        if !args.quiet {
+            println!("wrote {} figures to {}", files.len(), dir.display());
+        }
     }
     if optimize::interrupt::interrupted() {
         eprintln!("interrupted: wrote the partial result to {}", out.display());

@@ -1,6 +1,6 @@
 //! Command-line arguments.
 
-use clap::Parser;
+use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
 /// Suspension design-space exploration: evaluate, reproduce and optimise
@@ -11,11 +11,17 @@ use std::path::PathBuf;
 ///   optimize studies/evaluate.json --out r.json evaluate designs, write JSON
 ///   optimize studies/pareto.json --threads 2    the Pareto front, on 2 threads
 ///   optimize studies/evaluate.json --plots figs frequency responses and powers as SVG
+///   optimize schema                             the JSON Schema of study files
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
+#[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
 pub struct Args {
+    /// Other jobs than running a study.
+    #[command(subcommand)]
+    pub command: Option<Command>,
     /// The study file (JSON); its "kind" selects the job.
-    pub study: PathBuf,
+    #[arg(required = true)]
+    pub study: Option<PathBuf>,
     /// Where to write the result JSON [default: results/<study file stem>.json].
     #[arg(long, value_name = "PATH")]
     pub out: Option<PathBuf>,
@@ -34,4 +40,11 @@ pub struct Args {
     /// Seed of the search's sampling, overriding the study's "seed".
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
+}
+
+/// Subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print the JSON Schema of study files to stdout.
+    Schema,
 }

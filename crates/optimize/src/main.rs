@@ -28,13 +28,23 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &Args) -> anyhow::Result<()> {
+    if let Some(optimize::cli::Command::Schema) = args.command {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&optimize::study::schema())?
+        );
+        return Ok(());
+    }
+    let Some(study_path) = args.study.as_ref() else {
+        anyhow::bail!("no study file given (see optimize --help)");
+    };
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| default_output(&args.study));
+        .unwrap_or_else(|| default_output(study_path));
     if out.is_dir() {
         return Err(StudyError::Value {
-            path: args.study.clone(),
+            path: study_path.clone(),
             field: "--out".into(),
             message: "is a directory".into(),
             got: format!("{:?}", out.display().to_string()),
@@ -48,7 +58,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .context("setting up the worker threads")?;
     }
     let (study, outcome) = optimize::run_file_with_study(
-        &args.study,
+        study_path,
         optimize::RunOptions {
             quiet: args.quiet,
             seed: args.seed,
@@ -56,7 +66,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
     )?;
     if args.markdown.is_some() && outcome.markdown.is_none() {
         return Err(StudyError::Value {
-            path: args.study.clone(),
+            path: study_path.clone(),
             field: "--markdown".into(),
             message: "only reproduce studies have a Markdown table".into(),
             got: format!("{:?}", outcome.json["kind"].as_str().unwrap_or("")),

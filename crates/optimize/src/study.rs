@@ -191,12 +191,12 @@ impl Study {
 
 // ---- serde types: the file format ------------------------------------------
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 struct KindOnly {
     kind: Option<serde_json::Value>,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ReproduceFile {
     #[allow(dead_code)]
@@ -204,7 +204,7 @@ struct ReproduceFile {
     description: Option<String>,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct EvaluateFile {
     #[allow(dead_code)]
@@ -219,7 +219,7 @@ struct EvaluateFile {
     designs: Vec<DesignFile>,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SimulateFile {
     #[allow(dead_code)]
@@ -239,7 +239,7 @@ struct SimulateFile {
 }
 
 /// The road block of a simulation: the frequency-domain keys plus the profile's.
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct TimeRoadFile {
     class: String,
@@ -268,14 +268,14 @@ impl Default for TimeRoadFile {
     }
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy)]
 #[serde(rename_all = "snake_case")]
 enum GeneratorFile {
     Harmonic,
     FilteredNoise,
 }
 
-#[derive(Deserialize, Default)]
+#[derive(schemars::JsonSchema, Deserialize, Default)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 enum ElementFile {
     #[default]
@@ -310,14 +310,14 @@ fn default_gas_d() -> f64 {
     GasSpring::paper().d
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct EndstopFile {
     suspension_stroke_m: Option<f64>,
     stiffness_n_m: Option<f64>,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
 enum IntegratorFile {
     Rk4 {
@@ -353,7 +353,7 @@ fn default_dt_max() -> f64 {
     1e-3
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct RecordFile {
     dt_s: f64,
@@ -371,7 +371,7 @@ impl Default for RecordFile {
     }
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct SearchFile {
     #[allow(dead_code)]
@@ -411,7 +411,7 @@ fn default_seed() -> u64 {
     1
 }
 
-#[derive(Deserialize, Default)]
+#[derive(schemars::JsonSchema, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
 struct SearchModelFile {
     blend: Option<BlendFile>,
@@ -419,7 +419,7 @@ struct SearchModelFile {
     spectrum: SpectrumFile,
 }
 
-#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[derive(schemars::JsonSchema, Deserialize, Default, Clone, Copy, PartialEq)]
 #[serde(rename_all = "snake_case")]
 enum SpectrumFile {
     #[default]
@@ -427,7 +427,7 @@ enum SpectrumFile {
     Exact,
 }
 
-#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[derive(schemars::JsonSchema, Deserialize, Default, Clone, Copy, PartialEq)]
 #[serde(rename_all = "snake_case")]
 enum ConfigurationFile {
     #[default]
@@ -435,14 +435,14 @@ enum ConfigurationFile {
     Traditional,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy)]
 #[serde(untagged)]
 enum VariableFile {
     Fixed(f64),
     Range([f64; 2]),
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct VariablesFile {
     delta: VariableFile,
@@ -465,7 +465,7 @@ impl Default for VariablesFile {
     }
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ConstraintFile {
     metric: String,
@@ -473,13 +473,13 @@ struct ConstraintFile {
     relative_to: Option<RelativeFile>,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy)]
 #[serde(rename_all = "snake_case")]
 enum RelativeFile {
     TraditionalReference,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct ExplorationFile {
     samples: usize,
@@ -491,7 +491,7 @@ impl Default for ExplorationFile {
     }
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct RefinementFile {
     levels: usize,
@@ -509,7 +509,7 @@ impl Default for RefinementFile {
     }
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(untagged)]
 enum VerifyFile {
     Switch(bool),
@@ -522,7 +522,7 @@ impl Default for VerifyFile {
     }
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct VerifySpecFile {
     #[serde(default)]
@@ -535,7 +535,7 @@ fn default_verify_duration() -> f64 {
     20.0
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct SweepFile {
     method: SweepMethodFile,
@@ -553,14 +553,14 @@ impl Default for SweepFile {
     }
 }
 
-#[derive(Deserialize, Clone, Copy, PartialEq)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy, PartialEq)]
 #[serde(rename_all = "snake_case")]
 enum SweepMethodFile {
     Sobol,
     Grid,
 }
 
-#[derive(Deserialize, Default, Clone, Copy, PartialEq)]
+#[derive(schemars::JsonSchema, Deserialize, Default, Clone, Copy, PartialEq)]
 #[serde(rename_all = "snake_case")]
 enum FormatFile {
     #[default]
@@ -569,7 +569,7 @@ enum FormatFile {
 }
 
 /// The vehicle block; every key defaults to the paper's Table 1 (SI units).
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub(crate) struct VehicleFile {
     ms: f64,
@@ -595,7 +595,7 @@ impl Default for VehicleFile {
 }
 
 /// The road block: ISO 8608 class and speed.
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub(crate) struct RoadFile {
     class: String,
@@ -613,7 +613,7 @@ impl Default for RoadFile {
     }
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy)]
 #[serde(rename_all = "snake_case")]
 enum ClassValueFile {
     GeometricMean,
@@ -621,7 +621,7 @@ enum ClassValueFile {
 }
 
 /// The model block: the blend and the frequency grid.
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub(crate) struct ModelFile {
     blend: BlendFile,
@@ -637,7 +637,7 @@ impl Default for ModelFile {
     }
 }
 
-#[derive(Deserialize, Clone, Copy)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy)]
 #[serde(rename_all = "snake_case")]
 enum BlendFile {
     None,
@@ -645,7 +645,7 @@ enum BlendFile {
     Displacement,
 }
 
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 struct GridFile {
     f_min_hz: f64,
@@ -665,7 +665,7 @@ impl Default for GridFile {
     }
 }
 
-#[derive(Deserialize, Clone, Copy, PartialEq)]
+#[derive(schemars::JsonSchema, Deserialize, Clone, Copy, PartialEq)]
 #[serde(rename_all = "snake_case")]
 enum SpacingFile {
     Linear,
@@ -673,7 +673,7 @@ enum SpacingFile {
 }
 
 /// One design: the five dimensionless variables, all required.
-#[derive(Deserialize)]
+#[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct DesignFile {
     delta: f64,
@@ -1414,5 +1414,45 @@ fn search_study(kind: SearchKind, f: SearchFile, ctx: &Ctx) -> Result<SearchStud
         start,
         sweep,
         csv: f.format == FormatFile::Csv,
+    })
+}
+
+/// The JSON Schema of study files: one alternative per kind, each with its
+/// `kind` fixed, unknown keys forbidden (as the parser does).
+pub fn schema() -> serde_json::Value {
+    fn of<T: schemars::JsonSchema>(kinds: &[&str]) -> serde_json::Value {
+        let mut v = serde_json::to_value(schemars::schema_for!(T)).unwrap_or_default();
+        v["properties"]["kind"] = if kinds.len() == 1 {
+            serde_json::json!({"const": kinds[0]})
+        } else {
+            serde_json::json!({"enum": kinds})
+        };
+        v
+    }
+    let alternatives = [
+        of::<ReproduceFile>(&["reproduce"]),
+        of::<EvaluateFile>(&["evaluate"]),
+        of::<SimulateFile>(&["simulate"]),
+        of::<SearchFile>(&["pareto", "optimise", "sweep"]),
+    ];
+    let mut defs = serde_json::Map::new();
+    let mut one_of = Vec::new();
+    for mut a in alternatives {
+        if let Some(serde_json::Value::Object(d)) =
+            a.as_object_mut().and_then(|o| o.remove("$defs"))
+        {
+            defs.extend(d);
+        }
+        if let Some(o) = a.as_object_mut() {
+            o.remove("$schema");
+        }
+        one_of.push(a);
+    }
+    serde_json::json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "optimize study file",
+        "description": "A study for the optimize tool: its kind selects the job; docs/study-format.md explains every key with units and defaults.",
+        "oneOf": one_of,
+        "$defs": defs,
     })
 }

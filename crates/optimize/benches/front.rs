@@ -33,6 +33,7 @@ fn go(text: &str) -> Value {
         RunOptions {
             quiet: true,
             seed: None,
+            csv: false,
         },
     )
     .expect("runs")

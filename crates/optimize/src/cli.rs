@@ -28,6 +28,9 @@ pub struct Args {
     /// Also write the reproduction table as Markdown (reproduce studies only).
     #[arg(long, value_name = "PATH")]
     pub markdown: Option<PathBuf>,
+    /// Also write fronts and sweeps as CSV beside the JSON (sweeps always do).
+    #[arg(long, value_enum, value_name = "FORMAT")]
+    pub format: Option<Format>,
     /// Write SVG figures into this directory (created as needed).
     #[arg(long, value_name = "DIR")]
     pub plots: Option<PathBuf>,
@@ -47,4 +50,13 @@ pub struct Args {
 pub enum Command {
     /// Print the JSON Schema of study files to stdout.
     Schema,
+}
+
+/// Extra output formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// JSON only (the default).
+    Json,
+    /// JSON and CSV.
+    Csv,
 }

@@ -44,6 +44,8 @@ pub struct RunOptions {
     pub quiet: bool,
     /// Overrides the study's seed (search studies).
     pub seed: Option<u64>,
+    /// Forces CSV output of fronts (search studies).
+    pub csv: bool,
 }
 
 fn progress(opts: RunOptions) -> indicatif::ProgressBar {
@@ -181,8 +183,11 @@ pub fn run_file_with_study(path: &Path, opts: RunOptions) -> anyhow::Result<(Stu
         source,
     })?;
     let mut study = study::parse(&text, path)?;
-    if let (Some(seed), Study::Search(s)) = (opts.seed, &mut study) {
-        s.seed = seed;
+    if let Study::Search(s) = &mut study {
+        if let Some(seed) = opts.seed {
+            s.seed = seed;
+        }
+        s.csv |= opts.csv;
     }
     let outcome = run(&study, &text, path, opts)?;
     Ok((study, outcome))

@@ -62,6 +62,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
         optimize::RunOptions {
             quiet: args.quiet,
             seed: args.seed,
+            csv: args.format == Some(optimize::cli::Format::Csv),
         },
     )?;
     if args.markdown.is_some() && outcome.markdown.is_none() {

@@ -401,3 +401,38 @@ fn ctrl_c_writes_a_partial_result_and_exits_130() {
     assert!(v["reason"].as_str().unwrap().contains("interrupted"));
     assert!(v["provenance"]["wall_time_s"].as_f64().unwrap() < 2.0);
 }
+
+#[test]
+fn format_csv_writes_the_front_beside_the_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = dir.path().join("small.json");
+    std::fs::write(
+        &study,
+        r#"{"kind": "pareto", "variables": {"delta": [0.3, 5], "xi": [0.1, 0.6]},
+            "objectives": ["power_damper", "accel_rms"], "model": {"blend": "none"},
+            "exploration": {"samples": 256}, "refinement": {"levels": 4, "starts": 1, "max_iterations": 20},
+            "verify": false}"#,
+    )
+    .unwrap();
+    let out = dir.path().join("small-out.json");
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--format",
+            "csv",
+            "--quiet",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    let csv = std::fs::read_to_string(dir.path().join("small-out.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header = lines.next().unwrap();
+    assert!(header.starts_with("delta,chi,varsigma,u_h,xi,feasible,power_total"));
+    assert!(header.contains("linear_accel_rms"));
+    assert_eq!(lines.count(), v["front"].as_array().unwrap().len());
+}

@@ -20,6 +20,7 @@ fn run_text(text: &str) -> Value {
         RunOptions {
             quiet: true,
             seed: None,
+            csv: false,
         },
     )
     .unwrap()

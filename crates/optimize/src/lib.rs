@@ -176,8 +176,12 @@ pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
     Ok(run_file_with_study(path, opts)?.1)
 }
 
-/// Loads a study file, runs it, and returns the study beside the outcome.
-pub fn run_file_with_study(path: &Path, opts: RunOptions) -> anyhow::Result<(Study, Outcome)> {
+/// Loads a study file, runs it, and returns the study beside the outcome,
+/// with the study's `"plots"` directory if it names one.
+pub fn run_file_with_study(
+    path: &Path,
+    opts: RunOptions,
+) -> anyhow::Result<(Study, Outcome, Option<std::path::PathBuf>)> {
     let text = std::fs::read_to_string(path).map_err(|source| error::StudyError::Read {
         path: path.to_path_buf(),
         source,
@@ -190,5 +194,5 @@ pub fn run_file_with_study(path: &Path, opts: RunOptions) -> anyhow::Result<(Stu
         s.csv |= opts.csv;
     }
     let outcome = run(&study, &text, path, opts)?;
-    Ok((study, outcome))
+    Ok((study, outcome, study::plots_key(&text)))
 }

@@ -57,7 +57,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .build_global()
             .context("setting up the worker threads")?;
     }
-    let (study, outcome) = optimize::run_file_with_study(
+    let (study, outcome, plots_key) = optimize::run_file_with_study(
         study_path,
         optimize::RunOptions {
             quiet: args.quiet,
@@ -83,7 +83,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
     if let Some(csv) = &outcome.csv {
         write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
     }
-    if let Some(dir) = &args.plots {
+    if let Some(dir) = args.plots.as_ref().or(plots_key.as_ref()) {
         let files = optimize::plot::write_plots(&study, &outcome, dir)?;
         if !args.quiet {
             println!("wrote {} figures to {}", files.len(), dir.display());

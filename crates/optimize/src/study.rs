@@ -202,6 +202,9 @@ struct ReproduceFile {
     #[allow(dead_code)]
     kind: String,
     description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    #[allow(dead_code)]
+    plots: Option<String>,
 }
 
 #[derive(schemars::JsonSchema, Deserialize)]
@@ -210,6 +213,9 @@ struct EvaluateFile {
     #[allow(dead_code)]
     kind: String,
     description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    #[allow(dead_code)]
+    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -225,6 +231,9 @@ struct SimulateFile {
     #[allow(dead_code)]
     kind: String,
     description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    #[allow(dead_code)]
+    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -377,6 +386,9 @@ struct SearchFile {
     #[allow(dead_code)]
     kind: String,
     description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    #[allow(dead_code)]
+    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -1455,4 +1467,11 @@ pub fn schema() -> serde_json::Value {
         "oneOf": one_of,
         "$defs": defs,
     })
+}
+
+/// The study's `"plots"` directory, if it names one (the parser has checked
+/// that it is a string).
+pub fn plots_key(text: &str) -> Option<PathBuf> {
+    let v: serde_json::Value = serde_json::from_str(text).ok()?;
+    v.get("plots")?.as_str().map(PathBuf::from)
 }

@@ -164,6 +164,46 @@ fn bad_studies_fail_cleanly() {
             "model.grid.f_max_hz: must be finite and above f_min_hz",
         ),
         (
+            "misspelt metric",
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_totl", "accel_rms"]}"#.into(),
+            "objectives[0]: unknown metric",
+        ),
+        (
+            "duplicate objectives",
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": ["accel_rms", "accel_rms"]}"#.into(),
+            "objectives[1]: duplicate objective",
+        ),
+        (
+            "zero objectives",
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": []}"#.into(),
+            "objectives: needs two or three objectives",
+        ),
+        (
+            "misspelt constraint metric",
+            r#"{"kind": "optimise", "variables": {"xi": [0.1, 0.6]}, "objectives": ["accel_rms"], "constraints": [{"metric": "dyn_lod_rms", "max": 1}]}"#.into(),
+            "constraints[0].metric: unknown metric",
+        ),
+        (
+            "inverted bounds",
+            r#"{"kind": "optimise", "variables": {"xi": [0.6, 0.1]}, "objectives": ["accel_rms"]}"#.into(),
+            "variables.xi[1]: upper bound must be finite and above the lower bound",
+        ),
+        (
+            "bound outside the physical range",
+            r#"{"kind": "optimise", "variables": {"varsigma": [0, 0.05]}, "objectives": ["accel_rms"]}"#.into(),
+            "variables.varsigma[0]: lower bound must be finite and positive",
+        ),
+        (
+            "zero budget",
+            r#"{"kind": "optimise", "variables": {"xi": [0.1, 0.6]}, "objectives": ["accel_rms"], "exploration": {"samples": 0}}"#.into(),
+            "exploration.samples: must be at least 1",
+        ),
+        (
+            "plots not a string",
+            r#"{"kind": "reproduce", "plots": 3}"#.into(),
+            "plots: invalid type",
+        ),
+        (
             "unknown blend",
             format!("{{\"kind\": \"evaluate\", \"model\": {{\"blend\": \"probability\"}}, \"designs\": [{design}]}}"),
             "model.blend: unknown variant `probability`",

@@ -118,3 +118,22 @@ fn pareto_front_figure() {
         );
     }
 }
+
+#[test]
+fn the_plots_study_key_works_like_the_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/evaluate.json")).unwrap(),
+    )
+    .unwrap();
+    v["plots"] = serde_json::json!("figures");
+    std::fs::write(dir.path().join("s.json"), v.to_string()).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_optimize"))
+        .args(["s.json", "--quiet"])
+        .current_dir(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (lines, _, _) = inspect(&dir.path().join("figures/response_accel.svg"));
+    assert!(lines >= 3);
+}

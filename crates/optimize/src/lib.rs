@@ -138,7 +138,7 @@ fn run_kind(
                     "evaluations": 2 * s.designs.len(),
                     "provenance": report::provenance_json("simulate", &hash),
                 }),
-                summary: simulate::summary(s, &runs),
+                summary: simulate::summary(&runs),
                 markdown: None,
                 csv: None,
             })

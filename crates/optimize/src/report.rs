@@ -1,7 +1,7 @@
 //! JSON shapes of results: metrics by name, designs, conventions, provenance.
 
 use serde_json::{Map, Value, json};
-use suspension::{Blend, Design, FrequencyModel, Metric, Metrics};
+use suspension::{Design, FrequencyModel, Metric, Metrics};
 
 /// Every metric by its name, in [`Metric::ALL`] order.
 pub fn metrics_json(m: &Metrics) -> Value {
@@ -61,11 +61,6 @@ pub fn content_hash(text: &str) -> String {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     format!("{h:016x}")
-}
-
-/// The blend as a name, for summaries.
-pub fn blend_name(b: Blend) -> &'static str {
-    b.name()
 }
 
 /// The conventions of a simulate study.

@@ -43,7 +43,7 @@ fn constraints_json(s: &SearchStudy, p: &Point) -> Value {
     )
 }
 
-fn csv_of(s: &SearchStudy, points: &[Point]) -> String {
+fn csv_of(points: &[Point]) -> String {
     let mut out = String::from("delta,chi,varsigma,u_h,xi,feasible");
     for m in Metric::ALL {
         out.push(',');
@@ -76,7 +76,6 @@ fn csv_of(s: &SearchStudy, points: &[Point]) -> String {
         }
         out.push('\n');
     }
-    let _ = s;
     out
 }
 
@@ -217,7 +216,7 @@ fn pareto(s: &SearchStudy, bar: &ProgressBar) -> SearchOutcome {
             "complete": true,
         }),
         summary,
-        csv: s.csv.then(|| csv_of(s, &result)),
+        csv: s.csv.then(|| csv_of(&result)),
     }
 }
 
@@ -369,6 +368,6 @@ fn sweep(s: &SearchStudy, bar: &ProgressBar) -> SearchOutcome {
             "{} designs evaluated, {feasible} feasible, {failed} failed\n",
             points.len()
         ),
-        csv: Some(csv_of(s, &points)),
+        csv: Some(csv_of(&points)),
     }
 }

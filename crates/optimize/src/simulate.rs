@@ -188,7 +188,7 @@ pub fn results_json(study: &SimulateStudy, runs: &[DesignRun]) -> Vec<Value> {
 }
 
 /// A few lines for the terminal.
-pub fn summary(study: &SimulateStudy, runs: &[DesignRun]) -> String {
+pub fn summary(runs: &[DesignRun]) -> String {
     let mut out = format!(
         "{:>4} | {:>9} {:>9} | {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9}\n",
         "#",
@@ -218,6 +218,5 @@ pub fn summary(study: &SimulateStudy, runs: &[DesignRun]) -> String {
             Err(e) => out.push_str(&format!("{i:>4} | infeasible: {e}\n")),
         }
     }
-    let _ = study;
     out
 }

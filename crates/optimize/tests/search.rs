@@ -1,7 +1,7 @@
 //! The optimiser against hand-known answers and independent evidence.
 
 use optimize::search::front::{dominates, hypervolume};
-use optimize::study::{Study, parse};
+use optimize::study::parse;
 use optimize::{RunOptions, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -176,5 +176,4 @@ fn paper_point_is_infeasible_and_the_optimum_is_not() {
             .unwrap()
             .is_empty()
     );
-    let _ = Study::kind;
 }

@@ -6,7 +6,7 @@
 //! `cargo bench -p suspension --bench time_domain` (or `just bench`).
 
 use divan::{Bencher, black_box};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DVector;
 use suspension::time::{
     GasSpring, HvrsElement, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
 };
@@ -96,5 +96,4 @@ fn baseline_nalgebra_gas_spring(b: Bencher) {
         }
         black_box(power / steps as f64)
     });
-    let _ = DMatrix::<f64>::zeros(1, 1);
 }

@@ -36,6 +36,8 @@ pub struct Chart {
     pub y_log: bool,
     /// The series.
     pub series: Vec<Series>,
+    /// Put the legend in the upper left corner (for rising curves).
+    pub legend_left: bool,
 }
 
 const COLOURS: [RGBColor; 6] = [
@@ -100,7 +102,11 @@ macro_rules! draw {
         ctx.configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(if c.legend_left {
+                SeriesLabelPosition::UpperLeft
+            } else {
+                SeriesLabelPosition::UpperRight
+            })
             .draw()
             .map_err(|e| anyhow::anyhow!("{e:?}"))?;
     }};
@@ -184,6 +190,7 @@ pub fn design_charts(
         charts.push((
             file,
             Chart {
+                legend_left: false,
                 title: title.into(),
                 x_label: "frequency (Hz)".into(),
                 y_label: unit.into(),
@@ -200,6 +207,7 @@ pub fn design_charts(
     charts.push((
         "response_velocities.svg",
         Chart {
+            legend_left: false,
             title: "Damper velocities per unit road velocity".into(),
             x_label: "frequency (Hz)".into(),
             y_label: "|v/zr'| (–)".into(),
@@ -240,6 +248,7 @@ pub fn design_charts(
     charts.push((
         "power_vs_speed.svg",
         Chart {
+            legend_left: true,
             title: format!(
                 "Mean power per damper, class {} road",
                 model.road().class().letter()
@@ -322,6 +331,7 @@ pub fn write_plots(study: &Study, outcome: &Outcome, dir: &Path) -> anyhow::Resu
                 charts.push((
                     format!("psd_{key}.svg"),
                     Chart {
+                        legend_left: false,
                         title: title.into(),
                         x_label: "frequency (Hz)".into(),
                         y_label: unit.into(),
@@ -375,6 +385,7 @@ pub fn write_plots(study: &Study, outcome: &Outcome, dir: &Path) -> anyhow::Resu
                 charts.push((
                     "front.svg".into(),
                     Chart {
+                        legend_left: false,
                         title: "Pareto front".into(),
                         x_label: unit(&s.problem.objectives[0]),
                         y_label: unit(&s.problem.objectives[1]),

@@ -13,17 +13,9 @@ pub fn repo_path(rel: &str) -> PathBuf {
     repo_root().join(rel)
 }
 
-/// Checks that `ours`, rounded to the number of decimals of `printed`, equals
-/// `printed` (e.g. `"2.0204"` holds 4 decimals): agreement "to the printed
-/// digits", no looser.
-pub fn matches_printed(ours: f64, printed: &str) -> bool {
-    let decimals = printed.split_once('.').map_or(0, |(_, d)| d.len());
-    let value: f64 = printed.parse().expect("printed value parses");
-    let unit = 10f64.powi(-(decimals as i32));
-    // Half a unit of the last printed digit, with a hair of float slack for the
-    // decimal representation itself.
-    (ours - value).abs() <= 0.5 * unit * (1.0 + 1e-9)
-}
+/// Agreement "to the printed digits": the reproduction table's own rule
+/// (ours rounded to the printed decimals equals the printed value).
+pub use optimize::reproduce::matches_printed;
 
 /// Panics with a readable message unless [`matches_printed`] holds.
 #[track_caller]

@@ -30,16 +30,11 @@ impl WhiteNoiseResponse {
         let n = network.dof();
         let m_inv = DVector::from_iterator(n, (0..n).map(|i| 1.0 / mats.m[(i, i)]));
         let dim = 2 * n;
-        let mut a = DMatrix::zeros(dim, dim);
+        let a = mats.state_matrix();
         let mut b = DVector::zeros(dim);
         for i in 0..n {
-            a[(i, n + i)] = 1.0;
             b[i] = -1.0;
             b[n + i] = m_inv[i] * mats.cr[i];
-            for j in 0..n {
-                a[(n + i, j)] = -m_inv[i] * mats.k[(i, j)];
-                a[(n + i, n + j)] = -m_inv[i] * mats.c[(i, j)];
-            }
         }
         let q = (&b * b.transpose()) * (gv / 2.0);
         let x = solve_symmetric_lyapunov(&a, &q)?;

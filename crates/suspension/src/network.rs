@@ -76,6 +76,22 @@ pub struct Matrices {
     pub cr: DVector<f64>,
 }
 
+impl Matrices {
+    /// The state matrix A = [[0, I], [−M⁻¹K, −M⁻¹C]] of x = [q; q'] (M diagonal).
+    pub fn state_matrix(&self) -> DMatrix<f64> {
+        let n = self.m.nrows();
+        let mut a = DMatrix::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+            for j in 0..n {
+                a[(n + i, j)] = -self.k[(i, j)] / self.m[(i, i)];
+                a[(n + i, n + j)] = -self.c[(i, j)] / self.m[(i, i)];
+            }
+        }
+        a
+    }
+}
+
 /// A linear output Σᵢ Pᵢ(s)·Zᵢ + P_r(s)·Z_r of the node displacements Zᵢ
 /// and the road displacement Z_r (Laplace domain).
 #[derive(Debug, Clone, PartialEq)]

@@ -184,18 +184,12 @@ impl Problem {
                 })
             }
             Evaluator::Exact { vehicle, road } => {
-                let (t, h) = FrequencyModel::new(
-                    *vehicle,
-                    *road,
-                    suspension::FrequencyGrid::paper(),
-                    suspension::Blend::None,
-                )
-                .and_then(|m| m.networks(d))
-                .map_err(|e| e.to_string())?;
+                let e = d.physical(vehicle);
                 let net = match self.configuration {
-                    Configuration::Hvrs => h,
-                    Configuration::Traditional => t,
-                };
+                    Configuration::Hvrs => Network::hvrs(vehicle, &e),
+                    Configuration::Traditional => Network::traditional(vehicle, e.cs),
+                }
+                .map_err(|e| e.to_string())?;
                 exact_metrics(&net, road.velocity_psd())
                     .map(|m| (m, None))
                     .map_err(|e| e.to_string())

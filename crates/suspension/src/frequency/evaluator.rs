@@ -4,7 +4,7 @@
 use super::blend::{Blend, Peak, blend_magnitudes, reference_peak};
 use super::fast::{BandSums, pair_sums};
 use super::grid::FrequencyGrid;
-use super::spectral::{DamperCoefficients, Magnitudes, metrics};
+use super::spectral::{DamperCoefficients, Magnitudes, assemble, metrics};
 use super::transfer::TransferSet;
 use crate::design::Design;
 use crate::error::{ModelError, Result};
@@ -150,23 +150,9 @@ impl FrequencyModel {
 }
 
 fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
-    let sq = |k: OutputKind| gv * s.squares[k as usize];
-    let power_damper = c.cs * sq(OutputKind::ShockAbsorberVelocity);
-    let power_tyre = c.cu * sq(OutputKind::WheelDeformationVelocity);
-    let power_hvrs = c.ch * sq(OutputKind::HvrsVelocity);
-    Metrics {
-        power_total: power_damper + power_tyre + power_hvrs,
-        power_damper,
-        power_tyre,
-        power_hvrs,
-        accel_rms: sq(OutputKind::SprungAcceleration).sqrt(),
-        dyn_load_rms: sq(OutputKind::RelativeDynamicLoad).sqrt(),
-        deflection_rms: sq(OutputKind::Deflection).sqrt(),
-        accel_avg: s.means[OutputKind::SprungAcceleration as usize],
-        dyn_load_avg: s.means[OutputKind::RelativeDynamicLoad as usize],
-        deflection_avg: s.means[OutputKind::Deflection as usize],
-        hvrs_stroke_rms: sq(OutputKind::HvrsDeformation).sqrt(),
-    }
+    // Averages exist for the first outputs only (acceleration, load, deflection).
+    let mean = |k: OutputKind| s.means.get(k as usize).copied().unwrap_or(0.0);
+    assemble(|k| gv * s.squares[k as usize], mean, c)
 }
 
 fn finite(p: PairMetrics) -> Result<PairMetrics> {

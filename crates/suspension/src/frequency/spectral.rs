@@ -94,6 +94,16 @@ pub fn metrics(m: &Magnitudes, c: DamperCoefficients, grid: &FrequencyGrid, gv: 
         m.get(k)
             .map_or(0.0, |v| v.iter().sum::<f64>() / v.len() as f64)
     };
+    assemble(integral, mean, c)
+}
+
+/// Metrics from per-output band integrals Gv ∫|H|² df (`integral`) and
+/// average amplitudes (`mean`): the one mapping both frequency paths use.
+pub(crate) fn assemble(
+    integral: impl Fn(OutputKind) -> f64,
+    mean: impl Fn(OutputKind) -> f64,
+    c: DamperCoefficients,
+) -> Metrics {
     let power_damper = c.cs * integral(OutputKind::ShockAbsorberVelocity);
     let power_tyre = c.cu * integral(OutputKind::WheelDeformationVelocity);
     let power_hvrs = c.ch * integral(OutputKind::HvrsVelocity);

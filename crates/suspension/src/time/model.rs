@@ -73,31 +73,22 @@ impl TimeModel {
     /// Eigenvalue magnitudes of the model linearised at rest (gas spring at
     /// its stiffness at rest, valve open), 1/s: the integrators' step limits.
     pub fn fastest_mode(&self) -> f64 {
-        let m = self.network.matrices();
-        let n = self.network.dof();
-        let (mut k, mut c) = (m.k.clone(), m.c.clone());
+        let mut m = self.network.matrices();
         if let Some((h, w, e)) = &self.element {
             let kh = match e.spring {
                 super::element::SpringLaw::Linear(k) => k,
                 super::element::SpringLaw::Gas(g) => g.stiffness_at_rest(),
             };
             let kstop = e.endstop.map_or(0.0, |s| s.stiffness);
-            for (mat, v) in [(&mut k, kh + kstop), (&mut c, e.damping)] {
+            for (mat, v) in [(&mut m.k, kh + kstop), (&mut m.c, e.damping)] {
                 mat[(*h, *h)] += v;
                 mat[(*w, *w)] += v;
                 mat[(*h, *w)] -= v;
                 mat[(*w, *h)] -= v;
             }
         }
-        let mut a = nalgebra::DMatrix::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -k[(i, j)] / m.m[(i, i)];
-                a[(n + i, n + j)] = -c[(i, j)] / m.m[(i, i)];
-            }
-        }
-        a.complex_eigenvalues()
+        m.state_matrix()
+            .complex_eigenvalues()
             .iter()
             .map(|z| z.norm())
             .fold(0.0, f64::max)

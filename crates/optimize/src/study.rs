@@ -781,6 +781,19 @@ struct Ctx<'a> {
 }
 
 impl Ctx<'_> {
+    /// Checks that `value` at `field` is finite and positive.
+    fn positive(&self, field: &str, value: f64) -> Result<f64, StudyError> {
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.value(
+                field,
+                "must be finite and positive",
+                &serde_json::json!(value),
+            ))
+        }
+    }
+
     fn file(&self) -> PathBuf {
         self.path.to_path_buf()
     }
@@ -880,13 +893,7 @@ fn frequency_model(
             ClassValueFile::UpperLimit => ClassValue::UpperLimit,
         });
     let g = &m.grid;
-    if !(g.f_min_hz.is_finite() && g.f_min_hz > 0.0) {
-        return Err(ctx.value(
-            "model.grid.f_min_hz",
-            "must be finite and positive",
-            &serde_json::json!(g.f_min_hz),
-        ));
-    }
+    ctx.positive("model.grid.f_min_hz", g.f_min_hz)?;
     if !(g.f_max_hz.is_finite() && g.f_max_hz > g.f_min_hz) {
         return Err(ctx.value(
             "model.grid.f_max_hz",
@@ -939,9 +946,7 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
     let model = frequency_model(&f.vehicle, &road_file, &ModelFile::default(), ctx)?;
     let num = |field: &str, v: f64, msg: &str| ctx.value(field, msg, &serde_json::json!(v));
     let [lo, hi] = r.band_hz;
-    if !(lo.is_finite() && lo > 0.0) {
-        return Err(num("road.band_hz[0]", lo, "must be finite and positive"));
-    }
+    ctx.positive("road.band_hz[0]", lo)?;
     if !(hi.is_finite() && hi > lo) {
         return Err(num(
             "road.band_hz[1]",
@@ -949,13 +954,7 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
             &format!("must be finite and above band_hz[0] = {lo}"),
         ));
     }
-    if !(r.duration_s.is_finite() && r.duration_s > 0.0) {
-        return Err(num(
-            "road.duration_s",
-            r.duration_s,
-            "must be finite and positive",
-        ));
-    }
+    ctx.positive("road.duration_s", r.duration_s)?;
     if !(r.warmup_s.is_finite() && r.warmup_s >= 0.0) {
         return Err(num(
             "road.warmup_s",
@@ -1010,10 +1009,8 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
                 ("endstop.suspension_stroke_m", e.suspension_stroke_m),
                 ("endstop.stiffness_n_m", e.stiffness_n_m),
             ] {
-                if let Some(v) = v
-                    && !(v.is_finite() && v > 0.0)
-                {
-                    return Err(num(field, v, "must be finite and positive"));
+                if let Some(v) = v {
+                    ctx.positive(field, v)?;
                 }
             }
             Some(EndstopChoice {
@@ -1024,9 +1021,7 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
     };
     let integrator = match f.integrator {
         IntegratorFile::Rk4 { dt_s } => {
-            if !(dt_s.is_finite() && dt_s > 0.0) {
-                return Err(num("integrator.dt_s", dt_s, "must be finite and positive"));
-            }
+            ctx.positive("integrator.dt_s", dt_s)?;
             if 0.5 / hi <= dt_s / 2.0 {
                 return Err(num(
                     "integrator.dt_s",
@@ -1057,9 +1052,7 @@ fn simulate_study(f: SimulateFile, ctx: &Ctx) -> Result<SimulateStudy, StudyErro
                 ("integrator.atol", atol),
                 ("integrator.dt_max_s", dt_max_s),
             ] {
-                if !(v.is_finite() && v > 0.0) {
-                    return Err(num(field, v, "must be finite and positive"));
-                }
+                ctx.positive(field, v)?;
             }
             Integrator::Adaptive {
                 rtol,
@@ -1188,13 +1181,7 @@ fn search_study(kind: SearchKind, f: SearchFile, ctx: &Ctx) -> Result<SearchStud
         let field = format!("variables.{name}");
         variables[i] = match v {
             VariableFile::Fixed(x) => {
-                if !(x.is_finite() && x > 0.0) {
-                    return Err(ctx.value(
-                        &field,
-                        "must be finite and positive",
-                        &serde_json::json!(x),
-                    ));
-                }
+                ctx.positive(&field, x)?;
                 Variable::Fixed(x)
             }
             VariableFile::Range([lo, hi]) => {
@@ -1290,13 +1277,7 @@ fn search_study(kind: SearchKind, f: SearchFile, ctx: &Ctx) -> Result<SearchStud
     let mut constraint_specs = Vec::new();
     for (i, c) in f.constraints.iter().enumerate() {
         let m = metric(&c.metric, &format!("constraints[{i}].metric"))?;
-        if !(c.max.is_finite() && c.max > 0.0) {
-            return Err(ctx.value(
-                &format!("constraints[{i}].max"),
-                "must be finite and positive",
-                &serde_json::json!(c.max),
-            ));
-        }
+        ctx.positive(&format!("constraints[{i}].max"), c.max)?;
         let relative = c.relative_to.is_some();
         let max = if relative {
             c.max * m.get(&reference)

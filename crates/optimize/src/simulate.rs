@@ -56,10 +56,7 @@ pub fn time_models(
                 Some(s) => s,
                 None => reference_stroke(model)?,
             };
-            let k_rest = match base.spring {
-                suspension::time::SpringLaw::Linear(k) => k,
-                suspension::time::SpringLaw::Gas(g) => g.stiffness_at_rest(),
-            };
+            let k_rest = base.linearised().stiffness;
             let stiffness = stop.stiffness_n_m.unwrap_or(10.0 * k_rest);
             TimeModel::with_element(
                 &hvrs,

@@ -60,8 +60,8 @@ fn hvrs_gas_spring(b: Bencher) {
 #[divan::bench(sample_count = 5)]
 fn baseline_nalgebra_gas_spring(b: Bencher) {
     let (_, h, road, gas) = setup();
-    let lin = TimeModel::with_element(&h, gas).unwrap();
-    let m = lin.network().matrices();
+    let lin = TimeModel::with_element(&h, gas.clone()).unwrap();
+    let m = lin.linear_matrices();
     let minv = DVector::from_iterator(3, (0..3).map(|i| 1.0 / m.m[(i, i)]));
     let (k, c, kr, cr) = (m.k.clone(), m.c.clone(), m.kr.clone(), m.cr.clone());
     let cs = h.dampers()[0].value;

@@ -1,15 +1,28 @@
-//! Time domain: random ISO 8608 road profiles, the traditional and HVRS
-//! quarter cars with a pluggable HVRS element (linear, the paper's gas spring
-//! with a one-way valve, an end-stop), fixed-step RK4 and adaptive
-//! Dormand–Prince integrators, metrics with an energy balance, Welch PSDs.
+//! Time domain: random ISO 8608 road profiles, the quarter car as masses and
+//! force elements (linear links, the paper's gas spring, a one-way valve, an
+//! end-stop, or any [`ForceElement`]), fixed-step RK4 and adaptive
+//! Dormand–Prince steppers, one measuring loop with an energy balance, Welch
+//! PSDs.
+//!
+//! - [`element`]: force laws with their stored energy and linearisation;
+//! - [`model`]: the model (masses and connections) and its assembled system;
+//! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
+//! - [`measure`]: warm-up, the measured period, observers, energy;
+//! - [`simulate`](mod@simulate): configuration, entry point, results;
+//! - [`road`], [`welch`]: road profiles and spectra.
 
 pub mod element;
+pub mod measure;
 pub mod model;
 pub mod road;
 pub mod simulate;
+mod stepper;
 pub mod welch;
 
-pub use element::{EndStop, GasSpring, HvrsElement, SpringLaw};
-pub use model::TimeModel;
+pub use element::{
+    ElementState, EndStop, ForceElement, GasSpring, HvrsElement, LinearDamper, LinearSpring,
+    Linearised, OneWayDamper,
+};
+pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};
 pub use simulate::{Integrator, Series, Simulation, SimulationConfig, Spectra, simulate};

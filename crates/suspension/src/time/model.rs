@@ -1,28 +1,80 @@
-//! The time-domain model: a network's linear links plus an optional nonlinear
-//! HVRS element, as a fixed-size ODE system.
+//! The time-domain model: masses and force elements between nodes, and the
+//! fixed-size ODE system assembled from them.
 
 // Index loops over the masses of fixed-size state arrays read as the
 // equations they implement (f[i] = Σⱼ …); iterator chains would hide that.
 #![allow(clippy::needless_range_loop)]
 
-use super::element::{ElementState, HvrsElement};
+use super::element::{
+    ElementState, ForceElement, HvrsElement, LinearDamper, LinearSpring, Linearised, combine,
+};
 use crate::error::{ModelError, Result};
-use crate::network::{MassRole, Network, Node, Role};
+use crate::network::{Mass, MassRole, Network, Node, Role};
+use nalgebra::DMatrix;
+use std::sync::Arc;
 
-/// A network ready to simulate: its linear links, and optionally an HVRS
-/// element that replaces the network's HVRS spring and damper.
-#[derive(Debug, Clone, PartialEq)]
+/// A force element between mass `a` and node `b` (another mass, or the road
+/// when `b` is `None`), acting on the stroke s = z_b − z_a.
+#[derive(Debug, Clone)]
+pub struct Connection {
+    /// Mass index of the first end (pushed by +F).
+    pub a: usize,
+    /// Mass index of the second end (pushed by −F), `None` for the road.
+    pub b: Option<usize>,
+    /// What the element is in the quarter car; dissipation is grouped by it.
+    pub role: Role,
+    /// The force law.
+    pub element: Arc<dyn ForceElement>,
+}
+
+/// A quarter car ready to simulate: masses and the force elements between
+/// them. Exactly linear elements are stamped into constant matrices; the
+/// others are evaluated at every stage.
+#[derive(Debug, Clone)]
 pub struct TimeModel {
-    network: Network,
-    element: Option<(usize, usize, HvrsElement)>,
+    masses: Vec<Mass>,
+    connections: Vec<Connection>,
+    weight: f64,
+}
+
+fn ends(a: Node, b: Node) -> Option<(usize, Option<usize>)> {
+    match (a, b) {
+        (Node::Mass(i), Node::Mass(j)) => Some((i, Some(j))),
+        (Node::Mass(i), Node::Road) | (Node::Road, Node::Mass(i)) => Some((i, None)),
+        (Node::Road, Node::Road) => None,
+    }
 }
 
 impl TimeModel {
-    /// Simulates the network as it is (every link linear).
+    /// The network as it is: every spring and damper a linear element.
     pub fn linear(network: &Network) -> Self {
+        Self::from_links(network, |_| true)
+    }
+
+    fn from_links(network: &Network, keep: impl Fn(Role) -> bool) -> Self {
+        let mut connections = Vec::new();
+        for (links, spring) in [(network.springs(), true), (network.dampers(), false)] {
+            for l in links.iter().filter(|l| keep(l.role)) {
+                let Some((a, b)) = ends(l.a, l.b) else {
+                    continue;
+                };
+                let element: Arc<dyn ForceElement> = if spring {
+                    Arc::new(LinearSpring { stiffness: l.value })
+                } else {
+                    Arc::new(LinearDamper { damping: l.value })
+                };
+                connections.push(Connection {
+                    a,
+                    b,
+                    role: l.role,
+                    element,
+                });
+            }
+        }
         Self {
-            network: network.clone(),
-            element: None,
+            masses: network.masses().to_vec(),
+            connections,
+            weight: network.weight(),
         }
     }
 
@@ -41,58 +93,114 @@ impl TimeModel {
         let (Node::Mass(a), Node::Mass(b)) = (link.a, link.b) else {
             return Err(missing);
         };
-        // s = zu − zh: orient so that `hvrs` is the HVRS mass.
+        // s = zu − zh: the HVRS mass is the first end.
         let (hvrs, wheel) = if network.masses()[a].role == MassRole::Hvrs {
             (a, b)
         } else {
             (b, a)
         };
-        let keep = |l: &&crate::network::Link| l.role != Role::Hvrs;
-        let linear = Network::new(
-            network.masses().to_vec(),
-            network.springs().iter().filter(keep).copied().collect(),
-            network.dampers().iter().filter(keep).copied().collect(),
-            network.weight(),
-        )?;
-        Ok(Self {
-            network: linear,
-            element: Some((hvrs, wheel, element)),
-        })
+        let mut model = Self::from_links(network, |r| r != Role::Hvrs);
+        model
+            .connections
+            .extend(element.elements().iter().map(|e| Connection {
+                a: hvrs,
+                b: Some(wheel),
+                role: Role::Hvrs,
+                element: Arc::clone(e),
+            }));
+        Ok(model)
     }
 
-    /// The linear part.
-    pub fn network(&self) -> &Network {
-        &self.network
+    /// The masses.
+    pub fn masses(&self) -> &[Mass] {
+        &self.masses
     }
 
-    /// The HVRS element, if any: (HVRS mass, wheel, element).
-    pub fn element(&self) -> Option<&(usize, usize, HvrsElement)> {
-        self.element.as_ref()
+    /// The force elements between nodes.
+    pub fn connections(&self) -> &[Connection] {
+        &self.connections
     }
 
-    /// Eigenvalue magnitudes of the model linearised at rest (gas spring at
-    /// its stiffness at rest, valve open), 1/s: the integrators' step limits.
-    pub fn fastest_mode(&self) -> f64 {
-        let mut m = self.network.matrices();
-        if let Some((h, w, e)) = &self.element {
-            let kh = match e.spring {
-                super::element::SpringLaw::Linear(k) => k,
-                super::element::SpringLaw::Gas(g) => g.stiffness_at_rest(),
-            };
-            let kstop = e.endstop.map_or(0.0, |s| s.stiffness);
-            for (mat, v) in [(&mut m.k, kh + kstop), (&mut m.c, e.damping)] {
-                mat[(*h, *h)] += v;
-                mat[(*w, *w)] += v;
-                mat[(*h, *w)] -= v;
-                mat[(*w, *h)] -= v;
+    /// Static weight G, N (the reference of the relative dynamic load).
+    pub fn weight(&self) -> f64 {
+        self.weight
+    }
+
+    /// Number of masses.
+    pub fn dof(&self) -> usize {
+        self.masses.len()
+    }
+
+    /// Stiffness and damping matrices of the exactly linear elements, and the
+    /// road input vectors kr, cr (springs and dampers to the road).
+    pub fn linear_matrices(&self) -> crate::network::Matrices {
+        self.stamped(|c| c.element.as_linear())
+    }
+
+    fn stamped(
+        &self,
+        part: impl Fn(&Connection) -> Option<Linearised>,
+    ) -> crate::network::Matrices {
+        let n = self.dof();
+        let mut m = crate::network::Matrices {
+            m: DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
+                n,
+                self.masses.iter().map(|m| m.value),
+            )),
+            c: DMatrix::zeros(n, n),
+            k: DMatrix::zeros(n, n),
+            kr: nalgebra::DVector::zeros(n),
+            cr: nalgebra::DVector::zeros(n),
+        };
+        // Springs first, then dampers, each in connection order (the order
+        // the network's own assembly sums them in).
+        for stiffness in [true, false] {
+            for c in &self.connections {
+                let Some(l) = part(c) else { continue };
+                let v = if stiffness { l.stiffness } else { l.damping };
+                if v == 0.0 {
+                    continue;
+                }
+                let (mat, road) = if stiffness {
+                    (&mut m.k, &mut m.kr)
+                } else {
+                    (&mut m.c, &mut m.cr)
+                };
+                let i = c.a;
+                mat[(i, i)] += v;
+                match c.b {
+                    Some(j) => {
+                        mat[(j, j)] += v;
+                        mat[(i, j)] -= v;
+                        mat[(j, i)] -= v;
+                    }
+                    None => road[i] += v,
+                }
             }
         }
-        m.state_matrix()
+        m
+    }
+
+    /// Eigenvalue magnitudes of the model linearised at rest (every element
+    /// at its [`ForceElement::linearised`] stiffness and damping), 1/s: the
+    /// integrators' step limits.
+    pub fn fastest_mode(&self) -> f64 {
+        self.stamped(|c| Some(c.element.linearised()))
+            .state_matrix()
             .complex_eigenvalues()
             .iter()
             .map(|z| z.norm())
             .fold(0.0, f64::max)
     }
+}
+
+/// Nonlinear elements between one pair of nodes, summed before they act.
+#[derive(Debug, Clone)]
+struct Group {
+    a: usize,
+    b: Option<usize>,
+    role: Role,
+    elements: Vec<Arc<dyn ForceElement>>,
 }
 
 /// The ODE of a model with N masses, in fixed-size arrays.
@@ -104,38 +212,58 @@ pub(crate) struct System<const N: usize> {
     c: [[f64; N]; N],
     kr: [f64; N],
     cr: [f64; N],
-    pub(crate) element: Option<(usize, usize, HvrsElement)>,
-    /// Linear springs as (a, b, k) with b = None for the road.
+    /// Nonlinear elements, grouped by their pair of nodes.
+    groups: Vec<Group>,
+    /// Linear springs (a, b or road, k), for the stored energy.
     springs: Vec<(usize, Option<usize>, f64)>,
+    /// Linear dampers between masses (a, b, c, role), for the powers.
+    dampers: Vec<(usize, usize, f64, Role)>,
+    /// Linear tyre links to the road: (mass, k, c), for the load and tyre power.
+    pub(crate) tyre: Vec<(usize, f64, f64)>,
     pub(crate) sprung: usize,
     pub(crate) wheel: usize,
-    /// Shock absorber (a, b, c).
-    pub(crate) shock: Option<(usize, usize, f64)>,
-    /// Linear HVRS damper (a, b, c), when no element replaces it.
-    pub(crate) hvrs_damper: Option<(usize, usize, f64)>,
-    /// HVRS stroke ends (hvrs mass, wheel).
+    /// HVRS stroke ends (HVRS mass, wheel): stroke = z_h − z_u.
     pub(crate) stroke: Option<(usize, usize)>,
-    /// Tyre springs and dampers to the road: (mass, k, c).
-    pub(crate) tyre: Vec<(usize, f64, f64)>,
     pub(crate) weight: f64,
 }
 
-/// The accelerations and the element's state at one instant.
+/// What the nonlinear elements did at one instant, summed by role.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct NonlinearState {
+    /// Dissipation of nonlinear shock-absorber, HVRS and tyre elements, W.
+    pub(crate) power: [f64; 3],
+    /// Energy they store, J.
+    pub(crate) energy: f64,
+    /// Force of nonlinear tyre elements on the wheel, N.
+    pub(crate) tyre_force: f64,
+    /// Some element (an end-stop) is engaged.
+    pub(crate) engaged: bool,
+}
+
+/// Index of a role in [`NonlinearState::power`].
+pub(crate) fn role_index(role: Role) -> usize {
+    match role {
+        Role::Suspension => 0,
+        Role::Hvrs => 1,
+        Role::Tyre => 2,
+    }
+}
+
+/// The accelerations and the nonlinear elements' state at one instant.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Rates<const N: usize> {
     pub(crate) a: [f64; N],
-    pub(crate) element: Option<ElementState>,
+    pub(crate) nonlinear: NonlinearState,
 }
 
 impl<const N: usize> System<N> {
     pub(crate) fn new(model: &TimeModel) -> Result<Self> {
-        let net = &model.network;
-        if net.dof() != N {
+        if model.dof() != N {
             return Err(ModelError::InvalidNetwork {
-                reason: format!("expected {N} masses, got {}", net.dof()),
+                reason: format!("expected {N} masses, got {}", model.dof()),
             });
         }
-        let m = net.matrices();
+        let m = model.linear_matrices();
         let mut s = Self {
             minv: [0.0; N],
             mass: [0.0; N],
@@ -143,15 +271,14 @@ impl<const N: usize> System<N> {
             c: [[0.0; N]; N],
             kr: [0.0; N],
             cr: [0.0; N],
-            element: model.element,
+            groups: Vec::new(),
             springs: Vec::new(),
+            dampers: Vec::new(),
+            tyre: Vec::new(),
             sprung: 0,
             wheel: 0,
-            shock: None,
-            hvrs_damper: None,
             stroke: None,
-            tyre: Vec::new(),
-            weight: net.weight(),
+            weight: model.weight(),
         };
         for i in 0..N {
             s.mass[i] = m.m[(i, i)];
@@ -163,54 +290,52 @@ impl<const N: usize> System<N> {
                 s.c[i][j] = m.c[(i, j)];
             }
         }
-        let role = |r| net.masses().iter().position(|x| x.role == r);
-        s.sprung = role(MassRole::Sprung).ok_or(ModelError::MissingElement {
+        let role = |r| model.masses().iter().position(|x| x.role == r);
+        let missing = |role| ModelError::MissingElement {
             output: "simulation",
-            role: "sprung mass",
-        })?;
-        s.wheel = role(MassRole::Wheel).ok_or(ModelError::MissingElement {
-            output: "simulation",
-            role: "wheel mass",
-        })?;
-        let pair = |l: &crate::network::Link| match (l.a, l.b) {
-            (Node::Mass(i), Node::Mass(j)) => Some((i, Some(j))),
-            (Node::Mass(i), Node::Road) | (Node::Road, Node::Mass(i)) => Some((i, None)),
-            _ => None,
+            role,
         };
-        for l in net.springs() {
-            if let Some((i, j)) = pair(l) {
-                s.springs.push((i, j, l.value));
-                if l.role == Role::Hvrs {
-                    s.stroke = j.map(|j| (i, j));
+        s.sprung = role(MassRole::Sprung).ok_or(missing("sprung mass"))?;
+        s.wheel = role(MassRole::Wheel).ok_or(missing("wheel mass"))?;
+        let mut tyre_dampers = Vec::new();
+        for c in model.connections() {
+            if c.role == Role::Hvrs && s.stroke.is_none() {
+                s.stroke = c.b.map(|b| (c.a, b));
+            }
+            let Some(l) = c.element.as_linear() else {
+                match s
+                    .groups
+                    .iter_mut()
+                    .find(|g| (g.a, g.b, g.role) == (c.a, c.b, c.role))
+                {
+                    Some(g) => g.elements.push(Arc::clone(&c.element)),
+                    None => s.groups.push(Group {
+                        a: c.a,
+                        b: c.b,
+                        role: c.role,
+                        elements: vec![Arc::clone(&c.element)],
+                    }),
+                }
+                continue;
+            };
+            if l.stiffness != 0.0 {
+                s.springs.push((c.a, c.b, l.stiffness));
+                if c.b.is_none() {
+                    s.tyre.push((c.a, l.stiffness, 0.0));
+                }
+            }
+            if l.damping != 0.0 {
+                match c.b {
+                    Some(b) => s.dampers.push((c.a, b, l.damping, c.role)),
+                    None => tyre_dampers.push((c.a, l.damping)),
                 }
             }
         }
-        for l in net.dampers() {
-            match (pair(l), l.role) {
-                (Some((i, Some(j))), Role::Suspension) if s.shock.is_none() => {
-                    s.shock = Some((i, j, l.value))
-                }
-                (Some((i, Some(j))), Role::Hvrs) if s.hvrs_damper.is_none() => {
-                    s.hvrs_damper = Some((i, j, l.value))
-                }
-                _ => {}
+        for (i, c) in tyre_dampers {
+            match s.tyre.iter_mut().find(|t| t.0 == i) {
+                Some(t) => t.2 += c,
+                None => s.tyre.push((i, 0.0, c)),
             }
-        }
-        for (i, j, k) in &s.springs {
-            if j.is_none() {
-                s.tyre.push((*i, *k, 0.0));
-            }
-        }
-        for l in net.dampers() {
-            if let Some((i, None)) = pair(l) {
-                match s.tyre.iter_mut().find(|t| t.0 == i) {
-                    Some(t) => t.2 += l.value,
-                    None => s.tyre.push((i, 0.0, l.value)),
-                }
-            }
-        }
-        if let Some((h, w, _)) = s.element {
-            s.stroke = Some((h, w));
         }
         Ok(s)
     }
@@ -226,31 +351,40 @@ impl<const N: usize> System<N> {
             }
             f[i] = acc;
         }
-        let element = match &self.element {
-            Some((h, w, e)) => {
-                let st = e.state(q[*w] - q[*h], v[*w] - v[*h]);
-                f[*h] += st.force;
-                f[*w] -= st.force;
-                Some(st)
+        let mut nonlinear = NonlinearState::default();
+        for g in &self.groups {
+            let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
+            let st: ElementState = combine(&g.elements, zb - q[g.a], vb - v[g.a]);
+            f[g.a] += st.force;
+            if let Some(b) = g.b {
+                f[b] -= st.force;
+            } else if g.role == Role::Tyre {
+                nonlinear.tyre_force += st.force;
             }
-            None => None,
-        };
+            nonlinear.power[role_index(g.role)] += st.power;
+            nonlinear.energy += st.energy;
+            nonlinear.engaged |= st.engaged;
+        }
         let mut a = [0.0; N];
         for i in 0..N {
             a[i] = f[i] * self.minv[i];
         }
-        Rates { a, element }
+        Rates { a, nonlinear }
     }
 
-    /// Kinetic plus potential energy, J (relative to rest; the tyre spring
-    /// measured against the road).
-    pub(crate) fn energy(
-        &self,
-        q: &[f64; N],
-        v: &[f64; N],
-        zr: f64,
-        element: Option<ElementState>,
-    ) -> f64 {
+    /// Dissipation of the linear dampers between masses, by role (W).
+    #[inline(always)]
+    pub(crate) fn linear_damper_power(&self, v: &[f64; N]) -> [f64; 3] {
+        let mut p = [0.0; 3];
+        for &(a, b, c, role) in &self.dampers {
+            p[role_index(role)] += c * (v[a] - v[b]) * (v[a] - v[b]);
+        }
+        p
+    }
+
+    /// Kinetic plus potential energy, J (relative to rest; springs to the
+    /// road measured against it).
+    pub(crate) fn energy(&self, q: &[f64; N], v: &[f64; N], zr: f64, rates: &Rates<N>) -> f64 {
         let kinetic: f64 = (0..N).map(|i| 0.5 * self.mass[i] * v[i] * v[i]).sum();
         let springs: f64 = self
             .springs
@@ -260,6 +394,6 @@ impl<const N: usize> System<N> {
                 0.5 * k * d * d
             })
             .sum();
-        kinetic + springs + element.map_or(0.0, |e| e.energy)
+        kinetic + springs + rates.nonlinear.energy
     }
 }

@@ -1,0 +1,126 @@
+//! The paper's gas spring (Eq. 32, Table 5) as a force element.
+
+use super::{ElementState, ForceElement, Linearised};
+use crate::error::{Result, positive};
+
+/// Fraction of the gas column beyond which the gas-spring force continues
+/// along its tangent (C¹), so that no integrator meets the singularity at L0.
+pub const GAS_GUARD: f64 = 0.98;
+
+/// The paper's accumulator (Eq. 32, Table 5): two chambers free at rest,
+/// F = sign(s)·A·p0·[(L0/(L0 − |s|))^m − 1], A = πD²/4.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GasSpring {
+    /// Polytropic exponent m (–).
+    pub m: f64,
+    /// Initial pressure p0, Pa.
+    pub p0: f64,
+    /// Initial gas column length L0, m.
+    pub l0: f64,
+    /// Piston diameter D, m.
+    pub d: f64,
+}
+
+impl GasSpring {
+    /// Validates every value (> 0; m ≠ 1).
+    pub fn new(m: f64, p0: f64, l0: f64, d: f64) -> Result<Self> {
+        positive("gas_spring.m", m)?;
+        if m == 1.0 {
+            return Err(crate::ModelError::NotPositive {
+                field: "gas_spring.m - 1",
+                value: 0.0,
+            });
+        }
+        Ok(Self {
+            m,
+            p0: positive("gas_spring.p0_pa", p0)?,
+            l0: positive("gas_spring.l0_m", l0)?,
+            d: positive("gas_spring.d_m", d)?,
+        })
+    }
+
+    /// Table 5: m 1.27, p0 4 MPa, L0 15 mm, D 40 mm.
+    pub fn paper() -> Self {
+        Self {
+            m: 1.27,
+            p0: 4.0e6,
+            l0: 0.015,
+            d: 0.040,
+        }
+    }
+
+    /// Piston area A = πD²/4, m².
+    pub fn area(&self) -> f64 {
+        std::f64::consts::PI * self.d * self.d / 4.0
+    }
+
+    /// Small-stroke stiffness A·p0·m/L0, N/m.
+    pub fn stiffness_at_rest(&self) -> f64 {
+        self.area() * self.p0 * self.m / self.l0
+    }
+
+    /// Force (N) and stored energy (J) at stroke `s` (m).
+    #[inline]
+    pub fn force_energy(&self, s: f64) -> (f64, f64) {
+        let a = s.abs();
+        let ap = self.area() * self.p0;
+        let guard = GAS_GUARD * self.l0;
+        let law = |a: f64| {
+            let r = self.l0 / (self.l0 - a);
+            let rm1 = ((self.m - 1.0) * r.ln()).exp();
+            let force = ap * (rm1 * r - 1.0);
+            let energy = ap * (self.l0 / (self.m - 1.0) * (rm1 - 1.0) - a);
+            (force, energy)
+        };
+        let (f, e) = if a <= guard {
+            law(a)
+        } else {
+            let (fg, eg) = law(guard);
+            let k = ap * self.m / self.l0 * (self.l0 / (self.l0 - guard)).powf(self.m + 1.0);
+            let x = a - guard;
+            (fg + k * x, eg + fg * x + 0.5 * k * x * x)
+        };
+        (f.copysign(s), e)
+    }
+}
+
+impl ForceElement for GasSpring {
+    fn name(&self) -> &'static str {
+        "gas spring"
+    }
+    #[inline]
+    fn state(&self, s: f64, _sd: f64) -> ElementState {
+        let (force, energy) = self.force_energy(s);
+        ElementState {
+            force,
+            power: 0.0,
+            energy,
+            engaged: false,
+        }
+    }
+    fn linearised(&self) -> Linearised {
+        Linearised {
+            stiffness: self.stiffness_at_rest(),
+            damping: 0.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gas_spring_force_is_the_derivative_of_its_energy() {
+        let g = GasSpring::paper();
+        for s in [-0.0147, -0.01, -1e-3, 2e-4, 5e-3, 0.0145, 0.0149] {
+            let h = 1e-7;
+            let (f, _) = g.force_energy(s);
+            let de = (g.force_energy(s + h).1 - g.force_energy(s - h).1) / (2.0 * h);
+            assert!(
+                (f - de).abs() <= 1e-6 * f.abs().max(1.0),
+                "{s}: {f} vs {de}"
+            );
+        }
+    }
+}

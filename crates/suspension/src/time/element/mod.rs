@@ -1,0 +1,145 @@
+//! Force elements of the time-domain model: a force law between two nodes
+//! with the energy it stores, the power it dissipates and its linearisation.
+//!
+//! An element sits between nodes `a` and `b` of a [`TimeModel`](super::TimeModel)
+//! and acts on the stroke s = z_b − z_a (m) and its rate ṡ (m/s); its force
+//! F(s, ṡ) pushes `a` by +F and `b` by −F (for the HVRS, a is the HVRS mass,
+//! b the wheel, and s > 0 in compression). The linear springs and dampers of
+//! a network, the paper's gas spring, the one-way valve and the end-stop are
+//! implementations; a new element (a second HVRS type, a nonlinear shock
+//! absorber) is one file implementing [`ForceElement`].
+
+mod endstop;
+mod gas;
+mod linear;
+mod valve;
+
+pub use endstop::EndStop;
+pub use gas::{GAS_GUARD, GasSpring};
+pub use linear::{LinearDamper, LinearSpring};
+pub use valve::OneWayDamper;
+
+use crate::error::Result;
+use std::fmt::Debug;
+use std::sync::Arc;
+
+/// An element's force, what it dissipates and stores, at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ElementState {
+    /// Force F pushing node a (and −F on node b), N.
+    pub force: f64,
+    /// Power dissipated, W (≥ 0 for a passive element).
+    pub power: f64,
+    /// Energy stored, J (zero at rest).
+    pub energy: f64,
+    /// True while a limit (an end-stop) is engaged.
+    pub engaged: bool,
+}
+
+/// Stiffness and damping of an element linearised at rest.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Linearised {
+    /// ∂F/∂s at rest, N/m.
+    pub stiffness: f64,
+    /// ∂F/∂ṡ at rest, N·s/m.
+    pub damping: f64,
+}
+
+/// A force law between two nodes.
+pub trait ForceElement: Debug + Send + Sync {
+    /// A short name for reports ("gas spring", "one-way valve").
+    fn name(&self) -> &'static str;
+
+    /// Force, dissipated power and stored energy at stroke `s` (m) and stroke
+    /// rate `sd` (m/s). The force must be the derivative of the stored energy
+    /// plus a dissipative part (F_d·ṡ = power), or the energy balance breaks.
+    fn state(&self, s: f64, sd: f64) -> ElementState;
+
+    /// The element linearised at rest (the integrators' step limit uses it:
+    /// the stiffest and most damped state the element may take).
+    fn linearised(&self) -> Linearised;
+
+    /// `Some` when the element is exactly linear: the model then stamps it
+    /// into the constant stiffness and damping matrices instead of evaluating
+    /// it at every stage.
+    fn as_linear(&self) -> Option<Linearised> {
+        None
+    }
+}
+
+/// The HVRS between its mass and the wheel as a set of force elements acting
+/// in parallel: a spring law, a damper (symmetric or a one-way valve) and
+/// optionally an end-stop, or any other [`ForceElement`].
+#[derive(Debug, Clone, Default)]
+pub struct HvrsElement {
+    elements: Vec<Arc<dyn ForceElement>>,
+}
+
+impl HvrsElement {
+    /// No element yet (add them with [`HvrsElement::with`]).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// A linear, symmetric element: kh (N/m) in parallel with ch (N·s/m).
+    pub fn linear(kh: f64, ch: f64) -> Result<Self> {
+        Ok(Self::new()
+            .with(LinearSpring::new(kh)?)
+            .with(LinearDamper::new(ch)?))
+    }
+
+    /// The gas spring with a one-way valve: damping ch (N·s/m) while the
+    /// stroke grows, r·ch while it shrinks (r ≥ 0; 1 is symmetric).
+    pub fn gas(gas: GasSpring, ch: f64, return_ratio: f64) -> Result<Self> {
+        Ok(Self::new()
+            .with(gas)
+            .with(OneWayDamper::new(ch, return_ratio)?))
+    }
+
+    /// The same element with an end-stop beyond its stroke limit.
+    pub fn with_endstop(self, stop: EndStop) -> Self {
+        self.with(stop)
+    }
+
+    /// Adds any force element in parallel.
+    pub fn with(mut self, element: impl ForceElement + 'static) -> Self {
+        self.elements.push(Arc::new(element));
+        self
+    }
+
+    /// The elements, in the order they were added.
+    pub fn elements(&self) -> &[Arc<dyn ForceElement>] {
+        &self.elements
+    }
+
+    /// The elements' combined state (their forces, powers and energies summed
+    /// in order) at stroke `s` (m) and rate `sd` (m/s).
+    pub fn state(&self, s: f64, sd: f64) -> ElementState {
+        combine(&self.elements, s, sd)
+    }
+
+    /// The elements' combined linearisation at rest.
+    pub fn linearised(&self) -> Linearised {
+        self.elements
+            .iter()
+            .map(|e| e.linearised())
+            .fold(Linearised::default(), |acc, l| Linearised {
+                stiffness: acc.stiffness + l.stiffness,
+                damping: acc.damping + l.damping,
+            })
+    }
+}
+
+/// Sums the states of elements acting in parallel.
+#[inline(always)]
+pub(crate) fn combine(elements: &[Arc<dyn ForceElement>], s: f64, sd: f64) -> ElementState {
+    let mut out = ElementState::default();
+    for e in elements {
+        let st = e.state(s, sd);
+        out.force += st.force;
+        out.power += st.power;
+        out.energy += st.energy;
+        out.engaged |= st.engaged;
+    }
+    out
+}

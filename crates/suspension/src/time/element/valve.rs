@@ -1,0 +1,52 @@
+//! A damper with a one-way throttle valve.
+
+use super::{ElementState, ForceElement, Linearised};
+use crate::error::{Result, non_negative};
+
+/// Damping c while the stroke grows in magnitude (s·ṡ > 0), r·c while it
+/// shrinks: the paper's one-way throttle valve (it gives no r; r = 1 is a
+/// symmetric damper).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OneWayDamper {
+    /// Damping while the stroke grows, N·s/m.
+    pub damping: f64,
+    /// Return-stroke damping / `damping` (–).
+    pub return_ratio: f64,
+}
+
+impl OneWayDamper {
+    /// A valve of damping `c` N·s/m (≥ 0) and return ratio `r` (≥ 0).
+    pub fn new(c: f64, r: f64) -> Result<Self> {
+        Ok(Self {
+            damping: non_negative("ch", c)?,
+            return_ratio: non_negative("return_ratio", r)?,
+        })
+    }
+}
+
+impl ForceElement for OneWayDamper {
+    fn name(&self) -> &'static str {
+        "one-way valve"
+    }
+    #[inline]
+    fn state(&self, s: f64, sd: f64) -> ElementState {
+        let c = if s * sd > 0.0 {
+            self.damping
+        } else {
+            self.damping * self.return_ratio
+        };
+        ElementState {
+            force: c * sd,
+            power: c * sd * sd,
+            energy: 0.0,
+            engaged: false,
+        }
+    }
+    /// The valve open (full damping): the stiffest case for the step limit.
+    fn linearised(&self) -> Linearised {
+        Linearised {
+            stiffness: 0.0,
+            damping: self.damping,
+        }
+    }
+}

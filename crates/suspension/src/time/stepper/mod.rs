@@ -1,0 +1,114 @@
+//! Steppers: one accepted step of an ODE method at a time, after diffsol's
+//! `OdeSolverMethod` (step towards a stop time, say when it is reached).
+//! The measuring loop ([`super::measure`]) drives them; adding a method is one
+//! file here plus one arm in [`super::simulate::simulate`].
+
+// Index loops over the masses of fixed-size state arrays read as the
+// equations they implement; iterator chains would hide that.
+#![allow(clippy::needless_range_loop)]
+
+mod dopri;
+mod rk4;
+
+pub(crate) use dopri::Dopri5;
+pub(crate) use rk4::Rk4;
+
+use super::model::{Rates, System};
+use super::road::RoadSamples;
+use crate::error::Result;
+
+/// Displacements (m) and velocities (m/s) of the masses.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct State<const N: usize> {
+    pub(crate) q: [f64; N],
+    pub(crate) v: [f64; N],
+}
+
+impl<const N: usize> State<N> {
+    /// At rest.
+    pub(crate) fn rest() -> Self {
+        Self {
+            q: [0.0; N],
+            v: [0.0; N],
+        }
+    }
+
+    /// self + h·(dq, dv).
+    #[inline(always)]
+    pub(crate) fn axpy(&self, h: f64, dq: &[f64; N], dv: &[f64; N]) -> Self {
+        let mut out = *self;
+        for i in 0..N {
+            out.q[i] += h * dq[i];
+            out.v[i] += h * dv[i];
+        }
+        out
+    }
+}
+
+/// One point of the trajectory: time, state, rates and the road there.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Point<const N: usize> {
+    /// Time, s.
+    pub(crate) t: f64,
+    /// The state.
+    pub(crate) x: State<N>,
+    /// Accelerations and the nonlinear elements' state.
+    pub(crate) rates: Rates<N>,
+    /// Road displacement, m.
+    pub(crate) zr: f64,
+    /// Road velocity, m/s.
+    pub(crate) vr: f64,
+}
+
+/// The outcome of one accepted step.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Step<const N: usize> {
+    /// The new point.
+    pub(crate) point: Point<N>,
+    /// The step taken, s.
+    pub(crate) h: f64,
+    /// True when the step reached the stop time.
+    pub(crate) reached: bool,
+}
+
+/// An ODE method advancing a [`System`] on a road, one accepted step at a time.
+pub(crate) trait Stepper<const N: usize> {
+    /// Starts at time `t0` (s) from `x0`; returns the first point.
+    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) -> Point<N>;
+
+    /// One accepted step towards `stop` (s), never beyond it.
+    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step<N>>;
+
+    /// The fixed step, s, for methods that have one (their own points then
+    /// serve as record points when the record spacing is a multiple of it).
+    fn fixed_step(&self) -> Option<f64>;
+
+    /// Accepted and rejected steps so far.
+    fn counts(&self) -> (usize, usize);
+}
+
+/// Cubic Hermite interpolation of a state inside a step from `p0` to `p1`
+/// (their velocities and accelerations as slopes) at time `t`.
+pub(crate) fn interpolate<const N: usize>(
+    p0: &Point<N>,
+    p1: &Point<N>,
+    h: f64,
+    t: f64,
+) -> State<N> {
+    let u = (t - p0.t) / h;
+    let (u2, u3) = (u * u, u * u * u);
+    let (h00, h10, h01, h11) = (
+        2.0 * u3 - 3.0 * u2 + 1.0,
+        u3 - 2.0 * u2 + u,
+        -2.0 * u3 + 3.0 * u2,
+        u3 - u2,
+    );
+    let (x0, x1) = (&p0.x, &p1.x);
+    let (a0, a1) = (&p0.rates.a, &p1.rates.a);
+    let mut out = *x0;
+    for i in 0..N {
+        out.q[i] = h00 * x0.q[i] + h10 * h * x0.v[i] + h01 * x1.q[i] + h11 * h * x1.v[i];
+        out.v[i] = h00 * x0.v[i] + h10 * h * a0[i] + h01 * x1.v[i] + h11 * h * a1[i];
+    }
+    out
+}

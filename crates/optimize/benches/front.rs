@@ -27,7 +27,7 @@ fn go(text: &str) -> Value {
     let path = Path::new("pareto.json");
     let s = parse(text, path).expect("study parses");
     run(
-        &s,
+        s.as_ref(),
         text,
         path,
         RunOptions {
@@ -37,7 +37,7 @@ fn go(text: &str) -> Value {
         },
     )
     .expect("runs")
-    .json
+    .json()
 }
 
 /// The whole front without verification.

@@ -1,43 +1,35 @@
 //! # optimize
 //!
 //! Everything a user touches: study files (JSON, unknown keys are errors),
-//! the jobs they select, result files written atomically, and the CLI.
+//! the jobs they select, result files written atomically, and the CLI; and
+//! a constrained multi-objective search engine ([`search`]) that knows
+//! nothing of suspensions.
 //!
-//! Study kinds: `reproduce` (the paper's tables beside ours) and `evaluate`
-//! (every metric of a list of designs), `simulate` (the time domain).
+//! The data flow: a study file is parsed by its kind's file type and
+//! validated into the kind's study ([`study`], [`kinds`]); running it gives
+//! the kind's typed result, which is serialised once into the result
+//! document with the common envelope (kind, description, completeness,
+//! provenance); figures and CSV are made from the same typed result.
 
 pub mod cli;
 pub mod error;
-pub mod evaluate;
 pub mod interrupt;
+pub mod kinds;
 pub mod output;
 pub mod plot;
+pub mod problem;
+pub mod progress;
 pub mod report;
 pub mod reproduce;
-pub mod run_search;
 pub mod search;
-pub mod simulate;
 pub mod study;
+pub mod verify;
 
-use error::RunError;
-use serde_json::json;
 use std::path::Path;
-use study::Study;
+use study::kind::{Envelope, Finished, Provenance};
+use study::{Env, Figure, Study};
 
-/// What a run produced: the result JSON, the terminal summary, and extra files.
-#[derive(Debug, Clone)]
-pub struct Outcome {
-    /// The result document.
-    pub json: serde_json::Value,
-    /// Human-readable summary for stdout.
-    pub summary: String,
-    /// Markdown of the reproduction table (reproduce studies).
-    pub markdown: Option<String>,
-    /// CSV of a front or a sweep (written beside the JSON).
-    pub csv: Option<String>,
-}
-
-/// How a run reports progress.
+/// How a run reports progress and which overrides apply.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct RunOptions {
     /// No progress bars (they also hide themselves when stderr is not a terminal).
@@ -48,151 +40,104 @@ pub struct RunOptions {
     pub csv: bool,
 }
 
-fn progress(opts: RunOptions) -> indicatif::ProgressBar {
-    if opts.quiet {
-        indicatif::ProgressBar::hidden()
-    } else {
-        indicatif::ProgressBar::new(0)
+/// What a run produced: the kind's typed result and the envelope around it.
+pub struct Outcome<'a> {
+    finished: Box<dyn Finished + 'a>,
+    envelope: Envelope,
+}
+
+impl Outcome<'_> {
+    /// The result document as a JSON value (for tests and tools; the CLI
+    /// writes it with [`Outcome::write_json`]).
+    pub fn json(&self) -> serde_json::Value {
+        self.finished
+            .to_value(&self.envelope)
+            .unwrap_or(serde_json::Value::Null)
+    }
+
+    /// Writes the result document as pretty JSON.
+    pub fn write_json(&self, w: &mut dyn std::io::Write) -> serde_json::Result<()> {
+        self.finished.write_json(&self.envelope, w)
+    }
+
+    /// The study's kind.
+    pub fn kind(&self) -> &'static str {
+        self.envelope.kind
+    }
+
+    /// True unless the run was interrupted.
+    pub fn complete(&self) -> bool {
+        self.envelope.complete
+    }
+
+    /// Human-readable summary for stdout.
+    pub fn summary(&self) -> String {
+        self.finished.summary()
+    }
+
+    /// The Markdown page (reproduce studies).
+    pub fn markdown(&self) -> Option<&str> {
+        self.finished.extras().markdown.as_deref()
+    }
+
+    /// The CSV table (sweeps, and fronts when asked for).
+    pub fn csv(&self) -> Option<&str> {
+        self.finished.extras().csv.as_deref()
+    }
+
+    /// The figures.
+    pub fn figures(&self) -> anyhow::Result<Vec<Figure>> {
+        self.finished.charts()
     }
 }
 
 /// Runs a parsed study. `study_text` is hashed into the provenance; `path`
 /// names the study in errors.
-pub fn run(
-    study: &Study,
+pub fn run<'a>(
+    study: &'a dyn Study,
     study_text: &str,
     path: &Path,
     opts: RunOptions,
-) -> anyhow::Result<Outcome> {
+) -> anyhow::Result<Outcome<'a>> {
     let started = std::time::Instant::now();
-    let mut out = run_kind(study, study_text, path, opts)?;
-    let evaluations = out.json["evaluations"].clone();
-    let prov = &mut out.json["provenance"];
-    prov["threads"] = json!(rayon::current_num_threads());
-    prov["wall_time_s"] = json!(started.elapsed().as_secs_f64());
-    if prov.get("evaluations").is_none() {
-        prov["evaluations"] = evaluations;
-    }
-    out.json["complete"] = json!(!interrupt::interrupted());
-    if interrupt::interrupted() {
-        out.json["reason"] = json!(interrupt::REASON);
-    }
-    Ok(out)
+    let progress = progress::Progress::new(opts.quiet);
+    let env = Env {
+        path,
+        observer: &progress,
+        seed: opts.seed,
+        csv: opts.csv,
+    };
+    let finished = study.run(&env)?;
+    let complete = !interrupt::interrupted();
+    let envelope = Envelope {
+        kind: study.kind(),
+        description: study.header().description.clone(),
+        complete,
+        reason: if complete {
+            finished.reason()
+        } else {
+            Some(interrupt::REASON.into())
+        },
+        provenance: Provenance {
+            tool: "optimize",
+            version: env!("CARGO_PKG_VERSION"),
+            kind: study.kind(),
+            study_fnv1a64: report::content_hash(study_text),
+            seed: finished.seed(),
+            threads: rayon::current_num_threads(),
+            evaluations: finished.evaluations(),
+            wall_time_s: started.elapsed().as_secs_f64(),
+        },
+    };
+    Ok(Outcome { finished, envelope })
 }
 
-fn run_kind(
-    study: &Study,
-    study_text: &str,
-    path: &Path,
-    opts: RunOptions,
-) -> anyhow::Result<Outcome> {
-    let hash = report::content_hash(study_text);
-    match study {
-        Study::Reproduce(s) => {
-            let table = reproduce::reproduce()?;
-            Ok(Outcome {
-                json: json!({
-                    "kind": "reproduce",
-                    "description": s.description,
-                    "rows": table.rows,
-                    "reproduced": table.reproduced(),
-                    "total": table.rows.len(),
-                    "provenance": report::provenance_json("reproduce", &hash),
-                }),
-                summary: table.text(),
-                markdown: Some(table.markdown()),
-                csv: None,
-            })
-        }
-        Study::Evaluate(s) => {
-            let ev = evaluate::run(s);
-            Ok(Outcome {
-                json: json!({
-                    "kind": "evaluate",
-                    "description": s.description,
-                    "results": ev.json(s),
-                    "conventions": report::conventions_json(&s.model),
-                    "evaluations": s.designs.len(),
-                    "provenance": report::provenance_json("evaluate", &hash),
-                }),
-                summary: ev.summary(s),
-                markdown: None,
-                csv: None,
-            })
-        }
-        Study::Simulate(s) => {
-            let road =
-                suspension::time::RoadSamples::generate(&s.profile, simulate::road_spacing(s))
-                    .map_err(|source| RunError::Model {
-                        context: "generating the road profile".into(),
-                        source,
-                    })?;
-            simulate::check(s, &road, path)?;
-            let runs = simulate::run(s, &road, &progress(opts));
-            Ok(Outcome {
-                json: json!({
-                    "kind": "simulate",
-                    "description": s.description,
-                    "results": simulate::results_json(s, &runs),
-                    "conventions": report::simulate_conventions_json(s),
-                    "evaluations": 2 * s.designs.len(),
-                    "provenance": report::provenance_json("simulate", &hash),
-                }),
-                summary: simulate::summary(&runs),
-                markdown: None,
-                csv: None,
-            })
-        }
-        Study::Search(s) => {
-            let out = run_search::run(s, &progress(opts));
-            let mut json = out.json;
-            json["kind"] = json!(study.kind());
-            json["description"] = json!(s.description);
-            json["conventions"] = report::conventions_json(&s.model);
-            json["conventions"]["spectrum"] = json!(match s.problem.evaluator {
-                search::problem::Evaluator::Band(_) => "band",
-                search::problem::Evaluator::Exact { .. } => "exact",
-            });
-            json["conventions"]["configuration"] = json!(match s.problem.configuration {
-                search::problem::Configuration::Hvrs => "hvrs",
-                search::problem::Configuration::Traditional => "traditional",
-            });
-            let mut prov = report::provenance_json(study.kind(), &hash);
-            prov["evaluations"] = json!(s.problem.evaluations());
-            prov["seed"] = json!(s.seed);
-            json["provenance"] = prov;
-            Ok(Outcome {
-                json,
-                summary: out.summary,
-                markdown: None,
-                csv: out.csv,
-            })
-        }
-    }
-}
-
-/// Loads a study file and runs it.
-pub fn run_file(path: &Path, opts: RunOptions) -> anyhow::Result<Outcome> {
-    Ok(run_file_with_study(path, opts)?.1)
-}
-
-/// Loads a study file, runs it, and returns the study beside the outcome,
-/// with the study's `"plots"` directory if it names one.
-pub fn run_file_with_study(
-    path: &Path,
-    opts: RunOptions,
-) -> anyhow::Result<(Study, Outcome, Option<std::path::PathBuf>)> {
+/// Reads a study file: its text and the validated study.
+pub fn load(path: &Path) -> Result<(String, Box<dyn Study>), error::StudyError> {
     let text = std::fs::read_to_string(path).map_err(|source| error::StudyError::Read {
         path: path.to_path_buf(),
         source,
     })?;
-    let mut study = study::parse(&text, path)?;
-    if let Study::Search(s) = &mut study {
-        if let Some(seed) = opts.seed {
-            s.seed = seed;
-        }
-        s.csv |= opts.csv;
-    }
-    let outcome = run(&study, &text, path, opts)?;
-    Ok((study, outcome, study::plots_key(&text)))
+    let study = study::parse(&text, path)?;
+    Ok((text, study))
 }

@@ -57,7 +57,10 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .build_global()
             .context("setting up the worker threads")?;
     }
-    let (study, outcome, plots_key) = optimize::run_file_with_study(
+    let (text, study) = optimize::load(study_path)?;
+    let outcome = optimize::run(
+        study.as_ref(),
+        &text,
         study_path,
         optimize::RunOptions {
             quiet: args.quiet,
@@ -65,26 +68,30 @@ fn run(args: &Args) -> anyhow::Result<()> {
             csv: args.format == Some(optimize::cli::Format::Csv),
         },
     )?;
-    if args.markdown.is_some() && outcome.markdown.is_none() {
+    if args.markdown.is_some() && outcome.markdown().is_none() {
         return Err(StudyError::Value {
             path: study_path.clone(),
             field: "--markdown".into(),
             message: "only reproduce studies have a Markdown table".into(),
-            got: format!("{:?}", outcome.json["kind"].as_str().unwrap_or("")),
+            got: format!("{:?}", outcome.kind()),
         }
         .into());
     }
-    let mut text = serde_json::to_string_pretty(&outcome.json).context("serialising the result")?;
-    text.push('\n');
-    write_atomic(&out, text.as_bytes())?;
-    if let (Some(path), Some(md)) = (&args.markdown, &outcome.markdown) {
+    let mut text = Vec::new();
+    outcome
+        .write_json(&mut text)
+        .context("serialising the result")?;
+    text.push(b'\n');
+    write_atomic(&out, &text)?;
+    if let (Some(path), Some(md)) = (&args.markdown, outcome.markdown()) {
         write_atomic(path, md.as_bytes())?;
     }
-    if let Some(csv) = &outcome.csv {
+    if let Some(csv) = outcome.csv() {
         write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
     }
-    if let Some(dir) = args.plots.as_ref().or(plots_key.as_ref()) {
-        let files = optimize::plot::write_plots(&study, &outcome, dir)?;
+    if let Some(dir) = args.plots.as_deref().or(study.header().plots()) {
+        let figures = outcome.figures()?;
+        let files = optimize::plot::write_plots(&figures, dir)?;
         if !args.quiet {
             println!("wrote {} figures to {}", files.len(), dir.display());
         }
@@ -92,7 +99,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
     if optimize::interrupt::interrupted() {
         eprintln!("interrupted: wrote the partial result to {}", out.display());
     } else if !args.quiet {
-        print!("{}", outcome.summary);
+        print!("{}", outcome.summary());
         println!("wrote {}", out.display());
     }
     Ok(())

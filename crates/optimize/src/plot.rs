@@ -3,12 +3,10 @@
 //! marked; frequency responses of both configurations (the paper's Figs. 2,
 //! 4, 5); power per damper against speed (Fig. 6); time-domain PSDs (Fig. 9).
 
-use crate::Outcome;
 use crate::output::write_atomic;
-use crate::study::Study;
+use crate::study::Figure;
 use anyhow::Context;
 use plotters::prelude::*;
-use serde_json::Value;
 use std::path::{Path, PathBuf};
 use suspension::{Design, FrequencyModel, OutputKind, Road};
 
@@ -143,7 +141,8 @@ pub fn svg(chart: &Chart) -> anyhow::Result<String> {
     Ok(buf)
 }
 
-fn series(name: &str, points: Vec<(f64, f64)>) -> Series {
+/// A line series.
+pub fn line(name: &str, points: Vec<(f64, f64)>) -> Series {
     Series {
         name: name.into(),
         points,
@@ -153,10 +152,7 @@ fn series(name: &str, points: Vec<(f64, f64)>) -> Series {
 
 /// Frequency responses (Figs. 2, 4, 5) and power per damper against speed
 /// (Fig. 6) of one design under a model.
-pub fn design_charts(
-    model: &FrequencyModel,
-    design: &Design,
-) -> anyhow::Result<Vec<(&'static str, Chart)>> {
+pub fn design_charts(model: &FrequencyModel, design: &Design) -> anyhow::Result<Vec<Figure>> {
     let (trad, hvrs) = model.networks(design)?;
     let (mt, (mh, mb)) = model.magnitudes(&trad, &hvrs, design)?;
     let f = model.grid().hz();
@@ -187,9 +183,9 @@ pub fn design_charts(
             "|sd/zr'| (s)",
         ),
     ] {
-        charts.push((
-            file,
-            Chart {
+        charts.push(Figure {
+            file: file.into(),
+            chart: Chart {
                 legend_left: false,
                 title: title.into(),
                 x_label: "frequency (Hz)".into(),
@@ -197,16 +193,16 @@ pub fn design_charts(
                 x_log: true,
                 y_log: true,
                 series: vec![
-                    series("traditional", curve(&mt, kind)),
-                    series("HVRS (linear)", curve(&mh, kind)),
-                    series(&format!("HVRS, P(H) blend ({blend})"), curve(&mb, kind)),
+                    line("traditional", curve(&mt, kind)),
+                    line("HVRS (linear)", curve(&mh, kind)),
+                    line(&format!("HVRS, P(H) blend ({blend})"), curve(&mb, kind)),
                 ],
             },
-        ));
+        });
     }
-    charts.push((
-        "response_velocities.svg",
-        Chart {
+    charts.push(Figure {
+        file: "response_velocities.svg".into(),
+        chart: Chart {
             legend_left: false,
             title: "Damper velocities per unit road velocity".into(),
             x_label: "frequency (Hz)".into(),
@@ -214,26 +210,26 @@ pub fn design_charts(
             x_log: true,
             y_log: true,
             series: vec![
-                series(
+                line(
                     "shock absorber, traditional",
                     curve(&mt, OutputKind::ShockAbsorberVelocity),
                 ),
-                series(
+                line(
                     "shock absorber, HVRS",
                     curve(&mh, OutputKind::ShockAbsorberVelocity),
                 ),
-                series("HVRS damper", curve(&mh, OutputKind::HvrsVelocity)),
-                series(
+                line("HVRS damper", curve(&mh, OutputKind::HvrsVelocity)),
+                line(
                     "tyre, traditional",
                     curve(&mt, OutputKind::WheelDeformationVelocity),
                 ),
-                series(
+                line(
                     "tyre, HVRS",
                     curve(&mh, OutputKind::WheelDeformationVelocity),
                 ),
             ],
         },
-    ));
+    });
     // Fig. 6: power per damper against speed on the model's road class.
     let speeds: Vec<f64> = (1..=12).map(|i| 10.0 * i as f64).collect();
     let mut rows = Vec::new();
@@ -245,9 +241,9 @@ pub fn design_charts(
     let pick = |g: &dyn Fn(&suspension::PairMetrics) -> f64| {
         rows.iter().map(|(v, m)| (*v, g(m))).collect::<Vec<_>>()
     };
-    charts.push((
-        "power_vs_speed.svg",
-        Chart {
+    charts.push(Figure {
+        file: "power_vs_speed.svg".into(),
+        chart: Chart {
             legend_left: true,
             title: format!(
                 "Mean power per damper, class {} road",
@@ -258,151 +254,38 @@ pub fn design_charts(
             x_log: false,
             y_log: false,
             series: vec![
-                series("traditional: total", pick(&|m| m.traditional.power_total)),
-                series(
+                line("traditional: total", pick(&|m| m.traditional.power_total)),
+                line(
                     "traditional: shock absorber",
                     pick(&|m| m.traditional.power_damper),
                 ),
-                series(
+                line(
                     &format!("HVRS ({blend}): total"),
                     pick(&|m| m.hvrs.power_total),
                 ),
-                series("HVRS (linear): total", pick(&|m| m.hvrs_linear.power_total)),
-                series(
+                line("HVRS (linear): total", pick(&|m| m.hvrs_linear.power_total)),
+                line(
                     "HVRS (linear): shock absorber",
                     pick(&|m| m.hvrs_linear.power_damper),
                 ),
-                series(
+                line(
                     "HVRS (linear): HVRS damper",
                     pick(&|m| m.hvrs_linear.power_hvrs),
                 ),
             ],
         },
-    ));
+    });
     Ok(charts)
 }
 
-fn array(v: &Value) -> Vec<f64> {
-    v.as_array()
-        .map(|a| a.iter().filter_map(Value::as_f64).collect())
-        .unwrap_or_default()
-}
-
-/// Writes the figures of a finished run into `dir`; returns the files written.
-pub fn write_plots(study: &Study, outcome: &Outcome, dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
-    let mut charts: Vec<(String, Chart)> = Vec::new();
-    match study {
-        Study::Reproduce(_) => {
-            let model = FrequencyModel::paper()?;
-            charts.extend(
-                design_charts(&model, &Design::paper())?
-                    .into_iter()
-                    .map(|(f, c)| (f.to_string(), c)),
-            );
-        }
-        Study::Evaluate(s) => {
-            if let Some(d) = s.designs.first() {
-                charts.extend(
-                    design_charts(&s.model, d)?
-                        .into_iter()
-                        .map(|(f, c)| (f.to_string(), c)),
-                );
-            }
-        }
-        Study::Simulate(_) => {
-            let r = &outcome.json["results"][0]["spectra"];
-            for (key, title, unit) in [
-                ("accel", "PSD of sprung acceleration", "PSD ((m/s²)²/Hz)"),
-                ("dyn_load", "PSD of relative dynamic load", "PSD (1/Hz)"),
-                ("deflection", "PSD of dynamic deflection", "PSD (m²/Hz)"),
-            ] {
-                let curve = |config: &str| -> Vec<(f64, f64)> {
-                    let p = &r[config]["psd"];
-                    array(&p["frequency_hz"])
-                        .into_iter()
-                        .zip(array(&p[key]))
-                        .filter(|(f, _)| *f >= 0.1 && *f <= 100.0)
-                        .collect()
-                };
-                let (t, h) = (curve("traditional"), curve("hvrs"));
-                if t.is_empty() {
-                    continue;
-                }
-                charts.push((
-                    format!("psd_{key}.svg"),
-                    Chart {
-                        legend_left: false,
-                        title: title.into(),
-                        x_label: "frequency (Hz)".into(),
-                        y_label: unit.into(),
-                        x_log: true,
-                        y_log: true,
-                        series: vec![series("traditional", t), series("HVRS", h)],
-                    },
-                ));
-            }
-        }
-        Study::Search(s) => {
-            let names: Vec<&str> = s.problem.objectives.iter().map(|m| m.name()).collect();
-            if names.len() >= 2 && outcome.json["front"].is_array() {
-                let front: Vec<(f64, f64)> = outcome.json["front"]
-                    .as_array()
-                    .into_iter()
-                    .flatten()
-                    .filter_map(|p| {
-                        Some((
-                            p["objectives"][names[0]].as_f64()?,
-                            p["objectives"][names[1]].as_f64()?,
-                        ))
-                    })
-                    .collect();
-                let mut list = vec![Series {
-                    name: "front".into(),
-                    points: front,
-                    markers: true,
-                }];
-                if let Ok(p) = s.problem.evaluate(&s.problem.scaled(&Design::paper())) {
-                    let name = if p.feasible() {
-                        "paper's design"
-                    } else {
-                        "paper's design (infeasible)"
-                    };
-                    list.push(Series {
-                        name: name.into(),
-                        points: vec![(p.objectives[0], p.objectives[1])],
-                        markers: true,
-                    });
-                }
-                list.push(Series {
-                    name: "traditional reference (ξ 0.25)".into(),
-                    points: vec![(
-                        s.problem.objectives[0].get(&s.reference),
-                        s.problem.objectives[1].get(&s.reference),
-                    )],
-                    markers: true,
-                });
-                let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
-                charts.push((
-                    "front.svg".into(),
-                    Chart {
-                        legend_left: false,
-                        title: "Pareto front".into(),
-                        x_label: unit(&s.problem.objectives[0]),
-                        y_label: unit(&s.problem.objectives[1]),
-                        x_log: false,
-                        y_log: false,
-                        series: list,
-                    },
-                ));
-            }
-        }
-    }
+/// Writes figures into `dir` (created as needed); returns the files written.
+pub fn write_plots(figures: &[Figure], dir: &Path) -> anyhow::Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir)
         .with_context(|| format!("{}: cannot create the plot directory", dir.display()))?;
     let mut written = Vec::new();
-    for (file, chart) in charts {
-        let path = dir.join(file);
-        write_atomic(&path, svg(&chart)?.as_bytes())?;
+    for f in figures {
+        let path = dir.join(&f.file);
+        write_atomic(&path, svg(&f.chart)?.as_bytes())?;
         written.push(path);
     }
     Ok(written)

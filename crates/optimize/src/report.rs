@@ -1,56 +1,149 @@
-//! JSON shapes of results: metrics by name, designs, conventions, provenance.
+//! The conventions a result depends on, as stored in every result, and the
+//! study's content hash.
 
-use serde_json::{Map, Value, json};
-use suspension::{Design, FrequencyModel, Metric, Metrics};
+use serde::Serialize;
+use suspension::{ClassValue, FrequencyModel, Road, Vehicle};
 
-/// Every metric by its name, in [`Metric::ALL`] order.
-pub fn metrics_json(m: &Metrics) -> Value {
-    let map: Map<String, Value> = Metric::ALL
-        .iter()
-        .map(|k| (k.name().to_string(), json!(k.get(m))))
-        .collect();
-    Value::Object(map)
+/// The frequency grid of a result.
+#[derive(Debug, Clone, Serialize)]
+pub struct GridReport {
+    /// Number of points.
+    pub points: usize,
+    /// Lowest frequency, Hz.
+    pub f_min_hz: f64,
+    /// Highest frequency, Hz.
+    pub f_max_hz: f64,
+    /// "trapezoid".
+    pub quadrature: &'static str,
 }
 
-/// A design as `{"delta": …, "chi": …, "varsigma": …, "u_h": …, "xi": …}`.
-pub fn design_json(d: &Design) -> Value {
-    json!({"delta": d.delta(), "chi": d.chi(), "varsigma": d.varsigma(), "u_h": d.u_h(), "xi": d.xi()})
+/// The road of a result.
+#[derive(Debug, Clone, Serialize)]
+pub struct RoadReport {
+    /// ISO 8608 class letter.
+    pub class: &'static str,
+    /// Speed, m/s.
+    pub speed_ms: f64,
+    /// Gq(n0), m³.
+    pub gq_n0_m3: f64,
+    /// "geometric_mean" or "upper_limit".
+    pub class_value: &'static str,
+    /// One-sided road-velocity PSD Gv, (m/s)²/Hz.
+    pub velocity_psd: f64,
+    /// How Gv is defined.
+    pub velocity_psd_convention: &'static str,
+}
+
+impl RoadReport {
+    /// Of a road.
+    pub fn of(road: &Road) -> Self {
+        Self {
+            class: road.class().letter(),
+            speed_ms: road.speed(),
+            gq_n0_m3: road.gq_n0(),
+            class_value: match road.class_value() {
+                ClassValue::GeometricMean => "geometric_mean",
+                ClassValue::UpperLimit => "upper_limit",
+            },
+            velocity_psd: road.velocity_psd(),
+            velocity_psd_convention: "one-sided, white: Gv = 4 pi^2 Gq(n0) n0^2 v, (m/s)^2/Hz",
+        }
+    }
+}
+
+/// The blend's reference peak M.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct PeakReport {
+    /// M, s (velocity reading) or – (displacement reading).
+    pub amplitude: f64,
+    /// Where the peak is, Hz.
+    pub frequency_hz: f64,
+}
+
+/// The vehicle of a result, SI.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct VehicleReport {
+    /// Sprung mass, kg.
+    pub ms: f64,
+    /// Unsprung mass, kg.
+    pub mu: f64,
+    /// Suspension stiffness, N/m.
+    pub ks: f64,
+    /// Tyre stiffness, N/m.
+    pub ku: f64,
+    /// Tyre damping, N·s/m.
+    pub cu: f64,
+    /// Gravitational acceleration, m/s².
+    pub g: f64,
+}
+
+impl VehicleReport {
+    /// Of a vehicle.
+    pub fn of(v: &Vehicle) -> Self {
+        Self {
+            ms: v.ms(),
+            mu: v.mu(),
+            ks: v.ks(),
+            ku: v.ku(),
+            cu: v.cu(),
+            g: v.g(),
+        }
+    }
 }
 
 /// The conventions a frequency-domain result depends on.
-pub fn conventions_json(model: &FrequencyModel) -> Value {
-    let (lo, hi) = model.grid().band();
-    let road = model.road();
-    json!({
-        "grid": {"points": model.grid().len(), "f_min_hz": lo, "f_max_hz": hi, "quadrature": "trapezoid"},
-        "road": {
-            "class": road.class().letter(),
-            "speed_ms": road.speed(),
-            "gq_n0_m3": road.gq_n0(),
-            "class_value": match road.class_value() {
-                suspension::ClassValue::GeometricMean => "geometric_mean",
-                suspension::ClassValue::UpperLimit => "upper_limit",
-            },
-            "velocity_psd": road.velocity_psd(),
-            "velocity_psd_convention": "one-sided, white: Gv = 4 pi^2 Gq(n0) n0^2 v, (m/s)^2/Hz",
-        },
-        "blend": model.blend().name(),
-        "blend_reference_peak": model.peak().map(|p| json!({"amplitude": p.amplitude, "frequency_hz": p.frequency_hz})),
-        "vehicle": {
-            "ms": model.vehicle().ms(), "mu": model.vehicle().mu(), "ks": model.vehicle().ks(),
-            "ku": model.vehicle().ku(), "cu": model.vehicle().cu(), "g": model.vehicle().g(),
-        },
-    })
+#[derive(Debug, Clone, Serialize)]
+pub struct Conventions {
+    /// The grid (none for time-domain results).
+    pub grid: Option<GridReport>,
+    /// The road.
+    pub road: RoadReport,
+    /// The P(H) blend, by name (none for time-domain results).
+    pub blend: Option<&'static str>,
+    /// The blend's reference peak M.
+    pub blend_reference_peak: Option<PeakReport>,
+    /// The vehicle.
+    pub vehicle: VehicleReport,
+    /// "band" or "exact" (searches).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectrum: Option<&'static str>,
+    /// "hvrs" or "traditional" (searches).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub configuration: Option<crate::problem::Configuration>,
 }
 
-/// Provenance of a result: tool version and what was run.
-pub fn provenance_json(kind: &str, study_hash: &str) -> Value {
-    json!({
-        "tool": "optimize",
-        "version": env!("CARGO_PKG_VERSION"),
-        "kind": kind,
-        "study_fnv1a64": study_hash,
-    })
+impl Conventions {
+    /// Of a frequency-domain model.
+    pub fn of(model: &FrequencyModel) -> Self {
+        let (lo, hi) = model.grid().band();
+        Self {
+            grid: Some(GridReport {
+                points: model.grid().len(),
+                f_min_hz: lo,
+                f_max_hz: hi,
+                quadrature: "trapezoid",
+            }),
+            road: RoadReport::of(model.road()),
+            blend: Some(model.blend().name()),
+            blend_reference_peak: model.peak().map(|p| PeakReport {
+                amplitude: p.amplitude,
+                frequency_hz: p.frequency_hz,
+            }),
+            vehicle: VehicleReport::of(model.vehicle()),
+            spectrum: None,
+            configuration: None,
+        }
+    }
+
+    /// The vehicle and road only (time-domain results).
+    pub fn time_domain(model: &FrequencyModel) -> Self {
+        Self {
+            grid: None,
+            blend: None,
+            blend_reference_peak: None,
+            ..Self::of(model)
+        }
+    }
 }
 
 /// A stable content hash of the study text (FNV-1a, 64 bit, hex).
@@ -61,45 +154,4 @@ pub fn content_hash(text: &str) -> String {
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     format!("{h:016x}")
-}
-
-/// The conventions of a simulate study.
-pub fn simulate_conventions_json(s: &crate::study::SimulateStudy) -> Value {
-    let mut c = conventions_json(&s.model);
-    let p = &s.profile;
-    c["grid"] = Value::Null;
-    c["blend"] = Value::Null;
-    c["blend_reference_peak"] = Value::Null;
-    c["profile"] = json!({
-        "generator": match p.generator {
-            suspension::time::Generator::Harmonic => "harmonic",
-            suspension::time::Generator::FilteredNoise => "filtered_noise",
-        },
-        "band_hz": [p.band_hz.0, p.band_hz.1],
-        "duration_s": p.duration_s,
-        "periodic": true,
-        "seed": p.seed,
-    });
-    c["integrator"] = match s.config.integrator {
-        suspension::time::Integrator::Rk4 { dt } => {
-            json!({"method": "rk4", "dt_s": dt, "road_sampling": "samples at dt/2"})
-        }
-        suspension::time::Integrator::Adaptive { rtol, atol, dt_max } => json!({
-            "method": "adaptive", "scheme": "Dormand-Prince 5(4)", "rtol": rtol, "atol": atol, "dt_max_s": dt_max,
-            "road_sampling": "cubic Hermite between samples 5e-5 s apart"}),
-    };
-    c["warmup_s"] = json!(s.config.warmup_s);
-    c["hvrs_element"] = match s.element {
-        crate::study::ElementChoice::Linear => json!({"type": "linear"}),
-        crate::study::ElementChoice::GasSpring { gas, return_ratio } => json!({
-            "type": "gas_spring", "m": gas.m, "p0_pa": gas.p0, "l0_m": gas.l0, "d_m": gas.d,
-            "return_ratio": return_ratio, "stiffness_at_rest_n_m": gas.stiffness_at_rest()}),
-    };
-    c["endstop"] = match s.endstop {
-        None => Value::Null,
-        Some(e) => {
-            json!({"suspension_stroke_m": e.suspension_stroke_m, "stiffness_n_m": e.stiffness_n_m})
-        }
-    };
-    c
 }

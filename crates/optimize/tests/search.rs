@@ -14,7 +14,7 @@ fn run_text(text: &str) -> Value {
     let path = Path::new("test.json");
     let study = parse(text, path).unwrap();
     run(
-        &study,
+        study.as_ref(),
         text,
         path,
         RunOptions {
@@ -24,7 +24,7 @@ fn run_text(text: &str) -> Value {
         },
     )
     .unwrap()
-    .json
+    .json()
 }
 
 /// studies/pareto.json with extra keys (e.g. no verification, another seed).

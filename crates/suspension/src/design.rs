@@ -11,6 +11,7 @@ pub const PAPER_CS: f64 = 9613.0;
 /// Physical values follow from a [`Vehicle`] by [`Design::physical`]:
 /// cs = 2ξ√(ks·ms), kh = δ·ks, ch = χ·cu, mh = ς·mu.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Design {
     delta: f64,
     chi: f64,

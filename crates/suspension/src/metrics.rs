@@ -5,6 +5,7 @@ macro_rules! define_metrics {
      $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal; )+) => {
         $(#[doc = $sdoc])+
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        #[cfg_attr(feature = "serde", derive(serde::Serialize))]
         pub struct $Metrics {
             $( $(#[doc = $doc])+ #[doc = concat!("Unit: ", $unit, ".")] pub $field: f64, )+
         }

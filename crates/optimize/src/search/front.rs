@@ -1,6 +1,6 @@
 //! Non-dominated sorting, front merging and exact hypervolume (2-D, 3-D).
 
-use super::problem::Point;
+use super::Point;
 
 /// True when `a` dominates `b` (minimisation): no worse in every objective,
 /// better in one.
@@ -25,9 +25,9 @@ pub fn dominates_with_ties(a: &[f64], b: &[f64]) -> bool {
 /// The feasible non-dominated points, sorted by the first objective, with
 /// duplicates (objectives equal to [`TIE`] relative) removed. Ties keep the
 /// earlier point, so the result depends only on the input order.
-pub fn front(points: &[Point]) -> Vec<Point> {
-    let feasible: Vec<&Point> = points.iter().filter(|p| p.feasible()).collect();
-    let mut out: Vec<Point> = Vec::new();
+pub fn front<T: Clone>(points: &[Point<T>]) -> Vec<Point<T>> {
+    let feasible: Vec<&Point<T>> = points.iter().filter(|p| p.feasible()).collect();
+    let mut out: Vec<Point<T>> = Vec::new();
     for (i, p) in feasible.iter().enumerate() {
         let dominated = feasible
             .iter()

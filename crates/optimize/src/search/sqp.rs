@@ -9,17 +9,18 @@
 // Dense small matrices indexed as in the formulas (gⱼ, ∂gⱼ/∂xₖ).
 #![allow(clippy::needless_range_loop)]
 
-use super::problem::{Point, Problem};
-use super::qp::{Qp, dot, quad};
+use super::qp::{Qp, QpError, dot, quad};
+use super::{EvaluationError, Observer, Point, Problem, Space};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
+use thiserror::Error;
 
 /// What is minimised: objective `objective` scaled by `scale`, subject to the
 /// problem's constraints and, optionally, objective `k` ≤ level (ε-constraint).
-#[derive(Debug, Clone)]
-pub struct Target<'a> {
-    /// The problem.
-    pub problem: &'a Problem,
+#[derive(Debug)]
+pub struct Target<'s, 'p, P: Problem> {
+    /// The problem in its unit box.
+    pub space: &'s Space<'p, P>,
     /// Index of the objective minimised.
     pub objective: usize,
     /// ε-constraints: (objective index, level, scale).
@@ -61,11 +62,37 @@ impl Default for Settings {
     }
 }
 
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case", tag = "status", content = "detail")]
+pub enum Status {
+    /// The step length fell below the tolerance.
+    Converged,
+    /// The iteration limit was reached.
+    IterationLimit,
+    /// Rejected steps shrank the trust region below its minimum (a kink).
+    TrustRegionCollapsed,
+    /// A QP subproblem could not be solved.
+    QpFailed(String),
+    /// The gradient could not be evaluated at an accepted point.
+    GradientFailed,
+    /// The observer asked to stop.
+    Interrupted,
+}
+
+/// Why a run could not start.
+#[derive(Debug, Error)]
+pub enum SqpError<E: std::error::Error + 'static> {
+    /// The start, or the gradient there, could not be evaluated.
+    #[error("the start cannot be evaluated: {0}")]
+    Start(#[source] EvaluationError<E>),
+}
+
 /// The outcome of one run.
 #[derive(Debug, Clone)]
-pub struct Outcome {
+pub struct Outcome<T> {
     /// The final point.
-    pub point: Point,
+    pub point: Point<T>,
     /// F and the scaled constraint values there.
     pub values: (f64, Vec<f64>),
     /// Gradient of the scaled objective (per scaled variable).
@@ -74,19 +101,32 @@ pub struct Outcome {
     pub multipliers: Vec<f64>,
     /// Iterations taken.
     pub iterations: usize,
-    /// True when the step length converged (not polished).
-    pub converged: bool,
+    /// How the SQP iterations ended.
+    pub status: Status,
+    /// True when the Nelder–Mead polish replaced the SQP's last iterate.
+    pub polished: bool,
 }
 
-struct Eval {
-    point: Point,
+impl<T> Outcome<T> {
+    /// The SQP converged on its own (no polish was needed).
+    pub fn converged(&self) -> bool {
+        self.status == Status::Converged
+    }
+}
+
+struct Eval<T> {
+    point: Point<T>,
     f: f64,
     g: Vec<f64>,
 }
 
-impl Target<'_> {
-    fn eval(&self, x: &[f64]) -> Option<Eval> {
-        let point = self.problem.evaluate(x).ok()?;
+type EvalResult<P> = Result<Eval<<P as Problem>::Payload>, EvaluationError<<P as Problem>::Error>>;
+/// ∇f and the Jacobian of the constraints (rows gⱼ), per scaled variable.
+type Gradients<P> = Result<(Vec<f64>, Vec<Vec<f64>>), EvaluationError<<P as Problem>::Error>>;
+
+impl<P: Problem> Target<'_, '_, P> {
+    fn eval(&self, x: &[f64]) -> EvalResult<P> {
+        let point = self.space.evaluate(x)?;
         let f = point.objectives[self.objective] / self.scale;
         // Aim a margin inside every constraint, so that solutions met to the
         // QP's accuracy satisfy the true constraints to FEASIBILITY_TOL.
@@ -94,15 +134,15 @@ impl Target<'_> {
         for &(k, level, scale) in &self.epsilon {
             g.push((point.objectives[k] - level) / scale + MARGIN);
         }
-        Some(Eval { point, f, g })
+        Ok(Eval { point, f, g })
     }
 
-    fn merit(e: &Eval, mu: f64) -> f64 {
+    fn merit(e: &Eval<P::Payload>, mu: f64) -> f64 {
         e.f + mu * e.g.iter().map(|v| v.max(0.0)).sum::<f64>()
     }
 
     /// Forward differences (backward at the upper bound).
-    fn gradients(&self, x: &[f64], e: &Eval, h: f64) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
+    fn gradients(&self, x: &[f64], e: &Eval<P::Payload>, h: f64) -> Gradients<P> {
         let n = x.len();
         let m = e.g.len();
         let mut df = vec![0.0; n];
@@ -117,23 +157,36 @@ impl Target<'_> {
                 dg[j][k] = (ep.g[j] - e.g[j]) / step;
             }
         }
-        Some((df, dg))
+        Ok((df, dg))
     }
 
     /// Runs the SQP from `x0`.
-    pub fn solve(&self, x0: &[f64], s: &Settings) -> Option<Outcome> {
+    pub fn solve(
+        &self,
+        x0: &[f64],
+        s: &Settings,
+        observer: &dyn Observer,
+    ) -> Result<Outcome<P::Payload>, SqpError<P::Error>> {
         let n = x0.len();
         let mut x = x0.to_vec();
-        let mut e = self.eval(&x)?;
+        let mut e = self.eval(&x).map_err(SqpError::Start)?;
         let m = e.g.len();
-        let (mut df, mut dg) = self.gradients(&x, &e, s.fd_step)?;
+        let (mut df, mut dg) = self.gradients(&x, &e, s.fd_step).map_err(SqpError::Start)?;
         let mut b = identity(n);
         let mut radius = s.radius;
         let mut mu = 10.0;
         let mut lambda = vec![0.0; m];
-        let mut converged = false;
+        let status: Status;
         let mut iterations = 0;
-        while iterations < s.max_iterations && !crate::interrupt::interrupted() {
+        loop {
+            if iterations >= s.max_iterations {
+                status = Status::IterationLimit;
+                break;
+            }
+            if observer.interrupted() {
+                status = Status::Interrupted;
+                break;
+            }
             iterations += 1;
             // QP in (p, t): ½pᵀBp + ∇fᵀp + μΣt, ∇gⱼᵀp − tⱼ ≤ −gⱼ, t ≥ 0.
             let nv = n + m;
@@ -163,7 +216,13 @@ impl Target<'_> {
                 lo,
                 hi,
             };
-            let Ok(sol) = qp.solve() else { break };
+            let sol = match qp.solve() {
+                Ok(sol) => sol,
+                Err(e) => {
+                    status = Status::QpFailed(qp_error(&e));
+                    break;
+                }
+            };
             let p = sol.p[..n].to_vec();
             let step = p.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
             let qp_lambda = sol.row_multipliers.clone();
@@ -174,7 +233,7 @@ impl Target<'_> {
             }
             if step < s.step_tolerance {
                 lambda = qp_lambda;
-                converged = true;
+                status = Status::Converged;
                 break;
             }
             let model = |p: &[f64]| {
@@ -192,12 +251,14 @@ impl Target<'_> {
                 .collect();
             let trial = self.eval(&xn);
             let ratio = match (&trial, predicted > 0.0) {
-                (Some(t), true) => (Self::merit(&e, mu) - Self::merit(t, mu)) / predicted,
+                (Ok(t), true) => (Self::merit(&e, mu) - Self::merit(t, mu)) / predicted,
                 _ => -1.0,
             };
-            if ratio > 0.1 {
-                let t = trial?;
-                let Some((dfn, dgn)) = self.gradients(&xn, &t, s.fd_step) else {
+            if ratio > 0.1
+                && let Ok(t) = trial
+            {
+                let Ok((dfn, dgn)) = self.gradients(&xn, &t, s.fd_step) else {
+                    status = Status::GradientFailed;
                     break;
                 };
                 // Damped BFGS on the Lagrangian's gradient.
@@ -223,40 +284,47 @@ impl Target<'_> {
             } else {
                 radius = 0.25 * step;
                 if radius < s.min_radius {
+                    status = Status::TrustRegionCollapsed;
                     break;
                 }
             }
         }
+        let converged = status == Status::Converged;
         let mut out = Outcome {
             values: (e.f, e.g.clone()),
             point: e.point.clone(),
             gradient: df.clone(),
             multipliers: lambda,
             iterations,
-            converged,
+            status,
+            polished: false,
         };
-        if !converged && let Some(better) = self.polish(&x, mu, s) {
+        if !converged
+            && out.status != Status::Interrupted
+            && let Some(better) = self.polish(&x, mu, s)
+        {
             let current = Self::merit(&e, mu);
             if Self::merit(&better, mu) < current - 1e-12 * current.abs() {
                 out.values = (better.f, better.g.clone());
                 out.point = better.point;
+                out.polished = true;
             }
         }
-        Some(out)
+        Ok(out)
     }
 
     /// Nelder–Mead (argmin) on the ℓ1 merit, inside the unit box.
-    fn polish(&self, x: &[f64], mu: f64, s: &Settings) -> Option<Eval> {
-        struct Merit<'a, 'b>(&'a Target<'b>, f64);
-        impl CostFunction for Merit<'_, '_> {
+    fn polish(&self, x: &[f64], mu: f64, s: &Settings) -> Option<Eval<P::Payload>> {
+        struct Merit<'a, 'b, 'c, P: Problem>(&'a Target<'b, 'c, P>, f64);
+        impl<P: Problem> CostFunction for Merit<'_, '_, '_, P> {
             type Param = Vec<f64>;
             type Output = f64;
             fn cost(&self, p: &Vec<f64>) -> Result<f64, argmin::core::Error> {
                 let outside: f64 = p.iter().map(|v| (v - v.clamp(0.0, 1.0)).abs()).sum();
                 let clamped: Vec<f64> = p.iter().map(|v| v.clamp(0.0, 1.0)).collect();
                 Ok(match self.0.eval(&clamped) {
-                    Some(e) => Target::merit(&e, self.1) + 1e3 * outside,
-                    None => f64::MAX,
+                    Ok(e) => Target::<P>::merit(&e, self.1) + 1e3 * outside,
+                    Err(_) => f64::MAX,
                 })
             }
         }
@@ -282,8 +350,12 @@ impl Target<'_> {
             .iter()
             .map(|v| v.clamp(0.0, 1.0))
             .collect();
-        self.eval(&best)
+        self.eval(&best).ok()
     }
+}
+
+fn qp_error(e: &QpError) -> String {
+    e.to_string()
 }
 
 fn identity(n: usize) -> Vec<f64> {

@@ -1,0 +1,10 @@
+//! The study kinds, one module each: its file type, validation, run, typed
+//! result, summary and figures (see [`crate::study::StudyKind`]).
+
+pub mod evaluate;
+pub mod optimise;
+pub mod pareto;
+pub mod reproduce;
+pub mod search;
+pub mod simulate;
+pub mod sweep;

@@ -1,0 +1,354 @@
+//! `"kind": "optimise"`: the optimum of one objective under the constraints,
+//! with its active constraints, their multipliers and the sensitivities.
+
+use super::search::{
+    ConfigurationFile, ConstraintFile, ConstraintSpec, ConstraintState, ExplorationFile, Named,
+    ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile, default_seed,
+};
+use crate::error::StudyError;
+use crate::problem::{Point, VARIABLES};
+use crate::report::Conventions;
+use crate::search::sqp::Status;
+use crate::search::{Space as SearchSpace, minimise};
+use crate::study::designs::DesignFile;
+use crate::study::road::RoadFile;
+use crate::study::vehicle::VehicleFile;
+use crate::study::{Ctx, Env, Header, StudyKind};
+use crate::verify::VerifyFile;
+use serde::{Deserialize, Serialize};
+use suspension::{Design, Metrics};
+
+/// The file.
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimiseFile {
+    #[allow(dead_code)]
+    kind: String,
+    /// Free text, copied to the result.
+    description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    plots: Option<String>,
+    #[serde(default)]
+    vehicle: VehicleFile,
+    #[serde(default)]
+    road: RoadFile,
+    #[serde(default)]
+    model: SearchModelFile,
+    #[serde(default)]
+    configuration: ConfigurationFile,
+    #[serde(default)]
+    variables: VariablesFile,
+    /// Exactly one metric name, minimised.
+    #[serde(default)]
+    objectives: Vec<String>,
+    #[serde(default)]
+    constraints: Vec<ConstraintFile>,
+    /// Sobol scrambling (`--seed` overrides).
+    #[serde(default = "default_seed")]
+    seed: u64,
+    #[serde(default)]
+    exploration: ExplorationFile,
+    /// `starts` and `max_iterations` (the levels are not used).
+    #[serde(default)]
+    refinement: RefinementFile,
+    /// Accepted for symmetry with `pareto` (the optimum is not simulated).
+    #[serde(default)]
+    #[allow(dead_code)]
+    verify: VerifyFile,
+    /// A design to start from (reported with its own figures).
+    start: Option<DesignFile>,
+}
+
+/// The study.
+#[derive(Debug)]
+pub struct Optimise {
+    header: Header,
+    /// The design space.
+    pub space: Space,
+    /// Seed of the Sobol scrambling.
+    pub seed: u64,
+    /// Exploration sample size.
+    pub samples: usize,
+    /// The refinement's starts and iterations.
+    pub refinement: RefinementFile,
+    /// Start design.
+    pub start: Option<Design>,
+}
+
+/// An active constraint at the optimum.
+#[derive(Debug, Clone, Serialize)]
+pub struct ActiveConstraint {
+    /// Metric name.
+    pub metric: &'static str,
+    /// Its value, SI.
+    pub value: f64,
+    /// Its limit, SI.
+    pub max: f64,
+    /// 1 − value/max.
+    pub slack: f64,
+    /// Change of the objective per unit relative change of the limit.
+    pub multiplier: f64,
+}
+
+/// The SQP run that found the optimum.
+#[derive(Debug, Clone, Serialize)]
+pub struct SqpReport {
+    /// Iterations.
+    pub iterations: usize,
+    /// True when the SQP converged on its own.
+    pub converged: bool,
+    /// How the SQP iterations ended.
+    #[serde(flatten)]
+    pub status: Status,
+    /// True when the Nelder–Mead polish replaced its last iterate.
+    pub polished: bool,
+}
+
+/// The optimum.
+#[derive(Debug, Clone, Serialize)]
+pub struct Optimum {
+    /// The design.
+    pub design: Design,
+    /// The objective by name.
+    pub objective: Named,
+    /// Every constraint holds.
+    pub feasible: bool,
+    /// Every constraint's state.
+    pub constraints: Vec<ConstraintState>,
+    /// Every metric in the study's model.
+    pub metrics: Metrics,
+    /// The unblended model's metrics.
+    pub linear: Option<Metrics>,
+    /// Constraints within 1e-4 of their limits.
+    pub active_constraints: Vec<ActiveConstraint>,
+    /// ∂f/∂v per free variable, SI per unit of the variable.
+    pub sensitivities: Named,
+    /// The SQP run.
+    pub sqp: SqpReport,
+}
+
+/// The start design's own figures.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum StartReport {
+    /// Evaluated.
+    Evaluated {
+        /// The design.
+        design: Design,
+        /// Its objective value.
+        objective: f64,
+        /// Every constraint holds.
+        feasible: bool,
+        /// Every constraint's state.
+        constraints: Vec<ConstraintState>,
+        /// Every metric.
+        metrics: Metrics,
+    },
+    /// It could not be evaluated.
+    Failed {
+        /// Why.
+        error: String,
+    },
+}
+
+/// The result.
+#[derive(Debug, Serialize)]
+pub struct OptimiseOutput {
+    /// The optimum (none when every start failed).
+    pub optimum: Option<Optimum>,
+    /// The start's figures.
+    pub start: Option<StartReport>,
+    /// The constraints as written.
+    pub constraints: Vec<ConstraintSpec>,
+    /// Model evaluations.
+    pub evaluations: usize,
+    /// Designs the model refused.
+    pub failed_evaluations: usize,
+    /// The seed used.
+    pub seed: u64,
+    /// The conventions the numbers depend on.
+    pub conventions: Conventions,
+}
+
+impl StudyKind for Optimise {
+    const NAME: &'static str = "optimise";
+    const SEEDED: bool = true;
+    type File = OptimiseFile;
+    type Output = OptimiseOutput;
+
+    fn validate(f: OptimiseFile, ctx: &Ctx) -> Result<Self, StudyError> {
+        let space = SpaceFile {
+            vehicle: &f.vehicle,
+            road: &f.road,
+            model: &f.model,
+            configuration: f.configuration,
+            variables: &f.variables,
+            objectives: &f.objectives,
+            constraints: &f.constraints,
+        }
+        .resolve(
+            ObjectiveCount {
+                min: 1,
+                max: 1,
+                words: "exactly one objective",
+            },
+            ctx,
+        )?;
+        if space.problem.dim() == 0 {
+            return Err(ctx.value(
+                "variables",
+                "needs at least one range to search",
+                &serde_json::Value::Null,
+            ));
+        }
+        let samples = f.exploration.resolve(ctx)?;
+        f.refinement.check(ctx)?;
+        f.verify.resolve(ctx)?;
+        Ok(Self {
+            header: Header::new(f.description, f.plots),
+            start: f.start.map(|d| d.resolve("start", ctx)).transpose()?,
+            space,
+            seed: f.seed,
+            samples,
+            refinement: f.refinement,
+        })
+    }
+
+    fn header(&self) -> &Header {
+        &self.header
+    }
+
+    fn seed(&self, env: &Env) -> Option<u64> {
+        Some(env.seed.unwrap_or(self.seed))
+    }
+
+    fn run(&self, env: &Env) -> anyhow::Result<OptimiseOutput> {
+        let seed = env.seed.unwrap_or(self.seed);
+        let p = &self.space.problem;
+        let scaled = SearchSpace::new(p);
+        let settings = minimise::Settings {
+            samples: self.samples,
+            seed,
+            starts: self.refinement.starts,
+            start: self.start.map(|d| scaled.scaled(&p.free_values(&d))),
+            sqp: self.refinement.sqp(),
+        };
+        let m = minimise::run(p, &settings, env.observer);
+        let start = m.start.as_ref().map(|r| match r {
+            Ok(sp) => StartReport::Evaluated {
+                design: sp.payload.design,
+                objective: sp.objectives[0],
+                feasible: sp.feasible(),
+                constraints: ConstraintState::all(
+                    &self.space,
+                    &sp.payload.metrics,
+                    &sp.constraints,
+                ),
+                metrics: sp.payload.metrics,
+            },
+            Err(e) => StartReport::Failed { error: e.clone() },
+        });
+        let optimum = m.best.as_ref().map(|best| {
+            let q: &Point = &best.point;
+            let scale = m.scale;
+            let sensitivities = Named(
+                p.free()
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &i)| {
+                        (
+                            VARIABLES[i],
+                            best.gradient.get(k).copied().unwrap_or(f64::NAN) * scale
+                                / scaled.width(k),
+                        )
+                    })
+                    .collect(),
+            );
+            let active = p
+                .constraints
+                .iter()
+                .zip(&q.constraints)
+                .zip(best.multipliers.iter().chain(std::iter::repeat(&0.0)))
+                .filter(|((_, g), _)| g.abs() < 1e-4)
+                .map(|((c, g), l)| ActiveConstraint {
+                    metric: c.metric.name(),
+                    value: c.metric.get(&q.payload.metrics),
+                    max: c.max,
+                    slack: -g,
+                    multiplier: l * scale,
+                })
+                .collect();
+            Optimum {
+                design: q.payload.design,
+                objective: Named::objectives(&self.space, &q.objectives),
+                feasible: q.feasible(),
+                constraints: ConstraintState::all(&self.space, &q.payload.metrics, &q.constraints),
+                metrics: q.payload.metrics,
+                linear: q.payload.linear,
+                active_constraints: active,
+                sensitivities,
+                sqp: SqpReport {
+                    iterations: best.iterations,
+                    converged: best.converged(),
+                    status: best.status.clone(),
+                    polished: best.polished,
+                },
+            }
+        });
+        Ok(OptimiseOutput {
+            optimum,
+            start,
+            constraints: self.space.constraints.clone(),
+            evaluations: m.evaluations,
+            failed_evaluations: m.failed,
+            seed,
+            conventions: self.space.conventions(),
+        })
+    }
+
+    fn evaluations(&self, out: &OptimiseOutput) -> usize {
+        out.evaluations
+    }
+
+    fn reason(&self, out: &OptimiseOutput) -> Option<String> {
+        out.optimum
+            .is_none()
+            .then(|| "no SQP run could evaluate its start".into())
+    }
+
+    fn summary(&self, out: &OptimiseOutput) -> String {
+        let Some(o) = &out.optimum else {
+            return "no optimum: every start failed\n".into();
+        };
+        let name = self.space.problem.objectives[0].name();
+        let d = &o.design;
+        let mut s = format!(
+            "optimum {name} = {:.6} ({}) at delta {:.4}, chi {:.4}, varsigma {:.5}, u_h {:.4}, xi {:.4}\n",
+            o.objective.0[0].1,
+            if o.feasible { "feasible" } else { "infeasible" },
+            d.delta(),
+            d.chi(),
+            d.varsigma(),
+            d.u_h(),
+            d.xi()
+        );
+        for a in &o.active_constraints {
+            s.push_str(&format!(
+                "  active: {}\n",
+                serde_json::to_string(a).unwrap_or_default()
+            ));
+        }
+        if let Some(StartReport::Evaluated {
+            objective,
+            feasible,
+            ..
+        }) = &out.start
+        {
+            s.push_str(&format!(
+                "  start: {name} = {objective}, feasible {feasible}\n"
+            ));
+        }
+        s.push_str(&format!("{} evaluations\n", out.evaluations));
+        s
+    }
+}

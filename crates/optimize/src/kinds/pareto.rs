@@ -1,0 +1,404 @@
+//! `"kind": "pareto"`: the Pareto front of two or three objectives, each
+//! point verified by the unblended model and in the time domain.
+
+use super::search::{
+    ConfigurationFile, ConstraintFile, ConstraintSpec, ExplorationFile, FormatFile, Named,
+    ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile, csv_of,
+    default_seed,
+};
+use crate::error::StudyError;
+use crate::plot::{Chart, Series};
+use crate::problem::Point;
+use crate::report::Conventions;
+use crate::search::pareto::{self, RefinementCounts, derived_reference};
+use crate::search::{Space as SearchSpace, front};
+use crate::study::road::RoadFile;
+use crate::study::vehicle::VehicleFile;
+use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
+use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use suspension::{Design, Metrics};
+
+/// The file.
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParetoFile {
+    #[allow(dead_code)]
+    kind: String,
+    /// Free text, copied to the result.
+    description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    plots: Option<String>,
+    #[serde(default)]
+    vehicle: VehicleFile,
+    #[serde(default)]
+    road: RoadFile,
+    #[serde(default)]
+    model: SearchModelFile,
+    #[serde(default)]
+    configuration: ConfigurationFile,
+    #[serde(default)]
+    variables: VariablesFile,
+    /// Two or three metric names, minimised.
+    #[serde(default)]
+    objectives: Vec<String>,
+    #[serde(default)]
+    constraints: Vec<ConstraintFile>,
+    /// Sobol scrambling (`--seed` overrides).
+    #[serde(default = "default_seed")]
+    seed: u64,
+    #[serde(default)]
+    exploration: ExplorationFile,
+    #[serde(default)]
+    refinement: RefinementFile,
+    /// One value per objective, SI (default: derived from the front).
+    hypervolume_reference: Option<Vec<f64>>,
+    #[serde(default)]
+    verify: VerifyFile,
+    /// "csv": also write the front as CSV.
+    #[serde(default)]
+    format: FormatFile,
+}
+
+/// The study.
+#[derive(Debug)]
+pub struct Pareto {
+    header: Header,
+    /// The design space.
+    pub space: Space,
+    /// Seed of the Sobol scrambling.
+    pub seed: u64,
+    /// Exploration, levels, starts, SQP.
+    pub settings: pareto::Settings,
+    /// Hypervolume reference point, if given.
+    pub reference_point: Option<Vec<f64>>,
+    /// Time-domain verification (None: off).
+    pub verify: Option<VerifySpec>,
+    /// Also write CSV.
+    pub csv: bool,
+}
+
+/// How one front point was verified.
+#[derive(Debug, Clone, Serialize)]
+pub struct Verification {
+    /// The unblended linear model's metrics.
+    pub linear: Option<Metrics>,
+    /// The time-domain simulation.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<TimeDomainCheck>,
+}
+
+/// One front point.
+#[derive(Debug, Clone, Serialize)]
+pub struct FrontPoint {
+    /// The design.
+    pub design: Design,
+    /// Its objectives by name.
+    pub objectives: Named,
+    /// Every metric in the study's model.
+    pub metrics: Metrics,
+    /// Its verification.
+    pub verification: Verification,
+}
+
+/// The hypervolume of a front.
+#[derive(Debug, Clone, Serialize)]
+pub struct Hypervolume {
+    /// The dominated volume, in the objectives' units multiplied.
+    pub value: f64,
+    /// The reference point, SI.
+    pub reference_point: Vec<f64>,
+    /// True when the study gave it, false when derived from the front.
+    pub reference_given: bool,
+}
+
+/// The result.
+#[derive(Debug, Serialize)]
+pub struct ParetoOutput {
+    /// The front, sorted by the first objective.
+    pub front: Vec<FrontPoint>,
+    /// Its hypervolume (none for an empty front).
+    pub hypervolume: Option<Hypervolume>,
+    /// The objectives' names.
+    pub objectives: Vec<&'static str>,
+    /// The constraints as written, with their SI limits.
+    pub constraints: Vec<ConstraintSpec>,
+    /// Model evaluations.
+    pub evaluations: usize,
+    /// Designs the model refused.
+    pub failed_evaluations: usize,
+    /// The refinement's runs.
+    pub refinement: RefinementCounts,
+    /// The seed used.
+    pub seed: u64,
+    /// The conventions the numbers depend on.
+    pub conventions: Conventions,
+    #[serde(skip)]
+    points: Vec<Point>,
+    #[serde(skip)]
+    sampled_front: usize,
+    #[serde(skip)]
+    reason: Option<&'static str>,
+}
+
+impl StudyKind for Pareto {
+    const NAME: &'static str = "pareto";
+    const SEEDED: bool = true;
+    type File = ParetoFile;
+    type Output = ParetoOutput;
+
+    fn validate(f: ParetoFile, ctx: &Ctx) -> Result<Self, StudyError> {
+        let space = SpaceFile {
+            vehicle: &f.vehicle,
+            road: &f.road,
+            model: &f.model,
+            configuration: f.configuration,
+            variables: &f.variables,
+            objectives: &f.objectives,
+            constraints: &f.constraints,
+        }
+        .resolve(
+            ObjectiveCount {
+                min: 2,
+                max: 3,
+                words: "two or three objectives",
+            },
+            ctx,
+        )?;
+        if space.problem.dim() == 0 {
+            return Err(ctx.value(
+                "variables",
+                "needs at least one range to search",
+                &serde_json::Value::Null,
+            ));
+        }
+        let samples = f.exploration.resolve(ctx)?;
+        f.refinement.check(ctx)?;
+        if let Some(r) = &f.hypervolume_reference
+            && (r.len() != space.problem.objectives.len() || r.iter().any(|v| !v.is_finite()))
+        {
+            return Err(ctx.value(
+                "hypervolume_reference",
+                &format!(
+                    "needs {} finite values, one per objective",
+                    space.problem.objectives.len()
+                ),
+                &serde_json::json!(r),
+            ));
+        }
+        Ok(Self {
+            header: Header::new(f.description, f.plots),
+            settings: pareto::Settings {
+                samples,
+                seed: f.seed,
+                levels: f.refinement.levels,
+                starts: f.refinement.starts,
+                sqp: f.refinement.sqp(),
+            },
+            seed: f.seed,
+            verify: f.verify.resolve(ctx)?,
+            reference_point: f.hypervolume_reference,
+            csv: f.format == FormatFile::Csv,
+            space,
+        })
+    }
+
+    fn header(&self) -> &Header {
+        &self.header
+    }
+
+    fn seed(&self, env: &Env) -> Option<u64> {
+        Some(env.seed.unwrap_or(self.seed))
+    }
+
+    fn run(&self, env: &Env) -> anyhow::Result<ParetoOutput> {
+        let seed = env.seed.unwrap_or(self.seed);
+        let settings = pareto::Settings {
+            seed,
+            ..self.settings
+        };
+        let obs = env.observer;
+        let run = pareto::run(&self.space.problem, &settings, obs);
+        let k = self.space.problem.objectives.len();
+        let hypervolume = (!run.front.is_empty()).then(|| {
+            let reference = self
+                .reference_point
+                .clone()
+                .unwrap_or_else(|| derived_reference(&run.front, k));
+            let objs: Vec<Vec<f64>> = run.front.iter().map(|q| q.objectives.clone()).collect();
+            Hypervolume {
+                value: front::hypervolume(&objs, &reference),
+                reference_point: reference,
+                reference_given: self.reference_point.is_some(),
+            }
+        });
+        let checks: Vec<Option<TimeDomainCheck>> = match &self.verify {
+            None => vec![None; run.front.len()],
+            Some(spec) => {
+                let road = crate::verify::road(&self.space.model, spec, seed);
+                obs.stage("verification", run.front.len());
+                let checks = run
+                    .front
+                    .par_iter()
+                    .map(|q| {
+                        let check = if obs.interrupted() {
+                            TimeDomainCheck::Failed {
+                                error: "interrupted".into(),
+                            }
+                        } else {
+                            match &road {
+                                Ok(r) => crate::verify::time_domain(
+                                    &self.space.model,
+                                    spec,
+                                    r,
+                                    seed,
+                                    &q.payload.design,
+                                ),
+                                Err(e) => TimeDomainCheck::Failed {
+                                    error: e.to_string(),
+                                },
+                            }
+                        };
+                        obs.advance(1);
+                        Some(check)
+                    })
+                    .collect();
+                obs.finish();
+                checks
+            }
+        };
+        let front = run
+            .front
+            .iter()
+            .zip(checks)
+            .map(|(q, time_domain)| FrontPoint {
+                design: q.payload.design,
+                objectives: Named::objectives(&self.space, &q.objectives),
+                metrics: q.payload.metrics,
+                verification: Verification {
+                    linear: q.payload.linear,
+                    time_domain,
+                },
+            })
+            .collect();
+        Ok(ParetoOutput {
+            front,
+            hypervolume,
+            objectives: self.space.objective_names(),
+            constraints: self.space.constraints.clone(),
+            evaluations: run.evaluations,
+            failed_evaluations: run.failed,
+            refinement: run.refinement,
+            seed,
+            conventions: self.space.conventions(),
+            points: run.front,
+            sampled_front: run.sampled_front,
+            reason: run.reason,
+        })
+    }
+
+    fn evaluations(&self, out: &ParetoOutput) -> usize {
+        out.evaluations
+    }
+
+    fn reason(&self, out: &ParetoOutput) -> Option<String> {
+        out.reason.map(str::to_string)
+    }
+
+    fn summary(&self, out: &ParetoOutput) -> String {
+        let Some(hv) = &out.hypervolume else {
+            return format!(
+                "no feasible design among {} samples; front empty\n",
+                self.settings.samples
+            );
+        };
+        let names = &out.objectives;
+        let mut s = format!(
+            "front: {} points ({} sampled feasible-front points, {} SQP runs, {} converged without polish)\n",
+            out.points.len(),
+            out.sampled_front,
+            out.refinement.runs,
+            out.refinement.converged
+        );
+        s.push_str(&format!(
+            "hypervolume {:.6e} against {:?}\n",
+            hv.value, hv.reference_point
+        ));
+        s.push_str(&format!(
+            "{:>4}  {:>14} {:>14}  delta    chi      vsigma   u_h      xi\n",
+            "#", names[0], names[1]
+        ));
+        for (i, q) in out.points.iter().enumerate() {
+            let d = &q.payload.design;
+            s.push_str(&format!(
+                "{i:>4}  {:>14.6} {:>14.6}  {:<8.4} {:<8.4} {:<8.5} {:<8.4} {:<8.4}\n",
+                q.objectives[0],
+                q.objectives[1],
+                d.delta(),
+                d.chi(),
+                d.varsigma(),
+                d.u_h(),
+                d.xi()
+            ));
+        }
+        s.push_str(&format!("{} evaluations\n", out.evaluations));
+        s
+    }
+
+    /// The front with the paper's design and the traditional reference.
+    fn charts(&self, out: &ParetoOutput) -> anyhow::Result<Vec<Figure>> {
+        let p = &self.space.problem;
+        if out.points.is_empty() {
+            return Ok(Vec::new());
+        }
+        let mut list = vec![Series {
+            name: "front".into(),
+            points: out
+                .points
+                .iter()
+                .map(|q| (q.objectives[0], q.objectives[1]))
+                .collect(),
+            markers: true,
+        }];
+        let space = SearchSpace::new(p);
+        if let Ok(q) = space.evaluate(&space.scaled(&p.free_values(&Design::paper()))) {
+            let name = if q.feasible() {
+                "paper's design"
+            } else {
+                "paper's design (infeasible)"
+            };
+            list.push(Series {
+                name: name.into(),
+                points: vec![(q.objectives[0], q.objectives[1])],
+                markers: true,
+            });
+        }
+        let r = &self.space.reference;
+        list.push(Series {
+            name: "traditional reference (ξ 0.25)".into(),
+            points: vec![(p.objectives[0].get(r), p.objectives[1].get(r))],
+            markers: true,
+        });
+        let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
+        Ok(vec![Figure {
+            file: "front.svg".into(),
+            chart: Chart {
+                legend_left: false,
+                title: "Pareto front".into(),
+                x_label: unit(&p.objectives[0]),
+                y_label: unit(&p.objectives[1]),
+                x_log: false,
+                y_log: false,
+                series: list,
+            },
+        }])
+    }
+
+    fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {
+        Extras {
+            csv: (self.csv || env.csv).then(|| csv_of(&out.points)),
+            markdown: None,
+        }
+    }
+}

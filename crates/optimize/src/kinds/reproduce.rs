@@ -1,0 +1,85 @@
+//! `"kind": "reproduce"`: every number of the paper beside ours (the table
+//! itself is [`crate::reproduce`]).
+
+use crate::error::StudyError;
+use crate::plot::design_charts;
+use crate::reproduce::{Reproduction, Row, reproduce};
+use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
+use serde::{Deserialize, Serialize};
+use suspension::{Design, FrequencyModel};
+
+/// The file: no keys besides the common ones.
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReproduceFile {
+    #[allow(dead_code)]
+    kind: String,
+    /// Free text, copied to the result.
+    description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    plots: Option<String>,
+}
+
+/// The study.
+#[derive(Debug)]
+pub struct Reproduce {
+    header: Header,
+}
+
+/// The result.
+#[derive(Debug, Serialize)]
+pub struct ReproduceOutput {
+    /// Every number, in paper order.
+    pub rows: Vec<Row>,
+    /// Rows whose status is reproduced.
+    pub reproduced: usize,
+    /// Rows in all.
+    pub total: usize,
+    #[serde(skip)]
+    table: Reproduction,
+}
+
+impl StudyKind for Reproduce {
+    const NAME: &'static str = "reproduce";
+    type File = ReproduceFile;
+    type Output = ReproduceOutput;
+
+    fn validate(f: ReproduceFile, _ctx: &Ctx) -> Result<Self, StudyError> {
+        Ok(Self {
+            header: Header::new(f.description, f.plots),
+        })
+    }
+
+    fn header(&self) -> &Header {
+        &self.header
+    }
+
+    fn run(&self, _env: &Env) -> anyhow::Result<ReproduceOutput> {
+        let table = reproduce()?;
+        Ok(ReproduceOutput {
+            rows: table.rows.clone(),
+            reproduced: table.reproduced(),
+            total: table.rows.len(),
+            table,
+        })
+    }
+
+    fn evaluations(&self, _out: &ReproduceOutput) -> usize {
+        0
+    }
+
+    fn summary(&self, out: &ReproduceOutput) -> String {
+        out.table.text()
+    }
+
+    fn charts(&self, _out: &ReproduceOutput) -> anyhow::Result<Vec<Figure>> {
+        design_charts(&FrequencyModel::paper()?, &Design::paper())
+    }
+
+    fn extras(&self, out: &ReproduceOutput, _env: &Env) -> Extras {
+        Extras {
+            markdown: Some(out.table.markdown()),
+            csv: None,
+        }
+    }
+}

@@ -1,0 +1,618 @@
+//! `"kind": "simulate"`: the traditional suspension and the HVRS of each
+//! design on one random road in the time domain.
+
+use crate::error::StudyError;
+use crate::plot::{Chart, line};
+use crate::report::Conventions;
+use crate::study::designs::{DesignFile, resolve_list};
+use crate::study::element::{
+    ElementChoice, ElementFile, ElementReport, EndstopChoice, EndstopFile, time_models,
+};
+use crate::study::model::{ModelFile, frequency_model};
+use crate::study::road::ProfileFile;
+use crate::study::vehicle::VehicleFile;
+use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use suspension::time::{
+    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, simulate,
+    simulate::validate,
+};
+use suspension::{Design, FrequencyModel, ModelError, TimeMetrics};
+
+/// Sample spacing of the road for the adaptive integrator, s.
+pub const ADAPTIVE_ROAD_SPACING: f64 = 5e-5;
+
+/// The file.
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimulateFile {
+    #[allow(dead_code)]
+    kind: String,
+    /// Free text, copied to the result.
+    description: Option<String>,
+    /// Directory for SVG figures (as `--plots`, which wins).
+    plots: Option<String>,
+    /// The quarter car (default: the paper's Table 1).
+    #[serde(default)]
+    vehicle: VehicleFile,
+    /// The road and its profile.
+    #[serde(default)]
+    road: ProfileFile,
+    /// The HVRS element (default: linear).
+    #[serde(default)]
+    hvrs_element: ElementFile,
+    /// An end-stop (absent: none).
+    endstop: Option<EndstopFile>,
+    /// The integrator (default: RK4 at 1e-4 s).
+    #[serde(default)]
+    integrator: IntegratorFile,
+    /// Series and spectra to record (absent: none).
+    record: Option<RecordFile>,
+    /// The designs (at least one).
+    designs: Vec<DesignFile>,
+}
+
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(tag = "method", rename_all = "snake_case", deny_unknown_fields)]
+enum IntegratorFile {
+    Rk4 {
+        #[serde(default = "default_dt")]
+        dt_s: f64,
+    },
+    Adaptive {
+        #[serde(default = "default_rtol")]
+        rtol: f64,
+        #[serde(default = "default_atol")]
+        atol: f64,
+        #[serde(default = "default_dt_max")]
+        dt_max_s: f64,
+    },
+}
+
+impl Default for IntegratorFile {
+    fn default() -> Self {
+        IntegratorFile::Rk4 { dt_s: default_dt() }
+    }
+}
+
+fn default_dt() -> f64 {
+    1e-4
+}
+fn default_rtol() -> f64 {
+    1e-6
+}
+fn default_atol() -> f64 {
+    1e-9
+}
+fn default_dt_max() -> f64 {
+    1e-3
+}
+
+#[derive(schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct RecordFile {
+    dt_s: f64,
+    welch_segment_s: f64,
+    series: bool,
+}
+
+impl Default for RecordFile {
+    fn default() -> Self {
+        Self {
+            dt_s: 1e-3,
+            welch_segment_s: 10.0,
+            series: false,
+        }
+    }
+}
+
+/// The study.
+#[derive(Debug, Clone)]
+pub struct Simulate {
+    header: Header,
+    /// Vehicle and road (the road's frequency-domain model gives defaults such
+    /// as the suspension stroke).
+    pub model: FrequencyModel,
+    /// The road profile to generate.
+    pub profile: ProfileSpec,
+    /// The HVRS element.
+    pub element: ElementChoice,
+    /// The end-stop, if any.
+    pub endstop: Option<EndstopChoice>,
+    /// Integrator, warm-up, recording.
+    pub config: SimulationConfig,
+    /// Export the recorded time series (large) besides their PSDs.
+    pub export_series: bool,
+    /// The designs.
+    pub designs: Vec<Design>,
+}
+
+fn integrator(
+    f: &IntegratorFile,
+    duration_s: f64,
+    hi: f64,
+    ctx: &Ctx,
+) -> Result<Integrator, StudyError> {
+    let num = |field: &str, v: f64, msg: &str| ctx.value(field, msg, &serde_json::json!(v));
+    Ok(match *f {
+        IntegratorFile::Rk4 { dt_s } => {
+            ctx.positive("integrator.dt_s", dt_s)?;
+            if 0.5 / hi <= dt_s / 2.0 {
+                return Err(num(
+                    "integrator.dt_s",
+                    dt_s,
+                    &format!(
+                        "the road sampled at dt/2 must resolve the band edge {hi} Hz: dt < {} s",
+                        1.0 / hi
+                    ),
+                ));
+            }
+            let steps = duration_s / dt_s;
+            if (steps - steps.round()).abs() > 1e-6 * steps {
+                return Err(num(
+                    "integrator.dt_s",
+                    dt_s,
+                    &format!("must divide road.duration_s = {duration_s} s"),
+                ));
+            }
+            Integrator::Rk4 { dt: dt_s }
+        }
+        IntegratorFile::Adaptive {
+            rtol,
+            atol,
+            dt_max_s,
+        } => {
+            for (field, v) in [
+                ("integrator.rtol", rtol),
+                ("integrator.atol", atol),
+                ("integrator.dt_max_s", dt_max_s),
+            ] {
+                ctx.positive(field, v)?;
+            }
+            Integrator::Adaptive {
+                rtol,
+                atol,
+                dt_max: dt_max_s,
+            }
+        }
+    })
+}
+
+/// One design's two simulations, or why there are none.
+// Almost every entry is the large variant: boxing it would only add an
+// allocation per design.
+#[allow(clippy::large_enum_variant)]
+#[derive(Debug, Serialize)]
+#[serde(untagged)]
+pub enum DesignRun {
+    /// Both simulations.
+    Simulated {
+        /// The design.
+        design: Design,
+        /// The traditional suspension at the same ξ.
+        traditional: TimeMetrics,
+        /// The HVRS with the study's element.
+        hvrs: TimeMetrics,
+        /// PSDs (and series) when recorded.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        spectra: Option<SpectraPair>,
+    },
+    /// The model refused the design, or the run was interrupted.
+    Infeasible {
+        /// The design.
+        design: Design,
+        /// Why.
+        infeasible: String,
+    },
+}
+
+/// Spectra of both configurations.
+#[derive(Debug, Serialize)]
+pub struct SpectraPair {
+    /// The traditional suspension.
+    pub traditional: Recorded,
+    /// The HVRS.
+    pub hvrs: Recorded,
+}
+
+/// What one simulation recorded.
+#[derive(Debug, Serialize)]
+pub struct Recorded {
+    /// Welch PSDs.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub psd: Option<Psd>,
+    /// The sampled series (with `"series": true`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub series: Option<SeriesReport>,
+}
+
+/// Welch PSDs.
+#[derive(Debug, Serialize)]
+pub struct Psd {
+    /// Frequencies, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// Sprung acceleration, (m/s²)²/Hz.
+    pub accel: Vec<f64>,
+    /// Relative dynamic load, 1/Hz.
+    pub dyn_load: Vec<f64>,
+    /// Deflection, m²/Hz.
+    pub deflection: Vec<f64>,
+}
+
+/// Sampled series.
+#[derive(Debug, Serialize)]
+pub struct SeriesReport {
+    /// Sample spacing, s.
+    pub dt_s: f64,
+    /// Sprung acceleration, m/s².
+    pub accel: Vec<f64>,
+    /// Relative dynamic load, –.
+    pub dyn_load: Vec<f64>,
+    /// Deflection, m.
+    pub deflection: Vec<f64>,
+    /// HVRS stroke, m.
+    pub hvrs_stroke: Vec<f64>,
+}
+
+fn recorded(s: Simulation, export_series: bool) -> Recorded {
+    Recorded {
+        psd: s.spectra.map(|p| Psd {
+            frequency_hz: p.frequency_hz,
+            accel: p.accel,
+            dyn_load: p.dyn_load,
+            deflection: p.deflection,
+        }),
+        series: s.series.filter(|_| export_series).map(|s| SeriesReport {
+            dt_s: s.dt,
+            accel: s.accel,
+            dyn_load: s.dyn_load,
+            deflection: s.deflection,
+            hvrs_stroke: s.hvrs_stroke,
+        }),
+    }
+}
+
+/// The profile of a result.
+#[derive(Debug, Serialize)]
+pub struct ProfileReport {
+    generator: &'static str,
+    band_hz: [f64; 2],
+    duration_s: f64,
+    periodic: bool,
+    seed: u64,
+}
+
+/// The integrator of a result.
+#[derive(Debug, Serialize)]
+#[serde(tag = "method", rename_all = "snake_case")]
+pub enum IntegratorReport {
+    /// RK4.
+    Rk4 {
+        /// Step, s.
+        dt_s: f64,
+        /// How the road is read.
+        road_sampling: &'static str,
+    },
+    /// Dormand–Prince.
+    Adaptive {
+        /// The scheme.
+        scheme: &'static str,
+        /// Relative tolerance.
+        rtol: f64,
+        /// Absolute tolerance.
+        atol: f64,
+        /// Largest step, s.
+        dt_max_s: f64,
+        /// How the road is read.
+        road_sampling: &'static str,
+    },
+}
+
+/// The conventions of a simulation.
+#[derive(Debug, Serialize)]
+pub struct SimulateConventions {
+    #[serde(flatten)]
+    base: Conventions,
+    profile: ProfileReport,
+    integrator: IntegratorReport,
+    warmup_s: f64,
+    hvrs_element: ElementReport,
+    endstop: Option<EndstopChoice>,
+}
+
+/// The result.
+#[derive(Debug, Serialize)]
+pub struct SimulateOutput {
+    /// One entry per design, in study order.
+    pub results: Vec<DesignRun>,
+    /// The conventions the numbers depend on.
+    pub conventions: SimulateConventions,
+    /// Simulations run (two per design).
+    pub evaluations: usize,
+}
+
+impl Simulate {
+    /// Sampling of the road for the study's integrator, s.
+    pub fn road_spacing(&self) -> f64 {
+        match self.config.integrator {
+            Integrator::Rk4 { dt } => dt / 2.0,
+            Integrator::Adaptive { .. } => ADAPTIVE_ROAD_SPACING,
+        }
+    }
+
+    /// Checks every design's models against the integrator before any work
+    /// (a step too long for a design's fastest mode is a study error).
+    fn check(&self, road: &RoadSamples, ctx: &Ctx) -> Result<(), StudyError> {
+        for (i, d) in self.designs.iter().enumerate() {
+            let (t, h) = time_models(&self.model, self.element, self.endstop, d)
+                .map_err(|e| ctx.value(&format!("designs[{i}]"), &e.to_string(), &"-".into()))?;
+            for m in [&t, &h] {
+                if let Err(e) = validate(m, road, &self.config) {
+                    let got = match self.config.integrator {
+                        Integrator::Rk4 { dt } => serde_json::json!(dt),
+                        _ => "-".into(),
+                    };
+                    return Err(ctx.value("integrator.dt_s", &format!("designs[{i}]: {e}"), &got));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn conventions(&self) -> SimulateConventions {
+        let p = &self.profile;
+        SimulateConventions {
+            base: Conventions::time_domain(&self.model),
+            profile: ProfileReport {
+                generator: match p.generator {
+                    Generator::Harmonic => "harmonic",
+                    Generator::FilteredNoise => "filtered_noise",
+                },
+                band_hz: [p.band_hz.0, p.band_hz.1],
+                duration_s: p.duration_s,
+                periodic: true,
+                seed: p.seed,
+            },
+            integrator: match self.config.integrator {
+                Integrator::Rk4 { dt } => IntegratorReport::Rk4 {
+                    dt_s: dt,
+                    road_sampling: "samples at dt/2",
+                },
+                Integrator::Adaptive { rtol, atol, dt_max } => IntegratorReport::Adaptive {
+                    scheme: "Dormand-Prince 5(4)",
+                    rtol,
+                    atol,
+                    dt_max_s: dt_max,
+                    road_sampling: "cubic Hermite between samples 5e-5 s apart",
+                },
+            },
+            warmup_s: self.config.warmup_s,
+            hvrs_element: self.element.report(),
+            endstop: self.endstop,
+        }
+    }
+}
+
+impl StudyKind for Simulate {
+    const NAME: &'static str = "simulate";
+    type File = SimulateFile;
+    type Output = SimulateOutput;
+
+    fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Self, StudyError> {
+        let profile = f.road.resolve(ctx)?;
+        let vehicle = f.vehicle.resolve(ctx)?;
+        let defaults = ModelFile::default();
+        let model = frequency_model(
+            vehicle,
+            profile.spec.road,
+            defaults.grid.resolve(ctx)?,
+            defaults.blend.blend(),
+            ctx,
+        )?;
+        let element = f.hvrs_element.resolve("hvrs_element", ctx)?;
+        let endstop = f.endstop.map(|e| e.resolve(ctx)).transpose()?;
+        let hi = profile.spec.band_hz.1;
+        let duration = profile.spec.duration_s;
+        let integrator = integrator(&f.integrator, duration, hi, ctx)?;
+        let (record_dt, welch_segment_s, export_series) = match &f.record {
+            None => (None, 10.0, false),
+            Some(rec) => {
+                if !(rec.dt_s.is_finite() && rec.dt_s > 0.0 && rec.dt_s < 0.5 / hi) {
+                    return Err(ctx.value(
+                        "record.dt_s",
+                        &format!("must be positive and below 1/(2·{hi} Hz)"),
+                        &serde_json::json!(rec.dt_s),
+                    ));
+                }
+                if !(rec.welch_segment_s.is_finite()
+                    && rec.welch_segment_s > 0.0
+                    && rec.welch_segment_s <= duration)
+                {
+                    return Err(ctx.value(
+                        "record.welch_segment_s",
+                        "must be positive and at most road.duration_s",
+                        &serde_json::json!(rec.welch_segment_s),
+                    ));
+                }
+                (Some(rec.dt_s), rec.welch_segment_s, rec.series)
+            }
+        };
+        Ok(Self {
+            header: Header::new(f.description, f.plots),
+            designs: resolve_list(&f.designs, ctx)?,
+            model,
+            profile: profile.spec,
+            element,
+            endstop,
+            config: SimulationConfig {
+                integrator,
+                warmup_s: profile.warmup_s,
+                record_dt,
+                welch_segment_s,
+            },
+            export_series,
+        })
+    }
+
+    fn header(&self) -> &Header {
+        &self.header
+    }
+
+    fn run(&self, env: &Env) -> anyhow::Result<SimulateOutput> {
+        let road = RoadSamples::generate(&self.profile, self.road_spacing()).map_err(|source| {
+            crate::error::RunError::Model {
+                context: "generating the road profile".into(),
+                source,
+            }
+        })?;
+        // Validation errors here are the study's (exit 2), found before any work.
+        self.check(&road, &Ctx::new(env.path))?;
+        let obs = env.observer;
+        obs.stage("simulate", self.designs.len());
+        let results = self
+            .designs
+            .par_iter()
+            .map(|&design| {
+                if obs.interrupted() {
+                    return DesignRun::Infeasible {
+                        design,
+                        infeasible: "interrupted".into(),
+                    };
+                }
+                let run = || -> Result<(Simulation, Simulation), ModelError> {
+                    let (t, h) = time_models(&self.model, self.element, self.endstop, &design)?;
+                    Ok((
+                        simulate(&t, &road, &self.config)?,
+                        simulate(&h, &road, &self.config)?,
+                    ))
+                };
+                let out = match run() {
+                    Ok((t, h)) => DesignRun::Simulated {
+                        design,
+                        traditional: t.metrics,
+                        hvrs: h.metrics,
+                        spectra: t.spectra.is_some().then(|| SpectraPair {
+                            traditional: recorded(t, self.export_series),
+                            hvrs: recorded(h, self.export_series),
+                        }),
+                    },
+                    Err(e) => DesignRun::Infeasible {
+                        design,
+                        infeasible: e.to_string(),
+                    },
+                };
+                obs.advance(1);
+                out
+            })
+            .collect();
+        obs.finish();
+        Ok(SimulateOutput {
+            results,
+            conventions: self.conventions(),
+            evaluations: 2 * self.designs.len(),
+        })
+    }
+
+    fn evaluations(&self, out: &SimulateOutput) -> usize {
+        out.evaluations
+    }
+
+    fn summary(&self, out: &SimulateOutput) -> String {
+        let mut s = format!(
+            "{:>4} | {:>9} {:>9} | {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9}\n",
+            "#",
+            "P_trad W",
+            "P_hvrs W",
+            "a_trad",
+            "a_hvrs",
+            "Pc_hvrs",
+            "Pu_hvrs",
+            "Ph_hvrs",
+            "residual"
+        );
+        for (i, r) in out.results.iter().enumerate() {
+            match r {
+                DesignRun::Simulated {
+                    traditional: t,
+                    hvrs: h,
+                    ..
+                } => s.push_str(&format!(
+                    "{:>4} | {:>9.1} {:>9.1} | {:>8.4} {:>8.4} | {:>8.1} {:>8.1} {:>8.1} | {:>9.1e}\n",
+                    i,
+                    t.power_total,
+                    h.power_total,
+                    t.accel_rms,
+                    h.accel_rms,
+                    h.power_damper,
+                    h.power_tyre,
+                    h.power_hvrs,
+                    h.energy_residual
+                )),
+                DesignRun::Infeasible { infeasible, .. } => {
+                    s.push_str(&format!("{i:>4} | infeasible: {infeasible}\n"))
+                }
+            }
+        }
+        s
+    }
+
+    /// PSDs of the first design (the paper's Fig. 9), when recorded.
+    fn charts(&self, out: &SimulateOutput) -> anyhow::Result<Vec<Figure>> {
+        let Some(DesignRun::Simulated {
+            spectra: Some(pair),
+            ..
+        }) = out.results.first()
+        else {
+            return Ok(Vec::new());
+        };
+        let (Some(t), Some(h)) = (&pair.traditional.psd, &pair.hvrs.psd) else {
+            return Ok(Vec::new());
+        };
+        let mut figures = Vec::new();
+        type Pick = fn(&Psd) -> &[f64];
+        let picks: [(&str, &str, &str, Pick); 3] = [
+            (
+                "accel",
+                "PSD of sprung acceleration",
+                "PSD ((m/s²)²/Hz)",
+                |p| &p.accel,
+            ),
+            (
+                "dyn_load",
+                "PSD of relative dynamic load",
+                "PSD (1/Hz)",
+                |p| &p.dyn_load,
+            ),
+            (
+                "deflection",
+                "PSD of dynamic deflection",
+                "PSD (m²/Hz)",
+                |p| &p.deflection,
+            ),
+        ];
+        for (key, title, unit, pick) in picks {
+            let curve = |p: &Psd| -> Vec<(f64, f64)> {
+                p.frequency_hz
+                    .iter()
+                    .copied()
+                    .zip(pick(p).iter().copied())
+                    .filter(|(f, _)| *f >= 0.1 && *f <= 100.0)
+                    .collect()
+            };
+            figures.push(Figure {
+                file: format!("psd_{key}.svg"),
+                chart: Chart {
+                    legend_left: false,
+                    title: title.into(),
+                    x_label: "frequency (Hz)".into(),
+                    y_label: unit.into(),
+                    x_log: true,
+                    y_log: true,
+                    series: vec![line("traditional", curve(t)), line("HVRS", curve(h))],
+                },
+            });
+        }
+        Ok(figures)
+    }
+}

@@ -1,0 +1,46 @@
+//! Designs: the five dimensionless variables, and lists of them.
+
+use super::Ctx;
+use crate::error::StudyError;
+use serde::Deserialize;
+use suspension::Design;
+
+/// One design: the five dimensionless variables, all required.
+#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignFile {
+    /// δ = kh/ks (> 0).
+    delta: f64,
+    /// χ = ch/cu (> 0).
+    chi: f64,
+    /// ς = mh/mu (> 0).
+    varsigma: f64,
+    /// HVRS stroke / suspension stroke (> 0).
+    u_h: f64,
+    /// ξ = cs/(2√(ks·ms)) (> 0).
+    xi: f64,
+}
+
+impl DesignFile {
+    /// The validated design (errors name `<field>.<variable>`).
+    pub fn resolve(&self, field: &str, ctx: &Ctx) -> Result<Design, StudyError> {
+        Design::new(self.delta, self.chi, self.varsigma, self.u_h, self.xi)
+            .map_err(|e| ctx.model(field, e))
+    }
+}
+
+/// A non-empty list of designs, validated in file order (errors name
+/// `designs[i].<variable>`).
+pub fn resolve_list(list: &[DesignFile], ctx: &Ctx) -> Result<Vec<Design>, StudyError> {
+    if list.is_empty() {
+        return Err(ctx.value(
+            "designs",
+            "needs at least one design",
+            &serde_json::json!([]),
+        ));
+    }
+    list.iter()
+        .enumerate()
+        .map(|(i, d)| d.resolve(&format!("designs[{i}]"), ctx))
+        .collect()
+}

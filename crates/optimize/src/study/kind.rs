@@ -1,0 +1,270 @@
+//! The study-kind trait: each kind owns its file type (with its JSON
+//! Schema), its validation, its run, its typed result, its summary and its
+//! figures. The registry ([`super::KINDS`]) holds one line per kind; the rest
+//! of the tool sees kinds only through the object-safe [`Study`] and
+//! [`Finished`] traits below (after ripgrep's `Flag` trait: each part parses
+//! and validates itself).
+
+use super::{Ctx, Header};
+use crate::error::StudyError;
+use crate::plot::Chart;
+use crate::search::Observer;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+/// What a run may use from its caller.
+pub struct Env<'a> {
+    /// The study file (named in errors found while running).
+    pub path: &'a std::path::Path,
+    /// Progress and interruption.
+    pub observer: &'a dyn Observer,
+    /// Overrides the study's seed (kinds that draw random numbers).
+    pub seed: Option<u64>,
+    /// Also write CSV where the kind has a table.
+    pub csv: bool,
+}
+
+/// A figure: its file name in the plot directory and the chart.
+pub struct Figure {
+    /// File name, e.g. `front.svg`.
+    pub file: String,
+    /// The chart.
+    pub chart: Chart,
+}
+
+/// Files written beside the JSON result.
+#[derive(Debug, Clone, Default)]
+pub struct Extras {
+    /// A CSV table (written to the result's path with `.csv`).
+    pub csv: Option<String>,
+    /// A Markdown page (written where `--markdown` says).
+    pub markdown: Option<String>,
+}
+
+/// One study kind.
+pub trait StudyKind: Sized + Send + Sync + 'static {
+    /// The `"kind"` value of its files.
+    const NAME: &'static str;
+    /// Its file type: serde with unknown keys denied, and its JSON Schema.
+    type File: DeserializeOwned + schemars::JsonSchema;
+    /// Its result, serialised once into the result document.
+    type Output: Serialize + Send + Sync;
+    /// Whether it draws random numbers from the study's `seed` (which
+    /// `--seed` overrides).
+    const SEEDED: bool = false;
+
+    /// Validates a parsed file into the study (errors name the field).
+    fn validate(file: Self::File, ctx: &Ctx) -> Result<Self, StudyError>;
+    /// Description and figures directory.
+    fn header(&self) -> &Header;
+    /// Runs the study.
+    fn run(&self, env: &Env) -> anyhow::Result<Self::Output>;
+    /// Model evaluations the run made (for the provenance).
+    fn evaluations(&self, out: &Self::Output) -> usize;
+    /// A few lines for the terminal.
+    fn summary(&self, out: &Self::Output) -> String;
+
+    /// The seed the run used, when the kind is [`StudyKind::SEEDED`].
+    fn seed(&self, _env: &Env) -> Option<u64> {
+        None
+    }
+    /// Why the result is not what was asked for (an empty front, say).
+    fn reason(&self, _out: &Self::Output) -> Option<String> {
+        None
+    }
+    /// The figures of a finished run.
+    fn charts(&self, _out: &Self::Output) -> anyhow::Result<Vec<Figure>> {
+        Ok(Vec::new())
+    }
+    /// Files beside the JSON.
+    fn extras(&self, _out: &Self::Output, _env: &Env) -> Extras {
+        Extras::default()
+    }
+}
+
+/// A validated study of any kind.
+pub trait Study: Send + Sync {
+    /// Its kind, as written in the file.
+    fn kind(&self) -> &'static str;
+    /// Description and figures directory.
+    fn header(&self) -> &Header;
+    /// Whether the kind draws random numbers (so a seed means something).
+    fn seeded(&self) -> bool;
+    /// Runs it.
+    fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>>;
+}
+
+/// A finished run of any kind.
+pub trait Finished: Send + Sync {
+    /// Model evaluations made.
+    fn evaluations(&self) -> usize;
+    /// The seed used, if any.
+    fn seed(&self) -> Option<u64>;
+    /// The kind's own reason for an unexpected result.
+    fn reason(&self) -> Option<String>;
+    /// The terminal summary.
+    fn summary(&self) -> String;
+    /// The figures.
+    fn charts(&self) -> anyhow::Result<Vec<Figure>>;
+    /// Files beside the JSON.
+    fn extras(&self) -> &Extras;
+    /// The result document (the envelope's keys around the kind's result).
+    fn to_value(&self, envelope: &Envelope) -> serde_json::Result<serde_json::Value>;
+    /// Writes the result document as pretty JSON.
+    fn write_json(&self, envelope: &Envelope, w: &mut dyn std::io::Write)
+    -> serde_json::Result<()>;
+}
+
+/// The keys of every result document besides the kind's own.
+#[derive(Debug, Clone, Serialize)]
+pub struct Envelope {
+    /// The study's kind.
+    pub kind: &'static str,
+    /// The study's description.
+    pub description: Option<String>,
+    /// False when the run was interrupted.
+    pub complete: bool,
+    /// Why the result is partial or empty.
+    pub reason: Option<String>,
+    /// Where the result comes from.
+    pub provenance: Provenance,
+}
+
+/// Where a result comes from.
+#[derive(Debug, Clone, Serialize)]
+pub struct Provenance {
+    /// "optimize".
+    pub tool: &'static str,
+    /// The tool's version.
+    pub version: &'static str,
+    /// The study's kind.
+    pub kind: &'static str,
+    /// FNV-1a 64 of the study file's text, hex.
+    pub study_fnv1a64: String,
+    /// The seed, for kinds that draw random numbers.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// Worker threads.
+    pub threads: usize,
+    /// Model evaluations.
+    pub evaluations: usize,
+    /// Wall time of the run, s.
+    pub wall_time_s: f64,
+}
+
+#[derive(Serialize)]
+struct Document<'a, O: Serialize> {
+    kind: &'static str,
+    description: Option<&'a str>,
+    #[serde(flatten)]
+    body: &'a O,
+    complete: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    reason: Option<&'a str>,
+    provenance: &'a Provenance,
+}
+
+/// A validated study of kind K.
+pub(crate) struct Parsed<K: StudyKind>(pub(crate) K);
+
+struct Ran<'a, K: StudyKind> {
+    study: &'a K,
+    output: K::Output,
+    seed: Option<u64>,
+    extras: Extras,
+}
+
+impl<K: StudyKind> Study for Parsed<K> {
+    fn kind(&self) -> &'static str {
+        K::NAME
+    }
+    fn header(&self) -> &Header {
+        self.0.header()
+    }
+    fn seeded(&self) -> bool {
+        K::SEEDED
+    }
+    fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>> {
+        let output = self.0.run(env)?;
+        let extras = self.0.extras(&output, env);
+        Ok(Box::new(Ran {
+            study: &self.0,
+            seed: self.0.seed(env),
+            output,
+            extras,
+        }))
+    }
+}
+
+impl<K: StudyKind> Ran<'_, K> {
+    fn document<'b>(&'b self, e: &'b Envelope) -> Document<'b, K::Output> {
+        Document {
+            kind: e.kind,
+            description: e.description.as_deref(),
+            body: &self.output,
+            complete: e.complete,
+            reason: e.reason.as_deref(),
+            provenance: &e.provenance,
+        }
+    }
+}
+
+impl<K: StudyKind> Finished for Ran<'_, K> {
+    fn evaluations(&self) -> usize {
+        self.study.evaluations(&self.output)
+    }
+    fn seed(&self) -> Option<u64> {
+        self.seed
+    }
+    fn reason(&self) -> Option<String> {
+        self.study.reason(&self.output)
+    }
+    fn summary(&self) -> String {
+        self.study.summary(&self.output)
+    }
+    fn charts(&self) -> anyhow::Result<Vec<Figure>> {
+        self.study.charts(&self.output)
+    }
+    fn extras(&self) -> &Extras {
+        &self.extras
+    }
+    fn to_value(&self, e: &Envelope) -> serde_json::Result<serde_json::Value> {
+        serde_json::to_value(self.document(e))
+    }
+    fn write_json(&self, e: &Envelope, w: &mut dyn std::io::Write) -> serde_json::Result<()> {
+        serde_json::to_writer_pretty(w, &self.document(e))
+    }
+}
+
+/// Parses and validates a study from its text.
+pub type ParseFn = fn(&str, &Ctx) -> Result<Box<dyn Study>, StudyError>;
+
+/// One line of the registry: a kind's name, parser and schema.
+pub struct Entry {
+    /// The `"kind"` value.
+    pub name: &'static str,
+    /// Parses and validates a study of this kind from its text.
+    pub parse: ParseFn,
+    /// The JSON Schema of its files.
+    pub schema: fn() -> serde_json::Value,
+}
+
+/// The registry entry of kind K.
+pub const fn entry<K: StudyKind>() -> Entry {
+    Entry {
+        name: K::NAME,
+        parse: parse_kind::<K>,
+        schema: schema_of::<K>,
+    }
+}
+
+fn parse_kind<K: StudyKind>(text: &str, ctx: &Ctx) -> Result<Box<dyn Study>, StudyError> {
+    let file: K::File = ctx.typed(text)?;
+    Ok(Box::new(Parsed(K::validate(file, ctx)?)))
+}
+
+fn schema_of<K: StudyKind>() -> serde_json::Value {
+    let mut v = serde_json::to_value(schemars::schema_for!(K::File)).unwrap_or_default();
+    v["properties"]["kind"] = serde_json::json!({"const": K::NAME});
+    v
+}

@@ -1,0 +1,162 @@
+//! The `road` block: an ISO 8608 class driven at a speed; for simulations
+//! also the profile to generate.
+
+use super::Ctx;
+use crate::error::StudyError;
+use serde::Deserialize;
+use suspension::time::{Generator, ProfileSpec};
+use suspension::{ClassValue, Road, RoadClass};
+
+/// The road block: ISO 8608 class and speed.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RoadFile {
+    /// ISO 8608 class "A" … "H".
+    class: String,
+    /// Speed, km/h (> 0).
+    speed_kmh: f64,
+    /// Which value of the class range: the geometric mean (default) or the upper limit.
+    class_value: ClassValueFile,
+}
+
+impl Default for RoadFile {
+    fn default() -> Self {
+        Self {
+            class: "D".into(),
+            speed_kmh: 60.0,
+            class_value: ClassValueFile::GeometricMean,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum ClassValueFile {
+    GeometricMean,
+    UpperLimit,
+}
+
+impl RoadFile {
+    /// The validated road (errors name `road.<key>`).
+    pub fn resolve(&self, ctx: &Ctx) -> Result<Road, StudyError> {
+        road(&self.class, self.speed_kmh, self.class_value, ctx)
+    }
+}
+
+fn road(class: &str, speed_kmh: f64, value: ClassValueFile, ctx: &Ctx) -> Result<Road, StudyError> {
+    let class = RoadClass::from_letter(class).map_err(|_| {
+        ctx.value(
+            "road.class",
+            "must be an ISO 8608 class A, B, C, D, E, F, G or H",
+            &serde_json::Value::String(class.into()),
+        )
+    })?;
+    Ok(Road::from_kmh(class, speed_kmh)
+        .map_err(|e| ctx.model("road", e))?
+        .with_class_value(match value {
+            ClassValueFile::GeometricMean => ClassValue::GeometricMean,
+            ClassValueFile::UpperLimit => ClassValue::UpperLimit,
+        }))
+}
+
+/// The road block of a simulation: the frequency-domain keys plus the profile's.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ProfileFile {
+    /// ISO 8608 class "A" … "H".
+    class: String,
+    /// Speed, km/h (> 0).
+    speed_kmh: f64,
+    /// Which value of the class range.
+    class_value: ClassValueFile,
+    /// How the random harmonics are drawn.
+    generator: GeneratorFile,
+    /// Band of the profile's harmonics, Hz.
+    band_hz: [f64; 2],
+    /// Period and measured length, s.
+    duration_s: f64,
+    /// Simulated before measuring, s (≥ 0).
+    warmup_s: f64,
+    /// Seed of the phases or amplitudes (ChaCha8).
+    seed: u64,
+}
+
+impl Default for ProfileFile {
+    fn default() -> Self {
+        let r = RoadFile::default();
+        Self {
+            class: r.class,
+            speed_kmh: r.speed_kmh,
+            class_value: r.class_value,
+            generator: GeneratorFile::Harmonic,
+            band_hz: [0.1, 100.0],
+            duration_s: 100.0,
+            warmup_s: 10.0,
+            seed: 1,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum GeneratorFile {
+    Harmonic,
+    FilteredNoise,
+}
+
+/// A validated simulation road: the profile and the warm-up.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Profile {
+    /// What to generate.
+    pub spec: ProfileSpec,
+    /// Warm-up before measuring, s.
+    pub warmup_s: f64,
+}
+
+impl ProfileFile {
+    /// The validated profile (errors name `road.<key>`).
+    pub fn resolve(&self, ctx: &Ctx) -> Result<Profile, StudyError> {
+        let road = road(&self.class, self.speed_kmh, self.class_value, ctx)?;
+        let num = |field: &str, v: f64, msg: &str| ctx.value(field, msg, &serde_json::json!(v));
+        let [lo, hi] = self.band_hz;
+        ctx.positive("road.band_hz[0]", lo)?;
+        if !(hi.is_finite() && hi > lo) {
+            return Err(num(
+                "road.band_hz[1]",
+                hi,
+                &format!("must be finite and above band_hz[0] = {lo}"),
+            ));
+        }
+        ctx.positive("road.duration_s", self.duration_s)?;
+        if !(self.warmup_s.is_finite() && self.warmup_s >= 0.0) {
+            return Err(num(
+                "road.warmup_s",
+                self.warmup_s,
+                "must be finite and non-negative",
+            ));
+        }
+        if self.duration_s * lo < 1.0 {
+            return Err(num(
+                "road.duration_s",
+                self.duration_s,
+                &format!(
+                    "must hold at least one period of the lowest band frequency ({} s)",
+                    1.0 / lo
+                ),
+            ));
+        }
+        Ok(Profile {
+            spec: ProfileSpec {
+                road,
+                generator: match self.generator {
+                    GeneratorFile::Harmonic => Generator::Harmonic,
+                    GeneratorFile::FilteredNoise => Generator::FilteredNoise,
+                },
+                band_hz: (lo, hi),
+                duration_s: self.duration_s,
+                seed: self.seed,
+            },
+            warmup_s: self.warmup_s,
+        })
+    }
+}

@@ -1,0 +1,46 @@
+//! The `vehicle` block: the quarter car of the paper's Table 1 by default.
+
+use super::Ctx;
+use crate::error::StudyError;
+use serde::Deserialize;
+use suspension::Vehicle;
+
+/// The vehicle block; every key defaults to the paper's Table 1 (SI units).
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VehicleFile {
+    /// Sprung mass, kg (> 0).
+    ms: f64,
+    /// Unsprung mass, kg (> 0).
+    mu: f64,
+    /// Suspension stiffness, N/m (> 0).
+    ks: f64,
+    /// Tyre stiffness, N/m (> 0).
+    ku: f64,
+    /// Tyre damping, N·s/m (≥ 0).
+    cu: f64,
+    /// Gravitational acceleration, m/s² (> 0).
+    g: f64,
+}
+
+impl Default for VehicleFile {
+    fn default() -> Self {
+        let v = Vehicle::paper();
+        Self {
+            ms: v.ms(),
+            mu: v.mu(),
+            ks: v.ks(),
+            ku: v.ku(),
+            cu: v.cu(),
+            g: v.g(),
+        }
+    }
+}
+
+impl VehicleFile {
+    /// The validated vehicle (errors name `vehicle.<key>`).
+    pub fn resolve(&self, ctx: &Ctx) -> Result<Vehicle, StudyError> {
+        Vehicle::new(self.ms, self.mu, self.ks, self.ku, self.cu, self.g)
+            .map_err(|e| ctx.model("vehicle", e))
+    }
+}

@@ -1,0 +1,160 @@
+//! Verification of search results in the time domain: the `verify` key, the
+//! road, and the simulation of a design's traditional and HVRS models.
+
+use crate::error::StudyError;
+use crate::study::Ctx;
+use crate::study::element::{ElementChoice, ElementFile, time_models};
+use serde::{Deserialize, Serialize};
+use suspension::time::simulate::RK4_STABILITY;
+use suspension::time::{Integrator, ProfileSpec, RoadSamples, SimulationConfig, simulate};
+use suspension::{Design, FrequencyModel, TimeMetrics};
+
+/// `"verify"`: `true` (default), `false`, or the element and road length.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(untagged)]
+pub enum VerifyFile {
+    /// On with the defaults (linear element, 20 s) or off.
+    Switch(bool),
+    /// On with these settings.
+    Spec(VerifySpecFile),
+}
+
+impl Default for VerifyFile {
+    fn default() -> Self {
+        VerifyFile::Switch(true)
+    }
+}
+
+/// The settings of a time-domain verification.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VerifySpecFile {
+    /// The HVRS element simulated (as in `simulate`).
+    #[serde(default)]
+    hvrs_element: ElementFile,
+    /// Road length (one period), s (≥ 10).
+    #[serde(default = "default_duration")]
+    duration_s: f64,
+}
+
+fn default_duration() -> f64 {
+    20.0
+}
+
+/// Time-domain verification of search results.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VerifySpec {
+    /// The HVRS element simulated.
+    pub element: ElementChoice,
+    /// Road length (one period), s.
+    pub duration_s: f64,
+}
+
+impl VerifyFile {
+    /// The validated setting (None: off).
+    pub fn resolve(&self, ctx: &Ctx) -> Result<Option<VerifySpec>, StudyError> {
+        Ok(match self {
+            VerifyFile::Switch(false) => None,
+            VerifyFile::Switch(true) => Some(VerifySpec {
+                element: ElementChoice::Linear,
+                duration_s: default_duration(),
+            }),
+            VerifyFile::Spec(v) => {
+                if !(v.duration_s.is_finite() && v.duration_s >= 10.0) {
+                    return Err(ctx.value(
+                        "verify.duration_s",
+                        "must be at least 10 s (one period of 0.1 Hz)",
+                        &serde_json::json!(v.duration_s),
+                    ));
+                }
+                Some(VerifySpec {
+                    element: v.hvrs_element.resolve("verify.hvrs_element", ctx)?,
+                    duration_s: v.duration_s,
+                })
+            }
+        })
+    }
+}
+
+/// A design simulated for verification, or why it could not be.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum TimeDomainCheck {
+    /// Both configurations simulated.
+    Simulated {
+        /// The traditional suspension.
+        traditional: TimeMetrics,
+        /// The HVRS.
+        hvrs: TimeMetrics,
+        /// The RK4 step used, s.
+        dt_s: f64,
+        /// The road's length, s.
+        duration_s: f64,
+    },
+    /// It could not be simulated.
+    Failed {
+        /// Why.
+        error: String,
+    },
+}
+
+/// Simulates the traditional suspension and the HVRS of `design` on a road of
+/// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up; a design
+/// whose fastest mode needs a shorter step (a light, heavily damped HVRS
+/// mass) gets 1e-4 s divided by the smallest whole number that keeps RK4
+/// stable, on the same road sampled finer.
+pub fn time_domain(
+    model: &FrequencyModel,
+    spec: &VerifySpec,
+    road: &RoadSamples,
+    seed: u64,
+    design: &Design,
+) -> TimeDomainCheck {
+    let run = || -> Result<TimeDomainCheck, suspension::ModelError> {
+        let (t, h) = time_models(model, spec.element, None, design)?;
+        let base = 1e-4;
+        let fastest = t.fastest_mode().max(h.fastest_mode());
+        let divisions = ((base * fastest / (0.9 * RK4_STABILITY)).ceil() as usize).max(1);
+        let dt = base / divisions as f64;
+        let finer;
+        let road = if divisions == 1 {
+            road
+        } else {
+            finer = RoadSamples::generate(&profile(model, spec, seed), dt / 2.0)?;
+            &finer
+        };
+        let cfg = SimulationConfig {
+            integrator: Integrator::Rk4 { dt },
+            warmup_s: 5.0,
+            ..SimulationConfig::default()
+        };
+        Ok(TimeDomainCheck::Simulated {
+            traditional: simulate(&t, road, &cfg)?.metrics,
+            hvrs: simulate(&h, road, &cfg)?.metrics,
+            dt_s: dt,
+            duration_s: spec.duration_s,
+        })
+    };
+    run().unwrap_or_else(|e| TimeDomainCheck::Failed {
+        error: e.to_string(),
+    })
+}
+
+fn profile(model: &FrequencyModel, spec: &VerifySpec, seed: u64) -> ProfileSpec {
+    ProfileSpec {
+        road: *model.road(),
+        duration_s: spec.duration_s,
+        seed,
+        ..ProfileSpec::paper()
+    }
+}
+
+/// The verification road: the study's road, band 0.1–100 Hz, `duration_s`,
+/// the study's seed, sampled for RK4 at 1e-4 s.
+pub fn road(
+    model: &FrequencyModel,
+    spec: &VerifySpec,
+    seed: u64,
+) -> Result<RoadSamples, suspension::ModelError> {
+    RoadSamples::generate(&profile(model, spec, seed), 5e-5)
+}

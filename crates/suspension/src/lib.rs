@@ -35,6 +35,6 @@ pub use error::{ModelError, Result};
 pub use frequency::{Blend, FrequencyGrid, FrequencyModel, PairMetrics};
 pub use lyapunov::WhiteNoiseResponse;
 pub use metrics::{Metric, Metrics, TimeMetric, TimeMetrics};
-pub use network::{Network, OutputKind};
+pub use network::{Network, OutputKind, PerOutput};
 pub use road::{ClassValue, Road, RoadClass};
 pub use vehicle::Vehicle;

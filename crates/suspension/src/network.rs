@@ -140,8 +140,11 @@ pub enum OutputKind {
 }
 
 impl OutputKind {
+    /// Number of output kinds.
+    pub const COUNT: usize = 7;
+
     /// Every output kind, in a fixed order.
-    pub const ALL: [OutputKind; 7] = [
+    pub const ALL: [OutputKind; OutputKind::COUNT] = [
         OutputKind::SprungAcceleration,
         OutputKind::RelativeDynamicLoad,
         OutputKind::Deflection,
@@ -150,6 +153,11 @@ impl OutputKind {
         OutputKind::HvrsDeformation,
         OutputKind::WheelDeformationVelocity,
     ];
+
+    /// Position in [`OutputKind::ALL`] (the index of a [`PerOutput`]).
+    pub const fn index(self) -> usize {
+        self as usize
+    }
 
     /// A short name.
     pub fn name(self) -> &'static str {
@@ -162,6 +170,36 @@ impl OutputKind {
             OutputKind::HvrsDeformation => "hvrs_deformation",
             OutputKind::WheelDeformationVelocity => "wheel_deformation_velocity",
         }
+    }
+}
+
+/// One value per output kind, indexed by [`OutputKind`] (the seam where
+/// other configurations' outputs would plug in).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PerOutput<T>([T; OutputKind::COUNT]);
+
+impl<T> PerOutput<T> {
+    /// A value per kind from `f`.
+    pub fn from_fn(mut f: impl FnMut(OutputKind) -> T) -> Self {
+        Self(OutputKind::ALL.map(&mut f))
+    }
+
+    /// (kind, value) in [`OutputKind::ALL`] order.
+    pub fn iter(&self) -> impl Iterator<Item = (OutputKind, &T)> {
+        OutputKind::ALL.into_iter().zip(self.0.iter())
+    }
+}
+
+impl<T> std::ops::Index<OutputKind> for PerOutput<T> {
+    type Output = T;
+    fn index(&self, k: OutputKind) -> &T {
+        &self.0[k.index()]
+    }
+}
+
+impl<T> std::ops::IndexMut<OutputKind> for PerOutput<T> {
+    fn index_mut(&mut self, k: OutputKind) -> &mut T {
+        &mut self.0[k.index()]
     }
 }
 

@@ -11,7 +11,8 @@
 //! - [`sqp`]: one ε-constrained SQP run, its [`sqp::Status`];
 //! - [`pareto`]: exploration → ends → ε levels → continuation → front;
 //! - [`minimise`]: a single objective from several starts;
-//! - [`front`]: non-dominated sorting and exact hypervolume.
+//! - [`front`]: non-dominated sorting and exact hypervolume;
+//! - [`benchmarks`]: standard test problems with analytic fronts (BNH, TNK, OSY).
 //!
 //! ```
 //! use optimize::search::{Evaluation, Problem, Silent, pareto};
@@ -39,6 +40,7 @@
 //! assert!(run.front.iter().all(|p| p.feasible()));
 //! ```
 
+pub mod benchmarks;
 pub mod front;
 pub mod minimise;
 pub mod pareto;

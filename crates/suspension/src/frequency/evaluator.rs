@@ -151,8 +151,8 @@ impl FrequencyModel {
 
 fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
     // Averages exist for the first outputs only (acceleration, load, deflection).
-    let mean = |k: OutputKind| s.means.get(k as usize).copied().unwrap_or(0.0);
-    assemble(|k| gv * s.squares[k as usize], mean, c)
+    let mean = |k: OutputKind| s.means.get(k.index()).copied().unwrap_or(0.0);
+    assemble(|k| gv * s.squares[k], mean, c)
 }
 
 fn finite(p: PairMetrics) -> Result<PairMetrics> {

@@ -15,22 +15,22 @@
 use super::blend::Blend;
 use super::grid::{FrequencyGrid, LANES};
 use super::transfer::TransferSet;
-use crate::network::OutputKind;
+use crate::network::{OutputKind, PerOutput};
 
-const KINDS: usize = 7;
+const KINDS: usize = OutputKind::COUNT;
 /// Outputs whose average amplitude is a metric (acceleration, load, deflection).
 const AVERAGED: usize = 3;
-const DEFORMATION: usize = OutputKind::HvrsDeformation as usize;
-const HVRS_ONLY: [usize; 2] = [OutputKind::HvrsVelocity as usize, DEFORMATION];
+const DEFORMATION: usize = OutputKind::HvrsDeformation.index();
+const HVRS_ONLY: [usize; 2] = [OutputKind::HvrsVelocity.index(), DEFORMATION];
 
 type Block = [f64; LANES];
 
-/// Σ w·|H|² (trapezoid, Hz) and Σ |H|/N per output, in [`OutputKind::ALL`] order.
+/// Σ w·|H|² (trapezoid, Hz) per output, and Σ |H|/N of the averaged ones.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BandSums {
     /// Σ wᵢ |H(fᵢ)|², (unit/(m/s))²·Hz.
-    pub squares: [f64; KINDS],
-    /// Σ |H(fᵢ)| / N.
+    pub squares: PerOutput<f64>,
+    /// Σ |H(fᵢ)| / N of acceleration, dynamic load and deflection.
     pub means: [f64; AVERAGED],
 }
 
@@ -86,9 +86,9 @@ struct Plan<'a> {
 impl<'a> Plan<'a> {
     fn new(set: &'a TransferSet) -> Self {
         let mut outputs = [None; KINDS];
-        for (k, kind) in OutputKind::ALL.iter().enumerate() {
-            outputs[k] = set
-                .factored(*kind)
+        for kind in OutputKind::ALL {
+            outputs[kind.index()] = set
+                .factored(kind)
                 .map(|f| (f.base, f.multiplier_abs2.coeffs()));
         }
         Self {
@@ -179,10 +179,10 @@ impl Accumulator {
     }
 
     fn reduce(&self) -> BandSums {
-        let mut s = BandSums::default();
-        for k in 0..KINDS {
-            s.squares[k] = self.squares[k].iter().sum();
-        }
+        let mut s = BandSums {
+            squares: PerOutput::from_fn(|k| self.squares[k.index()].iter().sum()),
+            ..BandSums::default()
+        };
         for k in 0..AVERAGED {
             s.means[k] = self.means[k].iter().sum();
         }
@@ -252,7 +252,8 @@ fn kernel(
     let mut pw = vec![[1.0; LANES]; powers];
     let mut ht = [[0.0; LANES]; KINDS];
     let mut hh = [[0.0; LANES]; KINDS];
-    let mut corr = BandSums::default();
+    let mut corr_squares = [0.0; KINDS];
+    let mut corr_means = [0.0; AVERAGED];
     let mut blended_points = 0;
     let mh2 = mh * mh;
     let blocks = grid.x.len() / LANES;
@@ -295,14 +296,14 @@ fn kernel(
             let p = mh / sh2[l].sqrt();
             for k in 0..KINDS {
                 if HVRS_ONLY.contains(&k) {
-                    corr.squares[k] += w[l] * (p * p - 1.0) * hh[k][l];
+                    corr_squares[k] += w[l] * (p * p - 1.0) * hh[k][l];
                     continue;
                 }
                 let h = hh[k][l].sqrt();
                 let bl = p * h + (1.0 - p) * ht[k][l].sqrt();
-                corr.squares[k] += w[l] * (bl * bl - hh[k][l]);
+                corr_squares[k] += w[l] * (bl * bl - hh[k][l]);
                 if k < AVERAGED {
-                    corr.means[k] += wm[l] * (bl - h);
+                    corr_means[k] += wm[l] * (bl - h);
                 }
             }
         }
@@ -312,10 +313,10 @@ fn kernel(
     let mut blended = hvrs;
     if blend != Blend::None {
         for k in 0..KINDS {
-            blended.squares[k] += corr.squares[k];
+            blended.squares[OutputKind::ALL[k]] += corr_squares[k];
         }
         for k in 0..AVERAGED {
-            blended.means[k] += corr.means[k];
+            blended.means[k] += corr_means[k];
         }
     }
     PairSums {

@@ -5,31 +5,24 @@ use super::grid::FrequencyGrid;
 use super::reference::{apply, node_response};
 use crate::error::Result;
 use crate::metrics::Metrics;
-use crate::network::{Network, OutputKind, Role};
+use crate::network::{Network, OutputKind, PerOutput, Role};
 
 /// |H| per unit road velocity on a grid, for every output a network has.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Magnitudes {
-    by_kind: [Option<Vec<f64>>; 7],
+    by_kind: PerOutput<Option<Vec<f64>>>,
 }
 
 impl Magnitudes {
     /// Computes every output of `network` on `grid` by complex linear solves.
     pub fn reference(network: &Network, grid: &FrequencyGrid) -> Result<Self> {
-        let outputs: Vec<_> = OutputKind::ALL
-            .iter()
-            .map(|k| network.output(*k).ok())
-            .collect();
-        let mut by_kind: [Option<Vec<f64>>; 7] = Default::default();
-        for (slot, o) in by_kind.iter_mut().zip(&outputs) {
-            if o.is_some() {
-                *slot = Some(Vec::with_capacity(grid.len()));
-            }
-        }
+        let outputs = PerOutput::from_fn(|k| network.output(k).ok());
+        let mut by_kind =
+            PerOutput::from_fn(|k| outputs[k].as_ref().map(|_| Vec::with_capacity(grid.len())));
         for &f in grid.hz() {
             let z = node_response(network, f)?;
-            for (slot, o) in by_kind.iter_mut().zip(&outputs) {
-                if let (Some(v), Some(o)) = (slot.as_mut(), o) {
+            for k in OutputKind::ALL {
+                if let (Some(v), Some(o)) = (by_kind[k].as_mut(), &outputs[k]) {
                     v.push(apply(o, &z, f).norm());
                 }
             }
@@ -39,12 +32,12 @@ impl Magnitudes {
 
     /// |H| of one output, if present.
     pub fn get(&self, kind: OutputKind) -> Option<&[f64]> {
-        self.by_kind[kind as usize].as_deref()
+        self.by_kind[kind].as_deref()
     }
 
     /// Sets |H| of one output.
     pub fn set(&mut self, kind: OutputKind, values: Vec<f64>) {
-        self.by_kind[kind as usize] = Some(values);
+        self.by_kind[kind] = Some(values);
     }
 }
 

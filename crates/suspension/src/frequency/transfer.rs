@@ -11,7 +11,7 @@
 //! constant term is then rounding noise and is dropped.
 
 use crate::error::Result;
-use crate::network::{Network, Output, OutputKind};
+use crate::network::{Network, Output, OutputKind, PerOutput};
 use crate::poly::Poly;
 use num_complex::Complex64;
 
@@ -47,7 +47,7 @@ pub struct TransferSet {
     /// Distinct base motions (Z_a − Z_b or Z_a) of the outputs.
     bases: Vec<Transfer>,
     /// Per [`OutputKind`]: the output as multiplier × base.
-    factored: [Option<FactoredOutput>; 7],
+    factored: PerOutput<Option<FactoredOutput>>,
 }
 
 impl TransferSet {
@@ -75,8 +75,8 @@ impl TransferSet {
             factored: Default::default(),
         };
         let mut keys = Vec::new();
-        for (slot, kind) in OutputKind::ALL.iter().enumerate() {
-            let Ok(o) = network.output(*kind) else {
+        for kind in OutputKind::ALL {
+            let Ok(o) = network.output(kind) else {
                 continue;
             };
             let (key, base, multiplier) = match o.factor {
@@ -95,7 +95,7 @@ impl TransferSet {
                     set.bases.len() - 1
                 }
             };
-            set.factored[slot] = Some(FactoredOutput {
+            set.factored[kind] = Some(FactoredOutput {
                 base: index,
                 multiplier_abs2: multiplier.abs2_in_omega2(),
             });
@@ -110,7 +110,7 @@ impl TransferSet {
 
     /// The output of this kind in factored form, if the network has it.
     pub fn factored(&self, kind: OutputKind) -> Option<&FactoredOutput> {
-        self.factored[kind as usize].as_ref()
+        self.factored[kind].as_ref()
     }
 
     /// The transfer function of any linear output of the same network.

@@ -23,6 +23,7 @@ pub mod report;
 pub mod reproduce;
 pub mod search;
 pub mod study;
+pub mod verdict;
 pub mod verify;
 
 use std::path::Path;

@@ -58,6 +58,11 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .context("setting up the worker threads")?;
     }
     let (text, study) = optimize::load(study_path)?;
+    if !args.quiet {
+        for w in study.warnings() {
+            eprintln!("warning: {}: {w}", study_path.display());
+        }
+    }
     let outcome = optimize::run(
         study.as_ref(),
         &text,

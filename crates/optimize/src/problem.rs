@@ -63,6 +63,38 @@ pub struct Constraint {
     pub max: f64,
 }
 
+/// A model in which results are judged.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModelKind {
+    /// The study's own model (with its blend): the paper's method.
+    Model,
+    /// The unblended linear frequency-domain model: the physical one.
+    Linear,
+    /// The time-domain simulation of the verification.
+    TimeDomain,
+}
+
+impl ModelKind {
+    /// The name in study files and results.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelKind::Model => "model",
+            ModelKind::Linear => "linear",
+            ModelKind::TimeDomain => "time_domain",
+        }
+    }
+
+    /// How the summary calls it.
+    pub fn words(self) -> &'static str {
+        match self {
+            ModelKind::Model => "study model",
+            ModelKind::Linear => "linear model",
+            ModelKind::TimeDomain => "time domain",
+        }
+    }
+}
+
 /// The suspension design problem.
 #[derive(Debug, Clone)]
 pub struct SuspensionProblem {
@@ -72,6 +104,10 @@ pub struct SuspensionProblem {
     pub objectives: Vec<Metric>,
     /// Constraints.
     pub constraints: Vec<Constraint>,
+    /// The models every constraint is held in during the search (the study
+    /// model, the linear model, or both; the linear model only where it
+    /// differs from the study's).
+    pub feasible_in: Vec<ModelKind>,
     /// Which suspension.
     pub configuration: Configuration,
     /// How to compute metrics.
@@ -150,12 +186,38 @@ impl SuspensionProblem {
         }
     }
 
-    /// The constraint values gᵢ = valueᵢ/maxᵢ − 1 of a metric set.
-    pub fn constraint_values(&self, m: &Metrics) -> Vec<f64> {
-        self.constraints
+    /// The rows of the constraint vector: each constraint in each model of
+    /// [`SuspensionProblem::feasible_in`], models outermost.
+    pub fn constraint_rows(&self) -> impl Iterator<Item = (ModelKind, &Constraint)> {
+        self.feasible_in
             .iter()
-            .map(|c| c.metric.get(m) / c.max - 1.0)
+            .flat_map(move |&k| self.constraints.iter().map(move |c| (k, c)))
+    }
+
+    /// The constraint values gᵢ = valueᵢ/maxᵢ − 1, row by row: the study
+    /// model's metrics `m`, the linear model's `linear` (the study model's
+    /// when there is no separate linear model).
+    pub fn constraint_values(&self, m: &Metrics, linear: Option<&Metrics>) -> Vec<f64> {
+        self.constraint_rows()
+            .map(|(k, c)| {
+                let src = match k {
+                    ModelKind::Linear => linear.unwrap_or(m),
+                    _ => m,
+                };
+                c.metric.get(src) / c.max - 1.0
+            })
             .collect()
+    }
+
+    /// True when the linear model differs from the study's (a blend on the
+    /// HVRS with the band spectrum).
+    pub fn has_separate_linear_model(&self) -> bool {
+        match &self.evaluator {
+            Evaluator::Band(m) => {
+                m.blend() != suspension::Blend::None && self.configuration == Configuration::Hvrs
+            }
+            Evaluator::Exact { .. } => false,
+        }
     }
 }
 
@@ -182,7 +244,7 @@ impl search::Problem for SuspensionProblem {
         let (metrics, linear) = self.metrics(&design)?;
         Ok(search::Evaluation {
             objectives: self.objectives.iter().map(|m| m.get(&metrics)).collect(),
-            constraints: self.constraint_values(&metrics),
+            constraints: self.constraint_values(&metrics, linear.as_ref()),
             payload: Evaluated {
                 design,
                 metrics,

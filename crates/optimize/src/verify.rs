@@ -37,6 +37,18 @@ pub struct VerifySpecFile {
     duration_s: f64,
 }
 
+/// Relative excess over a constraint's limit the time-domain verdict allows
+/// for its finite road: a linear model on the verification road (20 s,
+/// harmonics 1/T apart, RK4 at 1e-4 s after a 5 s warm-up) differs from the
+/// frequency domain's band integral on the paper's grid by at most 3.2e-3
+/// (measured over the paper's design and 90 random designs, both
+/// configurations, road seeds 1–3: RMS acceleration 2.7e-3, deflection
+/// 3.2e-3, HVRS stroke 2.8e-3, dynamic load 4.2e-4, powers 9.7e-4; the
+/// rectangle rule at 0.05 Hz against the trapezoid at 0.1 Hz over the
+/// resonances). 5e-3 holds it with a margin; `verify_tolerance` in
+/// `crates/optimize/tests/verdicts.rs` checks it.
+pub const TIME_DOMAIN_TOLERANCE: f64 = 5e-3;
+
 fn default_duration() -> f64 {
     20.0
 }
@@ -143,14 +155,15 @@ pub fn time_domain(
 fn profile(model: &FrequencyModel, spec: &VerifySpec, seed: u64) -> ProfileSpec {
     ProfileSpec {
         road: *model.road(),
+        band_hz: model.grid().band(),
         duration_s: spec.duration_s,
         seed,
         ..ProfileSpec::paper()
     }
 }
 
-/// The verification road: the study's road, band 0.1–100 Hz, `duration_s`,
-/// the study's seed, sampled for RK4 at 1e-4 s.
+/// The verification road: the study's road over its grid's band,
+/// `duration_s`, the study's seed, sampled for RK4 at 1e-4 s.
 pub fn road(
     model: &FrequencyModel,
     spec: &VerifySpec,

@@ -204,6 +204,26 @@ fn bad_studies_fail_cleanly() {
             "plots: invalid type",
         ),
         (
+            "exact spectrum with an infinite metric",
+            r#"{"kind": "pareto", "model": {"spectrum": "exact", "blend": "none"}, "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_total", "accel_rms"]}"#.into(),
+            "objectives[0]: is infinite with the exact spectrum",
+        ),
+        (
+            "exact spectrum with an infinite constraint",
+            r#"{"kind": "optimise", "model": {"spectrum": "exact", "blend": "none"}, "variables": {"xi": [0.1, 0.6]}, "objectives": ["accel_rms"], "constraints": [{"metric": "dyn_load_rms", "max": 1}]}"#.into(),
+            "constraints[0].metric: is infinite with the exact spectrum",
+        ),
+        (
+            "empty feasible_in",
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_total", "accel_rms"], "feasible_in": []}"#.into(),
+            "feasible_in: needs at least one model",
+        ),
+        (
+            "time domain in feasible_in",
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_total", "accel_rms"], "feasible_in": ["time_domain"]}"#.into(),
+            "feasible_in[0]: unknown variant `time_domain`",
+        ),
+        (
             "unknown blend",
             format!("{{\"kind\": \"evaluate\", \"model\": {{\"blend\": \"probability\"}}, \"designs\": [{design}]}}"),
             "model.blend: unknown variant `probability`",
@@ -472,7 +492,50 @@ fn format_csv_writes_the_front_beside_the_json() {
     let csv = std::fs::read_to_string(dir.path().join("small-out.csv")).unwrap();
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
-    assert!(header.starts_with("delta,chi,varsigma,u_h,xi,feasible,power_total"));
+    assert!(header.starts_with(
+        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total"
+    ));
     assert!(header.contains("linear_accel_rms"));
     assert_eq!(lines.count(), v["front"].as_array().unwrap().len());
+}
+
+#[test]
+fn an_inert_variable_is_reported_and_fixed() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = dir.path().join("inert.json");
+    std::fs::write(
+        &study,
+        r#"{"kind": "optimise", "model": {"blend": "none"},
+            "variables": {"u_h": [0.02, 0.5], "xi": [0.1, 0.6]}, "objectives": ["accel_rms"],
+            "exploration": {"samples": 64}, "verify": false}"#,
+    )
+    .unwrap();
+    let out = dir.path().join("inert-out.json");
+    let o = optimize(
+        &[study.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("warning: ")
+            && err.contains("variables.u_h: no objective or constraint depends on it"),
+        "{err}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["inert_variables"], serde_json::json!(["u_h"]));
+    // Fixed at the range's midpoint.
+    assert_eq!(v["optimum"]["design"]["u_h"].as_f64(), Some(0.26));
+    // --quiet silences the warning.
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
 }

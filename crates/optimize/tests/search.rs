@@ -112,30 +112,46 @@ fn no_independent_sample_dominates_the_front_and_every_point_is_feasible() {
             .windows(2)
             .all(|w| !dominates(&w[0], &w[1]) && !dominates(&w[1], &w[0]))
     );
-    // Re-evaluated from scratch, every front point satisfies its constraints.
+    // Re-evaluated from scratch, every front point satisfies its constraints
+    // in both models (the default feasible_in), against the limits stored.
     let model = suspension::FrequencyModel::paper().unwrap();
+    let limit = |name: &str| {
+        result["constraints"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|c| c["metric"] == name)
+            .unwrap()["max_si"]
+            .as_f64()
+            .unwrap()
+    };
+    let (dyn_max, defl_max) = (limit("dyn_load_rms"), limit("deflection_rms"));
+    // The limits are 1.05 × the traditional car at ξ = 0.25 (cs = 2·0.25·√(ks·ms)).
     let reference = model
-        .evaluate(&suspension::Design::paper())
+        .evaluate(&suspension::Design::new(1.0, 1.0, 0.01, 0.1, 0.25).unwrap())
         .unwrap()
         .traditional;
+    assert!((dyn_max / (1.05 * reference.dyn_load_rms) - 1.0).abs() < 1e-12);
     for p in result["front"].as_array().unwrap() {
         let d = &p["design"];
         let g = |k: &str| d[k].as_f64().unwrap();
         let design =
             suspension::Design::new(g("delta"), g("chi"), g("varsigma"), g("u_h"), g("xi"))
                 .unwrap();
-        let m = model.evaluate(&design).unwrap().hvrs;
+        let m = model.evaluate(&design).unwrap();
+        for (which, x) in [("blended", m.hvrs), ("linear", m.hvrs_linear)] {
+            assert!(
+                x.dyn_load_rms <= dyn_max * (1.0 + 1e-9),
+                "{which} {design:?}"
+            );
+            assert!(
+                x.deflection_rms <= defl_max * (1.0 + 1e-9),
+                "{which} {design:?}"
+            );
+        }
         assert!(
-            m.dyn_load_rms <= 1.05 * reference.dyn_load_rms * (1.0 + 1e-9),
-            "{design:?}"
-        );
-        assert!(
-            m.deflection_rms <= 1.05 * reference.deflection_rms * (1.0 + 1e-9),
-            "{design:?}"
-        );
-        assert!(
-            (m.power_total - p["objectives"]["power_total"].as_f64().unwrap()).abs()
-                < 1e-9 * m.power_total
+            (m.hvrs.power_total - p["objectives"]["power_total"].as_f64().unwrap()).abs()
+                < 1e-9 * m.hvrs.power_total
         );
     }
 }

@@ -2,10 +2,12 @@
 //! with its active constraints, their multipliers and the sensitivities.
 
 use super::search::{
-    ConfigurationFile, ConstraintFile, ConstraintSpec, ConstraintState, ExplorationFile, Named,
-    ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile, default_seed,
+    ConfigurationFile, ConstraintFile, ConstraintSpec, ConstraintState, ExplorationFile,
+    FeasibleInFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile,
+    VariablesFile, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
+use crate::problem::{Evaluated, ModelKind};
 use crate::problem::{Point, VARIABLES};
 use crate::report::Conventions;
 use crate::search::sqp::Status;
@@ -14,7 +16,8 @@ use crate::study::designs::DesignFile;
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Header, StudyKind};
-use crate::verify::VerifyFile;
+use crate::verdict::Verdict;
+use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metrics};
 
@@ -43,6 +46,10 @@ pub struct OptimiseFile {
     objectives: Vec<String>,
     #[serde(default)]
     constraints: Vec<ConstraintFile>,
+    /// The models every constraint must hold in during the search: "model"
+    /// (the study's, with its blend) and "linear" (unblended). Default both.
+    #[serde(default = "default_feasible_in")]
+    feasible_in: Vec<FeasibleInFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -51,9 +58,8 @@ pub struct OptimiseFile {
     /// `starts` and `max_iterations` (the levels are not used).
     #[serde(default)]
     refinement: RefinementFile,
-    /// Accepted for symmetry with `pareto` (the optimum is not simulated).
+    /// Time-domain verification of the optimum and the start (as in `pareto`).
     #[serde(default)]
-    #[allow(dead_code)]
     verify: VerifyFile,
     /// A design to start from (reported with its own figures).
     start: Option<DesignFile>,
@@ -73,6 +79,8 @@ pub struct Optimise {
     pub refinement: RefinementFile,
     /// Start design.
     pub start: Option<Design>,
+    /// Time-domain verification (None: off).
+    pub verify: Option<VerifySpec>,
 }
 
 /// An active constraint at the optimum.
@@ -80,6 +88,8 @@ pub struct Optimise {
 pub struct ActiveConstraint {
     /// Metric name.
     pub metric: &'static str,
+    /// The model it is held in.
+    pub model: ModelKind,
     /// Its value, SI.
     pub value: f64,
     /// Its limit, SI.
@@ -125,9 +135,16 @@ pub struct Optimum {
     pub sensitivities: Named,
     /// The SQP run.
     pub sqp: SqpReport,
+    /// The time-domain simulation (when verification is on).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<TimeDomainCheck>,
+    /// Its constraints judged in each model, with the objective there.
+    pub verdict: Verdict,
 }
 
 /// The start design's own figures.
+// One per study: its size does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, Serialize)]
 #[serde(untagged)]
 pub enum StartReport {
@@ -143,6 +160,8 @@ pub enum StartReport {
         constraints: Vec<ConstraintState>,
         /// Every metric.
         metrics: Metrics,
+        /// Its constraints judged in each model.
+        verdict: Verdict,
     },
     /// It could not be evaluated.
     Failed {
@@ -160,6 +179,12 @@ pub struct OptimiseOutput {
     pub start: Option<StartReport>,
     /// The constraints as written.
     pub constraints: Vec<ConstraintSpec>,
+    /// The models the constraints were held in during the search.
+    pub feasible_in: Vec<ModelKind>,
+    /// The traditional reference of relative constraints.
+    pub reference: super::search::Reference,
+    /// Ranges that no objective or constraint depends on (fixed at their midpoints).
+    pub inert_variables: Vec<&'static str>,
     /// Model evaluations.
     pub evaluations: usize,
     /// Designs the model refused.
@@ -185,6 +210,7 @@ impl StudyKind for Optimise {
             variables: &f.variables,
             objectives: &f.objectives,
             constraints: &f.constraints,
+            feasible_in: &f.feasible_in,
         }
         .resolve(
             ObjectiveCount {
@@ -203,8 +229,9 @@ impl StudyKind for Optimise {
         }
         let samples = f.exploration.resolve(ctx)?;
         f.refinement.check(ctx)?;
-        f.verify.resolve(ctx)?;
+        let verify = f.verify.resolve(ctx)?;
         Ok(Self {
+            verify,
             header: Header::new(f.description, f.plots),
             start: f.start.map(|d| d.resolve("start", ctx)).transpose()?,
             space,
@@ -216,6 +243,10 @@ impl StudyKind for Optimise {
 
     fn header(&self) -> &Header {
         &self.header
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.space.warnings()
     }
 
     fn seed(&self, env: &Env) -> Option<u64> {
@@ -234,6 +265,19 @@ impl StudyKind for Optimise {
             sqp: self.refinement.sqp(),
         };
         let m = minimise::run(p, &settings, env.observer);
+        // The time-domain check of a result, when verification is on.
+        let road = self
+            .verify
+            .map(|spec| (spec, crate::verify::road(&self.space.model, &spec, seed)));
+        let simulate = |e: &Evaluated| -> Option<TimeDomainCheck> {
+            let (spec, road) = road.as_ref()?;
+            Some(match road {
+                Ok(r) => crate::verify::time_domain(&self.space.model, spec, r, seed, &e.design),
+                Err(err) => TimeDomainCheck::Failed {
+                    error: err.to_string(),
+                },
+            })
+        };
         let start = m.start.as_ref().map(|r| match r {
             Ok(sp) => StartReport::Evaluated {
                 design: sp.payload.design,
@@ -242,14 +286,17 @@ impl StudyKind for Optimise {
                 constraints: ConstraintState::all(
                     &self.space,
                     &sp.payload.metrics,
+                    sp.payload.linear.as_ref(),
                     &sp.constraints,
                 ),
                 metrics: sp.payload.metrics,
+                verdict: Verdict::of(&self.space, &sp.payload, simulate(&sp.payload).as_ref()),
             },
             Err(e) => StartReport::Failed { error: e.clone() },
         });
         let optimum = m.best.as_ref().map(|best| {
             let q: &Point = &best.point;
+            let time_domain = simulate(&q.payload);
             let scale = m.scale;
             let sensitivities = Named(
                 p.free()
@@ -265,14 +312,19 @@ impl StudyKind for Optimise {
                     .collect(),
             );
             let active = p
-                .constraints
-                .iter()
+                .constraint_rows()
                 .zip(&q.constraints)
                 .zip(best.multipliers.iter().chain(std::iter::repeat(&0.0)))
                 .filter(|((_, g), _)| g.abs() < 1e-4)
-                .map(|((c, g), l)| ActiveConstraint {
+                .map(|(((k, c), g), l)| ActiveConstraint {
                     metric: c.metric.name(),
-                    value: c.metric.get(&q.payload.metrics),
+                    model: k,
+                    value: c.metric.get(match k {
+                        ModelKind::Linear => {
+                            q.payload.linear.as_ref().unwrap_or(&q.payload.metrics)
+                        }
+                        _ => &q.payload.metrics,
+                    }),
                     max: c.max,
                     slack: -g,
                     multiplier: l * scale,
@@ -282,7 +334,12 @@ impl StudyKind for Optimise {
                 design: q.payload.design,
                 objective: Named::objectives(&self.space, &q.objectives),
                 feasible: q.feasible(),
-                constraints: ConstraintState::all(&self.space, &q.payload.metrics, &q.constraints),
+                constraints: ConstraintState::all(
+                    &self.space,
+                    &q.payload.metrics,
+                    q.payload.linear.as_ref(),
+                    &q.constraints,
+                ),
                 metrics: q.payload.metrics,
                 linear: q.payload.linear,
                 active_constraints: active,
@@ -293,12 +350,17 @@ impl StudyKind for Optimise {
                     status: best.status.clone(),
                     polished: best.polished,
                 },
+                verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
+                time_domain,
             }
         });
         Ok(OptimiseOutput {
             optimum,
             start,
             constraints: self.space.constraints.clone(),
+            feasible_in: self.space.feasible_in.clone(),
+            reference: self.space.reference.clone(),
+            inert_variables: self.space.inert.clone(),
             evaluations: m.evaluations,
             failed_evaluations: m.failed,
             seed,
@@ -338,15 +400,18 @@ impl StudyKind for Optimise {
                 serde_json::to_string(a).unwrap_or_default()
             ));
         }
+        s.push_str(&o.verdict.lines("  optimum"));
         if let Some(StartReport::Evaluated {
             objective,
             feasible,
+            verdict,
             ..
         }) = &out.start
         {
             s.push_str(&format!(
                 "  start: {name} = {objective}, feasible {feasible}\n"
             ));
+            s.push_str(&verdict.lines("  start"));
         }
         s.push_str(&format!("{} evaluations\n", out.evaluations));
         s

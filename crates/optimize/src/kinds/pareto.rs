@@ -2,12 +2,13 @@
 //! point verified by the unblended model and in the time domain.
 
 use super::search::{
-    ConfigurationFile, ConstraintFile, ConstraintSpec, ExplorationFile, FormatFile, Named,
-    ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile, csv_of,
-    default_seed,
+    ConfigurationFile, ConstraintFile, ConstraintSpec, ExplorationFile, FeasibleInFile, FormatFile,
+    Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile,
+    csv_of, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::plot::{Chart, Series};
+use crate::problem::ModelKind;
 use crate::problem::Point;
 use crate::report::Conventions;
 use crate::search::pareto::{self, RefinementCounts, derived_reference};
@@ -15,6 +16,7 @@ use crate::search::{Space as SearchSpace, front};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
+use crate::verdict::{Verdict, Verdicts};
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -45,6 +47,10 @@ pub struct ParetoFile {
     objectives: Vec<String>,
     #[serde(default)]
     constraints: Vec<ConstraintFile>,
+    /// The models every constraint must hold in during the search: "model"
+    /// (the study's, with its blend) and "linear" (unblended). Default both.
+    #[serde(default = "default_feasible_in")]
+    feasible_in: Vec<FeasibleInFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -98,8 +104,10 @@ pub struct FrontPoint {
     pub objectives: Named,
     /// Every metric in the study's model.
     pub metrics: Metrics,
-    /// Its verification.
+    /// Its verification: the linear model's metrics and the simulation.
     pub verification: Verification,
+    /// Its constraints judged in each model, with the objectives there.
+    pub verdict: Verdict,
 }
 
 /// The hypervolume of a front.
@@ -124,6 +132,14 @@ pub struct ParetoOutput {
     pub objectives: Vec<&'static str>,
     /// The constraints as written, with their SI limits.
     pub constraints: Vec<ConstraintSpec>,
+    /// The models the constraints were held in during the search.
+    pub feasible_in: Vec<ModelKind>,
+    /// How many front points hold every constraint, per model.
+    pub verdicts: Verdicts,
+    /// The traditional reference of relative constraints.
+    pub reference: super::search::Reference,
+    /// Ranges that no objective or constraint depends on (fixed at their midpoints).
+    pub inert_variables: Vec<&'static str>,
     /// Model evaluations.
     pub evaluations: usize,
     /// Designs the model refused.
@@ -157,6 +173,7 @@ impl StudyKind for Pareto {
             variables: &f.variables,
             objectives: &f.objectives,
             constraints: &f.constraints,
+            feasible_in: &f.feasible_in,
         }
         .resolve(
             ObjectiveCount {
@@ -206,6 +223,10 @@ impl StudyKind for Pareto {
 
     fn header(&self) -> &Header {
         &self.header
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.space.warnings()
     }
 
     fn seed(&self, env: &Env) -> Option<u64> {
@@ -268,7 +289,7 @@ impl StudyKind for Pareto {
                 checks
             }
         };
-        let front = run
+        let front: Vec<FrontPoint> = run
             .front
             .iter()
             .zip(checks)
@@ -276,17 +297,23 @@ impl StudyKind for Pareto {
                 design: q.payload.design,
                 objectives: Named::objectives(&self.space, &q.objectives),
                 metrics: q.payload.metrics,
+                verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
                 verification: Verification {
                     linear: q.payload.linear,
                     time_domain,
                 },
             })
             .collect();
+        let verdicts: Vec<Verdict> = front.iter().map(|p| p.verdict.clone()).collect();
         Ok(ParetoOutput {
+            verdicts: Verdicts::of(&verdicts),
             front,
             hypervolume,
             objectives: self.space.objective_names(),
             constraints: self.space.constraints.clone(),
+            feasible_in: self.space.feasible_in.clone(),
+            reference: self.space.reference.clone(),
+            inert_variables: self.space.inert.clone(),
             evaluations: run.evaluations,
             failed_evaluations: run.failed,
             refinement: run.refinement,
@@ -342,6 +369,11 @@ impl StudyKind for Pareto {
                 d.xi()
             ));
         }
+        s.push_str(&crate::verdict::objective_ranges(
+            &self.space,
+            out.front.iter().map(|p| (&p.objectives, &p.verdict)),
+        ));
+        s.push_str(&out.verdicts.summary("points"));
         s.push_str(&format!("{} evaluations\n", out.evaluations));
         s
     }
@@ -352,15 +384,27 @@ impl StudyKind for Pareto {
         if out.points.is_empty() {
             return Ok(Vec::new());
         }
+        let split = |holds: bool| -> Vec<(f64, f64)> {
+            out.points
+                .iter()
+                .zip(&out.front)
+                .filter(|(_, f)| f.verdict.holds_physically() == holds)
+                .map(|(q, _)| (q.objectives[0], q.objectives[1]))
+                .collect()
+        };
         let mut list = vec![Series {
             name: "front".into(),
-            points: out
-                .points
-                .iter()
-                .map(|q| (q.objectives[0], q.objectives[1]))
-                .collect(),
+            points: split(true),
             markers: true,
         }];
+        let failing = split(false);
+        if !failing.is_empty() {
+            list.push(Series {
+                name: "front, fails physically".into(),
+                points: failing,
+                markers: true,
+            });
+        }
         let space = SearchSpace::new(p);
         if let Ok(q) = space.evaluate(&space.scaled(&p.free_values(&Design::paper()))) {
             let name = if q.feasible() {
@@ -377,7 +421,10 @@ impl StudyKind for Pareto {
         let r = &self.space.reference;
         list.push(Series {
             name: "traditional reference (ξ 0.25)".into(),
-            points: vec![(p.objectives[0].get(r), p.objectives[1].get(r))],
+            points: vec![(
+                p.objectives[0].get(&r.metrics),
+                p.objectives[1].get(&r.metrics),
+            )],
             markers: true,
         });
         let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
@@ -397,7 +444,10 @@ impl StudyKind for Pareto {
 
     fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {
         Extras {
-            csv: (self.csv || env.csv).then(|| csv_of(&out.points)),
+            csv: (self.csv || env.csv).then(|| {
+                let v: Vec<&Verdict> = out.front.iter().map(|p| &p.verdict).collect();
+                csv_of(&out.points, &v)
+            }),
             markdown: None,
         }
     }

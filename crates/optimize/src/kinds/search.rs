@@ -5,7 +5,8 @@
 
 use crate::error::StudyError;
 use crate::problem::{
-    Configuration, Constraint, Evaluator, SuspensionProblem, VARIABLES, Variable, exact_metrics,
+    Configuration, Constraint, Evaluator, ModelKind, SuspensionProblem, VARIABLES, Variable,
+    exact_metrics,
 };
 use crate::report::Conventions;
 use crate::study::Ctx;
@@ -173,6 +174,21 @@ impl RefinementFile {
     }
 }
 
+/// A model named in `feasible_in`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeasibleInFile {
+    /// The study's own model, with its blend (the paper's method).
+    Model,
+    /// The unblended linear model (the physical one).
+    Linear,
+}
+
+/// The default of `feasible_in`: both models.
+pub fn default_feasible_in() -> Vec<FeasibleInFile> {
+    vec![FeasibleInFile::Model, FeasibleInFile::Linear]
+}
+
 /// `"format"`: extra output formats.
 #[derive(Debug, Clone, Copy, Default, PartialEq, schemars::JsonSchema, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -200,6 +216,8 @@ pub struct SpaceFile<'a> {
     pub objectives: &'a [String],
     /// `constraints`.
     pub constraints: &'a [ConstraintFile],
+    /// `feasible_in`.
+    pub feasible_in: &'a [FeasibleInFile],
 }
 
 /// How many objectives a kind takes.
@@ -226,6 +244,20 @@ pub struct ConstraintSpec {
     pub max_si: f64,
 }
 
+/// The traditional reference of relative constraints: the traditional car
+/// of the study's own vehicle at ξ = 0.25, in the study's model.
+#[derive(Debug, Clone, Serialize)]
+pub struct Reference {
+    /// "traditional".
+    pub configuration: &'static str,
+    /// Its damping ratio ξ.
+    pub xi: f64,
+    /// Its shock absorber cs = 2ξ√(ks·ms), N·s/m.
+    pub cs_n_s_m: f64,
+    /// Its metrics (the base of every `relative_to` limit).
+    pub metrics: Metrics,
+}
+
 /// A validated design space.
 #[derive(Debug, Clone)]
 pub struct Space {
@@ -235,8 +267,13 @@ pub struct Space {
     pub model: FrequencyModel,
     /// Constraints as written, with their SI limits.
     pub constraints: Vec<ConstraintSpec>,
-    /// The traditional reference's metrics (the base of relative constraints).
-    pub reference: Metrics,
+    /// The traditional reference (the base of relative constraints).
+    pub reference: Reference,
+    /// The models the study asked constraints to hold in.
+    pub feasible_in: Vec<ModelKind>,
+    /// Variables given as ranges that no objective or constraint depends on:
+    /// fixed at the range's midpoint.
+    pub inert: Vec<&'static str>,
 }
 
 impl Space {
@@ -253,6 +290,51 @@ impl Space {
     pub fn objective_names(&self) -> Vec<&'static str> {
         self.problem.objectives.iter().map(|m| m.name()).collect()
     }
+
+    /// Warnings for the terminal: inputs that cannot mean what they say.
+    pub fn warnings(&self) -> Vec<String> {
+        self.inert
+            .iter()
+            .map(|v| {
+                format!(
+                    "variables.{v}: no objective or constraint depends on it here ({}); fixed at its range's midpoint, listed in inert_variables",
+                    inert_reason(v, &self.problem)
+                )
+            })
+            .collect()
+    }
+}
+
+fn inert_reason(v: &str, p: &SuspensionProblem) -> &'static str {
+    if p.configuration == Configuration::Traditional {
+        "the traditional configuration has no HVRS"
+    } else if v == "chi" {
+        "the tyre has no damping, so ch = chi·cu = 0"
+    } else {
+        "u_h enters only the paper's P(H) blend, and the blend is off"
+    }
+}
+
+/// The variables no metric of the problem depends on (by the model's
+/// structure): everything but ξ for the traditional car, u_h without the
+/// blend, χ with an undamped tyre.
+fn inert_variables(
+    configuration: Configuration,
+    blend: suspension::Blend,
+    exact: bool,
+    cu: f64,
+) -> Vec<&'static str> {
+    if configuration == Configuration::Traditional {
+        return vec!["delta", "chi", "varsigma", "u_h"];
+    }
+    let mut out = Vec::new();
+    if cu == 0.0 {
+        out.push("chi");
+    }
+    if exact || blend == suspension::Blend::None {
+        out.push("u_h");
+    }
+    out
 }
 
 impl SpaceFile<'_> {
@@ -280,11 +362,19 @@ impl SpaceFile<'_> {
         let road = self.road.resolve(ctx)?;
         let grid = self.model.grid.resolve(ctx)?;
         let model = frequency_model(vehicle, road, grid, blend.blend(), ctx)?;
-        let variables = self.variables.resolve(ctx)?;
+        let mut variables = self.variables.resolve(ctx)?;
         let configuration = match self.configuration {
             ConfigurationFile::Hvrs => Configuration::Hvrs,
             ConfigurationFile::Traditional => Configuration::Traditional,
         };
+        let mut inert = Vec::new();
+        for name in inert_variables(configuration, model.blend(), exact, vehicle.cu()) {
+            let i = VARIABLES.iter().position(|v| *v == name).unwrap_or(0);
+            if let Variable::Range(lo, hi) = variables[i] {
+                variables[i] = Variable::Fixed(0.5 * (lo + hi));
+                inert.push(VARIABLES[i]);
+            }
+        }
         let evaluator = if exact {
             Evaluator::Exact {
                 vehicle: *model.vehicle(),
@@ -309,6 +399,20 @@ impl SpaceFile<'_> {
                     &serde_json::Value::String(name.into()),
                 ));
             }
+            let feed_through = matches!(
+                m,
+                Metric::PowerTyre | Metric::PowerTotal | Metric::DynLoadRms
+            );
+            if exact && feed_through && vehicle.cu() > 0.0 {
+                return Err(ctx.value(
+                    field,
+                    &format!(
+                        "is infinite with the exact spectrum: the tyre damping (cu = {} N·s/m) passes white road velocity straight through; use \"spectrum\": \"band\" or a tyre with cu = 0",
+                        vehicle.cu()
+                    ),
+                    &serde_json::Value::String(name.into()),
+                ));
+            }
             Ok(m)
         };
         let mut objectives = Vec::new();
@@ -330,15 +434,18 @@ impl SpaceFile<'_> {
                 &serde_json::json!(self.objectives),
             ));
         }
-        // The traditional reference: ξ = 0.25 with cs = 9613 N·s/m (the paper's design).
+        // The traditional reference: the study's own vehicle at ξ = 0.25, in
+        // the study's evaluator (one definition for the band and the exact one).
+        let xi = suspension::frequency::blend::REFERENCE_XI;
+        let cs = vehicle.shock_absorber_for(xi);
         let reference = if exact {
-            let net =
-                suspension::Network::traditional(model.vehicle(), suspension::design::PAPER_CS)
-                    .map_err(|e| ctx.model("vehicle", e))?;
+            let net = suspension::Network::traditional(&vehicle, cs)
+                .map_err(|e| ctx.model("vehicle", e))?;
             exact_metrics(&net, model.road().velocity_psd()).map_err(|e| ctx.model("model", e))?
         } else {
+            let d = Design::new(1.0, 1.0, 0.01, 0.1, xi).map_err(|e| ctx.model("model", e))?;
             model
-                .evaluate(&Design::paper())
+                .evaluate(&d)
                 .map_err(|e| ctx.model("model", e))?
                 .traditional
         };
@@ -372,17 +479,54 @@ impl SpaceFile<'_> {
                 max_si: max,
             });
         }
+        let mut asked = Vec::new();
+        for (i, m) in self.feasible_in.iter().enumerate() {
+            let kind = match m {
+                FeasibleInFile::Model => ModelKind::Model,
+                FeasibleInFile::Linear => ModelKind::Linear,
+            };
+            if asked.contains(&kind) {
+                return Err(ctx.value(
+                    &format!("feasible_in[{i}]"),
+                    "duplicate model",
+                    &serde_json::Value::String(kind.name().into()),
+                ));
+            }
+            asked.push(kind);
+        }
+        if asked.is_empty() {
+            return Err(ctx.value(
+                "feasible_in",
+                "needs at least one model: \"model\" (the study's, with its blend), \"linear\" (unblended)",
+                &serde_json::json!([]),
+            ));
+        }
+        let mut problem = SuspensionProblem {
+            variables,
+            objectives,
+            constraints,
+            feasible_in: Vec::new(),
+            configuration,
+            evaluator,
+        };
+        // The linear model is a separate row only where it differs.
+        problem.feasible_in = if problem.has_separate_linear_model() {
+            asked.clone()
+        } else {
+            vec![ModelKind::Model]
+        };
         Ok(Space {
-            problem: SuspensionProblem {
-                variables,
-                objectives,
-                constraints,
-                configuration,
-                evaluator,
-            },
+            problem,
             model,
             constraints: specs,
-            reference,
+            reference: Reference {
+                configuration: "traditional",
+                xi,
+                cs_n_s_m: cs,
+                metrics: reference,
+            },
+            feasible_in: asked,
+            inert,
         })
     }
 }
@@ -456,6 +600,8 @@ impl Named {
 pub struct ConstraintState {
     /// Metric name.
     pub metric: &'static str,
+    /// The model it is evaluated in.
+    pub model: ModelKind,
     /// Its value, SI.
     pub value: f64,
     /// Its limit, SI.
@@ -466,15 +612,18 @@ pub struct ConstraintState {
 
 impl ConstraintState {
     /// Every constraint of `space` at a point with constraint values `g`.
-    pub fn all(space: &Space, metrics: &Metrics, g: &[f64]) -> Vec<Self> {
+    pub fn all(space: &Space, metrics: &Metrics, linear: Option<&Metrics>, g: &[f64]) -> Vec<Self> {
         space
             .problem
-            .constraints
-            .iter()
+            .constraint_rows()
             .zip(g)
-            .map(|(c, g)| Self {
+            .map(|((k, c), g)| Self {
                 metric: c.metric.name(),
-                value: c.metric.get(metrics),
+                model: k,
+                value: c.metric.get(match k {
+                    ModelKind::Linear => linear.unwrap_or(metrics),
+                    _ => metrics,
+                }),
                 max: c.max,
                 satisfied: *g <= crate::search::FEASIBILITY_TOL,
             })
@@ -482,10 +631,14 @@ impl ConstraintState {
     }
 }
 
-/// The CSV of evaluated points: the five variables, `feasible`, every metric,
-/// and every metric of the unblended model prefixed `linear_`.
-pub fn csv_of(points: &[crate::problem::Point]) -> String {
-    let mut out = String::from("delta,chi,varsigma,u_h,xi,feasible");
+/// The CSV of evaluated points: the five variables, whether every
+/// constraint holds in the study's model, the linear model and the time
+/// domain (empty when not simulated), every metric, and every metric of the
+/// unblended model prefixed `linear_`.
+pub fn csv_of(points: &[crate::problem::Point], verdicts: &[&crate::verdict::Verdict]) -> String {
+    let mut out = String::from(
+        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain",
+    );
     for m in Metric::ALL {
         out.push(',');
         out.push_str(m.name());
@@ -495,16 +648,20 @@ pub fn csv_of(points: &[crate::problem::Point]) -> String {
         out.push_str(m.name());
     }
     out.push('\n');
-    for p in points {
+    for (p, v) in points.iter().zip(verdicts) {
         let d = &p.payload.design;
         out.push_str(&format!(
-            "{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{}",
             d.delta(),
             d.chi(),
             d.varsigma(),
             d.u_h(),
             d.xi(),
-            p.feasible()
+            v.model.feasible,
+            v.linear.feasible,
+            v.time_domain
+                .as_ref()
+                .map_or(String::new(), |t| t.feasible.to_string())
         ));
         for m in Metric::ALL {
             out.push_str(&format!(",{}", m.get(&p.payload.metrics)));

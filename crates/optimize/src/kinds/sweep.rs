@@ -2,8 +2,8 @@
 //! grid of the design space, as JSON and CSV.
 
 use super::search::{
-    ConfigurationFile, ConstraintFile, ConstraintSpec, ObjectiveCount, SearchModelFile, Space,
-    SpaceFile, VariablesFile, csv_of, default_seed,
+    ConfigurationFile, ConstraintFile, ConstraintSpec, FeasibleInFile, ObjectiveCount,
+    SearchModelFile, Space, SpaceFile, VariablesFile, csv_of, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::problem::Point;
@@ -12,6 +12,7 @@ use crate::search::{Space as SearchSpace, sample};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Extras, Header, StudyKind};
+use crate::verdict::Verdict;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metrics};
 
@@ -41,6 +42,10 @@ pub struct SweepFile {
     /// Mark each design feasible or not.
     #[serde(default)]
     constraints: Vec<ConstraintFile>,
+    /// The models every constraint must hold in during the search: "model"
+    /// (the study's, with its blend) and "linear" (unblended). Default both.
+    #[serde(default = "default_feasible_in")]
+    feasible_in: Vec<FeasibleInFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -103,26 +108,48 @@ pub struct Sweep {
 #[derive(Debug, Serialize)]
 struct SweepPoint<'a> {
     design: &'a Design,
+    /// Every constraint holds in every model of `feasible_in`.
     feasible: bool,
+    /// Every constraint holds in the study's model.
+    feasible_model: bool,
+    /// Every constraint holds in the linear model.
+    feasible_linear: bool,
     metrics: &'a Metrics,
     linear: &'a Option<Metrics>,
 }
 
-fn sweep_points<S: serde::Serializer>(points: &[Point], s: S) -> Result<S::Ok, S::Error> {
-    s.collect_seq(points.iter().map(|q| SweepPoint {
-        design: &q.payload.design,
-        feasible: q.feasible(),
-        metrics: &q.payload.metrics,
-        linear: &q.payload.linear,
-    }))
+/// The sweep's designs with their verdicts (model, linear), written as a list.
+#[derive(Debug)]
+pub struct SweepRows {
+    /// The evaluated points, in sample order.
+    pub points: Vec<Point>,
+    /// Whether each holds in the study's model and in the linear model.
+    pub holds: Vec<(bool, bool)>,
+}
+
+impl Serialize for SweepRows {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(
+            self.points
+                .iter()
+                .zip(&self.holds)
+                .map(|(q, h)| SweepPoint {
+                    design: &q.payload.design,
+                    feasible: q.feasible(),
+                    feasible_model: h.0,
+                    feasible_linear: h.1,
+                    metrics: &q.payload.metrics,
+                    linear: &q.payload.linear,
+                }),
+        )
+    }
 }
 
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct SweepOutput {
-    /// Every design, in sample order: design, feasible, metrics, linear.
-    #[serde(rename = "designs", serialize_with = "sweep_points")]
-    pub points: Vec<Point>,
+    /// Every design, in sample order: design, feasibility, metrics, linear.
+    pub designs: SweepRows,
     /// Model evaluations.
     pub evaluations: usize,
     /// Designs the model refused.
@@ -150,6 +177,7 @@ impl StudyKind for Sweep {
             variables: &f.variables,
             objectives: &f.objectives,
             constraints: &f.constraints,
+            feasible_in: &f.feasible_in,
         }
         .resolve(
             ObjectiveCount {
@@ -197,6 +225,10 @@ impl StudyKind for Sweep {
         &self.header
     }
 
+    fn warnings(&self) -> Vec<String> {
+        self.space.warnings()
+    }
+
     fn seed(&self, env: &Env) -> Option<u64> {
         Some(env.seed.unwrap_or(self.seed))
     }
@@ -210,13 +242,20 @@ impl StudyKind for Sweep {
         };
         let (points, failed) = space.evaluate_all(&xs, env.observer, "sweep");
         env.observer.finish();
+        let holds = points
+            .iter()
+            .map(|q| {
+                let v = Verdict::of(&self.space, &q.payload, None);
+                (v.model.feasible, v.linear.feasible)
+            })
+            .collect();
         Ok(SweepOutput {
+            designs: SweepRows { points, holds },
             evaluations: space.evaluations(),
             failed_evaluations: failed,
             constraints: self.space.constraints.clone(),
             seed,
             conventions: self.space.conventions(),
-            points,
         })
     }
 
@@ -225,17 +264,25 @@ impl StudyKind for Sweep {
     }
 
     fn summary(&self, out: &SweepOutput) -> String {
-        let feasible = out.points.iter().filter(|q| q.feasible()).count();
+        let feasible = out.designs.points.iter().filter(|q| q.feasible()).count();
         format!(
             "{} designs evaluated, {feasible} feasible, {} failed\n",
-            out.points.len(),
+            out.designs.points.len(),
             out.failed_evaluations
         )
     }
 
     fn extras(&self, out: &SweepOutput, _env: &Env) -> Extras {
         Extras {
-            csv: Some(csv_of(&out.points)),
+            csv: Some({
+                let v: Vec<Verdict> = out
+                    .designs
+                    .points
+                    .iter()
+                    .map(|q| Verdict::of(&self.space, &q.payload, None))
+                    .collect();
+                csv_of(&out.designs.points, &v.iter().collect::<Vec<_>>())
+            }),
             markdown: None,
         }
     }

@@ -64,6 +64,10 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     /// A few lines for the terminal.
     fn summary(&self, out: &Self::Output) -> String;
 
+    /// Warnings about the study's inputs (printed to stderr before the run).
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
     /// The seed the run used, when the kind is [`StudyKind::SEEDED`].
     fn seed(&self, _env: &Env) -> Option<u64> {
         None
@@ -90,6 +94,8 @@ pub trait Study: Send + Sync {
     fn header(&self) -> &Header;
     /// Whether the kind draws random numbers (so a seed means something).
     fn seeded(&self) -> bool;
+    /// Warnings about the study's inputs.
+    fn warnings(&self) -> Vec<String>;
     /// Runs it.
     fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>>;
 }
@@ -183,6 +189,9 @@ impl<K: StudyKind> Study for Parsed<K> {
     }
     fn seeded(&self) -> bool {
         K::SEEDED
+    }
+    fn warnings(&self) -> Vec<String> {
+        self.0.warnings()
     }
     fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>> {
         let output = self.0.run(env)?;

@@ -1,0 +1,372 @@
+//! Verdicts: every search result judged against the study's constraints in
+//! each model, the study's own (with its blend: the paper's method), the
+//! unblended linear model and the time-domain simulation, with the objective
+//! values each model gives. A result that holds only under the blend says so
+//! here, in the summary, the CSV and the front figure.
+
+use crate::kinds::search::{Named, Space};
+use crate::problem::{Configuration, Evaluated, ModelKind};
+use crate::search::FEASIBILITY_TOL;
+use crate::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck};
+use serde::Serialize;
+use suspension::{Metric, Metrics, TimeMetric, TimeMetrics};
+
+/// A constraint broken in one model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Violation {
+    /// Metric name.
+    pub metric: &'static str,
+    /// Its value in that model, SI.
+    pub value: f64,
+    /// The constraint's limit, SI.
+    pub limit: f64,
+    /// value / limit.
+    pub ratio: f64,
+}
+
+/// The judgement of one result in one model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelVerdict {
+    /// Every constraint holds (to 1e-9, or to `tolerance` in the time domain).
+    pub feasible: bool,
+    /// The constraints broken, with their values and ratios to the limits.
+    pub violations: Vec<Violation>,
+    /// The objectives' values in this model (not given for the study's own
+    /// model: they are the result's `objectives`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objectives: Option<Named>,
+    /// Relative excess allowed for the finite simulated road (time domain).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+    /// Constraint metrics this model does not have (the `*_avg` amplitudes
+    /// in the time domain): not judged.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub not_checked: Vec<&'static str>,
+    /// Why the model could not judge the result (a failed simulation).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// A result judged in every model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Verdict {
+    /// The study's own model.
+    pub model: ModelVerdict,
+    /// The unblended linear model.
+    pub linear: ModelVerdict,
+    /// The time-domain simulation (when verification is on).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<ModelVerdict>,
+}
+
+fn judge(
+    space: &Space,
+    get: impl Fn(Metric) -> Option<f64>,
+    tolerance: f64,
+    with_objectives: bool,
+) -> ModelVerdict {
+    let mut violations = Vec::new();
+    let mut not_checked = Vec::new();
+    for c in &space.problem.constraints {
+        match get(c.metric) {
+            Some(value) => {
+                let ratio = value / c.max;
+                // NaN counts as broken.
+                let holds = ratio - 1.0 <= tolerance;
+                if !holds {
+                    violations.push(Violation {
+                        metric: c.metric.name(),
+                        value,
+                        limit: c.max,
+                        ratio,
+                    });
+                }
+            }
+            None => not_checked.push(c.metric.name()),
+        }
+    }
+    let objectives = with_objectives.then(|| {
+        Named(
+            space
+                .problem
+                .objectives
+                .iter()
+                .map(|m| (m.name(), get(*m).unwrap_or(f64::NAN)))
+                .collect(),
+        )
+    });
+    ModelVerdict {
+        feasible: violations.is_empty(),
+        violations,
+        objectives,
+        tolerance: None,
+        not_checked,
+        error: None,
+    }
+}
+
+/// The time-domain metric of the same name, if the time domain has it.
+fn time_metric(m: &TimeMetrics, metric: Metric) -> Option<f64> {
+    TimeMetric::from_name(metric.name()).map(|t| t.get(m))
+}
+
+impl Verdict {
+    /// Judges a result: its metrics in the study's model and the linear
+    /// model, and its simulation when there is one.
+    pub fn of(space: &Space, e: &Evaluated, time: Option<&TimeDomainCheck>) -> Self {
+        let linear: &Metrics = e.linear.as_ref().unwrap_or(&e.metrics);
+        let time_domain = time.map(|t| match t {
+            TimeDomainCheck::Simulated {
+                traditional, hvrs, ..
+            } => {
+                let sim = match space.problem.configuration {
+                    Configuration::Hvrs => hvrs,
+                    Configuration::Traditional => traditional,
+                };
+                ModelVerdict {
+                    tolerance: Some(TIME_DOMAIN_TOLERANCE),
+                    ..judge(space, |m| time_metric(sim, m), TIME_DOMAIN_TOLERANCE, true)
+                }
+            }
+            TimeDomainCheck::Failed { error } => ModelVerdict {
+                feasible: false,
+                violations: Vec::new(),
+                objectives: None,
+                tolerance: Some(TIME_DOMAIN_TOLERANCE),
+                not_checked: Vec::new(),
+                error: Some(error.clone()),
+            },
+        });
+        Self {
+            model: judge(space, |m| Some(m.get(&e.metrics)), FEASIBILITY_TOL, false),
+            linear: judge(space, |m| Some(m.get(linear)), FEASIBILITY_TOL, true),
+            time_domain,
+        }
+    }
+
+    /// The verdict in one model.
+    pub fn get(&self, kind: ModelKind) -> Option<&ModelVerdict> {
+        match kind {
+            ModelKind::Model => Some(&self.model),
+            ModelKind::Linear => Some(&self.linear),
+            ModelKind::TimeDomain => self.time_domain.as_ref(),
+        }
+    }
+
+    /// One line per model: "<what>, linear model: breaks dyn_load_rms (1.557 × its limit)".
+    pub fn lines(&self, what: &str) -> String {
+        let mut s = String::new();
+        for kind in [ModelKind::Model, ModelKind::Linear, ModelKind::TimeDomain] {
+            let Some(v) = self.get(kind) else { continue };
+            s.push_str(&format!("{what}, {}: ", kind.words()));
+            if let Some(e) = &v.error {
+                s.push_str(&format!("not judged ({e})"));
+            } else if v.feasible {
+                s.push_str("holds every constraint");
+            } else {
+                let broken: Vec<String> = v
+                    .violations
+                    .iter()
+                    .map(|x| format!("{} {:.3} × its limit", x.metric, x.ratio))
+                    .collect();
+                s.push_str(&format!("breaks {}", broken.join(", ")));
+            }
+            if let Some(o) = &v.objectives {
+                let vals: Vec<String> =
+                    o.0.iter()
+                        .map(|(n, x)| format!("{n} {}", sig(*x, 5)))
+                        .collect();
+                s.push_str(&format!(" ({})", vals.join(", ")));
+            }
+            s.push('\n');
+        }
+        s
+    }
+
+    /// Feasible in the linear model and (when simulated) in the time domain.
+    pub fn holds_physically(&self) -> bool {
+        self.linear.feasible && self.time_domain.as_ref().is_none_or(|t| t.feasible)
+    }
+}
+
+/// The worst violation over a set of results.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Worst {
+    /// Metric name.
+    pub metric: &'static str,
+    /// value / limit.
+    pub ratio: f64,
+}
+
+/// How many results hold in one model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelCount {
+    /// Results that hold every constraint.
+    pub feasible: usize,
+    /// Results judged.
+    pub points: usize,
+    /// The largest ratio of a broken constraint to its limit.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub worst: Option<Worst>,
+    /// Results the model could not judge (failed simulations).
+    #[serde(skip_serializing_if = "is_zero")]
+    pub unchecked: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
+}
+
+/// Counts per model over a set of results.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Verdicts {
+    /// The study's own model.
+    pub model: ModelCount,
+    /// The linear model.
+    pub linear: ModelCount,
+    /// The time domain (when verification is on).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub time_domain: Option<ModelCount>,
+}
+
+fn count<'a>(verdicts: impl Iterator<Item = &'a ModelVerdict>) -> ModelCount {
+    let mut c = ModelCount {
+        feasible: 0,
+        points: 0,
+        worst: None,
+        unchecked: 0,
+    };
+    for v in verdicts {
+        c.points += 1;
+        c.feasible += usize::from(v.feasible);
+        c.unchecked += usize::from(v.error.is_some());
+        for x in &v.violations {
+            if c.worst.as_ref().is_none_or(|w| x.ratio > w.ratio) {
+                c.worst = Some(Worst {
+                    metric: x.metric,
+                    ratio: x.ratio,
+                });
+            }
+        }
+    }
+    c
+}
+
+impl Verdicts {
+    /// Counts the verdicts of a set of results.
+    pub fn of(verdicts: &[Verdict]) -> Self {
+        let simulated = verdicts.iter().any(|v| v.time_domain.is_some());
+        Self {
+            model: count(verdicts.iter().map(|v| &v.model)),
+            linear: count(verdicts.iter().map(|v| &v.linear)),
+            time_domain: simulated
+                .then(|| count(verdicts.iter().filter_map(|v| v.time_domain.as_ref()))),
+        }
+    }
+
+    /// One line per model, and a plain warning when results fail physically.
+    pub fn summary(&self, what: &str) -> String {
+        let mut s = String::new();
+        let mut line = |kind: ModelKind, c: &ModelCount| {
+            s.push_str(&format!(
+                "{}: {} of {} {what} hold every constraint",
+                kind.words(),
+                c.feasible,
+                c.points
+            ));
+            if let Some(w) = &c.worst {
+                s.push_str(&format!(" (worst {} {:.3} × its limit)", w.metric, w.ratio));
+            }
+            if c.unchecked > 0 {
+                s.push_str(&format!(", {} could not be simulated", c.unchecked));
+            }
+            s.push('\n');
+        };
+        line(ModelKind::Model, &self.model);
+        line(ModelKind::Linear, &self.linear);
+        if let Some(t) = &self.time_domain {
+            line(ModelKind::TimeDomain, t);
+        }
+        let physical_failures = self.linear.points - self.linear.feasible
+            + self
+                .time_domain
+                .as_ref()
+                .map_or(0, |t| t.points - t.feasible);
+        if physical_failures > 0 {
+            s.push_str(&format!(
+                "warning: some {what} break the constraints physically: they hold only in the study's model{}\n",
+                if self.model.feasible == self.model.points {
+                    " (the paper's P(H) blend)"
+                } else {
+                    ""
+                }
+            ));
+        }
+        s
+    }
+}
+
+/// `v` with `digits` significant digits, without exponent for everyday
+/// magnitudes.
+pub fn sig(v: f64, digits: usize) -> String {
+    if !v.is_finite() || v == 0.0 {
+        return format!("{v}");
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    if !(-4..=6).contains(&magnitude) {
+        return format!("{:.*e}", digits.saturating_sub(1), v);
+    }
+    let decimals = (digits as i32 - 1 - magnitude).max(0) as usize;
+    format!("{v:.decimals$}")
+}
+
+/// One line per objective: its range over the results in each model, so
+/// the user sees what the blend promised beside what the physics gives.
+pub fn objective_ranges<'a>(
+    space: &Space,
+    results: impl Iterator<Item = (&'a Named, &'a Verdict)>,
+) -> String {
+    let results: Vec<(&Named, &Verdict)> = results.collect();
+    if results.is_empty() {
+        return String::new();
+    }
+    let range = |vals: Vec<f64>| -> Option<String> {
+        let vals: Vec<f64> = vals.into_iter().filter(|v| v.is_finite()).collect();
+        let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then(|| format!("{}–{}", sig(lo, 5), sig(hi, 5)))
+    };
+    let mut s = String::new();
+    for (j, m) in space.problem.objectives.iter().enumerate() {
+        let model = range(results.iter().map(|(o, _)| o.0[j].1).collect());
+        let of = |kind: ModelKind| {
+            range(
+                results
+                    .iter()
+                    .filter_map(|(_, v)| v.get(kind)?.objectives.as_ref().map(|o| o.0[j].1))
+                    .collect(),
+            )
+        };
+        s.push_str(&format!(
+            "{} ({}): study model {}",
+            m.name(),
+            m.unit(),
+            model.unwrap_or_default()
+        ));
+        if space.problem.has_separate_linear_model()
+            && let Some(r) = of(ModelKind::Linear)
+        {
+            s.push_str(&format!(", linear model {r}"));
+        }
+        if let Some(r) = of(ModelKind::TimeDomain) {
+            s.push_str(&format!(", time domain {r}"));
+        }
+        s.push('\n');
+    }
+    if space.problem.has_separate_linear_model() {
+        s.push_str(
+            "note: the study model applies the paper's P(H) blend of two systems' magnitudes; the linear model and the time domain are the physical figures (docs/model.md)\n",
+        );
+    }
+    s
+}

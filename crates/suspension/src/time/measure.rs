@@ -48,6 +48,7 @@ pub struct Instant {
     pub engaged: bool,
 }
 
+#[inline(always)]
 fn instant<const N: usize>(sys: &System<N>, p: &Point<N>) -> Instant {
     let (q, v) = (&p.x.q, &p.x.v);
     let mut load = 0.0;
@@ -160,12 +161,10 @@ pub(crate) fn measure<const N: usize>(
     record_dt: Option<f64>,
 ) -> Result<Measured> {
     let t_end = road.period();
-    let mut p = stepper.init(sys, road, -warmup, State::rest());
-    let mut reached = p.t >= 0.0;
+    stepper.init(sys, road, -warmup, State::rest());
+    let mut reached = stepper.current().t >= 0.0;
     while !reached {
-        let s = stepper.step(sys, road, 0.0)?;
-        p = s.point;
-        reached = s.reached;
+        reached = stepper.step(sys, road, 0.0)?.reached;
     }
     // Records: a fixed-step method records its own points when the spacing
     // is a whole number of steps; otherwise states are interpolated.
@@ -186,21 +185,22 @@ pub(crate) fn measure<const N: usize>(
         }
     };
     let mut sums = Sums::default();
+    let p = stepper.current();
     let e_start = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
-    let mut current = instant(sys, &p);
+    let mut current = instant(sys, p);
     let mut pending = 0.0;
     let mut k = 0usize;
     let mut next_record = 0.0;
-    loop {
-        let s = stepper.step(sys, road, t_end)?;
-        let half = 0.5 * s.h;
+    let mut previous = *p;
+    stepper.advance(sys, road, t_end, |now: &Point<N>, h: f64| {
+        let half = 0.5 * h;
         sums.add(pending + half, &current);
         pending = half;
         match (every, record_dt) {
             (Some(e), _) if k % e == 0 => record(&mut series, &current),
             (None, Some(rd)) => {
-                while next_record < s.point.t && next_record < t_end - 0.5 * rd {
-                    let x = interpolate(&p, &s.point, s.h, next_record);
+                while next_record < now.t && next_record < t_end - 0.5 * rd {
+                    let x = interpolate(&previous, now, h, next_record);
                     let (zr, vr) = road.at_time(next_record);
                     let at = Point {
                         t: next_record,
@@ -212,17 +212,15 @@ pub(crate) fn measure<const N: usize>(
                     record(&mut series, &instant(sys, &at));
                     next_record += rd;
                 }
+                previous = *now;
             }
             _ => {}
         }
         k += 1;
-        p = s.point;
-        current = instant(sys, &p);
-        if s.reached {
-            break;
-        }
-    }
+        current = instant(sys, now);
+    })?;
     sums.add(pending, &current);
+    let p = stepper.current();
     let e_end = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
     let (steps, rejected) = stepper.counts();
     Ok(Measured {

@@ -6,7 +6,8 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::element::{
-    ElementState, ForceElement, HvrsElement, LinearDamper, LinearSpring, Linearised, combine,
+    ElementState, ForceElement, HvrsElement, Law, LinearDamper, LinearSpring, Linearised,
+    combine_laws,
 };
 use crate::error::{ModelError, Result};
 use crate::network::{Mass, MassRole, Network, Node, Role};
@@ -200,7 +201,7 @@ struct Group {
     a: usize,
     b: Option<usize>,
     role: Role,
-    elements: Vec<Arc<dyn ForceElement>>,
+    elements: Vec<Law>,
 }
 
 /// The ODE of a model with N masses, in fixed-size arrays.
@@ -308,12 +309,12 @@ impl<const N: usize> System<N> {
                     .iter_mut()
                     .find(|g| (g.a, g.b, g.role) == (c.a, c.b, c.role))
                 {
-                    Some(g) => g.elements.push(Arc::clone(&c.element)),
+                    Some(g) => g.elements.push(Law::of(&c.element)),
                     None => s.groups.push(Group {
                         a: c.a,
                         b: c.b,
                         role: c.role,
-                        elements: vec![Arc::clone(&c.element)],
+                        elements: vec![Law::of(&c.element)],
                     }),
                 }
                 continue;
@@ -340,9 +341,28 @@ impl<const N: usize> System<N> {
         Ok(s)
     }
 
-    /// Accelerations at state (q, v) under road (zr, vr).
+    /// Accelerations and the nonlinear elements' state at state (q, v)
+    /// under road (zr, vr).
     #[inline(always)]
     pub(crate) fn rates(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Rates<N> {
+        let (a, nonlinear) = self.evaluate::<true>(q, v, zr, vr);
+        Rates { a, nonlinear }
+    }
+
+    /// The accelerations alone (an integrator's inner stages).
+    #[inline(always)]
+    pub(crate) fn accelerations(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> [f64; N] {
+        self.evaluate::<false>(q, v, zr, vr).0
+    }
+
+    #[inline(always)]
+    fn evaluate<const TRACK: bool>(
+        &self,
+        q: &[f64; N],
+        v: &[f64; N],
+        zr: f64,
+        vr: f64,
+    ) -> ([f64; N], NonlinearState) {
         let mut f = [0.0; N];
         for i in 0..N {
             let mut acc = self.kr[i] * zr + self.cr[i] * vr;
@@ -354,22 +374,24 @@ impl<const N: usize> System<N> {
         let mut nonlinear = NonlinearState::default();
         for g in &self.groups {
             let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
-            let st: ElementState = combine(&g.elements, zb - q[g.a], vb - v[g.a]);
+            let st: ElementState = combine_laws(&g.elements, zb - q[g.a], vb - v[g.a]);
             f[g.a] += st.force;
             if let Some(b) = g.b {
                 f[b] -= st.force;
-            } else if g.role == Role::Tyre {
+            } else if TRACK && g.role == Role::Tyre {
                 nonlinear.tyre_force += st.force;
             }
-            nonlinear.power[role_index(g.role)] += st.power;
-            nonlinear.energy += st.energy;
-            nonlinear.engaged |= st.engaged;
+            if TRACK {
+                nonlinear.power[role_index(g.role)] += st.power;
+                nonlinear.energy += st.energy;
+                nonlinear.engaged |= st.engaged;
+            }
         }
         let mut a = [0.0; N];
         for i in 0..N {
             a[i] = f[i] * self.minv[i];
         }
-        Rates { a, nonlinear }
+        (a, nonlinear)
     }
 
     /// Dissipation of the linear dampers between masses, by role (W).

@@ -41,6 +41,9 @@ impl ForceElement for EndStop {
         }
     }
     /// Engaged: the stiffest case for the step limit.
+    fn builtin(&self) -> Option<super::Builtin> {
+        Some(super::Builtin::EndStop(*self))
+    }
     fn linearised(&self) -> Linearised {
         Linearised {
             stiffness: self.stiffness,

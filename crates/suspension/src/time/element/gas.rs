@@ -98,6 +98,9 @@ impl ForceElement for GasSpring {
             engaged: false,
         }
     }
+    fn builtin(&self) -> Option<super::Builtin> {
+        Some(super::Builtin::Gas(*self))
+    }
     fn linearised(&self) -> Linearised {
         Linearised {
             stiffness: self.stiffness_at_rest(),

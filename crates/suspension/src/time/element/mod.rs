@@ -65,6 +65,67 @@ pub trait ForceElement: Debug + Send + Sync {
     fn as_linear(&self) -> Option<Linearised> {
         None
     }
+
+    /// The element as one of the laws this crate ships, so the integrator's
+    /// inner loop calls it directly instead of through the trait object. An
+    /// element of your own leaves the default (`None`) and is called through
+    /// [`ForceElement::state`].
+    fn builtin(&self) -> Option<Builtin> {
+        None
+    }
+}
+
+/// The force laws this crate ships, called directly in the inner loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Builtin {
+    /// The gas spring.
+    Gas(GasSpring),
+    /// The one-way valve.
+    Valve(OneWayDamper),
+    /// The end-stop.
+    EndStop(EndStop),
+}
+
+/// An element as the inner loop holds it.
+#[derive(Debug, Clone)]
+pub(crate) enum Law {
+    /// A shipped law, inlined.
+    Builtin(Builtin),
+    /// Any other element, through its trait object.
+    Other(Arc<dyn ForceElement>),
+}
+
+impl Law {
+    pub(crate) fn of(e: &Arc<dyn ForceElement>) -> Self {
+        match e.builtin() {
+            Some(b) => Law::Builtin(b),
+            None => Law::Other(Arc::clone(e)),
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn state(&self, s: f64, sd: f64) -> ElementState {
+        match self {
+            Law::Builtin(Builtin::Gas(g)) => g.state(s, sd),
+            Law::Builtin(Builtin::Valve(v)) => v.state(s, sd),
+            Law::Builtin(Builtin::EndStop(e)) => e.state(s, sd),
+            Law::Other(e) => e.state(s, sd),
+        }
+    }
+}
+
+/// Sums the states of laws acting in parallel.
+#[inline(always)]
+pub(crate) fn combine_laws(laws: &[Law], s: f64, sd: f64) -> ElementState {
+    let mut out = ElementState::default();
+    for l in laws {
+        let st = l.state(s, sd);
+        out.force += st.force;
+        out.power += st.power;
+        out.energy += st.energy;
+        out.engaged |= st.engaged;
+    }
+    out
 }
 
 /// The HVRS between its mass and the wheel as a set of force elements acting

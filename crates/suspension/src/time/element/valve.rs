@@ -43,6 +43,9 @@ impl ForceElement for OneWayDamper {
         }
     }
     /// The valve open (full damping): the stiffest case for the step limit.
+    fn builtin(&self) -> Option<super::Builtin> {
+        Some(super::Builtin::Valve(*self))
+    }
     fn linearised(&self) -> Linearised {
         Linearised {
             stiffness: 0.0,

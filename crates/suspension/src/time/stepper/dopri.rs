@@ -58,7 +58,7 @@ pub(crate) struct Dopri5<const N: usize> {
     dt_max: f64,
     /// The next step to try, s.
     dt: f64,
-    current: Option<Point<N>>,
+    current: Point<N>,
     accepted: usize,
     rejected: usize,
 }
@@ -70,7 +70,7 @@ impl<const N: usize> Dopri5<N> {
             atol,
             dt_max,
             dt: dt_max.min(1e-4),
-            current: None,
+            current: Point::zero(),
             accepted: 0,
             rejected: 0,
         }
@@ -89,14 +89,16 @@ fn point<const N: usize>(sys: &System<N>, road: &RoadSamples, t: f64, x: State<N
 }
 
 impl<const N: usize> Stepper<N> for Dopri5<N> {
-    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) -> Point<N> {
-        let p = point(sys, road, t0, x0);
-        self.current = Some(p);
-        p
+    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) {
+        self.current = point(sys, road, t0, x0);
     }
 
-    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step<N>> {
-        let p = self.current.expect("init before step");
+    fn current(&self) -> &Point<N> {
+        &self.current
+    }
+
+    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
+        let p = self.current;
         let (t, x) = (p.t, p.x);
         loop {
             let h = self.dt.min(stop - t).min(self.dt_max);
@@ -145,10 +147,8 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
             }
             if accepted {
                 self.accepted += 1;
-                let point = Point { t: t_new, ..last };
-                self.current = Some(point);
+                self.current = Point { t: t_new, ..last };
                 return Ok(Step {
-                    point,
                     h,
                     reached: t_new >= stop,
                 });

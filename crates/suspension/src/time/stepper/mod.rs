@@ -60,11 +60,26 @@ pub(crate) struct Point<const N: usize> {
     pub(crate) vr: f64,
 }
 
-/// The outcome of one accepted step.
+impl<const N: usize> Point<N> {
+    /// A placeholder before the first point (everything zero).
+    pub(crate) fn zero() -> Self {
+        Self {
+            t: 0.0,
+            x: State::rest(),
+            rates: Rates {
+                a: [0.0; N],
+                nonlinear: Default::default(),
+            },
+            zr: 0.0,
+            vr: 0.0,
+        }
+    }
+}
+
+/// The outcome of one accepted step (the new point is the stepper's
+/// [`Stepper::current`]).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Step<const N: usize> {
-    /// The new point.
-    pub(crate) point: Point<N>,
+pub(crate) struct Step {
     /// The step taken, s.
     pub(crate) h: f64,
     /// True when the step reached the stop time.
@@ -73,11 +88,33 @@ pub(crate) struct Step<const N: usize> {
 
 /// An ODE method advancing a [`System`] on a road, one accepted step at a time.
 pub(crate) trait Stepper<const N: usize> {
-    /// Starts at time `t0` (s) from `x0`; returns the first point.
-    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) -> Point<N>;
+    /// Starts at time `t0` (s) from `x0` (the first point is then
+    /// [`Stepper::current`]).
+    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>);
 
     /// One accepted step towards `stop` (s), never beyond it.
-    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step<N>>;
+    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step>;
+
+    /// The current point.
+    fn current(&self) -> &Point<N>;
+
+    /// Steps until `stop` (s) is reached, handing each new point and the
+    /// step that led to it to `visit`.
+    fn advance(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        stop: f64,
+        mut visit: impl FnMut(&Point<N>, f64),
+    ) -> Result<()> {
+        loop {
+            let s = self.step(sys, road, stop)?;
+            visit(self.current(), s.h);
+            if s.reached {
+                return Ok(());
+            }
+        }
+    }
 
     /// The fixed step, s, for methods that have one (their own points then
     /// serve as record points when the record spacing is a multiple of it).

@@ -28,15 +28,15 @@ fn report<B: Benchmark>(b: &B, settings: &pareto::Settings) {
 fn main() {
     let settings = pareto::Settings {
         samples: 4096,
-        levels: std::env::args()
+        points: std::env::args()
             .nth(1)
             .and_then(|s| s.parse().ok())
             .unwrap_or(100),
         ..pareto::Settings::default()
     };
     println!(
-        "pareto engine, {} Sobol samples, {} levels, seed {}; reference points BNH (140, 55), TNK (1.2, 1.2), OSY (0, 80)",
-        settings.samples, settings.levels, settings.seed
+        "pareto engine, {} Sobol samples, {} points, seed {}; reference points BNH (140, 55), TNK (1.2, 1.2), OSY (0, 80)",
+        settings.samples, settings.points, settings.seed
     );
     report(&Bnh, &settings);
     report(&Tnk, &settings);

@@ -3,13 +3,13 @@
 //! analytic front's (same reference point). The analytic hypervolume is that
 //! of 200 000 points on the known front (its own staircase error < 1e-5).
 
-use optimize::search::benchmarks::{Benchmark, Bnh, Osy};
+use optimize::search::benchmarks::{Benchmark, Bnh, Osy, Tnk};
 use optimize::search::{Silent, front, pareto};
 
 fn ratio<B: Benchmark>(b: &B) -> f64 {
     let settings = pareto::Settings {
         samples: 4096,
-        levels: 100,
+        points: 100,
         ..pareto::Settings::default()
     };
     let run = pareto::run(b, &settings, &Silent);
@@ -28,4 +28,10 @@ fn bnh_within_one_percent() {
 fn osy_within_one_percent() {
     let r = ratio(&Osy);
     assert!((r - 1.0).abs() < 0.01, "OSY hypervolume ratio {r}");
+}
+
+#[test]
+fn tnk_within_one_percent() {
+    let r = ratio(&Tnk);
+    assert!((r - 1.0).abs() < 0.01, "TNK hypervolume ratio {r}");
 }

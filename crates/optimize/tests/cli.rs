@@ -470,7 +470,7 @@ fn format_csv_writes_the_front_beside_the_json() {
         &study,
         r#"{"kind": "pareto", "variables": {"delta": [0.3, 5], "xi": [0.1, 0.6]},
             "objectives": ["power_damper", "accel_rms"], "model": {"blend": "none"},
-            "exploration": {"samples": 256}, "refinement": {"levels": 4, "starts": 1, "max_iterations": 20},
+            "exploration": {"samples": 256}, "front": {"points": 8, "spacing": 0.1}, "refinement": {"starts": 1, "max_iterations": 20},
             "verify": false}"#,
     )
     .unwrap();

@@ -74,7 +74,8 @@ fn classic_optimum_of_the_pure_spring_tyre_quarter_car() {
 fn no_independent_sample_dominates_the_front_and_every_point_is_feasible() {
     let result = run_text(&pareto_with(&[("verify", Value::Bool(false))]));
     let front = front_objectives(&result);
-    assert!(front.len() >= 10, "{} points", front.len());
+    assert!(front.len() >= 100, "{} points", front.len());
+    check_spacing(&result);
     // An independent sample of 2^16 designs (another seed), every metric.
     let sweep = pareto_with(&[
         ("kind", Value::from("sweep")),
@@ -101,7 +102,7 @@ fn no_independent_sample_dominates_the_front_and_every_point_is_feasible() {
     for f in &front {
         let beaten = sample
             .iter()
-            .find(|p| p[0] < f[0] * (1.0 - 1e-3) && p[1] < f[1] * (1.0 - 1e-3));
+            .find(|p| p[0] < f[0] * (1.0 - 5e-4) && p[1] < f[1] * (1.0 - 5e-4));
         assert!(
             beaten.is_none(),
             "front point {f:?} dominated by {beaten:?}"
@@ -156,9 +157,48 @@ fn no_independent_sample_dominates_the_front_and_every_point_is_feasible() {
     }
 }
 
+/// The spacing the study asked for holds: no gap between neighbours wider
+/// than the target in either normalised objective, discontinuities aside.
+fn check_spacing(result: &Value) {
+    let sp = &result["spacing"];
+    let target = sp["target"].as_f64().unwrap();
+    assert_eq!(sp["stopped"], "spacing_met", "{sp}");
+    assert!(sp["achieved"].as_f64().unwrap() <= target, "{sp}");
+    // Recomputed from the front itself.
+    let front = front_objectives(result);
+    let (lo, hi): (Vec<f64>, Vec<f64>) = (0..2)
+        .map(|j| {
+            front
+                .iter()
+                .map(|p| p[j])
+                .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(v), b.max(v)))
+        })
+        .unzip();
+    let gaps: Vec<[f64; 2]> = sp["discontinuities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| [g[0].as_f64().unwrap(), g[1].as_f64().unwrap()])
+        .collect();
+    for w in front.windows(2) {
+        if gaps.iter().any(|g| g[0] == w[0][0] && g[1] == w[1][0]) {
+            continue;
+        }
+        let gap = (0..2)
+            .map(|j| (w[1][j] - w[0][j]).abs() / (hi[j] - lo[j]))
+            .fold(0.0, f64::max);
+        assert!(
+            gap <= target * 1.05,
+            "gap {gap} between {:?} and {:?}",
+            w[0],
+            w[1]
+        );
+    }
+}
+
 #[test]
-fn seeds_one_to_five_give_the_same_hypervolume_within_half_a_percent() {
-    let reference = [3800.0, 3.0];
+fn seeds_one_to_five_give_the_same_hypervolume_within_a_tenth_of_a_percent() {
+    let reference = [3800.0, 3.1];
     let hv: Vec<f64> = (1..=5)
         .map(|seed| {
             let r = run_text(&pareto_with(&[
@@ -171,7 +211,60 @@ fn seeds_one_to_five_give_the_same_hypervolume_within_half_a_percent() {
     let (lo, hi) = hv
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
-    assert!(hi / lo - 1.0 < 5e-3, "hypervolumes {hv:?}");
+    assert!(hi / lo - 1.0 < 1e-3, "hypervolumes {hv:?}");
+}
+
+#[test]
+fn a_nearly_infeasible_start_still_gives_a_front() {
+    // Both limits at 1.00 × the traditional car: with 256 samples at most a
+    // few are feasible, with 16 none; the elastic SQP from the
+    // least-violating samples still finds the front.
+    for (samples, feasible_samples) in [(256, None), (16, Some(0))] {
+        let mut v: Value = serde_json::from_str(&pareto_with(&[
+            ("verify", Value::Bool(false)),
+            ("exploration", serde_json::json!({"samples": samples})),
+        ]))
+        .unwrap();
+        for c in v["constraints"].as_array_mut().unwrap() {
+            c["max"] = Value::from(1.0);
+        }
+        let r = run_text(&v.to_string());
+        let n = r["front"].as_array().unwrap().len();
+        if let Some(f) = feasible_samples {
+            assert_eq!(r["sampled_front"], f, "no sample is feasible");
+        }
+        assert!(n >= 5, "{samples} samples: {n} points");
+        assert!(
+            r["front"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .all(|p| p["verdict"]["linear"]["feasible"] == true)
+        );
+    }
+}
+
+#[test]
+fn shock_absorber_front_is_dense_and_evenly_spread() {
+    let text = std::fs::read_to_string(repo().join("studies/shock-absorber.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["verify"] = Value::Bool(false);
+    let r = run_text(&v.to_string());
+    let front: Vec<Vec<f64>> = r["front"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| {
+            vec![
+                p["objectives"]["power_damper"].as_f64().unwrap(),
+                p["objectives"]["accel_rms"].as_f64().unwrap(),
+            ]
+        })
+        .collect();
+    assert!(front.len() >= 100, "{} points", front.len());
+    let sp = &r["spacing"];
+    assert_eq!(sp["stopped"], "spacing_met", "{sp}");
+    assert!(sp["achieved"].as_f64().unwrap() <= sp["target"].as_f64().unwrap());
 }
 
 #[test]

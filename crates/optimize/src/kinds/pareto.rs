@@ -3,8 +3,8 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, ExplorationFile, FeasibleInFile, FormatFile,
-    Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile, VariablesFile,
-    csv_of, default_feasible_in, default_seed,
+    FrontFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile,
+    VariablesFile, csv_of, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::plot::{Chart, Series};
@@ -58,6 +58,9 @@ pub struct ParetoFile {
     exploration: ExplorationFile,
     #[serde(default)]
     refinement: RefinementFile,
+    /// Points and spacing of the front.
+    #[serde(default)]
+    front: FrontFile,
     /// One value per objective, SI (default: derived from the front).
     hypervolume_reference: Option<Vec<f64>>,
     #[serde(default)]
@@ -144,16 +147,20 @@ pub struct ParetoOutput {
     pub evaluations: usize,
     /// Designs the model refused.
     pub failed_evaluations: usize,
-    /// The refinement's runs.
+    /// The refinement's work.
     pub refinement: RefinementCounts,
+    /// The spacing reached, and why the refinement stopped.
+    pub spacing: pareto::Spacing,
+    /// Things the user should know about this front.
+    pub warnings: Vec<String>,
     /// The seed used.
     pub seed: u64,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
     #[serde(skip)]
     points: Vec<Point>,
-    #[serde(skip)]
-    sampled_front: usize,
+    /// Points of the sampled front (feasible, non-dominated samples).
+    pub sampled_front: usize,
     #[serde(skip)]
     reason: Option<&'static str>,
 }
@@ -192,6 +199,7 @@ impl StudyKind for Pareto {
         }
         let samples = f.exploration.resolve(ctx)?;
         f.refinement.check(ctx)?;
+        f.front.check(ctx)?;
         if let Some(r) = &f.hypervolume_reference
             && (r.len() != space.problem.objectives.len() || r.iter().any(|v| !v.is_finite()))
         {
@@ -209,8 +217,10 @@ impl StudyKind for Pareto {
             settings: pareto::Settings {
                 samples,
                 seed: f.seed,
-                levels: f.refinement.levels,
                 starts: f.refinement.starts,
+                points: f.front.points,
+                spacing: f.front.spacing,
+                budget: f.refinement.budget,
                 sqp: f.refinement.sqp(),
             },
             seed: f.seed,
@@ -317,6 +327,8 @@ impl StudyKind for Pareto {
             evaluations: run.evaluations,
             failed_evaluations: run.failed,
             refinement: run.refinement,
+            spacing: run.spacing.clone(),
+            warnings: run.warnings.clone(),
             seed,
             conventions: self.space.conventions(),
             points: run.front,
@@ -341,13 +353,37 @@ impl StudyKind for Pareto {
             );
         };
         let names = &out.objectives;
+        let r = &out.refinement;
         let mut s = format!(
-            "front: {} points ({} sampled feasible-front points, {} SQP runs, {} converged without polish)\n",
+            "front: {} points ({} subproblems, {} SQP runs: {} converged, {} polished, {} failed)\n",
             out.points.len(),
-            out.sampled_front,
-            out.refinement.runs,
-            out.refinement.converged
+            r.subproblems,
+            r.runs,
+            r.converged,
+            r.polished,
+            r.failed
         );
+        let sp = &out.spacing;
+        if names.len() == 2 {
+            s.push_str(&format!(
+                "spacing: widest gap {:.2} % of the range (target {:.2} %, {} points asked){}; stopped: {}\n",
+                100.0 * sp.achieved,
+                100.0 * sp.target,
+                sp.points_target,
+                if sp.discontinuities.is_empty() {
+                    String::new()
+                } else {
+                    format!(", {} discontinuities", sp.discontinuities.len())
+                },
+                serde_json::to_value(sp.stopped)
+                    .ok()
+                    .and_then(|v| v.as_str().map(str::to_string))
+                    .unwrap_or_default()
+            ));
+        }
+        for w in &out.warnings {
+            s.push_str(&format!("warning: {w}\n"));
+        }
         s.push_str(&format!(
             "hypervolume {:.6e} against {:?}\n",
             hv.value, hv.reference_point

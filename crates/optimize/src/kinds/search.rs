@@ -130,24 +130,24 @@ impl ExplorationFile {
     }
 }
 
-/// `"refinement"`: the ε levels and the SQP.
+/// `"refinement"`: the subproblems' starts and the SQP.
 #[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RefinementFile {
-    /// ε levels (≥ 2).
-    pub levels: usize,
-    /// Sampled starts per level (≥ 1).
+    /// Sampled starts per subproblem, besides the neighbours (≥ 1).
     pub starts: usize,
     /// SQP iterations (≥ 1).
     pub max_iterations: usize,
+    /// Most subproblems, as a multiple of `front.points` (≥ 1).
+    pub budget: usize,
 }
 
 impl Default for RefinementFile {
     fn default() -> Self {
         Self {
-            levels: 24,
             starts: 2,
             max_iterations: 40,
+            budget: 4,
         }
     }
 }
@@ -155,12 +155,14 @@ impl Default for RefinementFile {
 impl RefinementFile {
     /// Checks the values.
     pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
-        if self.levels < 2 || self.starts == 0 || self.max_iterations == 0 {
-            return Err(ctx.value(
-                "refinement",
-                "levels ≥ 2, starts ≥ 1 and max_iterations ≥ 1",
-                &serde_json::json!([self.levels, self.starts, self.max_iterations]),
-            ));
+        for (field, v) in [
+            ("refinement.starts", self.starts),
+            ("refinement.max_iterations", self.max_iterations),
+            ("refinement.budget", self.budget),
+        ] {
+            if v == 0 {
+                return Err(ctx.value(field, "must be at least 1", &serde_json::json!(v)));
+            }
         }
         Ok(())
     }
@@ -171,6 +173,47 @@ impl RefinementFile {
             max_iterations: self.max_iterations,
             ..crate::search::sqp::Settings::default()
         }
+    }
+}
+
+/// `"front"`: how dense and even the front is.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FrontFile {
+    /// Front points aimed at (≥ 3).
+    pub points: usize,
+    /// Largest gap between neighbours, as a fraction of the front's range in
+    /// each objective (0 < spacing < 1; two objectives).
+    pub spacing: f64,
+}
+
+impl Default for FrontFile {
+    fn default() -> Self {
+        Self {
+            points: 100,
+            spacing: 0.01,
+        }
+    }
+}
+
+impl FrontFile {
+    /// Checks the values.
+    pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
+        if self.points < 3 || self.points > 100_000 {
+            return Err(ctx.value(
+                "front.points",
+                "must be a whole number from 3 to 100000",
+                &serde_json::json!(self.points),
+            ));
+        }
+        if !(self.spacing > 0.0 && self.spacing < 1.0) {
+            return Err(ctx.value(
+                "front.spacing",
+                "must be above 0 and below 1 (a fraction of each objective's range)",
+                &serde_json::json!(self.spacing),
+            ));
+        }
+        Ok(())
     }
 }
 

@@ -32,7 +32,7 @@
 //!         })
 //!     }
 //! }
-//! let settings = pareto::Settings { samples: 256, levels: 8, ..pareto::Settings::default() };
+//! let settings = pareto::Settings { samples: 256, points: 8, ..pareto::Settings::default() };
 //! let run = pareto::run(&Schaffer, &settings, &Silent);
 //! // The front is x ∈ [0.5, 2]: f1 from 0.25 to 4, f2 from 2.25 to 0.
 //! let f1: Vec<f64> = run.front.iter().map(|p| p.objectives[0]).collect();

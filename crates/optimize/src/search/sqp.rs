@@ -47,6 +47,9 @@ pub struct Settings {
     pub step_tolerance: f64,
     /// Nelder–Mead iterations of the polish.
     pub polish_iterations: u64,
+    /// Converged when the QP predicts a reduction of the merit below this
+    /// (relative) at a feasible point.
+    pub reduction_tolerance: f64,
 }
 
 impl Default for Settings {
@@ -58,6 +61,7 @@ impl Default for Settings {
             fd_step: 1e-7,
             step_tolerance: 1e-7,
             polish_iterations: 150,
+            reduction_tolerance: 1e-12,
         }
     }
 }
@@ -188,34 +192,7 @@ impl<P: Problem> Target<'_, '_, P> {
                 break;
             }
             iterations += 1;
-            // QP in (p, t): ½pᵀBp + ∇fᵀp + μΣt, ∇gⱼᵀp − tⱼ ≤ −gⱼ, t ≥ 0.
-            let nv = n + m;
-            let mut h = vec![0.0; nv * nv];
-            for i in 0..n {
-                for j in 0..n {
-                    h[i * nv + j] = b[i * n + j];
-                }
-            }
-            let mut g = df.clone();
-            g.extend(std::iter::repeat_n(mu, m));
-            let mut a = vec![0.0; m * nv];
-            for j in 0..m {
-                a[j * nv..j * nv + n].copy_from_slice(&dg[j]);
-                a[j * nv + n + j] = -1.0;
-            }
-            let rhs: Vec<f64> = e.g.iter().map(|v| -v).collect();
-            let mut lo: Vec<f64> = x.iter().map(|xi| (-radius).max(-xi)).collect();
-            let mut hi: Vec<f64> = x.iter().map(|xi| radius.min(1.0 - xi)).collect();
-            lo.extend(std::iter::repeat_n(0.0, m));
-            hi.extend(std::iter::repeat_n(1e6, m));
-            let qp = Qp {
-                h,
-                g,
-                a,
-                b: rhs,
-                lo,
-                hi,
-            };
+            let qp = step_qp(&x, &e.g, &df, &dg, &b, mu, radius);
             let sol = match qp.solve() {
                 Ok(sol) => sol,
                 Err(e) => {
@@ -226,10 +203,13 @@ impl<P: Problem> Target<'_, '_, P> {
             let p = sol.p[..n].to_vec();
             let step = p.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
             let qp_lambda = sol.row_multipliers.clone();
+            // The step is judged with the penalty its QP was solved with; the
+            // penalty for the next QP grows with the multipliers (capped).
+            let mu_qp = mu;
             if let Some(max_l) = qp_lambda.iter().copied().reduce(f64::max)
                 && max_l > 0.5 * mu
             {
-                mu = 2.0 * max_l;
+                mu = (2.0 * max_l).min(MU_MAX);
             }
             if step < s.step_tolerance {
                 lambda = qp_lambda;
@@ -239,11 +219,22 @@ impl<P: Problem> Target<'_, '_, P> {
             let model = |p: &[f64]| {
                 e.f + dot(&df, p)
                     + 0.5 * quad(&b, p)
-                    + mu * (0..m)
-                        .map(|j| (e.g[j] + dot(&dg[j], p)).max(0.0))
-                        .sum::<f64>()
+                    + mu_qp
+                        * (0..m)
+                            .map(|j| (e.g[j] + dot(&dg[j], p)).max(0.0))
+                            .sum::<f64>()
             };
-            let predicted = Self::merit(&e, mu) - model(&p);
+            let predicted = Self::merit(&e, mu_qp) - model(&p);
+            // Nothing left to gain in the model at a feasible point: a
+            // stationary point, even where the step itself stays finite
+            // (kinks, a radius pinned by the bounds).
+            if e.g.iter().all(|g| *g <= 0.0)
+                && predicted <= s.reduction_tolerance * (1.0 + e.f.abs())
+            {
+                lambda = qp_lambda;
+                status = Status::Converged;
+                break;
+            }
             let xn: Vec<f64> = x
                 .iter()
                 .zip(&p)
@@ -251,7 +242,7 @@ impl<P: Problem> Target<'_, '_, P> {
                 .collect();
             let trial = self.eval(&xn);
             let ratio = match (&trial, predicted > 0.0) {
-                (Ok(t), true) => (Self::merit(&e, mu) - Self::merit(t, mu)) / predicted,
+                (Ok(t), true) => (Self::merit(&e, mu_qp) - Self::merit(t, mu_qp)) / predicted,
                 _ => -1.0,
             };
             if ratio > 0.1
@@ -305,6 +296,15 @@ impl<P: Problem> Target<'_, '_, P> {
         {
             let current = Self::merit(&e, mu);
             if Self::merit(&better, mu) < current - 1e-12 * current.abs() {
+                // Gradient and multipliers at the point reported, not at the
+                // SQP's last iterate.
+                let xb = better.point.x.clone();
+                if let Ok((dfb, dgb)) = self.gradients(&xb, &better, s.fd_step) {
+                    if let Ok(sol) = step_qp(&xb, &better.g, &dfb, &dgb, &b, mu, s.radius).solve() {
+                        out.multipliers = sol.row_multipliers;
+                    }
+                    out.gradient = dfb;
+                }
                 out.values = (better.f, better.g.clone());
                 out.point = better.point;
                 out.polished = true;
@@ -356,6 +356,52 @@ impl<P: Problem> Target<'_, '_, P> {
 
 fn qp_error(e: &QpError) -> String {
     e.to_string()
+}
+
+/// Largest penalty of the ℓ1 merit (the objective and constraints are scaled
+/// to order one, so multipliers beyond it mean a degenerate QP).
+pub const MU_MAX: f64 = 1e6;
+
+/// The step QP in (p, t): ½pᵀBp + ∇fᵀp + μΣt subject to ∇gⱼᵀp − tⱼ ≤ −gⱼ,
+/// t ≥ 0, and the trust region ∩ the unit box on p.
+fn step_qp(
+    x: &[f64],
+    g_values: &[f64],
+    df: &[f64],
+    dg: &[Vec<f64>],
+    b: &[f64],
+    mu: f64,
+    radius: f64,
+) -> Qp {
+    let n = x.len();
+    let m = g_values.len();
+    let nv = n + m;
+    let mut h = vec![0.0; nv * nv];
+    for i in 0..n {
+        for j in 0..n {
+            h[i * nv + j] = b[i * n + j];
+        }
+    }
+    let mut g = df.to_vec();
+    g.extend(std::iter::repeat_n(mu, m));
+    let mut a = vec![0.0; m * nv];
+    for j in 0..m {
+        a[j * nv..j * nv + n].copy_from_slice(&dg[j]);
+        a[j * nv + n + j] = -1.0;
+    }
+    let rhs: Vec<f64> = g_values.iter().map(|v| -v).collect();
+    let mut lo: Vec<f64> = x.iter().map(|xi| (-radius).max(-xi)).collect();
+    let mut hi: Vec<f64> = x.iter().map(|xi| radius.min(1.0 - xi)).collect();
+    lo.extend(std::iter::repeat_n(0.0, m));
+    hi.extend(std::iter::repeat_n(1e6, m));
+    Qp {
+        h,
+        g,
+        a,
+        b: rhs,
+        lo,
+        hi,
+    }
 }
 
 fn identity(n: usize) -> Vec<f64> {

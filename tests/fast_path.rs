@@ -76,13 +76,120 @@ fn dispatched_kernel_is_bitwise_the_portable_one() {
     // build computes (no FMA, no reassociation): results do not depend on the
     // machine's vector width.
     use suspension::frequency::TransferSet;
-    use suspension::frequency::fast::{pair_sums, pair_sums_portable};
+    use suspension::frequency::fast::{Needs, pair_sums, pair_sums_portable};
     let model = FrequencyModel::paper().unwrap();
     for d in random_designs(20, 9) {
         let (t, h) = model.networks(&d).unwrap();
         let (st, sh) = (TransferSet::new(&t), TransferSet::new(&h));
-        let a = pair_sums(&st, &sh, model.grid(), model.blend(), model.mh(&d));
-        let b = pair_sums_portable(&st, &sh, model.grid(), model.blend(), model.mh(&d));
+        let a = pair_sums(
+            &st,
+            &sh,
+            model.grid(),
+            model.blend(),
+            model.mh(&d),
+            Needs::ALL,
+        );
+        let b = pair_sums_portable(
+            &st,
+            &sh,
+            model.grid(),
+            model.blend(),
+            model.mh(&d),
+            Needs::ALL,
+        );
         assert_eq!(a, b, "{d:?}");
+    }
+}
+
+#[test]
+fn every_plan_equals_the_reference_to_1e_12() {
+    // Each combination of what a call computes (the averages, the blend)
+    // against the complex-solve reference: the metrics it computes agree to
+    // 1e-12, the ones it leaves out are NaN (averages) or unblended (blend).
+    use suspension::frequency::fast::Needs;
+    let mut designs = random_designs(15, 11);
+    designs.push(Design::paper());
+    for blend in [Blend::Velocity, Blend::Displacement] {
+        let model = FrequencyModel::new(
+            Vehicle::paper(),
+            Road::paper(),
+            FrequencyGrid::paper(),
+            blend,
+        )
+        .unwrap();
+        for d in &designs {
+            let slow = model.evaluate_reference(d).unwrap();
+            for means in [false, true] {
+                for with_blend in [false, true] {
+                    let fast = model
+                        .evaluate_with(
+                            d,
+                            Needs {
+                                means,
+                                blend: with_blend,
+                            },
+                        )
+                        .unwrap();
+                    let blended_ref = if with_blend {
+                        &slow.hvrs
+                    } else {
+                        &slow.hvrs_linear
+                    };
+                    for (a, b) in [
+                        (&fast.traditional, &slow.traditional),
+                        (&fast.hvrs_linear, &slow.hvrs_linear),
+                        (&fast.hvrs, blended_ref),
+                    ] {
+                        for m in Metric::ALL {
+                            let (x, y) = (m.get(a), m.get(b));
+                            if m.name().ends_with("_avg") && !means {
+                                assert!(x.is_nan(), "{}", m.name());
+                                continue;
+                            }
+                            assert!(
+                                (x - y).abs() <= 1e-12 * x.abs().max(y.abs()),
+                                "{blend:?} means {means} blend {with_blend} {}: {x} vs {y}",
+                                m.name()
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_moments_kernel_equals_the_previous_kernel() {
+    use suspension::frequency::TransferSet;
+    use suspension::frequency::baseline;
+    use suspension::frequency::fast::{Needs, pair_sums};
+    let model = FrequencyModel::paper().unwrap();
+    for d in random_designs(20, 13) {
+        let (t, h) = model.networks(&d).unwrap();
+        let (st, sh) = (TransferSet::new(&t), TransferSet::new(&h));
+        let a = pair_sums(
+            &st,
+            &sh,
+            model.grid(),
+            model.blend(),
+            model.mh(&d),
+            Needs::ALL,
+        );
+        let b = baseline::pair_sums(&st, &sh, model.grid(), model.blend(), model.mh(&d));
+        assert_eq!(a.blended_points, b.blended_points, "{d:?}");
+        for (x, y) in [
+            (&a.traditional, &b.traditional),
+            (&a.hvrs, &b.hvrs),
+            (&a.blended, &b.blended),
+        ] {
+            for (k, v) in x.squares.iter() {
+                let w = y.squares[k];
+                assert!(
+                    (v - w).abs() <= 1e-12 * v.abs().max(w.abs()),
+                    "{k:?}: {v} vs {w}"
+                );
+            }
+        }
     }
 }

@@ -3,6 +3,7 @@
 //! constraints by metric name, evaluated by the frequency-domain model.
 
 use crate::search;
+pub use suspension::frequency::fast::Needs;
 use suspension::{
     Design, FrequencyModel, Metric, Metrics, ModelError, Network, OutputKind, Road, Vehicle,
     WhiteNoiseResponse,
@@ -112,6 +113,10 @@ pub struct SuspensionProblem {
     pub configuration: Configuration,
     /// How to compute metrics.
     pub evaluator: Evaluator,
+    /// What the search computes per design: the average amplitudes only
+    /// when an objective or constraint is one (results re-evaluate their
+    /// points with everything, [`SuspensionProblem::evaluated`]).
+    pub needs: Needs,
 }
 
 /// What an evaluation keeps besides objectives and constraints.
@@ -164,12 +169,50 @@ impl SuspensionProblem {
         Design::new(v[0], v[1], v[2], v[3], v[4])
     }
 
-    /// Every metric of a design for this problem's configuration and model,
-    /// and the unblended model's (band evaluator).
+    /// The metrics a search needs to decide, from what is on the
+    /// problem's [`Needs`].
     pub fn metrics(&self, d: &Design) -> Result<(Metrics, Option<Metrics>), ModelError> {
+        self.metrics_with(d, self.needs)
+    }
+
+    /// Every metric of a point, for reporting it (the search may have left
+    /// out the average amplitudes).
+    pub fn evaluated(&self, e: &Evaluated) -> Evaluated {
+        if self.needs == Needs::ALL {
+            return e.clone();
+        }
+        match self.metrics_with(&e.design, Needs::ALL) {
+            Ok((metrics, linear)) => Evaluated {
+                design: e.design,
+                metrics,
+                linear,
+            },
+            Err(_) => e.clone(),
+        }
+    }
+
+    /// The needs of a search with these objectives and constraints.
+    pub fn needs_for(objectives: &[Metric], constraints: &[Constraint]) -> Needs {
+        let avg = objectives
+            .iter()
+            .chain(constraints.iter().map(|c| &c.metric))
+            .any(|m| m.name().ends_with("_avg"));
+        Needs {
+            means: avg,
+            blend: true,
+        }
+    }
+
+    /// Every metric of a design for this problem's configuration and model,
+    /// and the unblended model's (band evaluator), computing what `needs` asks.
+    pub fn metrics_with(
+        &self,
+        d: &Design,
+        needs: Needs,
+    ) -> Result<(Metrics, Option<Metrics>), ModelError> {
         match &self.evaluator {
             Evaluator::Band(model) => {
-                let m = model.evaluate(d)?;
+                let m = model.evaluate_with(d, needs)?;
                 Ok(match self.configuration {
                     Configuration::Hvrs => (m.hvrs, Some(m.hvrs_linear)),
                     Configuration::Traditional => (m.traditional, Some(m.traditional)),

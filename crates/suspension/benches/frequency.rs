@@ -81,11 +81,15 @@ fn transfer_sets(b: Bencher) {
     });
 }
 
-/// The band-sum kernel alone (transfer functions built outside the timing),
-/// dispatched (AVX2 where available) and portable.
-#[divan::bench(args = ["dispatched", "portable"])]
+/// The band-sum kernel alone (transfer functions built outside the timing):
+/// the moments kernel dispatched (AVX-512 or AVX2 where present) and
+/// portable, with everything (`all`: blend and averages) or only what a
+/// search needs (`lean`: the blend, no averages), beside the previous kernel
+/// (every output at every frequency) measured in the same run.
+#[divan::bench(args = ["all dispatched", "all portable", "lean dispatched", "lean portable", "previous dispatched", "previous portable"])]
 fn kernel_only(b: Bencher, which: &str) {
-    use suspension::frequency::fast::{pair_sums, pair_sums_portable};
+    use suspension::frequency::baseline;
+    use suspension::frequency::fast::{Needs, pair_sums, pair_sums_portable};
     let model = FrequencyModel::paper().unwrap();
     let d = Design::paper();
     let (t, h) = model.networks(&d).unwrap();
@@ -93,18 +97,42 @@ fn kernel_only(b: Bencher, which: &str) {
         suspension::frequency::TransferSet::new(&t),
         suspension::frequency::TransferSet::new(&h),
     );
-    let f = if which == "portable" {
-        pair_sums_portable
+    let needs = if which.starts_with("lean") {
+        Needs {
+            means: false,
+            blend: true,
+        }
     } else {
-        pair_sums
+        Needs::ALL
     };
-    b.bench(|| {
-        f(
-            black_box(&st),
-            black_box(&sh),
-            model.grid(),
-            model.blend(),
-            model.mh(&d),
-        )
-    });
+    let portable = which.ends_with("portable");
+    let (grid, blend, mh) = (model.grid(), model.blend(), model.mh(&d));
+    if which.starts_with("previous") {
+        let f = if portable {
+            baseline::pair_sums_portable
+        } else {
+            baseline::pair_sums
+        };
+        b.bench(|| f(black_box(&st), black_box(&sh), grid, blend, mh));
+    } else {
+        let f = if portable {
+            pair_sums_portable
+        } else {
+            pair_sums
+        };
+        b.bench(|| f(black_box(&st), black_box(&sh), grid, blend, mh, needs));
+    }
+}
+
+/// One design, the metrics a search needs (no averages), fast path.
+#[divan::bench]
+fn fast_paper_design_lean(b: Bencher) {
+    use suspension::frequency::fast::Needs;
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let needs = Needs {
+        means: false,
+        blend: true,
+    };
+    b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
 }

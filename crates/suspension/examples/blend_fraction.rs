@@ -3,7 +3,10 @@
 //!
 //! `cargo run --release -p suspension --example blend_fraction`
 use suspension::FrequencyModel;
-use suspension::frequency::{TransferSet, fast::pair_sums};
+use suspension::frequency::{
+    TransferSet,
+    fast::{Needs, pair_sums},
+};
 use suspension::samples::random_designs;
 
 fn main() -> Result<(), suspension::ModelError> {
@@ -18,6 +21,7 @@ fn main() -> Result<(), suspension::ModelError> {
             model.grid(),
             model.blend(),
             model.mh(d),
+            Needs::ALL,
         );
         points += s.blended_points;
     }

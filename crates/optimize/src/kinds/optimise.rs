@@ -264,7 +264,13 @@ impl StudyKind for Optimise {
             start: self.start.map(|d| scaled.scaled(&p.free_values(&d))),
             sqp: self.refinement.sqp(),
         };
-        let m = minimise::run(p, &settings, env.observer);
+        let mut m = minimise::run(p, &settings, env.observer);
+        if let Some(b) = &mut m.best {
+            b.point.payload = p.evaluated(&b.point.payload);
+        }
+        if let Some(Ok(s)) = &mut m.start {
+            s.payload = p.evaluated(&s.payload);
+        }
         // The time-domain check of a result, when verification is on.
         let road = self
             .verify

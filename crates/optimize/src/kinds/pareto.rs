@@ -250,7 +250,10 @@ impl StudyKind for Pareto {
             ..self.settings
         };
         let obs = env.observer;
-        let run = pareto::run(&self.space.problem, &settings, obs);
+        let mut run = pareto::run(&self.space.problem, &settings, obs);
+        for q in &mut run.front {
+            q.payload = self.space.problem.evaluated(&q.payload);
+        }
         let k = self.space.problem.objectives.len();
         let hypervolume = (!run.front.is_empty()).then(|| {
             let reference = self

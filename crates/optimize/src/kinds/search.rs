@@ -544,6 +544,7 @@ impl SpaceFile<'_> {
                 &serde_json::json!([]),
             ));
         }
+        let needs = SuspensionProblem::needs_for(&objectives, &constraints);
         let mut problem = SuspensionProblem {
             variables,
             objectives,
@@ -551,6 +552,7 @@ impl SpaceFile<'_> {
             feasible_in: Vec::new(),
             configuration,
             evaluator,
+            needs,
         };
         // The linear model is a separate row only where it differs.
         problem.feasible_in = if problem.has_separate_linear_model() {

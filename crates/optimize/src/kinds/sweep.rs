@@ -235,7 +235,10 @@ impl StudyKind for Sweep {
 
     fn run(&self, env: &Env) -> anyhow::Result<SweepOutput> {
         let seed = env.seed.unwrap_or(self.seed);
-        let space = SearchSpace::new(&self.space.problem);
+        // A sweep reports every metric: no lean evaluation.
+        let mut problem = self.space.problem.clone();
+        problem.needs = crate::problem::Needs::ALL;
+        let space = SearchSpace::new(&problem);
         let xs = match self.method {
             SweepMethod::Sobol(n) => sample::sobol(n, space.dim(), seed),
             SweepMethod::Grid(k) => sample::grid(k, space.dim()),

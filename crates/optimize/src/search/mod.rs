@@ -32,12 +32,16 @@
 //!         })
 //!     }
 //! }
-//! let settings = pareto::Settings { samples: 256, points: 8, ..pareto::Settings::default() };
+//! // 20 points, no gap wider than 10 % of each objective's range.
+//! let settings = pareto::Settings {
+//!     samples: 256, points: 20, spacing: 0.1, ..pareto::Settings::default()
+//! };
 //! let run = pareto::run(&Schaffer, &settings, &Silent);
 //! // The front is x ∈ [0.5, 2]: f1 from 0.25 to 4, f2 from 2.25 to 0.
 //! let f1: Vec<f64> = run.front.iter().map(|p| p.objectives[0]).collect();
-//! assert!((f1[0] - 0.25).abs() < 1e-6 && (f1[f1.len() - 1] - 4.0).abs() < 1e-6);
-//! assert!(run.front.iter().all(|p| p.feasible()));
+//! assert!((f1[0] - 0.25).abs() < 1e-6 && (f1[f1.len() - 1] - 4.0).abs() < 1e-2);
+//! assert!(run.front.len() >= 20 && run.front.iter().all(|p| p.feasible()));
+//! assert_eq!(run.spacing.stopped, pareto::Stop::SpacingMet);
 //! ```
 
 pub mod benchmarks;

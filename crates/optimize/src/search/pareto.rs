@@ -447,7 +447,7 @@ pub fn run<P: Problem>(
             // z far below in objective j and far above in the others: the
             // subproblem minimises fⱼ with the others free.
             let z: Vec<f64> = (0..k).map(|i| if i == j { 0.0 } else { 1e3 }).collect();
-            let starts = sample_starts(&pool, &sampled_scale, &z, &d, settings.starts.max(2) + 2);
+            let starts = sample_starts(&pool, &sampled_scale, &z, &d, END_STARTS);
             let r = solve_at(
                 &space,
                 &sampled_scale,
@@ -570,6 +570,10 @@ pub fn run<P: Problem>(
 /// Chord passes (re-solving points above their neighbours' chord) at most.
 const CHORD_PASSES: usize = 3;
 
+/// Sampled starts for each end of the front (the ends set the whole front's
+/// extent, so they get more than a subproblem).
+const END_STARTS: usize = 8;
+
 /// Rounds of (refine, re-solve the ends) at most.
 const END_ROUNDS: usize = 3;
 
@@ -625,6 +629,8 @@ fn improve_ends<P: Problem>(
             let mut near: Vec<&Point<P::Payload>> = front.iter().collect();
             near.sort_by(|a, b| a.objectives[j].total_cmp(&b.objectives[j]));
             near.truncate(3);
+            // Every tenth front point too: an end on another branch.
+            near.extend(front.iter().step_by(25));
             solve_at(space, scale, z, d, &near, sqp, observer)
         })
         .collect();
@@ -748,15 +754,38 @@ fn refine_gaps<P: Problem>(
                 if !splits(&r) {
                     // Nothing between the neighbours from them: try the
                     // samples best for this subproblem (another basin or
-                    // branch) before calling the gap a discontinuity.
-                    let more = sample_starts(pool, scale, &z, &d, settings.starts);
-                    let again = solve_at(space, scale, z, d, &more, &settings.sqp, observer);
-                    let counts = r.counts;
-                    r = Solved {
-                        best: if splits(&again) { again.best } else { r.best },
-                        counts,
+                    // branch), then the design halfway between the
+                    // neighbours aimed at a third and two thirds of the gap,
+                    // before calling the gap a discontinuity.
+                    let mut retry = |z: Vec<f64>, starts: Vec<&Point<P::Payload>>| {
+                        let again =
+                            solve_at(space, scale, z, d.clone(), &starts, &settings.sqp, observer);
+                        add(&mut r.counts, again.counts);
+                        if splits(&again) {
+                            r.best = again.best;
+                            true
+                        } else {
+                            false
+                        }
                     };
-                    add(&mut r.counts, again.counts);
+                    let more = sample_starts(pool, scale, &z, &d, settings.starts);
+                    if !retry(z.clone(), more) {
+                        let mid: Vec<f64> = front[i - 1]
+                            .x
+                            .iter()
+                            .zip(&front[i].x)
+                            .map(|(p, q)| 0.5 * (p + q))
+                            .collect();
+                        if let Ok(m) = space.evaluate(&mid) {
+                            for f in [1.0 / 3.0, 2.0 / 3.0] {
+                                let zf: Vec<f64> =
+                                    a.iter().zip(b).map(|(x, y)| x + f * (y - x)).collect();
+                                if retry(zf, vec![&m, &front[i - 1], &front[i]]) {
+                                    break;
+                                }
+                            }
+                        }
+                    }
                 }
                 observer.advance(1);
                 (i, r)

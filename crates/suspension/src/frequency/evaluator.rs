@@ -2,13 +2,13 @@
 //! the blend. The fast path and the readable reference give the same numbers.
 
 use super::blend::{Blend, Peak, blend_magnitudes, reference_peak};
-use super::fast::{BandSums, pair_sums};
+use super::fast::{BandSums, Needs, pair_sums};
 use super::grid::FrequencyGrid;
 use super::spectral::{DamperCoefficients, Magnitudes, assemble, metrics};
 use super::transfer::TransferSet;
 use crate::design::Design;
 use crate::error::{ModelError, Result};
-use crate::metrics::Metrics;
+use crate::metrics::{Metric, Metrics};
 use crate::network::{Network, OutputKind};
 use crate::road::Road;
 use crate::vehicle::Vehicle;
@@ -109,16 +109,39 @@ impl FrequencyModel {
 
     /// Every metric of a design by the fast polynomial path.
     pub fn evaluate(&self, design: &Design) -> Result<PairMetrics> {
+        self.evaluate_with(design, Needs::ALL)
+    }
+
+    /// The metrics of a design that `needs` asks for: without
+    /// [`Needs::means`] the average amplitudes are NaN, without
+    /// [`Needs::blend`] the blended metrics equal the unblended ones (the
+    /// mean squares, RMS values and powers are always computed).
+    pub fn evaluate_with(&self, design: &Design, needs: Needs) -> Result<PairMetrics> {
         let (trad, hvrs) = self.networks(design)?;
         let (tt, th) = (TransferSet::new(&trad), TransferSet::new(&hvrs));
-        let sums = pair_sums(&tt, &th, &self.grid, self.blend, self.mh(design));
+        let sums = pair_sums(&tt, &th, &self.grid, self.blend, self.mh(design), needs);
         let gv = self.road.velocity_psd();
         let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
-        finite(PairMetrics {
+        let p = PairMetrics {
             traditional: from_sums(&sums.traditional, ct, gv),
             hvrs: from_sums(&sums.blended, ch, gv),
             hvrs_linear: from_sums(&sums.hvrs, ch, gv),
-        })
+        };
+        if needs.means {
+            finite(p)
+        } else {
+            let no_means = |mut m: Metrics| {
+                m.accel_avg = f64::NAN;
+                m.dyn_load_avg = f64::NAN;
+                m.deflection_avg = f64::NAN;
+                m
+            };
+            finite_but_means(PairMetrics {
+                traditional: no_means(p.traditional),
+                hvrs: no_means(p.hvrs),
+                hvrs_linear: no_means(p.hvrs_linear),
+            })
+        }
     }
 
     /// Every metric of a design by complex solves per frequency (readable, slow).
@@ -153,6 +176,27 @@ fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
     // Averages exist for the first outputs only (acceleration, load, deflection).
     let mean = |k: OutputKind| s.means.get(k.index()).copied().unwrap_or(0.0);
     assemble(|k| gv * s.squares[k], mean, c)
+}
+
+/// As [`finite`], the average amplitudes (not computed) aside.
+fn finite_but_means(p: PairMetrics) -> Result<PairMetrics> {
+    for (name, m) in [
+        ("traditional", &p.traditional),
+        ("hvrs", &p.hvrs),
+        ("hvrs_linear", &p.hvrs_linear),
+    ] {
+        if let Some(metric) = Metric::ALL
+            .iter()
+            .filter(|k| !k.name().ends_with("_avg"))
+            .find(|k| !k.get(m).is_finite())
+        {
+            return Err(ModelError::NotFinite {
+                configuration: name,
+                metric: metric.name(),
+            });
+        }
+    }
+    Ok(p)
 }
 
 fn finite(p: PairMetrics) -> Result<PairMetrics> {

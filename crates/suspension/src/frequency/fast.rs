@@ -1,217 +1,158 @@
-//! The fast path: band sums of |H|² and |H| for a traditional/HVRS pair in
-//! one pass over the grid, from the x = ω² polynomials of [`TransferSet`].
+//! The fast path: band sums of a traditional/HVRS pair by moments.
 //!
-//! Frequencies are processed in blocks of [`LANES`] with per-lane
-//! accumulators, so the inner loops have a fixed length and vectorise. The
-//! P(H) blend is computed only in blocks where some lane has P < 1; elsewhere
-//! the blended integrand equals the HVRS one exactly, so the blended sums are
-//! the HVRS sums plus the corrections of those lanes.
+//! Every unblended |H|² of a network is P(x)/(x^q·D(x)) with x = ω², D the
+//! squared magnitude of the determinant and P a polynomial per output
+//! (q = 1 when the denominator keeps a factor s). Its band integral is
+//! therefore a fixed combination of the network's moments
+//!
+//! ```text
+//! Mₘ = Σᵢ wᵢ xᵢᵐ / D(xᵢ),   m = −1, 0, 1, …
+//! ```
+//!
+//! so the loop over frequencies computes only D, one division and the
+//! moments per network, whatever the number of outputs; each output's sum is
+//! Σₘ cₘ Mₘ₋q afterwards. What needs |H| itself is computed only where it is
+//! asked for: the square roots of the average amplitudes ([`Needs::means`]),
+//! and the paper's P(H) blend in the blocks of [`LANES`] frequencies where
+//! some lane has P < 1 (the test Sh² > Mh² is division-free). Elsewhere the
+//! blended integrand equals the HVRS one exactly, so the blended sums are the
+//! HVRS sums plus the corrections of those lanes.
+//!
+//! No fused multiply-add: the AVX2 and AVX-512 builds compute exactly what
+//! the portable build computes, lane by lane (results are bitwise identical
+//! across instruction sets and thread counts).
 
 // Explicit lane indices over fixed-size blocks are the idiom the
-// auto-vectoriser turns into packed arithmetic; iterator chains over several
-// arrays at once obscure that.
+// auto-vectoriser turns into packed arithmetic.
 #![allow(clippy::needless_range_loop)]
 
 use super::blend::Blend;
 use super::grid::{FrequencyGrid, LANES};
 use super::transfer::TransferSet;
 use crate::network::{OutputKind, PerOutput};
+use crate::poly::CAPACITY;
+
+pub use super::baseline::{BandSums, PairSums};
 
 const KINDS: usize = OutputKind::COUNT;
 /// Outputs whose average amplitude is a metric (acceleration, load, deflection).
 const AVERAGED: usize = 3;
 const DEFORMATION: usize = OutputKind::HvrsDeformation.index();
 const HVRS_ONLY: [usize; 2] = [OutputKind::HvrsVelocity.index(), DEFORMATION];
+/// Moments M₋₁ … M_{CAPACITY−1}.
+const MOMENTS: usize = CAPACITY + 1;
 
 type Block = [f64; LANES];
 
-/// Σ w·|H|² (trapezoid, Hz) per output, and Σ |H|/N of the averaged ones.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct BandSums {
-    /// Σ wᵢ |H(fᵢ)|², (unit/(m/s))²·Hz.
-    pub squares: PerOutput<f64>,
-    /// Σ |H(fᵢ)| / N of acceleration, dynamic load and deflection.
-    pub means: [f64; AVERAGED],
+/// What a call computes besides the unblended mean squares (always there).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Needs {
+    /// The average amplitudes (a square root per output per frequency).
+    pub means: bool,
+    /// The blend (with the model's reading); `false` leaves `blended` equal
+    /// to the unblended HVRS.
+    pub blend: bool,
 }
 
-/// Band sums of a pair and of its blend.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct PairSums {
-    /// The traditional suspension.
-    pub traditional: BandSums,
-    /// The unblended HVRS.
-    pub hvrs: BandSums,
-    /// The blended HVRS (equal to `hvrs` when the blend is off).
-    pub blended: BandSums,
-    /// Number of grid points at which P(H) < 1.
-    pub blended_points: usize,
+impl Needs {
+    /// Everything.
+    pub const ALL: Needs = Needs {
+        means: true,
+        blend: true,
+    };
 }
 
-/// Σ cₖ xᵏ from precomputed powers `pw[k] = xᵏ`: independent products and two
-/// partial sums, so the evaluation is not one long multiply-add dependency
-/// chain (as Horner's rule is) and many polynomials share the powers.
-#[inline(always)]
-fn eval_powers(c: &[f64], pw: &[Block]) -> Block {
-    let mut even = [0.0; LANES];
-    let mut odd = [0.0; LANES];
-    let mut pairs = c.chunks_exact(2);
-    for (k, pair) in pairs.by_ref().enumerate() {
-        let (p0, p1) = (&pw[2 * k], &pw[2 * k + 1]);
-        for l in 0..LANES {
-            even[l] += pair[0] * p0[l];
-            odd[l] += pair[1] * p1[l];
-        }
-    }
-    if let [last] = pairs.remainder() {
-        let p = &pw[c.len() - 1];
-        for l in 0..LANES {
-            even[l] += last * p[l];
-        }
-    }
-    for l in 0..LANES {
-        even[l] += odd[l];
-    }
-    even
+/// One output: P(x) and whether the denominator keeps x.
+#[derive(Debug, Clone, Copy)]
+struct Out {
+    p: [f64; CAPACITY],
+    len: usize,
+    over_x: bool,
 }
 
-/// One network's polynomials, flattened for the loop.
-struct Plan<'a> {
-    den: &'a [f64],
-    /// Base |N|² coefficients and whether the denominator keeps a factor s.
-    bases: Vec<(&'a [f64], bool)>,
-    /// Per output: (base index, multiplier |m|² coefficients); `None` if absent.
-    outputs: [Option<(usize, &'a [f64])>; KINDS],
+/// One network's polynomials.
+struct Net {
+    den: [f64; CAPACITY],
+    den_len: usize,
+    outputs: [Option<Out>; KINDS],
+    /// Highest power of x any moment needs, plus one.
+    moments: usize,
 }
 
-impl<'a> Plan<'a> {
-    fn new(set: &'a TransferSet) -> Self {
+impl Net {
+    fn new(set: &TransferSet) -> Self {
+        let d = set.determinant_abs2.coeffs();
+        let mut den = [0.0; CAPACITY];
+        den[..d.len()].copy_from_slice(d);
         let mut outputs = [None; KINDS];
+        let mut moments = 1;
         for kind in OutputKind::ALL {
-            outputs[kind.index()] = set
-                .factored(kind)
-                .map(|f| (f.base, f.multiplier_abs2.coeffs()));
+            if let Some(f) = set.factored(kind) {
+                let base = &set.bases()[f.base];
+                let prod = &base.numerator_abs2 * &f.multiplier_abs2;
+                let c = prod.coeffs();
+                let mut p = [0.0; CAPACITY];
+                p[..c.len()].copy_from_slice(c);
+                moments = moments.max(c.len());
+                outputs[kind.index()] = Some(Out {
+                    p,
+                    len: c.len(),
+                    over_x: base.over_s,
+                });
+            }
         }
         Self {
-            den: set.determinant_abs2.coeffs(),
-            bases: set
-                .bases()
-                .iter()
-                .map(|b| (b.numerator_abs2.coeffs(), b.over_s))
-                .collect(),
+            den,
+            den_len: d.len(),
             outputs,
+            moments,
         }
-    }
-
-    /// The longest coefficient list.
-    fn max_len(&self) -> usize {
-        self.bases
-            .iter()
-            .map(|b| b.0.len())
-            .chain(self.outputs.iter().flatten().map(|o| o.1.len()))
-            .fold(self.den.len(), usize::max)
     }
 }
 
-/// Per-lane accumulators of one network.
-struct Accumulator {
-    squares: [Block; KINDS],
-    means: [Block; AVERAGED],
+/// The blocks of a slice (its length a multiple of [`LANES`]).
+#[inline(always)]
+fn lanes(s: &[f64]) -> impl Iterator<Item = &Block> {
+    s.chunks_exact(LANES).filter_map(|c| c.try_into().ok())
 }
 
-impl Accumulator {
-    fn new() -> Self {
-        Self {
-            squares: [[0.0; LANES]; KINDS],
-            means: [[0.0; LANES]; AVERAGED],
-        }
-    }
-
-    /// Evaluates |H|² of every output of `plan` on one block into `h2`, and accumulates.
-    #[inline(always)]
-    fn block(
-        &mut self,
-        plan: &Plan,
-        pw: &[Block],
-        inv_x: &Block,
-        w: &Block,
-        wm: &Block,
-        h2: &mut [Block; KINDS],
-    ) {
-        let den = eval_powers(plan.den, pw);
-        let mut inv = [0.0; LANES];
-        let mut inv_s = [0.0; LANES];
-        for l in 0..LANES {
-            inv[l] = 1.0 / den[l];
-            inv_s[l] = inv[l] * inv_x[l];
-        }
-        let mut base = [[0.0; LANES]; MAX_BASES];
-        for (b, &(c, over_s)) in base.iter_mut().zip(&plan.bases) {
-            let v = eval_powers(c, pw);
-            let scale = if over_s { &inv_s } else { &inv };
-            for l in 0..LANES {
-                b[l] = v[l] * scale[l];
-            }
-        }
-        for k in 0..KINDS {
-            let Some((j, mult)) = plan.outputs[k] else {
-                continue;
-            };
-            let out = &mut h2[k];
-            if mult == [1.0] {
-                *out = base[j];
-            } else {
-                let m = eval_powers(mult, pw);
-                for l in 0..LANES {
-                    out[l] = base[j][l] * m[l];
-                }
-            }
-            let sq = &mut self.squares[k];
-            for l in 0..LANES {
-                sq[l] += w[l] * out[l];
-            }
-            if k < AVERAGED {
-                let mean = &mut self.means[k];
-                for l in 0..LANES {
-                    mean[l] += wm[l] * out[l].sqrt();
-                }
-            }
-        }
-    }
-
-    fn reduce(&self) -> BandSums {
-        let mut s = BandSums {
-            squares: PerOutput::from_fn(|k| self.squares[k.index()].iter().sum()),
-            ..BandSums::default()
-        };
-        for k in 0..AVERAGED {
-            s.means[k] = self.means[k].iter().sum();
-        }
-        s
-    }
+/// The blocks of a slice, mutably.
+#[inline(always)]
+fn lanes_mut(s: &mut [f64]) -> impl Iterator<Item = &mut Block> {
+    s.chunks_exact_mut(LANES).filter_map(|c| c.try_into().ok())
 }
 
-/// Most distinct base motions a network may have in the fast path (one per output).
-const MAX_BASES: usize = KINDS;
+/// Σ cₖ xᵏ at one point (Horner).
+#[inline(always)]
+fn horner(c: &[f64], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &a| acc * x + a)
+}
 
-/// Band sums of the traditional suspension, the HVRS and the blend, in one pass.
+/// Band sums of the traditional suspension, the HVRS and the blend.
 ///
-/// `mh` = u_h·M is the blend's amplitude limit (ignored with [`Blend::None`]).
-/// On x86-64 processors with AVX2 the same code runs with 256-bit vectors
-/// (no FMA, so every lane computes exactly what the portable build computes:
-/// results are bitwise identical, see [`pair_sums_portable`]).
+/// `mh` = u_h·M is the blend's amplitude limit (ignored without a blend).
+/// Dispatched at run time to AVX-512 or AVX2 where present; the results are
+/// bitwise those of [`pair_sums_portable`].
 pub fn pair_sums(
     traditional: &TransferSet,
     hvrs: &TransferSet,
     grid: &FrequencyGrid,
     blend: Blend,
     mh: f64,
+    needs: Needs,
 ) -> PairSums {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the processor supports AVX2, checked just above.
-        return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh) };
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the processor supports AVX-512F, checked just above.
+            return unsafe { pair_sums_avx512(traditional, hvrs, grid, blend, mh, needs) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor supports AVX2, checked just above.
+            return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh, needs) };
+        }
     }
-    pair_sums_portable(traditional, hvrs, grid, blend, mh)
+    pair_sums_portable(traditional, hvrs, grid, blend, mh, needs)
 }
 
 /// [`pair_sums`] compiled for the baseline instruction set only.
@@ -221,8 +162,9 @@ pub fn pair_sums_portable(
     grid: &FrequencyGrid,
     blend: Blend,
     mh: f64,
+    needs: Needs,
 ) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh)
+    kernel(traditional, hvrs, grid, blend, mh, needs)
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -233,8 +175,173 @@ unsafe fn pair_sums_avx2(
     grid: &FrequencyGrid,
     blend: Blend,
     mh: f64,
+    needs: Needs,
 ) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh)
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn pair_sums_avx512(
+    traditional: &TransferSet,
+    hvrs: &TransferSet,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+/// One network's pass over the grid: its moments, its average amplitudes
+/// (when asked) and, for the HVRS with a blend, the grid points where P < 1.
+struct Pass {
+    /// M₋₁, then M₀ … M_{P−1}.
+    moments: [f64; MOMENTS],
+    means: [f64; AVERAGED],
+    blended: Vec<usize>,
+}
+
+impl Pass {
+    fn reduce(&self, net: &Net) -> BandSums {
+        let m = &self.moments;
+        BandSums {
+            squares: PerOutput::from_fn(|kind| match &net.outputs[kind.index()] {
+                // P(x)/(xᵠD): Σ cₖ M_{k−q}; M₋₁ is at index 0.
+                Some(o) => (0..o.len)
+                    .map(|k| o.p[k] * m[k + 1 - usize::from(o.over_x)])
+                    .sum(),
+                None => 0.0,
+            }),
+            means: self.means,
+        }
+    }
+}
+
+/// What the HVRS pass tests for the blend: P_def and Mh² (and the reading).
+#[derive(Clone, Copy)]
+struct BlendTest<'a> {
+    def: &'a Out,
+    mh2: f64,
+    displacement: bool,
+}
+
+/// One network's pass over the grid, in simple streaming loops that keep a
+/// single block of accumulators each (so they stay in vector registers):
+/// D and w/D per frequency, then each moment as a dot product with the
+/// powers of x built in place.
+#[inline(always)]
+fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTest>) -> Pass {
+    let n = grid.x.len();
+    let blocks = n / LANES;
+    let x = &grid.x[..blocks * LANES];
+    let ix = &grid.inv_x[..blocks * LANES];
+    let den = &net.den[..net.den_len];
+    let mut wi = vec![0.0; blocks * LANES];
+    let mut dv = vec![0.0; blocks * LANES];
+    for ((wi, dv), ((x, w), _)) in lanes_mut(&mut wi)
+        .zip(lanes_mut(&mut dv))
+        .zip(lanes(x).zip(lanes(&grid.trapezoid)).zip(lanes(ix)))
+    {
+        let mut d = [0.0; LANES];
+        for &c in den.iter().rev() {
+            for l in 0..LANES {
+                d[l] = d[l] * x[l] + c;
+            }
+        }
+        for l in 0..LANES {
+            dv[l] = d[l];
+            wi[l] = w[l] / d[l];
+        }
+    }
+    let mut moments = [0.0; MOMENTS];
+    // M₋₁ = Σ wᵢ/(xᵢ Dᵢ).
+    let mut acc = [0.0; LANES];
+    for (wi, ix) in lanes(&wi).zip(lanes(ix)) {
+        for l in 0..LANES {
+            acc[l] += wi[l] * ix[l];
+        }
+    }
+    moments[0] = acc.iter().sum();
+    // Mₘ = Σ wᵢ xᵢᵐ/Dᵢ, the powers built in place in `t`.
+    let mut t = wi.clone();
+    for m in 0..net.moments {
+        let mut acc = [0.0; LANES];
+        for (t, x) in lanes_mut(&mut t).zip(lanes(x)) {
+            for l in 0..LANES {
+                acc[l] += t[l];
+                t[l] *= x[l];
+            }
+        }
+        moments[m + 1] = acc.iter().sum();
+    }
+    let horner_block = |c: &[f64], x: &Block| {
+        let mut p = [0.0; LANES];
+        for &a in c.iter().rev() {
+            for l in 0..LANES {
+                p[l] = p[l] * x[l] + a;
+            }
+        }
+        p
+    };
+    let mut avg = [0.0; AVERAGED];
+    if means {
+        for k in 0..AVERAGED {
+            let Some(o) = &net.outputs[k] else { continue };
+            let c = &o.p[..o.len];
+            let mut acc = [0.0; LANES];
+            for (((x, ix), d), wm) in lanes(x)
+                .zip(lanes(ix))
+                .zip(lanes(&dv))
+                .zip(lanes(&grid.mean))
+            {
+                let p = horner_block(c, x);
+                for l in 0..LANES {
+                    let h2 = p[l] / d[l] * if o.over_x { ix[l] } else { 1.0 };
+                    acc[l] += wm[l] * h2.sqrt();
+                }
+            }
+            avg[k] = acc.iter().sum();
+        }
+    }
+    let mut blended = Vec::new();
+    if let Some(t) = blend {
+        let c = &t.def.p[..t.def.len];
+        for (b, ((x, d), wm)) in lanes(x).zip(lanes(&dv)).zip(lanes(&grid.mean)).enumerate() {
+            // Sh² > Mh² ⇔ P_def(x)·(x for the displacement reading) > Mh²·D.
+            let num = horner_block(c, x);
+            let mut over = [false; LANES];
+            for l in 0..LANES {
+                let sh2 = if t.displacement {
+                    num[l] * x[l]
+                } else {
+                    num[l]
+                };
+                over[l] = (sh2 > t.mh2 * d[l]) & (wm[l] > 0.0);
+            }
+            if over.iter().any(|o| *o) {
+                blended.extend((0..LANES).filter(|&l| over[l]).map(|l| b * LANES + l));
+            }
+        }
+    }
+    Pass {
+        moments,
+        means: avg,
+        blended,
+    }
+}
+
+/// |H|² of every output of a network at one frequency.
+#[inline(always)]
+fn point_abs2(net: &Net, x: f64) -> [f64; KINDS] {
+    let inv = 1.0 / horner(&net.den[..net.den_len], x);
+    let mut out = [0.0; KINDS];
+    for k in 0..KINDS {
+        if let Some(o) = &net.outputs[k] {
+            out[k] = horner(&o.p[..o.len], x) * inv / if o.over_x { x } else { 1.0 };
+        }
+    }
+    out
 }
 
 #[inline(always)]
@@ -244,76 +351,47 @@ fn kernel(
     grid: &FrequencyGrid,
     blend: Blend,
     mh: f64,
+    needs: Needs,
 ) -> PairSums {
-    let (pt, ph) = (Plan::new(traditional), Plan::new(hvrs));
-    let mut at = Accumulator::new();
-    let mut ah = Accumulator::new();
-    let powers = pt.max_len().max(ph.max_len()).max(1);
-    let mut pw = vec![[1.0; LANES]; powers];
-    let mut ht = [[0.0; LANES]; KINDS];
-    let mut hh = [[0.0; LANES]; KINDS];
-    let mut corr_squares = [0.0; KINDS];
-    let mut corr_means = [0.0; AVERAGED];
-    let mut blended_points = 0;
-    let mh2 = mh * mh;
-    let blocks = grid.x.len() / LANES;
-    let chunk = |v: &[f64], b: usize| -> Block {
-        let mut out = [0.0; LANES];
-        out.copy_from_slice(&v[b * LANES..(b + 1) * LANES]);
-        out
-    };
-    for b in 0..blocks {
-        let x = chunk(&grid.x, b);
-        let ix = chunk(&grid.inv_x, b);
-        let w = chunk(&grid.trapezoid, b);
-        let wm = chunk(&grid.mean, b);
-        for k in 1..powers {
-            let (lo, hi) = pw.split_at_mut(k);
-            for l in 0..LANES {
-                hi[0][l] = lo[k - 1][l] * x[l];
-            }
-        }
-        at.block(&pt, &pw, &ix, &w, &wm, &mut ht);
-        ah.block(&ph, &pw, &ix, &w, &wm, &mut hh);
-        if blend == Blend::None {
-            continue;
-        }
-        // Sh² per lane; P < 1 where Sh² > Mh².
-        let mut sh2 = hh[DEFORMATION];
-        if blend == Blend::Displacement {
-            for l in 0..LANES {
-                sh2[l] *= x[l];
-            }
-        }
-        if !sh2.iter().zip(&wm).any(|(s, m)| *s > mh2 && *m > 0.0) {
-            continue;
-        }
-        for l in 0..LANES {
-            if !(sh2[l] > mh2 && wm[l] > 0.0) {
-                continue;
-            }
-            blended_points += 1;
-            let p = mh / sh2[l].sqrt();
+    let (nt, nh) = (Net::new(traditional), Net::new(hvrs));
+    let def = nh.outputs[DEFORMATION].filter(|_| needs.blend && blend != Blend::None);
+    let test = def.as_ref().map(|def| BlendTest {
+        def,
+        mh2: mh * mh,
+        displacement: blend == Blend::Displacement,
+    });
+    let pt = pass_for(&nt, grid, needs.means, None);
+    let ph = pass_for(&nh, grid, needs.means, test);
+    let traditional = pt.reduce(&nt);
+    let hvrs = ph.reduce(&nh);
+    let mut blended = hvrs;
+    if def.is_some() {
+        let mut corr_squares = [0.0; KINDS];
+        let mut corr_means = [0.0; AVERAGED];
+        for &i in &ph.blended {
+            let (x, w, wm) = (grid.x[i], grid.trapezoid[i], grid.mean[i]);
+            let (ht, hh) = (point_abs2(&nt, x), point_abs2(&nh, x));
+            let sh2 = if blend == Blend::Displacement {
+                hh[DEFORMATION] * x
+            } else {
+                hh[DEFORMATION]
+            };
+            let p = mh / sh2.sqrt();
             for k in 0..KINDS {
                 if HVRS_ONLY.contains(&k) {
-                    corr_squares[k] += w[l] * (p * p - 1.0) * hh[k][l];
+                    corr_squares[k] += w * (p * p - 1.0) * hh[k];
                     continue;
                 }
-                let h = hh[k][l].sqrt();
-                let bl = p * h + (1.0 - p) * ht[k][l].sqrt();
-                corr_squares[k] += w[l] * (bl * bl - hh[k][l]);
-                if k < AVERAGED {
-                    corr_means[k] += wm[l] * (bl - h);
+                let h = hh[k].sqrt();
+                let bl = p * h + (1.0 - p) * ht[k].sqrt();
+                corr_squares[k] += w * (bl * bl - hh[k]);
+                if k < AVERAGED && needs.means {
+                    corr_means[k] += wm * (bl - h);
                 }
             }
         }
-    }
-    let traditional = at.reduce();
-    let hvrs = ah.reduce();
-    let mut blended = hvrs;
-    if blend != Blend::None {
-        for k in 0..KINDS {
-            blended.squares[OutputKind::ALL[k]] += corr_squares[k];
+        for (k, kind) in OutputKind::ALL.into_iter().enumerate() {
+            blended.squares[kind] += corr_squares[k];
         }
         for k in 0..AVERAGED {
             blended.means[k] += corr_means[k];
@@ -323,6 +401,6 @@ fn kernel(
         traditional,
         hvrs,
         blended,
-        blended_points,
+        blended_points: ph.blended.len(),
     }
 }

@@ -1,6 +1,7 @@
 //! Frequency domain: responses relative to road velocity, band metrics, the
 //! paper's P(H) blend, and the fast polynomial path.
 
+pub mod baseline;
 pub mod blend;
 pub mod evaluator;
 pub mod fast;

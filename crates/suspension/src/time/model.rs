@@ -341,6 +341,12 @@ impl<const N: usize> System<N> {
         Ok(s)
     }
 
+    /// True when every element is stamped into the matrices (the ODE is
+    /// linear in the state and the road).
+    pub(crate) fn is_linear(&self) -> bool {
+        self.groups.is_empty()
+    }
+
     /// Accelerations and the nonlinear elements' state at state (q, v)
     /// under road (zr, vr).
     #[inline(always)]

@@ -6,7 +6,7 @@
 use super::measure::measure;
 use super::model::{System, TimeModel};
 use super::road::RoadSamples;
-use super::stepper::{Dopri5, Rk4};
+use super::stepper::{Dopri5, Rk4, Rk4Linear};
 use super::welch::welch;
 use crate::error::{ModelError, Result, positive};
 use crate::metrics::TimeMetrics;
@@ -167,6 +167,14 @@ fn run<const N: usize>(
     validate(model, road, cfg)?;
     let sys = System::<N>::new(model)?;
     let measured = match cfg.integrator {
+        // A linear model steps by its precomputed RK4 map.
+        Integrator::Rk4 { dt } if sys.is_linear() => measure(
+            &sys,
+            road,
+            &mut Rk4Linear::new(&sys, dt),
+            cfg.warmup_s,
+            cfg.record_dt,
+        )?,
         Integrator::Rk4 { dt } => {
             measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?
         }

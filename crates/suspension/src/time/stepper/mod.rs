@@ -9,9 +9,11 @@
 
 mod dopri;
 mod rk4;
+mod rk4_linear;
 
 pub(crate) use dopri::Dopri5;
 pub(crate) use rk4::Rk4;
+pub(crate) use rk4_linear::Rk4Linear;
 
 use super::model::{Rates, System};
 use super::road::RoadSamples;

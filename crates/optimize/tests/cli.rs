@@ -404,7 +404,16 @@ fn bad_simulate_studies_fail_cleanly() {
 #[test]
 fn pareto_front_is_byte_identical_on_one_and_two_threads() {
     let dir = tempfile::tempdir().unwrap();
-    let study = repo().join("studies/pareto.json");
+    // studies/pareto.json with a coarser front (same exploration, refinement
+    // and time-domain verification, a quarter of the points): the full front
+    // costs minutes on CI's two cores and exercises no other code.
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap(),
+    )
+    .unwrap();
+    v["front"] = serde_json::json!({"points": 25, "spacing": 0.04});
+    let study = dir.path().join("pareto-coarse.json");
+    std::fs::write(&study, v.to_string()).unwrap();
     let mut outs = Vec::new();
     for threads in ["1", "2"] {
         let out = dir.path().join(format!("p{threads}.json"));

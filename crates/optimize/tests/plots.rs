@@ -102,7 +102,16 @@ fn evaluate_and_simulate_figures() {
 #[test]
 fn pareto_front_figure() {
     let dir = tempfile::tempdir().unwrap();
-    plots("studies/pareto.json", dir.path());
+    // studies/pareto.json with a coarser front: the figure's series and
+    // labels are the same, at a tenth of the time.
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap(),
+    )
+    .unwrap();
+    v["front"] = serde_json::json!({"points": 25, "spacing": 0.04});
+    let study = dir.path().join("pareto-coarse.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
     let (_, markers, texts) = inspect(&dir.path().join("figs/front.svg"));
     assert!(markers >= 12, "{markers} markers");
     for l in [

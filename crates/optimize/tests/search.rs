@@ -223,6 +223,9 @@ fn a_nearly_infeasible_start_still_gives_a_front() {
         let mut v: Value = serde_json::from_str(&pareto_with(&[
             ("verify", Value::Bool(false)),
             ("exploration", serde_json::json!({"samples": samples})),
+            // Recovery is the point here, not density (a 100-point front of
+            // this narrow problem takes 60-85 s on two cores).
+            ("front", serde_json::json!({"points": 20, "spacing": 0.05})),
         ]))
         .unwrap();
         for c in v["constraints"].as_array_mut().unwrap() {

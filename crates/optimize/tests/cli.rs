@@ -407,10 +407,9 @@ fn pareto_front_is_byte_identical_on_one_and_two_threads() {
     // studies/pareto.json with a coarser front (same exploration, refinement
     // and time-domain verification, a quarter of the points): the full front
     // costs minutes on CI's two cores and exercises no other code.
-    let mut v: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap(),
-    )
-    .unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap())
+            .unwrap();
     v["front"] = serde_json::json!({"points": 25, "spacing": 0.04});
     let study = dir.path().join("pareto-coarse.json");
     std::fs::write(&study, v.to_string()).unwrap();

@@ -104,10 +104,9 @@ fn pareto_front_figure() {
     let dir = tempfile::tempdir().unwrap();
     // studies/pareto.json with a coarser front: the figure's series and
     // labels are the same, at a tenth of the time.
-    let mut v: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap(),
-    )
-    .unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap())
+            .unwrap();
     v["front"] = serde_json::json!({"points": 25, "spacing": 0.04});
     let study = dir.path().join("pareto-coarse.json");
     std::fs::write(&study, v.to_string()).unwrap();
@@ -145,4 +144,30 @@ fn the_plots_study_key_works_like_the_flag() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let (lines, _, _) = inspect(&dir.path().join("figures/response_accel.svg"));
     assert!(lines >= 3);
+}
+
+#[test]
+fn three_objectives_draw_their_pairwise_projections() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/three-objectives.json")).unwrap(),
+    )
+    .unwrap();
+    v["front"] = serde_json::json!({"points": 15});
+    v["verify"] = serde_json::Value::Bool(false);
+    let study = dir.path().join("three.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
+    for (file, x, y) in [
+        ("front-1-2.svg", "power_damper (W)", "accel_rms (m/s^2)"),
+        ("front-1-3.svg", "power_damper (W)", "dyn_load_rms (1)"),
+        ("front-2-3.svg", "accel_rms (m/s^2)", "dyn_load_rms (1)"),
+    ] {
+        let (_, markers, texts) = inspect(&dir.path().join("figs").join(file));
+        assert!(markers >= 10, "{file}: {markers} markers");
+        for l in [x, y, "front", "traditional reference (ξ 0.25)"] {
+            assert!(texts.iter().any(|t| t == l), "{file}: {l:?} missing");
+        }
+    }
+    assert!(!dir.path().join("figs/front.svg").exists());
 }

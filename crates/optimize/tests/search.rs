@@ -38,16 +38,23 @@ fn pareto_with(extra: &[(&str, Value)]) -> String {
     v.to_string()
 }
 
+/// Each front point's objectives, in the study's order.
 fn front_objectives(result: &Value) -> Vec<Vec<f64>> {
+    let names: Vec<&str> = result["objectives"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| n.as_str().unwrap())
+        .collect();
     result["front"]
         .as_array()
         .unwrap()
         .iter()
         .map(|p| {
-            vec![
-                p["objectives"]["power_total"].as_f64().unwrap(),
-                p["objectives"]["accel_rms"].as_f64().unwrap(),
-            ]
+            names
+                .iter()
+                .map(|n| p["objectives"][*n].as_f64().unwrap())
+                .collect()
         })
         .collect()
 }
@@ -288,4 +295,80 @@ fn paper_point_is_infeasible_and_the_optimum_is_not() {
             .unwrap()
             .is_empty()
     );
+}
+
+/// Exact dominated volume by counting cells: the points' coordinates cut the
+/// box under the reference into cells, each inside or outside the union of
+/// the points' boxes (O(n⁴), independent of the slicing the engine uses).
+fn hypervolume_by_cells(points: &[Vec<f64>], reference: &[f64]) -> f64 {
+    let cuts = |j: usize| {
+        let mut c: Vec<f64> = points
+            .iter()
+            .map(|p| p[j])
+            .filter(|v| *v < reference[j])
+            .collect();
+        c.push(reference[j]);
+        c.sort_by(f64::total_cmp);
+        c.dedup();
+        c
+    };
+    let (x, y, z) = (cuts(0), cuts(1), cuts(2));
+    let mut volume = 0.0;
+    for i in 0..x.len() - 1 {
+        for j in 0..y.len() - 1 {
+            for k in 0..z.len() - 1 {
+                let corner = [x[i], y[j], z[k]];
+                if points
+                    .iter()
+                    .any(|p| p.iter().zip(&corner).all(|(a, c)| a <= c))
+                {
+                    volume += (x[i + 1] - x[i]) * (y[j + 1] - y[j]) * (z[k + 1] - z[k]);
+                }
+            }
+        }
+    }
+    volume
+}
+
+#[test]
+fn three_objectives_give_a_surface_with_its_exact_hypervolume() {
+    let text = std::fs::read_to_string(repo().join("studies/three-objectives.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    // A 28-point grid (6 divisions) keeps the cell count small.
+    v["front"] = serde_json::json!({"points": 28});
+    v["verify"] = Value::Bool(false);
+    let r = run_text(&v.to_string());
+    let front = front_objectives(&r);
+    assert!(front.len() >= 20, "{} points", front.len());
+    assert!(front.iter().all(|p| p.len() == 3));
+    for a in &front {
+        assert!(!front.iter().any(|b| dominates(b, a)), "{a:?} dominated");
+    }
+    assert!(
+        r["front"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|p| p["verdict"]["linear"]["feasible"] == true)
+    );
+    let reference: Vec<f64> = r["hypervolume"]["reference_point"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let reported = r["hypervolume"]["value"].as_f64().unwrap();
+    let cells = hypervolume_by_cells(&front, &reference);
+    assert!(
+        (reported / cells - 1.0).abs() < 1e-12,
+        "reported {reported}, by cells {cells}"
+    );
+    // Each objective spans a real range: the three conflict on this surface.
+    for j in 0..3 {
+        let (lo, hi) = front
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[j]), b.max(p[j])));
+        assert!(hi / lo - 1.0 > 0.05, "objective {j}: {lo}..{hi}");
+    }
+    assert_eq!(r["spacing"]["stopped"], "grid_solved");
 }

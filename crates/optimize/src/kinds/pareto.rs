@@ -367,9 +367,13 @@ impl StudyKind for Pareto {
             r.failed
         );
         let sp = &out.spacing;
+        let stopped = serde_json::to_value(sp.stopped)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
         if names.len() == 2 {
             s.push_str(&format!(
-                "spacing: widest gap {:.2} % of the range (target {:.2} %, {} points asked){}; stopped: {}\n",
+                "spacing: widest gap {:.2} % of the range (target {:.2} %, {} points asked){}; stopped: {stopped}\n",
                 100.0 * sp.achieved,
                 100.0 * sp.target,
                 sp.points_target,
@@ -378,10 +382,12 @@ impl StudyKind for Pareto {
                 } else {
                     format!(", {} discontinuities", sp.discontinuities.len())
                 },
-                serde_json::to_value(sp.stopped)
-                    .ok()
-                    .and_then(|v| v.as_str().map(str::to_string))
-                    .unwrap_or_default()
+            ));
+        } else {
+            s.push_str(&format!(
+                "spacing: widest distance to a nearest neighbour {:.2} % of the range ({} grid points asked); stopped: {stopped}\n",
+                100.0 * sp.achieved,
+                sp.points_target,
             ));
         }
         for w in &out.warnings {
@@ -391,16 +397,19 @@ impl StudyKind for Pareto {
             "hypervolume {:.6e} against {:?}\n",
             hv.value, hv.reference_point
         ));
-        s.push_str(&format!(
-            "{:>4}  {:>14} {:>14}  delta    chi      vsigma   u_h      xi\n",
-            "#", names[0], names[1]
-        ));
+        s.push_str(&format!("{:>4}  ", "#"));
+        for n in names {
+            s.push_str(&format!("{n:>14} "));
+        }
+        s.push_str(" delta    chi      vsigma   u_h      xi\n");
         for (i, q) in out.points.iter().enumerate() {
             let d = &q.payload.design;
+            s.push_str(&format!("{i:>4}  "));
+            for v in &q.objectives {
+                s.push_str(&format!("{v:>14.6} "));
+            }
             s.push_str(&format!(
-                "{i:>4}  {:>14.6} {:>14.6}  {:<8.4} {:<8.4} {:<8.5} {:<8.4} {:<8.4}\n",
-                q.objectives[0],
-                q.objectives[1],
+                " {:<8.4} {:<8.4} {:<8.5} {:<8.4} {:<8.4}\n",
                 d.delta(),
                 d.chi(),
                 d.varsigma(),
@@ -417,68 +426,96 @@ impl StudyKind for Pareto {
         s
     }
 
-    /// The front with the paper's design and the traditional reference.
+    /// The front with the paper's design and the traditional reference: one
+    /// figure for two objectives (`front.svg`), the three pairwise
+    /// projections for three (`front-<i>-<j>.svg`, objectives numbered from 1).
     fn charts(&self, out: &ParetoOutput) -> anyhow::Result<Vec<Figure>> {
         let p = &self.space.problem;
         if out.points.is_empty() {
             return Ok(Vec::new());
         }
-        let split = |holds: bool| -> Vec<(f64, f64)> {
-            out.points
-                .iter()
-                .zip(&out.front)
-                .filter(|(_, f)| f.verdict.holds_physically() == holds)
-                .map(|(q, _)| (q.objectives[0], q.objectives[1]))
-                .collect()
+        let k = p.objectives.len();
+        let pairs: Vec<(usize, usize)> = if k == 2 {
+            vec![(0, 1)]
+        } else {
+            vec![(0, 1), (0, 2), (1, 2)]
         };
-        let mut list = vec![Series {
-            name: "front".into(),
-            points: split(true),
-            markers: true,
-        }];
-        let failing = split(false);
-        if !failing.is_empty() {
-            list.push(Series {
-                name: "front, fails physically".into(),
-                points: failing,
-                markers: true,
-            });
-        }
         let space = SearchSpace::new(p);
-        if let Ok(q) = space.evaluate(&space.scaled(&p.free_values(&Design::paper()))) {
-            let name = if q.feasible() {
-                "paper's design"
-            } else {
-                "paper's design (infeasible)"
-            };
-            list.push(Series {
-                name: name.into(),
-                points: vec![(q.objectives[0], q.objectives[1])],
-                markers: true,
-            });
-        }
+        let paper = space
+            .evaluate(&space.scaled(&p.free_values(&Design::paper())))
+            .ok();
         let r = &self.space.reference;
-        list.push(Series {
-            name: "traditional reference (ξ 0.25)".into(),
-            points: vec![(
-                p.objectives[0].get(&r.metrics),
-                p.objectives[1].get(&r.metrics),
-            )],
-            markers: true,
-        });
+        let reference: Vec<f64> = p.objectives.iter().map(|o| o.get(&r.metrics)).collect();
         let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
-        Ok(vec![Figure {
-            file: "front.svg".into(),
-            chart: Chart {
-                legend_left: false,
-                title: "Pareto front".into(),
-                x_label: unit(&p.objectives[0]),
-                y_label: unit(&p.objectives[1]),
-                x_log: false,
-                y_log: false,
-                series: list,
-            },
-        }])
+        let figures = pairs
+            .into_iter()
+            .map(|(i, j)| {
+                let split = |holds: bool| -> Vec<(f64, f64)> {
+                    out.points
+                        .iter()
+                        .zip(&out.front)
+                        .filter(|(_, f)| f.verdict.holds_physically() == holds)
+                        .map(|(q, _)| (q.objectives[i], q.objectives[j]))
+                        .collect()
+                };
+                let mut list = vec![Series {
+                    name: "front".into(),
+                    points: split(true),
+                    markers: true,
+                }];
+                let failing = split(false);
+                if !failing.is_empty() {
+                    list.push(Series {
+                        name: "front, fails physically".into(),
+                        points: failing,
+                        markers: true,
+                    });
+                }
+                if let Some(q) = &paper {
+                    let name = if q.feasible() {
+                        "paper's design"
+                    } else {
+                        "paper's design (infeasible)"
+                    };
+                    list.push(Series {
+                        name: name.into(),
+                        points: vec![(q.objectives[i], q.objectives[j])],
+                        markers: true,
+                    });
+                }
+                list.push(Series {
+                    name: "traditional reference (ξ 0.25)".into(),
+                    points: vec![(reference[i], reference[j])],
+                    markers: true,
+                });
+                Figure {
+                    file: if k == 2 {
+                        "front.svg".into()
+                    } else {
+                        format!("front-{}-{}.svg", i + 1, j + 1)
+                    },
+                    chart: Chart {
+                        legend_left: false,
+                        title: if k == 2 {
+                            "Pareto front".into()
+                        } else {
+                            format!(
+                                "Pareto front of {} objectives, projected on {} and {}",
+                                k,
+                                p.objectives[i].name(),
+                                p.objectives[j].name()
+                            )
+                        },
+                        x_label: unit(&p.objectives[i]),
+                        y_label: unit(&p.objectives[j]),
+                        x_log: false,
+                        y_log: false,
+                        series: list,
+                    },
+                }
+            })
+            .collect();
+        Ok(figures)
     }
 
     fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {

@@ -906,15 +906,23 @@ fn refine_grid<P: Problem>(
     while (h + 1) * (h + 2) / 2 < settings.points {
         h += 1;
     }
-    let ends: Vec<Vec<f64>> = (0..3)
-        .map(|j| {
+    let ends_points: Vec<Point<P::Payload>> = (0..3)
+        .filter_map(|j| {
             all.iter()
                 .filter(|p| p.feasible())
                 .min_by(|a, b| a.objectives[j].total_cmp(&b.objectives[j]))
+                .cloned()
+        })
+        .collect();
+    let ends: Vec<Vec<f64>> = (0..3)
+        .map(|j| {
+            ends_points
+                .get(j)
                 .map(|p| scale.norm(&p.objectives))
                 .unwrap_or_else(|| vec![0.0; 3])
         })
         .collect();
+    let mut surface: Vec<Point<P::Payload>> = Vec::new();
     let mut grid: Vec<Vec<f64>> = Vec::new();
     for i in 0..=h {
         for j in 0..=h - i {
@@ -975,20 +983,63 @@ fn refine_grid<P: Problem>(
             .collect();
         for r in results {
             add(counts, r.counts);
+            surface.extend(r.best.iter().cloned());
             all.extend(r.best);
         }
     }
-    let front = nondominated(&all, scale);
+    // The front is the surface the grid solved plus the ends, not every
+    // non-dominated sample (in three objectives most of a Sobol sample is
+    // mutually non-dominated, which is neither even nor converged). A known
+    // point that dominates a candidate replaces it, so nothing reported is
+    // dominated by what the search saw.
+    for p in ends_points {
+        surface.push(p.clone());
+    }
+    let feasible: Vec<&Point<P::Payload>> = all.iter().filter(|p| p.feasible()).collect();
+    let mut candidates = surface.clone();
+    for q in &feasible {
+        if surface.iter().any(|c| {
+            c.feasible() && dominates_norm(&scale.norm(&q.objectives), &scale.norm(&c.objectives))
+        }) {
+            candidates.push((*q).clone());
+        }
+    }
+    let front = nondominated(&candidates, scale);
+    let achieved = largest_neighbour_distance(&front, scale);
     (
         front,
         Spacing {
             target: settings.spacing,
-            achieved: f64::NAN,
+            achieved,
             points_target: settings.points,
             discontinuities: Vec::new(),
             stopped,
         },
     )
+}
+
+/// The largest distance from a front point to its nearest neighbour, in
+/// normalised objectives (the widest hole of a surface; Chebyshev norm).
+fn largest_neighbour_distance<T>(front: &[Point<T>], scale: &Scale) -> f64 {
+    if front.len() < 2 {
+        return f64::NAN;
+    }
+    let f: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+    f.iter()
+        .enumerate()
+        .map(|(i, a)| {
+            f.iter()
+                .enumerate()
+                .filter(|(j, _)| *j != i)
+                .map(|(_, b)| {
+                    a.iter()
+                        .zip(b)
+                        .map(|(x, y)| (x - y).abs())
+                        .fold(0.0, f64::max)
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .fold(0.0, f64::max)
 }
 
 /// The hypervolume reference derived from a front: the worst value of each

@@ -30,10 +30,12 @@ lint:
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
 
-# Seeds 1–5 of the Pareto study: evaluations, wall time and hypervolume per seed.
+# Seeds 1-5 of the shipped fronts (and the same at 1.10 x the traditional car) with our search,
+# verification included, beside moors' NSGA-II (100 x 200 generations) on the same evaluator:
+# points, evaluations, wall time and hypervolume against the best front known (the union of
+# every run). peers/moors is its own crate so that CI does not build moors.
 compare:
-    cargo build --release -p optimize
-    for seed in 1 2 3 4 5; do \
-      ./target/release/optimize studies/pareto.json --seed $seed --quiet --out results/compare-$seed.json && \
-      python3 -c "import json,sys; d=json.load(open('results/compare-$seed.json')); print('seed', $seed, 'evaluations', d['evaluations'], 'wall', round(d['provenance']['wall_time_s'],2), 's', 'hypervolume', d['hypervolume']['value'], 'points', len(d['front']))"; \
-    done
+    cargo build --release --manifest-path peers/moors/Cargo.toml --target-dir target
+    mkdir -p results
+    python3 -c "import json; [json.dump(dict(v, description=v.get('description', '') + ' (constraints at 1.10 x the traditional car)', constraints=[dict(c, max=1.10) if c.get('relative_to') else c for c in v['constraints']]), open('results/' + s + '-c110.json', 'w'), indent=1) for s in ('pareto', 'shock-absorber') for v in [json.load(open('studies/' + s + '.json'))]]"
+    for s in studies/pareto.json studies/shock-absorber.json results/pareto-c110.json results/shock-absorber-c110.json; do ./target/release/peer-moors $s; done

@@ -26,7 +26,6 @@ use suspension::{Design, Metrics};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ParetoFile {
-    #[allow(dead_code)]
     kind: String,
     /// Free text, copied to the result.
     description: Option<String>,
@@ -86,6 +85,24 @@ pub struct Pareto {
     pub verify: Option<VerifySpec>,
     /// Also write CSV.
     pub csv: bool,
+}
+
+impl Pareto {
+    /// Parses and validates a pareto study's text (`path` only names the
+    /// file in errors and resolves relative paths): the problem, settings and
+    /// reference a peer optimiser needs to run on the same evaluator.
+    pub fn from_text(text: &str, path: &std::path::Path) -> Result<Self, StudyError> {
+        let ctx = Ctx::new(path);
+        let file: ParetoFile = ctx.typed(text)?;
+        if file.kind != Self::NAME {
+            return Err(ctx.value(
+                "kind",
+                "must be \"pareto\" here",
+                &serde_json::Value::String(file.kind.clone()),
+            ));
+        }
+        <Self as StudyKind>::validate(file, &ctx)
+    }
 }
 
 /// How one front point was verified.
@@ -358,7 +375,7 @@ impl StudyKind for Pareto {
         let names = &out.objectives;
         let r = &out.refinement;
         let mut s = format!(
-            "front: {} points ({} subproblems, {} SQP runs: {} converged, {} polished, {} failed)\n",
+            "front: {} points ({} subproblems, {} SQP runs: {} converged, {} polished by Nelder-Mead, {} ended without a feasible point)\n",
             out.points.len(),
             r.subproblems,
             r.runs,

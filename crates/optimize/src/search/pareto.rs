@@ -17,7 +17,10 @@
 //! sampled points best for that subproblem (other basins, other branches),
 //! and, when no sample is feasible, the least-violating ones (the SQP's
 //! constraints are elastic). With three objectives z runs over an even
-//! (Das–Dennis) grid of the simplex spanned by the ends and d = (1, 1, 1).
+//! (Das–Dennis) grid of the simplex spanned by the ends and d = (1, 1, 1);
+//! the front is then the grid's solutions and the ends (a known point that
+//! dominates one replaces it), not every non-dominated sample: in three
+//! objectives most of a Sobol sample is mutually non-dominated.
 //! A last pass solves again, from its neighbours, every point that the
 //! straight line between its neighbours dominates.
 
@@ -86,9 +89,11 @@ pub struct RefinementCounts {
     pub subproblems: usize,
     /// SQP runs (starts).
     pub runs: usize,
-    /// Runs whose SQP converged on its own.
+    /// Runs whose SQP converged on its own (to a feasible point or, from
+    /// an infeasible start, to a least-violating one).
     pub converged: usize,
-    /// Runs the Nelder–Mead polish improved.
+    /// Runs the Nelder–Mead polish improved (they may also count as
+    /// converged or failed: the three counts overlap).
     pub polished: usize,
     /// Runs that could not start or ended without a feasible point.
     pub failed: usize,

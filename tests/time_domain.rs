@@ -370,3 +370,86 @@ fn gas_spring_stiffness_at_rest() {
     // NOTES: 2.76 ks.
     assert!((expected / 154_000.0 - 2.76).abs() < 0.005);
 }
+
+#[test]
+fn a_stiff_linear_design_steps_by_its_substepped_map_as_rk4_at_the_fine_step() {
+    // ς = 0.002 with χ = 20: an HVRS mass of 0.002·mu behind a damper of
+    // 20·cu, a mode far beyond RK4's limit at 1e-4 s.
+    let design = Design::new(4.0, 20.0, 0.002, 0.1, 0.3).unwrap();
+    let (_, hvrs) = FrequencyModel::paper().unwrap().networks(&design).unwrap();
+    let model = TimeModel::linear(&hvrs);
+    let spec = ProfileSpec {
+        duration_s: 10.0,
+        ..ProfileSpec::paper()
+    };
+    let dt = 1e-4;
+    let m = suspension::time::simulate::rk4_substeps(model.fastest_mode(), dt);
+    assert!(m >= 3, "the design is stiff at 1e-4 s ({m} substeps)");
+    let coarse = RoadSamples::generate(&spec, dt / 2.0).unwrap();
+    let plain = SimulationConfig {
+        integrator: Integrator::Rk4 { dt },
+        warmup_s: 2.0,
+        ..SimulationConfig::default()
+    };
+    // Without substeps the step is refused; with them it runs.
+    assert!(simulate(&model, &coarse, &plain).is_err());
+    let sub = run(
+        &model,
+        &coarse,
+        &SimulationConfig {
+            linear_substeps: true,
+            ..plain
+        },
+    );
+    // RK4 at dt/m on the road sampled at dt/(2m): the same method at the
+    // same step, the road exact instead of interpolated quadratically between
+    // samples 5e-5 s apart. Measured: 1.2e-10 at most (power_damper; the
+    // interpolation error is ~(2π·100 Hz·5e-5 s)³ at the band's top, where
+    // the road has little power); 1e-8 keeps a hundredfold margin.
+    let fine = RoadSamples::generate(&spec, dt / (2.0 * m as f64)).unwrap();
+    let reference = run(
+        &model,
+        &fine,
+        &SimulationConfig {
+            integrator: Integrator::Rk4 { dt: dt / m as f64 },
+            ..plain
+        },
+    );
+    for (name, a, b) in [
+        ("power_damper", sub.power_damper, reference.power_damper),
+        ("power_hvrs", sub.power_hvrs, reference.power_hvrs),
+        ("accel_rms", sub.accel_rms, reference.accel_rms),
+        ("dyn_load_rms", sub.dyn_load_rms, reference.dyn_load_rms),
+        (
+            "hvrs_stroke_rms",
+            sub.hvrs_stroke_rms,
+            reference.hvrs_stroke_rms,
+        ),
+    ] {
+        assert!((a / b - 1.0).abs() < 1e-8, "{name}: {a} vs {b}");
+    }
+    assert!(sub.energy_residual.abs() < 1e-8, "{}", sub.energy_residual);
+    // A design RK4 handles at dt takes one substep: the plain map, bitwise.
+    let (_, paper) = networks();
+    let easy = TimeModel::linear(&paper);
+    assert_eq!(
+        suspension::time::simulate::rk4_substeps(easy.fastest_mode(), dt),
+        1
+    );
+    let road = paper_road();
+    let warm = SimulationConfig {
+        warmup_s: 2.0,
+        ..SimulationConfig::default()
+    };
+    assert_eq!(
+        run(&easy, road, &warm),
+        run(
+            &easy,
+            road,
+            &SimulationConfig {
+                linear_substeps: true,
+                ..warm
+            }
+        )
+    );
+}

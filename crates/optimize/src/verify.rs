@@ -5,7 +5,7 @@ use crate::error::StudyError;
 use crate::study::Ctx;
 use crate::study::element::{ElementChoice, ElementFile, time_models};
 use serde::{Deserialize, Serialize};
-use suspension::time::simulate::RK4_STABILITY;
+use suspension::time::simulate::rk4_substeps;
 use suspension::time::{Integrator, ProfileSpec, RoadSamples, SimulationConfig, simulate};
 use suspension::{Design, FrequencyModel, TimeMetrics};
 
@@ -100,6 +100,10 @@ pub enum TimeDomainCheck {
         hvrs: TimeMetrics,
         /// The RK4 step used, s.
         dt_s: f64,
+        /// RK4 substeps per step of the HVRS's linear step map (1: plain
+        /// RK4; more for a stiff design, its road interpolated between the
+        /// samples of each step).
+        rk4_substeps: usize,
         /// The road's length, s.
         duration_s: f64,
     },
@@ -111,10 +115,13 @@ pub enum TimeDomainCheck {
 }
 
 /// Simulates the traditional suspension and the HVRS of `design` on a road of
-/// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up; a design
+/// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up. A design
 /// whose fastest mode needs a shorter step (a light, heavily damped HVRS
-/// mass) gets 1e-4 s divided by the smallest whole number that keeps RK4
-/// stable, on the same road sampled finer.
+/// mass) steps, when linear, by a precomputed map of as many RK4 substeps as
+/// stability needs (`rk4_substeps`; the road interpolated between its
+/// samples, 1e-10 from RK4 at the fine step on a finer road); with a
+/// nonlinear element it gets 1e-4 s divided by that number, on the same road
+/// sampled finer.
 pub fn time_domain(
     model: &FrequencyModel,
     spec: &VerifySpec,
@@ -125,8 +132,16 @@ pub fn time_domain(
     let run = || -> Result<TimeDomainCheck, suspension::ModelError> {
         let (t, h) = time_models(model, spec.element, None, design)?;
         let base = 1e-4;
-        let fastest = t.fastest_mode().max(h.fastest_mode());
-        let divisions = ((base * fastest / (0.9 * RK4_STABILITY)).ceil() as usize).max(1);
+        // Linear models step at the base dt on the shared road, each step
+        // a precomputed map of as many RK4 substeps as the design's fastest
+        // mode needs; a nonlinear element needs the finer step itself (and
+        // a road sampled at it).
+        let linear = t.is_linear() && h.is_linear();
+        let divisions = if linear {
+            1
+        } else {
+            rk4_substeps(t.fastest_mode().max(h.fastest_mode()), base)
+        };
         let dt = base / divisions as f64;
         let finer;
         let road = if divisions == 1 {
@@ -138,12 +153,18 @@ pub fn time_domain(
         let cfg = SimulationConfig {
             integrator: Integrator::Rk4 { dt },
             warmup_s: 5.0,
+            linear_substeps: true,
             ..SimulationConfig::default()
         };
         Ok(TimeDomainCheck::Simulated {
             traditional: simulate(&t, road, &cfg)?.metrics,
             hvrs: simulate(&h, road, &cfg)?.metrics,
             dt_s: dt,
+            rk4_substeps: if linear {
+                rk4_substeps(h.fastest_mode(), dt)
+            } else {
+                1
+            },
             duration_s: spec.duration_s,
         })
     };

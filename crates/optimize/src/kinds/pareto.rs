@@ -475,11 +475,17 @@ impl StudyKind for Pareto {
                         .map(|(q, _)| (q.objectives[i], q.objectives[j]))
                         .collect()
                 };
-                let mut list = vec![Series {
-                    name: "front".into(),
-                    points: split(true),
-                    markers: true,
-                }];
+                // A series per verdict, only where it has points (a front
+                // that fails everywhere shows no empty "front" entry).
+                let mut list = Vec::new();
+                let holding = split(true);
+                if !holding.is_empty() {
+                    list.push(Series {
+                        name: "front".into(),
+                        points: holding,
+                        markers: true,
+                    });
+                }
                 let failing = split(false);
                 if !failing.is_empty() {
                     list.push(Series {

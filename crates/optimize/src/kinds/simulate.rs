@@ -450,6 +450,9 @@ impl StudyKind for Simulate {
                 warmup_s: profile.warmup_s,
                 record_dt,
                 welch_segment_s,
+                // A study's dt is the user's: too long for a design is an
+                // error naming the limit, not a silent substep.
+                linear_substeps: false,
             },
             export_series,
         })

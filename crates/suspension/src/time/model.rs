@@ -182,6 +182,14 @@ impl TimeModel {
         m
     }
 
+    /// True when every element is linear (the model's ODE is linear in the
+    /// state and the road).
+    pub fn is_linear(&self) -> bool {
+        self.connections
+            .iter()
+            .all(|c| c.element.as_linear().is_some())
+    }
+
     /// Eigenvalue magnitudes of the model linearised at rest (every element
     /// at its [`ForceElement::linearised`] stiffness and damping), 1/s: the
     /// integrators' step limits.

@@ -50,6 +50,13 @@ pub struct SimulationConfig {
     pub record_dt: Option<f64>,
     /// Welch segment length, s (PSDs need `record_dt`).
     pub welch_segment_s: f64,
+    /// With RK4 and a linear model: split each step into as many RK4
+    /// substeps as stability needs (the road interpolated quadratically
+    /// through its samples at the step's start, middle and end) instead of
+    /// refusing a `dt` too long for the design. The step map is built once,
+    /// so a stiff design (a light, heavily damped HVRS mass) costs no more
+    /// per step than any other. No effect on nonlinear models.
+    pub linear_substeps: bool,
 }
 
 impl Default for SimulationConfig {
@@ -59,6 +66,7 @@ impl Default for SimulationConfig {
             warmup_s: 10.0,
             record_dt: None,
             welch_segment_s: 10.0,
+            linear_substeps: false,
         }
     }
 }
@@ -123,6 +131,12 @@ pub fn simulate(
     }
 }
 
+/// RK4 substeps per step of `dt` that keep a model whose fastest mode is
+/// `fastest` (rad/s) within 90 % of RK4's stability limit.
+pub fn rk4_substeps(fastest: f64, dt: f64) -> usize {
+    ((dt * fastest / (0.9 * RK4_STABILITY)).ceil() as usize).max(1)
+}
+
 /// Checks a configuration against a model and a road before any work.
 pub fn validate(model: &TimeModel, road: &RoadSamples, cfg: &SimulationConfig) -> Result<()> {
     crate::error::non_negative("warmup_s", cfg.warmup_s)?;
@@ -143,7 +157,7 @@ pub fn validate(model: &TimeModel, road: &RoadSamples, cfg: &SimulationConfig) -
                 });
             }
             let fastest = model.fastest_mode();
-            if fastest * dt > RK4_STABILITY {
+            if fastest * dt > RK4_STABILITY && !(cfg.linear_substeps && model.is_linear()) {
                 return Err(ModelError::StepTooLong {
                     dt,
                     limit: RK4_STABILITY / fastest,
@@ -171,7 +185,15 @@ fn run<const N: usize>(
         Integrator::Rk4 { dt } if sys.is_linear() => measure(
             &sys,
             road,
-            &mut Rk4Linear::new(&sys, dt),
+            &mut Rk4Linear::new(
+                &sys,
+                dt,
+                if cfg.linear_substeps {
+                    rk4_substeps(model.fastest_mode(), dt)
+                } else {
+                    1
+                },
+            ),
             cfg.warmup_s,
             cfg.record_dt,
         )?,

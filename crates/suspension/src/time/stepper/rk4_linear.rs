@@ -5,6 +5,11 @@
 //! matrix–vector product instead of four evaluations of the equations. Same
 //! method and same road samples as [`super::Rk4`]: the results agree to
 //! rounding (about 1e-15).
+//!
+//! With `substeps` m > 1 the map is m RK4 steps of dt/m, the road between
+//! the three samples taken as their quadratic interpolant: a stiff linear
+//! model (a light, heavily damped mass) then steps at the road's own dt at
+//! the cost of one map per step. With m = 1 it is the plain RK4 map.
 
 use super::{Point, State, Step, Stepper};
 use crate::error::Result;
@@ -53,8 +58,48 @@ fn rk4_step<const N: usize>(
     next
 }
 
+/// `substeps` RK4 steps of dt/`substeps` from x, the road the quadratic
+/// interpolant of u (start, middle, end); one plain RK4 step when 1.
+fn substepped<const N: usize>(
+    sys: &System<N>,
+    x: &State<N>,
+    u: [(f64, f64); 3],
+    dt: f64,
+    substeps: usize,
+) -> State<N> {
+    if substeps == 1 {
+        return rk4_step(sys, x, u, dt);
+    }
+    // Lagrange basis on the nodes 0, 1/2, 1.
+    let at = |tau: f64| {
+        let l = [
+            2.0 * (tau - 0.5) * (tau - 1.0),
+            -4.0 * tau * (tau - 1.0),
+            2.0 * tau * (tau - 0.5),
+        ];
+        (
+            l[0] * u[0].0 + l[1] * u[1].0 + l[2] * u[2].0,
+            l[0] * u[0].1 + l[1] * u[1].1 + l[2] * u[2].1,
+        )
+    };
+    let m = substeps as f64;
+    let mut y = *x;
+    for k in 0..substeps {
+        let k = k as f64;
+        y = rk4_step(
+            sys,
+            &y,
+            [at(k / m), at((k + 0.5) / m), at((k + 1.0) / m)],
+            dt / m,
+        );
+    }
+    y
+}
+
 impl<const N: usize> Rk4Linear<N> {
-    pub(crate) fn new(sys: &System<N>, dt: f64) -> Self {
+    /// The map of one step of `dt` made of `substeps` RK4 steps (≥ 1).
+    pub(crate) fn new(sys: &System<N>, dt: f64, substeps: usize) -> Self {
+        let substeps = substeps.max(1);
         let zero = [(0.0, 0.0); 3];
         let mut qq = [[0.0; N]; N];
         let mut qv = [[0.0; N]; N];
@@ -63,14 +108,14 @@ impl<const N: usize> Rk4Linear<N> {
         for j in 0..N {
             let mut e = State::rest();
             e.q[j] = 1.0;
-            let y = rk4_step(sys, &e, zero, dt);
+            let y = substepped(sys, &e, zero, dt, substeps);
             for i in 0..N {
                 qq[i][j] = y.q[i];
                 vq[i][j] = y.v[i];
             }
             let mut e = State::rest();
             e.v[j] = 1.0;
-            let y = rk4_step(sys, &e, zero, dt);
+            let y = substepped(sys, &e, zero, dt, substeps);
             for i in 0..N {
                 qv[i][j] = y.q[i];
                 vv[i][j] = y.v[i];
@@ -85,7 +130,7 @@ impl<const N: usize> Rk4Linear<N> {
                 } else {
                     u[s].1 = 1.0;
                 }
-                let y = rk4_step(sys, &State::rest(), u, dt);
+                let y = substepped(sys, &State::rest(), u, dt, substeps);
                 *gc = (y.q, y.v);
             }
         }

@@ -27,6 +27,9 @@ use std::path::Path;
 use std::sync::Mutex;
 use std::time::Instant;
 
+/// Objectives and constraint values of one design.
+type Values = (Vec<f64>, Vec<f64>);
+
 /// Objectives and constraints of one design, cached by its genes' bits
 /// (moors calls the fitness and the constraints separately, on parents and
 /// offspring alike).
@@ -34,11 +37,11 @@ struct Cached<'a> {
     problem: &'a optimize::problem::SuspensionProblem,
     bounds: Vec<(f64, f64)>,
     constraints: usize,
-    cache: Mutex<HashMap<Vec<u64>, (Vec<f64>, Vec<f64>)>>,
+    cache: Mutex<HashMap<Vec<u64>, Values>>,
 }
 
 impl Cached<'_> {
-    fn get(&self, genes: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    fn get(&self, genes: &[f64]) -> Values {
         let key: Vec<u64> = genes.iter().map(|g| g.to_bits()).collect();
         if let Some(v) = self.cache.lock().expect("cache").get(&key) {
             return v.clone();

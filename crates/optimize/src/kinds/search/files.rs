@@ -1,0 +1,263 @@
+//! The search kinds' keys as written: serde types with their JSON Schema
+//! and the checks of their values.
+
+use super::*;
+/// The seed of a search when the study gives none.
+pub fn default_seed() -> u64 {
+    1
+}
+
+/// The model block of a search: the blend, the grid and the spectrum.
+#[derive(Debug, Clone, Default, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SearchModelFile {
+    /// The paper's P(H) blend (default "velocity"; "none" with the exact spectrum).
+    pub(super) blend: Option<BlendFile>,
+    /// The frequency grid.
+    pub(super) grid: GridFile,
+    /// "band" (default): the grid's band; "exact": infinite-band white noise.
+    pub(super) spectrum: SpectrumFile,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum SpectrumFile {
+    #[default]
+    Band,
+    Exact,
+}
+
+/// `"configuration"`: which suspension the metrics describe.
+#[derive(Debug, Clone, Copy, Default, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConfigurationFile {
+    /// The HVRS suspension.
+    #[default]
+    Hvrs,
+    /// The traditional suspension (only ξ matters).
+    Traditional,
+}
+
+#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[serde(untagged)]
+pub(super) enum VariableFile {
+    Fixed(f64),
+    Range([f64; 2]),
+}
+
+/// `"variables"`: each a `[lower, upper]` range or a fixed number.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct VariablesFile {
+    pub(super) delta: VariableFile,
+    pub(super) chi: VariableFile,
+    pub(super) varsigma: VariableFile,
+    pub(super) u_h: VariableFile,
+    pub(super) xi: VariableFile,
+}
+
+impl Default for VariablesFile {
+    fn default() -> Self {
+        let d = Design::paper();
+        Self {
+            delta: VariableFile::Fixed(d.delta()),
+            chi: VariableFile::Fixed(d.chi()),
+            varsigma: VariableFile::Fixed(d.varsigma()),
+            u_h: VariableFile::Fixed(d.u_h()),
+            xi: VariableFile::Fixed(d.xi()),
+        }
+    }
+}
+
+/// One constraint as written.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConstraintFile {
+    /// A metric name.
+    pub(super) metric: String,
+    /// Its limit: SI, or a factor with `relative_to`.
+    pub(super) max: f64,
+    /// "traditional_reference": `max` is a factor on the traditional suspension.
+    pub(super) relative_to: Option<RelativeFile>,
+}
+
+#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum RelativeFile {
+    TraditionalReference,
+}
+
+/// `"exploration"`: the Sobol sample.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ExplorationFile {
+    /// Sobol points evaluated first (≥ 1).
+    pub samples: usize,
+}
+
+impl Default for ExplorationFile {
+    fn default() -> Self {
+        Self { samples: 16384 }
+    }
+}
+
+impl ExplorationFile {
+    /// The validated sample size.
+    pub fn resolve(&self, ctx: &Ctx) -> Result<usize, StudyError> {
+        if self.samples == 0 {
+            return Err(ctx.value(
+                "exploration.samples",
+                "must be at least 1",
+                &serde_json::json!(0),
+            ));
+        }
+        Ok(self.samples)
+    }
+}
+
+/// `"refinement"`: the subproblems' starts and the SQP.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RefinementFile {
+    /// Sampled starts per subproblem, besides the neighbours (≥ 1).
+    pub starts: usize,
+    /// SQP iterations (≥ 1).
+    pub max_iterations: usize,
+    /// Most subproblems, as a multiple of `front.points` (≥ 1).
+    pub budget: usize,
+}
+
+impl Default for RefinementFile {
+    fn default() -> Self {
+        Self {
+            starts: 2,
+            max_iterations: 40,
+            budget: 4,
+        }
+    }
+}
+
+impl RefinementFile {
+    /// Checks the values.
+    pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
+        for (field, v) in [
+            ("refinement.starts", self.starts),
+            ("refinement.max_iterations", self.max_iterations),
+            ("refinement.budget", self.budget),
+        ] {
+            if v == 0 {
+                return Err(ctx.value(field, "must be at least 1", &serde_json::json!(v)));
+            }
+        }
+        Ok(())
+    }
+
+    /// The SQP settings.
+    pub fn sqp(&self) -> crate::search::sqp::Settings {
+        crate::search::sqp::Settings {
+            max_iterations: self.max_iterations,
+            ..crate::search::sqp::Settings::default()
+        }
+    }
+}
+
+/// `"front"`: how dense and even the front is.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FrontFile {
+    /// Front points aimed at (≥ 3).
+    pub points: usize,
+    /// Largest gap between neighbours, as a fraction of the front's range in
+    /// each objective (0 < spacing < 1; two objectives).
+    pub spacing: f64,
+}
+
+impl Default for FrontFile {
+    fn default() -> Self {
+        Self {
+            points: 100,
+            spacing: 0.01,
+        }
+    }
+}
+
+impl FrontFile {
+    /// Checks the values.
+    pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
+        if self.points < 3 || self.points > 100_000 {
+            return Err(ctx.value(
+                "front.points",
+                "must be a whole number from 3 to 100000",
+                &serde_json::json!(self.points),
+            ));
+        }
+        if !(self.spacing > 0.0 && self.spacing < 1.0) {
+            return Err(ctx.value(
+                "front.spacing",
+                "must be above 0 and below 1 (a fraction of each objective's range)",
+                &serde_json::json!(self.spacing),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A model named in `feasible_in`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeasibleInFile {
+    /// The study's own model, with its blend (the paper's method).
+    Model,
+    /// The unblended linear model (the physical one).
+    Linear,
+}
+
+/// The default of `feasible_in`: both models.
+pub fn default_feasible_in() -> Vec<FeasibleInFile> {
+    vec![FeasibleInFile::Model, FeasibleInFile::Linear]
+}
+
+/// `"format"`: extra output formats.
+#[derive(Debug, Clone, Copy, Default, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FormatFile {
+    /// JSON only.
+    #[default]
+    Json,
+    /// JSON and CSV.
+    Csv,
+}
+
+impl VariablesFile {
+    pub(super) fn resolve(&self, ctx: &Ctx) -> Result<[Variable; 5], StudyError> {
+        let files = [self.delta, self.chi, self.varsigma, self.u_h, self.xi];
+        let mut variables = [Variable::Fixed(0.0); 5];
+        for (i, (name, v)) in VARIABLES.iter().zip(files).enumerate() {
+            let field = format!("variables.{name}");
+            variables[i] = match v {
+                VariableFile::Fixed(x) => {
+                    ctx.positive(&field, x)?;
+                    Variable::Fixed(x)
+                }
+                VariableFile::Range([lo, hi]) => {
+                    if !(lo.is_finite() && lo > 0.0) {
+                        return Err(ctx.value(
+                            &format!("{field}[0]"),
+                            "lower bound must be finite and positive",
+                            &serde_json::json!(lo),
+                        ));
+                    }
+                    if !(hi.is_finite() && hi > lo) {
+                        return Err(ctx.value(
+                            &format!("{field}[1]"),
+                            &format!("upper bound must be finite and above the lower bound {lo}"),
+                            &serde_json::json!(hi),
+                        ));
+                    }
+                    Variable::Range(lo, hi)
+                }
+            };
+        }
+        Ok(variables)
+    }
+}

@@ -1,0 +1,235 @@
+//! Two objectives: the widest gap between neighbours gets the next
+//! subproblem (z its middle, d its normal) until the spacing holds; chord
+//! passes re-solve points their neighbours' chord dominates.
+
+use super::*;
+
+/// Chebyshev gap between neighbours in normalised objectives.
+pub(super) fn gap(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
+/// Two objectives: bisect the widest gaps until the spacing holds.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn refine_gaps<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    mut all: Vec<Point<P::Payload>>,
+    pool: &[&Point<P::Payload>],
+    settings: &Settings,
+    budget: &mut usize,
+    observer: &dyn Observer,
+    counts: &mut RefinementCounts,
+) -> (Vec<Point<P::Payload>>, Spacing) {
+    observer.stage("refinement", *budget);
+    // Gaps known to be discontinuities, by the normalised ends.
+    let mut discontinuous: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
+    let batch = 8;
+    let mut solved = 0;
+    let mut front = nondominated(&all, scale);
+    let spent = |solved: usize, budget: &mut usize| *budget = budget.saturating_sub(solved);
+    let mut chords = 0;
+    let stopped = loop {
+        if observer.interrupted() {
+            break Stop::Interrupted;
+        }
+        let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+        let mut gaps: Vec<(f64, usize)> = (1..front.len())
+            .filter(|&i| {
+                !discontinuous
+                    .iter()
+                    .any(|(a, b)| same(a, &norms[i - 1]) && same(b, &norms[i]))
+            })
+            .map(|i| (gap(&norms[i - 1], &norms[i]), i))
+            .collect();
+        gaps.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        let widest = gaps.first().map_or(0.0, |g| g.0);
+        let done = if widest <= settings.spacing && front.len() >= settings.points {
+            Some(Stop::SpacingMet)
+        } else if gaps.is_empty() || widest <= DUPLICATE * 10.0 {
+            Some(Stop::OnlyDiscontinuities)
+        } else {
+            None
+        };
+        if let Some(stop) = done {
+            chords += 1;
+            if chords > CHORD_PASSES
+                || !chord_pass(
+                    space, scale, &mut all, &mut front, settings, observer, counts,
+                )
+            {
+                break stop;
+            }
+            continue;
+        }
+        if solved >= *budget {
+            break Stop::Budget;
+        }
+        let take = batch.min(*budget - solved).min(gaps.len());
+        let tasks: Vec<usize> = gaps[..take].iter().map(|g| g.1).collect();
+        let results: Vec<(usize, Solved<P::Payload>)> = tasks
+            .par_iter()
+            .map(|&i| {
+                let (a, b) = (&norms[i - 1], &norms[i]);
+                let z: Vec<f64> = a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect();
+                // The normal of the gap, pointing away from the ideal point.
+                let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
+                let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
+                let d = vec![d0 / norm, d1 / norm];
+                let starts: Vec<&Point<P::Payload>> = vec![&front[i - 1], &front[i]];
+                let mut r = solve_at(
+                    space,
+                    scale,
+                    z.clone(),
+                    d.clone(),
+                    &starts,
+                    &settings.sqp,
+                    observer,
+                );
+                let splits = |r: &Solved<P::Payload>| {
+                    r.best.as_ref().is_some_and(|p| {
+                        let f = scale.norm(&p.objectives);
+                        !norms.iter().any(|g| same(g, &f) || dominates_norm(g, &f))
+                    })
+                };
+                if !splits(&r) {
+                    // Nothing between the neighbours from them: try the
+                    // samples best for this subproblem (another basin or
+                    // branch), then the design halfway between the
+                    // neighbours aimed at a third and two thirds of the gap,
+                    // before calling the gap a discontinuity.
+                    let mut retry = |z: Vec<f64>, starts: Vec<&Point<P::Payload>>| {
+                        let again =
+                            solve_at(space, scale, z, d.clone(), &starts, &settings.sqp, observer);
+                        add(&mut r.counts, again.counts);
+                        if splits(&again) {
+                            r.best = again.best;
+                            true
+                        } else {
+                            false
+                        }
+                    };
+                    let more = sample_starts(pool, scale, &z, &d, settings.starts);
+                    if !retry(z.clone(), more) {
+                        let mid: Vec<f64> = front[i - 1]
+                            .x
+                            .iter()
+                            .zip(&front[i].x)
+                            .map(|(p, q)| 0.5 * (p + q))
+                            .collect();
+                        if let Ok(m) = space.evaluate(&mid) {
+                            for f in [1.0 / 3.0, 2.0 / 3.0] {
+                                let zf: Vec<f64> =
+                                    a.iter().zip(b).map(|(x, y)| x + f * (y - x)).collect();
+                                if retry(zf, vec![&m, &front[i - 1], &front[i]]) {
+                                    break;
+                                }
+                            }
+                        }
+                    }
+                }
+                observer.advance(1);
+                (i, r)
+            })
+            .collect();
+        solved += take;
+        for (i, r) in results {
+            add(counts, r.counts);
+            let (a, b) = (norms[i - 1].clone(), norms[i].clone());
+            let new = r.best.filter(|p| {
+                let f = scale.norm(&p.objectives);
+                !norms.iter().any(|g| same(g, &f) || dominates_norm(g, &f))
+            });
+            match new {
+                Some(p) => all.push(p),
+                None => discontinuous.push((a, b)),
+            }
+        }
+        front = nondominated(&all, scale);
+    };
+    spent(solved, budget);
+    let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+    let mut achieved: f64 = 0.0;
+    let mut discontinuities = Vec::new();
+    for i in 1..front.len() {
+        if discontinuous
+            .iter()
+            .any(|(a, b)| same(a, &norms[i - 1]) && same(b, &norms[i]))
+        {
+            discontinuities.push([front[i - 1].objectives[0], front[i].objectives[0]]);
+        } else {
+            achieved = achieved.max(gap(&norms[i - 1], &norms[i]));
+        }
+    }
+    (
+        front,
+        Spacing {
+            target: settings.spacing,
+            achieved,
+            points_target: settings.points,
+            discontinuities,
+            stopped,
+        },
+    )
+}
+
+/// The last pass of a two-objective refinement: every point above the
+/// chord of its neighbours is solved again from them (a local optimum the
+/// bisection left behind). True when the front changed.
+pub(super) fn chord_pass<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    all: &mut Vec<Point<P::Payload>>,
+    front: &mut Vec<Point<P::Payload>>,
+    settings: &Settings,
+    observer: &dyn Observer,
+    counts: &mut RefinementCounts,
+) -> bool {
+    let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+    let suspects: Vec<usize> = (1..front.len().saturating_sub(1))
+        .filter(|&i| {
+            let (a, p, b) = (&norms[i - 1], &norms[i], &norms[i + 1]);
+            let w = if (b[0] - a[0]).abs() > 1e-300 {
+                (p[0] - a[0]) / (b[0] - a[0])
+            } else {
+                0.5
+            };
+            let chord = a[1] + w * (b[1] - a[1]);
+            p[1] > chord + DUPLICATE
+        })
+        .collect();
+    let results: Vec<Solved<P::Payload>> = suspects
+        .par_iter()
+        .map(|&i| {
+            let (a, b) = (&norms[i - 1], &norms[i + 1]);
+            let z = norms[i].clone();
+            let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
+            let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
+            let starts = [&front[i - 1], &front[i + 1], &front[i]];
+            solve_at(
+                space,
+                scale,
+                z,
+                vec![d0 / norm, d1 / norm],
+                &starts,
+                &settings.sqp,
+                observer,
+            )
+        })
+        .collect();
+    for r in results {
+        add(counts, r.counts);
+        all.extend(r.best);
+    }
+    let new = nondominated(all, scale);
+    let changed = new.len() != front.len()
+        || new
+            .iter()
+            .zip(front.iter())
+            .any(|(a, b)| !same(&scale.norm(&a.objectives), &scale.norm(&b.objectives)));
+    *front = new;
+    changed
+}

@@ -1,0 +1,257 @@
+//! The normalisation of the objectives and one Pascoletti–Serafini
+//! subproblem solved by the SQP from several starts.
+
+use super::*;
+
+/// Bounds of the scalarisation's t, in normalised objective units.
+pub(super) const T_RANGE: (f64, f64) = (-1.5, 1.5);
+
+/// The normalisation: f̂ⱼ = (fⱼ − idealⱼ)/rangeⱼ.
+#[derive(Debug, Clone)]
+pub(super) struct Scale {
+    pub(super) ideal: Vec<f64>,
+    pub(super) range: Vec<f64>,
+}
+
+impl Scale {
+    pub(super) fn of<T>(ends: &[&Point<T>], k: usize) -> Self {
+        let ideal: Vec<f64> = (0..k)
+            .map(|j| {
+                ends.iter()
+                    .map(|p| p.objectives[j])
+                    .fold(f64::MAX, f64::min)
+            })
+            .collect();
+        let range = (0..k)
+            .map(|j| {
+                let hi = ends
+                    .iter()
+                    .map(|p| p.objectives[j])
+                    .fold(f64::MIN, f64::max);
+                let r = hi - ideal[j];
+                if r > 1e-12 * ideal[j].abs().max(1e-300) {
+                    r
+                } else {
+                    ideal[j].abs().max(1e-12)
+                }
+            })
+            .collect();
+        Self { ideal, range }
+    }
+
+    pub(super) fn norm(&self, f: &[f64]) -> Vec<f64> {
+        f.iter()
+            .zip(&self.ideal)
+            .zip(&self.range)
+            .map(|((v, i), r)| (v - i) / r)
+            .collect()
+    }
+}
+
+/// The last evaluated design and its point.
+pub(super) type Cached<T> = (Vec<f64>, Point<T>);
+
+/// The Pascoletti–Serafini subproblem as a problem of its own: variables
+/// the unit box of the original and t, objective t, constraints the
+/// original's and f̂ − z − t·d ≤ 0.
+pub(super) struct Scalarised<'s, 'p, P: Problem> {
+    pub(super) space: &'s Space<'p, P>,
+    pub(super) scale: &'s Scale,
+    pub(super) z: Vec<f64>,
+    pub(super) d: Vec<f64>,
+    /// The last inner evaluation: a finite-difference step in t alone
+    /// re-evaluates the same design.
+    pub(super) last: std::sync::Mutex<Option<Cached<P::Payload>>>,
+}
+
+impl<P: Problem> Problem for Scalarised<'_, '_, P> {
+    type Payload = Point<P::Payload>;
+    type Error = EvaluationError<P::Error>;
+    fn bounds(&self) -> Vec<(f64, f64)> {
+        let mut b = vec![(0.0, 1.0); self.space.dim()];
+        b.push(T_RANGE);
+        b
+    }
+    fn objectives(&self) -> usize {
+        1
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation<Point<P::Payload>>, Self::Error> {
+        let n = self.space.dim();
+        let cached = self.last.lock().ok().and_then(|c| {
+            c.as_ref()
+                .filter(|(cx, _)| cx[..] == x[..n])
+                .map(|c| c.1.clone())
+        });
+        let inner = match cached {
+            Some(p) => p,
+            None => {
+                let p = self.space.evaluate(&x[..n])?;
+                if let Ok(mut c) = self.last.lock() {
+                    *c = Some((x[..n].to_vec(), p.clone()));
+                }
+                p
+            }
+        };
+        let t = x[n];
+        let f = self.scale.norm(&inner.objectives);
+        let mut constraints = inner.constraints.clone();
+        constraints.extend((0..f.len()).map(|j| f[j] - self.z[j] - t * self.d[j]));
+        Ok(Evaluation {
+            objectives: vec![t],
+            constraints,
+            payload: inner,
+        })
+    }
+}
+
+impl<P: Problem> Scalarised<'_, '_, P> {
+    /// The smallest t that makes a known point satisfy the scalarisation's rows.
+    pub(super) fn t_of(&self, f: &[f64]) -> f64 {
+        let f = self.scale.norm(f);
+        (0..f.len())
+            .filter(|&j| self.d[j] > 1e-12)
+            .map(|j| (f[j] - self.z[j]) / self.d[j])
+            .fold(T_RANGE.0, f64::max)
+            .min(T_RANGE.1)
+    }
+}
+
+/// One subproblem's outcome.
+pub(super) struct Solved<T> {
+    pub(super) best: Option<Point<T>>,
+    pub(super) counts: RefinementCounts,
+}
+
+/// Solves the subproblem (z, d) from each start; keeps the best feasible
+/// point (least t).
+pub(super) fn solve_at<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    starts: &[&Point<P::Payload>],
+    settings: &sqp::Settings,
+    observer: &dyn Observer,
+) -> Solved<P::Payload> {
+    let problem = Scalarised {
+        space,
+        scale,
+        z,
+        d,
+        last: std::sync::Mutex::new(None),
+    };
+    let outer = Space::new(&problem);
+    let target = sqp::Target {
+        space: &outer,
+        objective: 0,
+        epsilon: Vec::new(),
+        scale: 1.0,
+    };
+    let mut counts = RefinementCounts {
+        subproblems: 1,
+        ..RefinementCounts::default()
+    };
+    let mut best: Option<(f64, Point<P::Payload>)> = None;
+    for s in starts {
+        if observer.interrupted() {
+            break;
+        }
+        let t0 = problem.t_of(&s.objectives);
+        let mut x0 = s.x.clone();
+        x0.push((t0 - T_RANGE.0) / (T_RANGE.1 - T_RANGE.0));
+        counts.runs += 1;
+        match target.solve(&x0, settings, observer) {
+            Ok(out) => {
+                counts.converged += usize::from(out.converged());
+                counts.polished += usize::from(out.polished);
+                // Feasible in the original problem and on its ray.
+                let t = out.point.objectives[0];
+                let on_ray = out.point.feasible();
+                let inner = out.point.payload;
+                if inner.feasible() && on_ray {
+                    if best.as_ref().is_none_or(|(bt, _)| t < *bt) {
+                        best = Some((t, inner));
+                    }
+                } else {
+                    counts.failed += 1;
+                }
+            }
+            Err(_) => counts.failed += 1,
+        }
+    }
+    Solved {
+        best: best.map(|b| b.1),
+        counts,
+    }
+}
+
+pub(super) fn add(a: &mut RefinementCounts, b: RefinementCounts) {
+    a.subproblems += b.subproblems;
+    a.runs += b.runs;
+    a.converged += b.converged;
+    a.polished += b.polished;
+    a.failed += b.failed;
+}
+
+/// a dominates b in normalised objectives, beyond the duplicate tolerance.
+pub(super) fn dominates_norm(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| *x <= y + DUPLICATE)
+        && a.iter().zip(b).any(|(x, y)| *x < y - DUPLICATE)
+}
+
+pub(super) fn same(a: &[f64], b: &[f64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= DUPLICATE)
+}
+
+/// The feasible non-dominated subset (normalised tolerance), sorted by the
+/// objectives; ties keep the earlier point.
+pub(super) fn nondominated<T: Clone>(points: &[Point<T>], scale: &Scale) -> Vec<Point<T>> {
+    let feasible: Vec<(&Point<T>, Vec<f64>)> = points
+        .iter()
+        .filter(|p| p.feasible())
+        .map(|p| (p, scale.norm(&p.objectives)))
+        .collect();
+    let mut out: Vec<(&Point<T>, &Vec<f64>)> = Vec::new();
+    for (i, (p, f)) in feasible.iter().enumerate() {
+        let dominated = feasible
+            .iter()
+            .enumerate()
+            .any(|(j, (_, g))| j != i && dominates_norm(g, f));
+        if !dominated && !out.iter().any(|(_, g)| same(g, f)) {
+            out.push((p, f));
+        }
+    }
+    let mut out: Vec<Point<T>> = out.into_iter().map(|(p, _)| p.clone()).collect();
+    out.sort_by(|a, b| {
+        a.objectives
+            .iter()
+            .zip(&b.objectives)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    out
+}
+
+/// The sampled points best suited as starts for the subproblem (z, d): the
+/// feasible ones with the least t, or, when none is feasible, the least
+/// violating.
+pub(super) fn sample_starts<'a, T>(
+    pool: &'a [&'a Point<T>],
+    scale: &Scale,
+    z: &[f64],
+    d: &[f64],
+    n: usize,
+) -> Vec<&'a Point<T>> {
+    let t = |p: &Point<T>| {
+        let f = scale.norm(&p.objectives);
+        (0..f.len())
+            .filter(|&j| d[j] > 1e-12)
+            .map(|j| (f[j] - z[j]) / d[j])
+            .fold(f64::MIN, f64::max)
+    };
+    let mut ranked: Vec<(&Point<T>, (f64, f64))> =
+        pool.iter().map(|p| (*p, (p.violation(), t(p)))).collect();
+    ranked.sort_by(|a, b| a.1.partial_cmp(&b.1).unwrap_or(std::cmp::Ordering::Equal));
+    ranked.into_iter().take(n).map(|(p, _)| p).collect()
+}

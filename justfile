@@ -30,10 +30,10 @@ lint:
     cargo fmt --all --check
     cargo clippy --workspace --all-targets -- -D warnings
 
-# Seeds 1-5 of the shipped fronts (and the same at 1.10 x the traditional car) with our search,
-# verification included, beside moors' NSGA-II (100 x 200 generations) on the same evaluator:
-# points, evaluations, wall time and hypervolume against the best front known (the union of
-# every run). peers/moors is its own crate so that CI does not build moors.
+# Points, evaluations, wall time and hypervolume against the best front known (the union of
+# every run) of our search (verification included) and moors' NSGA-II (100 x 200 generations) on
+# the same evaluator; peers/moors is its own crate so that CI does not build moors.
+# Seeds 1-5 of the shipped fronts and the same at 1.10 x the traditional car, beside moors' NSGA-II.
 compare:
     cargo build --release --manifest-path peers/moors/Cargo.toml --target-dir target
     mkdir -p results

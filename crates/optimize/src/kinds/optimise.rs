@@ -55,7 +55,7 @@ pub struct OptimiseFile {
     seed: u64,
     #[serde(default)]
     exploration: ExplorationFile,
-    /// `starts` and `max_iterations` (the levels are not used).
+    /// `starts` and `max_iterations` (`budget` is not used).
     #[serde(default)]
     refinement: RefinementFile,
     /// Time-domain verification of the optimum and the start (as in `pareto`).

@@ -77,7 +77,7 @@ pub struct Pareto {
     pub space: Space,
     /// Seed of the Sobol scrambling.
     pub seed: u64,
-    /// Exploration, levels, starts, SQP.
+    /// Exploration, front density, starts, budget, SQP.
     pub settings: pareto::Settings,
     /// Hypervolume reference point, if given.
     pub reference_point: Option<Vec<f64>>,

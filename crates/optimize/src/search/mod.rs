@@ -1,15 +1,16 @@
 //! A constrained multi-objective search engine, independent of what it
 //! optimises: any [`Problem`] (bounds, objectives, constraints g ≤ 0, an
 //! evaluation that may fail with a typed error) is explored by a scrambled
-//! Sobol sample, refined by ε-constraint SQP with Clarabel QPs and
-//! continuation along the levels, and summarised by its front and exact
-//! hypervolume. Progress and interruption reach the solvers through an
+//! Sobol sample, refined by Pascoletti–Serafini subproblems solved by an
+//! SQP with Clarabel QPs where the front is still sparse, and summarised by
+//! its front and exact hypervolume. Progress and interruption reach the solvers through an
 //! [`Observer`] (after argmin's split of problem, solver and executor).
 //!
 //! - [`sample`]: Sobol and grid samples of the unit box;
 //! - [`qp`]: the QP subproblem, solved with Clarabel;
-//! - [`sqp`]: one ε-constrained SQP run, its [`sqp::Status`];
-//! - [`pareto`]: exploration → ends → ε levels → continuation → front;
+//! - [`sqp`]: one SQP run (optionally with ε-constraints), its [`sqp::Status`];
+//! - [`pareto`]: exploration → ends → gap refinement (two objectives) or a
+//!   reference grid (three) → chord passes → front;
 //! - [`minimise`]: a single objective from several starts;
 //! - [`front`]: non-dominated sorting and exact hypervolume;
 //! - [`benchmarks`]: standard test problems with analytic fronts (BNH, TNK, OSY).

@@ -6,8 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::element::{
-    ElementState, ForceElement, HvrsElement, Law, LinearDamper, LinearSpring, Linearised,
-    combine_laws,
+    ElementState, ForceElement, HvrsElement, Law, Laws, LinearDamper, LinearSpring, Linearised,
 };
 use crate::error::{ModelError, Result};
 use crate::network::{Mass, MassRole, Network, Node, Role};
@@ -209,7 +208,7 @@ struct Group {
     a: usize,
     b: Option<usize>,
     role: Role,
-    elements: Vec<Law>,
+    elements: Laws,
 }
 
 /// The ODE of a model with N masses, in fixed-size arrays.
@@ -318,12 +317,16 @@ impl<const N: usize> System<N> {
                     .find(|g| (g.a, g.b, g.role) == (c.a, c.b, c.role))
                 {
                     Some(g) => g.elements.push(Law::of(&c.element)),
-                    None => s.groups.push(Group {
-                        a: c.a,
-                        b: c.b,
-                        role: c.role,
-                        elements: vec![Law::of(&c.element)],
-                    }),
+                    None => {
+                        let mut elements = Laws::default();
+                        elements.push(Law::of(&c.element));
+                        s.groups.push(Group {
+                            a: c.a,
+                            b: c.b,
+                            role: c.role,
+                            elements,
+                        })
+                    }
                 }
                 continue;
             };
@@ -388,7 +391,7 @@ impl<const N: usize> System<N> {
         let mut nonlinear = NonlinearState::default();
         for g in &self.groups {
             let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
-            let st: ElementState = combine_laws(&g.elements, zb - q[g.a], vb - v[g.a]);
+            let st: ElementState = g.elements.state(zb - q[g.a], vb - v[g.a]);
             f[g.a] += st.force;
             if let Some(b) = g.b {
                 f[b] -= st.force;

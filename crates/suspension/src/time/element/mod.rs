@@ -114,18 +114,53 @@ impl Law {
     }
 }
 
-/// Sums the states of laws acting in parallel.
-#[inline(always)]
-pub(crate) fn combine_laws(laws: &[Law], s: f64, sd: f64) -> ElementState {
-    let mut out = ElementState::default();
-    for l in laws {
-        let st = l.state(s, sd);
-        out.force += st.force;
-        out.power += st.power;
-        out.energy += st.energy;
-        out.engaged |= st.engaged;
+/// Laws acting in parallel between one pair of nodes, as the inner loop
+/// holds them: the first gas spring, valve and end-stop each in a slot of its
+/// own (called without a loop or a match), any further law in `rest`. The
+/// states are summed in that order: gas, valve, end-stop, the rest.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct Laws {
+    gas: Option<GasSpring>,
+    valve: Option<OneWayDamper>,
+    endstop: Option<EndStop>,
+    rest: Vec<Law>,
+}
+
+impl Laws {
+    /// Adds a law.
+    pub(crate) fn push(&mut self, law: Law) {
+        match law {
+            Law::Builtin(Builtin::Gas(g)) if self.gas.is_none() => self.gas = Some(g),
+            Law::Builtin(Builtin::Valve(v)) if self.valve.is_none() => self.valve = Some(v),
+            Law::Builtin(Builtin::EndStop(e)) if self.endstop.is_none() => self.endstop = Some(e),
+            other => self.rest.push(other),
+        }
     }
-    out
+
+    /// The summed state at stroke `s` (m) and stroke rate `sd` (m/s).
+    #[inline(always)]
+    pub(crate) fn state(&self, s: f64, sd: f64) -> ElementState {
+        let mut out = ElementState::default();
+        let mut add = |st: ElementState| {
+            out.force += st.force;
+            out.power += st.power;
+            out.energy += st.energy;
+            out.engaged |= st.engaged;
+        };
+        if let Some(g) = &self.gas {
+            add(g.state(s, sd));
+        }
+        if let Some(v) = &self.valve {
+            add(v.state(s, sd));
+        }
+        if let Some(e) = &self.endstop {
+            add(e.state(s, sd));
+        }
+        for l in &self.rest {
+            add(l.state(s, sd));
+        }
+        out
+    }
 }
 
 /// The HVRS between its mass and the wheel as a set of force elements acting

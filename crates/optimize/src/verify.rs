@@ -156,15 +156,12 @@ pub fn time_domain(
             linear_substeps: true,
             ..SimulationConfig::default()
         };
+        let hvrs = simulate(&h, road, &cfg)?;
         Ok(TimeDomainCheck::Simulated {
             traditional: simulate(&t, road, &cfg)?.metrics,
-            hvrs: simulate(&h, road, &cfg)?.metrics,
+            hvrs: hvrs.metrics,
             dt_s: dt,
-            rk4_substeps: if linear {
-                rk4_substeps(h.fastest_mode(), dt)
-            } else {
-                1
-            },
+            rk4_substeps: hvrs.rk4_substeps,
             duration_s: spec.duration_s,
         })
     };

@@ -43,15 +43,18 @@ pub fn front<T: Clone>(points: &[Point<T>]) -> Vec<Point<T>> {
             out.push((*p).clone());
         }
     }
-    out.sort_by(|a, b| {
-        a.objectives
-            .iter()
-            .zip(&b.objectives)
-            .map(|(x, y)| x.total_cmp(y))
-            .find(|o| o.is_ne())
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
+    out.sort_by(|a, b| lexicographic(&a.objectives, &b.objectives));
     out
+}
+
+/// Objective vectors ordered by the first objective, then the next (total
+/// order on floats).
+pub fn lexicographic(a: &[f64], b: &[f64]) -> std::cmp::Ordering {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.total_cmp(y))
+        .find(|o| o.is_ne())
+        .unwrap_or(std::cmp::Ordering::Equal)
 }
 
 /// Exact hypervolume dominated by `points` and bounded by `reference`

@@ -112,6 +112,9 @@ pub struct Simulation {
     pub steps: usize,
     /// Rejected steps (adaptive only).
     pub rejected: usize,
+    /// RK4 substeps per step of a linear model's step map (1 unless
+    /// [`SimulationConfig::linear_substeps`] needed more).
+    pub rk4_substeps: usize,
 }
 
 /// Simulates `model` on `road` (one period measured after the warm-up).
@@ -180,20 +183,18 @@ fn run<const N: usize>(
 ) -> Result<Simulation> {
     validate(model, road, cfg)?;
     let sys = System::<N>::new(model)?;
+    let substeps = match cfg.integrator {
+        Integrator::Rk4 { dt } if cfg.linear_substeps && sys.is_linear() => {
+            rk4_substeps(model.fastest_mode(), dt)
+        }
+        _ => 1,
+    };
     let measured = match cfg.integrator {
         // A linear model steps by its precomputed RK4 map.
         Integrator::Rk4 { dt } if sys.is_linear() => measure(
             &sys,
             road,
-            &mut Rk4Linear::new(
-                &sys,
-                dt,
-                if cfg.linear_substeps {
-                    rk4_substeps(model.fastest_mode(), dt)
-                } else {
-                    1
-                },
-            ),
+            &mut Rk4Linear::new(&sys, dt, substeps),
             cfg.warmup_s,
             cfg.record_dt,
         )?,
@@ -236,5 +237,6 @@ fn run<const N: usize>(
         spectra,
         steps: measured.steps,
         rejected: measured.rejected,
+        rk4_substeps: substeps,
     })
 }

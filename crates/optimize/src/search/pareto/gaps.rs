@@ -4,14 +4,6 @@
 
 use super::*;
 
-/// Chebyshev gap between neighbours in normalised objectives.
-pub(super) fn gap(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
-}
-
 /// Two objectives: bisect the widest gaps until the spacing holds.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn refine_gaps<P: Problem>(
@@ -43,7 +35,7 @@ pub(super) fn refine_gaps<P: Problem>(
                     .iter()
                     .any(|(a, b)| same(a, &norms[i - 1]) && same(b, &norms[i]))
             })
-            .map(|i| (gap(&norms[i - 1], &norms[i]), i))
+            .map(|i| (chebyshev(&norms[i - 1], &norms[i]), i))
             .collect();
         gaps.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let widest = gaps.first().map_or(0.0, |g| g.0);
@@ -161,7 +153,7 @@ pub(super) fn refine_gaps<P: Problem>(
         {
             discontinuities.push([front[i - 1].objectives[0], front[i].objectives[0]]);
         } else {
-            achieved = achieved.max(gap(&norms[i - 1], &norms[i]));
+            achieved = achieved.max(chebyshev(&norms[i - 1], &norms[i]));
         }
     }
     (

@@ -109,11 +109,15 @@ pub(super) fn refine_grid<P: Problem>(
         surface.push(p.clone());
     }
     let feasible: Vec<&Point<P::Payload>> = all.iter().filter(|p| p.feasible()).collect();
+    let surface_norms: Vec<Vec<f64>> = surface
+        .iter()
+        .filter(|c| c.feasible())
+        .map(|c| scale.norm(&c.objectives))
+        .collect();
     let mut candidates = surface.clone();
     for q in &feasible {
-        if surface.iter().any(|c| {
-            c.feasible() && dominates_norm(&scale.norm(&q.objectives), &scale.norm(&c.objectives))
-        }) {
+        let f = scale.norm(&q.objectives);
+        if surface_norms.iter().any(|c| dominates_norm(&f, c)) {
             candidates.push((*q).clone());
         }
     }
@@ -144,12 +148,7 @@ pub(super) fn largest_neighbour_distance<T>(front: &[Point<T>], scale: &Scale) -
             f.iter()
                 .enumerate()
                 .filter(|(j, _)| *j != i)
-                .map(|(_, b)| {
-                    a.iter()
-                        .zip(b)
-                        .map(|(x, y)| (x - y).abs())
-                        .fold(0.0, f64::max)
-                })
+                .map(|(_, b)| chebyshev(a, b))
                 .fold(f64::INFINITY, f64::min)
         })
         .fold(0.0, f64::max)

@@ -2,6 +2,7 @@
 //! subproblem solved by the SQP from several starts.
 
 use super::*;
+use crate::search::front::lexicographic;
 
 /// Bounds of the scalarisation's t, in normalised objective units.
 pub(super) const T_RANGE: (f64, f64) = (-1.5, 1.5);
@@ -199,6 +200,15 @@ pub(super) fn dominates_norm(a: &[f64], b: &[f64]) -> bool {
         && a.iter().zip(b).any(|(x, y)| *x < y - DUPLICATE)
 }
 
+/// Chebyshev distance between two points in normalised objectives (a gap
+/// between neighbours, a hole of a surface).
+pub(super) fn chebyshev(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
+}
+
 pub(super) fn same(a: &[f64], b: &[f64]) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= DUPLICATE)
 }
@@ -222,14 +232,7 @@ pub(super) fn nondominated<T: Clone>(points: &[Point<T>], scale: &Scale) -> Vec<
         }
     }
     let mut out: Vec<Point<T>> = out.into_iter().map(|(p, _)| p.clone()).collect();
-    out.sort_by(|a, b| {
-        a.objectives
-            .iter()
-            .zip(&b.objectives)
-            .map(|(x, y)| x.total_cmp(y))
-            .find(|o| o.is_ne())
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
+    out.sort_by(|a, b| lexicographic(&a.objectives, &b.objectives));
     out
 }
 

@@ -18,9 +18,13 @@ simulate:
 repro:
     cargo run --release -p optimize -- studies/paper.json --markdown docs/reproduction.md
 
-# Benchmarks (divan): the frequency-domain hot path beside its complex-solve baseline,
+# Benchmarks: a 20 000-design evaluate as a whole process beside the batched numpy evaluator
+# (peers/numpy), then divan: the frequency-domain hot path beside its complex-solve baseline,
 # and 1e6 RK4 steps beside a plain nalgebra RK4.
 bench:
+    cargo build --release -p optimize
+    python3 -c "import numpy" 2>/dev/null || pip install numpy
+    python3 peers/numpy/bench.py
     cargo bench -p suspension --bench frequency
     cargo bench -p suspension --bench time_domain
     cargo bench -p optimize --bench front

@@ -155,3 +155,45 @@ pub fn content_hash(text: &str) -> String {
     }
     format!("{h:016x}")
 }
+
+/// `v` with five significant digits for a terminal table: fixed-point from
+/// 1e-3 to below 1e6, scientific outside (`1.2346e-5`), `NaN`/`inf` as such.
+pub fn sig5(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let e = v.abs().log10().floor() as i32;
+    // Rounding can carry into the next decade (99999.5 -> 1.0000e5).
+    let e = if (v.abs() / 10f64.powi(e)) >= 9.99995 {
+        e + 1
+    } else {
+        e
+    };
+    if (-3..6).contains(&e) {
+        format!("{:.*}", (4 - e).max(0) as usize, v)
+    } else {
+        format!("{v:.4e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::sig5;
+
+    #[test]
+    fn five_significant_digits() {
+        assert_eq!(sig5(3445.23), "3445.2");
+        assert_eq!(sig5(0.406712), "0.40671");
+        assert_eq!(sig5(2.0), "2.0000");
+        assert_eq!(sig5(123456.7), "123457");
+        assert_eq!(sig5(1.23456e-5), "1.2346e-5");
+        assert_eq!(sig5(-0.0012345), "-0.0012345");
+        assert_eq!(sig5(9.99999), "10.000");
+        assert_eq!(sig5(0.0), "0");
+        assert_eq!(sig5(f64::NAN), "NaN");
+        assert_eq!(sig5(2.5e7), "2.5000e7");
+    }
+}

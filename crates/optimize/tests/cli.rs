@@ -94,6 +94,81 @@ fn evaluate_writes_every_metric_to_the_default_path() {
     assert_eq!(first["design"]["chi"].as_f64(), Some(5.0));
 }
 
+/// `"metrics"` limits what evaluate and sweep write (JSON, CSV, units) to the
+/// metrics named, with the same values as the full run, whatever the
+/// order they are listed in; a misspelt metric is a one-line error.
+#[test]
+fn metrics_limits_evaluate_and_sweep_to_the_metrics_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let read = |name: &str| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join(name)).unwrap()).unwrap()
+    };
+    let run = |study: &str, text: &str| {
+        std::fs::write(dir.path().join(study), text).unwrap();
+        let o = optimize(
+            &[study, "--quiet", "--out", &format!("out-{study}")],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+    };
+    let designs = std::fs::read_to_string(repo().join("studies/evaluate.json")).unwrap();
+    let full: serde_json::Value = serde_json::from_str(&designs).unwrap();
+    let mut some = full.clone();
+    some["metrics"] = serde_json::json!(["dyn_load_rms", "power_damper"]);
+    run("full.json", &full.to_string());
+    run("some.json", &some.to_string());
+    let (a, b) = (read("out-full.json"), read("out-some.json"));
+    assert_eq!(
+        b["metrics"],
+        serde_json::json!(["power_damper", "dyn_load_rms"])
+    );
+    assert_eq!(
+        b["units"],
+        serde_json::json!({"power_damper": "W", "dyn_load_rms": "1"})
+    );
+    assert_eq!(a["units"]["accel_rms"], "m/s^2");
+    for (ra, rb) in a["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(b["results"].as_array().unwrap())
+    {
+        for model in ["traditional", "hvrs", "hvrs_linear"] {
+            let kept = rb[model].as_object().unwrap();
+            assert_eq!(kept.len(), 2, "{kept:?}");
+            for m in ["power_damper", "dyn_load_rms"] {
+                assert_eq!(kept[m], ra[model][m], "{model}.{m}");
+            }
+        }
+    }
+    let sweep = r#"{"kind": "sweep", "sweep": {"samples": 16},
+        "constraints": [{"metric": "dyn_load_rms", "max": 1.05, "relative_to": "traditional_reference"}],
+        "metrics": ["accel_avg", "power_total"]}"#;
+    run("sweep.json", sweep);
+    let s = read("out-sweep.json");
+    let d = &s["designs"][0];
+    assert_eq!(d["metrics"].as_object().unwrap().len(), 2);
+    assert!(d["metrics"]["accel_avg"].as_f64().unwrap() > 0.0);
+    assert!(d["linear"]["power_total"].as_f64().unwrap() > 0.0);
+    let csv = std::fs::read_to_string(dir.path().join("out-sweep.csv")).unwrap();
+    assert_eq!(
+        csv.lines().next().unwrap(),
+        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total,accel_avg,linear_power_total,linear_accel_avg"
+    );
+    let mut bad = full.clone();
+    bad["metrics"] = serde_json::json!(["power_damper", "acel_rms"]);
+    std::fs::write(dir.path().join("bad.json"), bad.to_string()).unwrap();
+    let o = optimize(&["bad.json", "--quiet"], dir.path());
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(
+        e.contains("metrics[1]") && e.contains("acel_rms") && e.contains("accel_rms"),
+        "{e}"
+    );
+    assert!(!dir.path().join("results/bad.json").exists());
+}
+
 /// Every bad study: exit 2, one line on stderr naming what is wrong, no panic,
 /// no output file, an existing output file untouched.
 #[test]

@@ -1,16 +1,20 @@
 //! `"kind": "evaluate"`: every metric of each design, for the traditional
 //! suspension at the same ξ, the HVRS under the study's blend, and the
-//! unblended HVRS.
+//! unblended HVRS; only the metrics the study's `"metrics"` names (default:
+//! all), computed in parallel and written in study order.
 
 use crate::error::StudyError;
 use crate::plot::design_charts;
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
+use crate::study::metrics::MetricSet;
 use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use suspension::{Design, FrequencyModel, Metrics};
 
 /// The file.
@@ -34,6 +38,9 @@ pub struct EvaluateFile {
     model: ModelFile,
     /// The designs to evaluate, in file order (at least one).
     designs: Vec<DesignFile>,
+    /// The metrics to report, by name (default: every metric). Leaving out
+    /// the average amplitudes (`*_avg`) saves a square root per frequency.
+    metrics: Option<Vec<String>>,
 }
 
 /// The study.
@@ -44,7 +51,14 @@ pub struct Evaluate {
     pub model: FrequencyModel,
     /// The designs to evaluate, in file order.
     pub designs: Vec<Design>,
+    /// The metrics reported.
+    pub metrics: MetricSet,
 }
+
+/// Rows of the summary table at most (the result file has every design).
+const SUMMARY_ROWS: usize = 20;
+/// Designs per parallel chunk (an interruption stops between chunks).
+const CHUNK: usize = 4096;
 
 /// One design's metrics, or why the model could not evaluate it.
 // Almost every entry is the large variant: boxing it would only add an
@@ -76,12 +90,79 @@ pub enum DesignResult {
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct EvaluateOutput {
+    /// The metrics reported, by name, in result order.
+    pub metrics: Vec<&'static str>,
+    /// The SI unit of each metric reported.
+    pub units: BTreeMap<&'static str, &'static str>,
     /// One entry per design, in study order.
-    pub results: Vec<DesignResult>,
+    pub results: Rows,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
     /// Designs evaluated.
     pub evaluations: usize,
+}
+
+/// The designs' results, serialised with the study's metrics only.
+#[derive(Debug)]
+pub struct Rows {
+    /// The metrics written.
+    pub set: MetricSet,
+    /// One entry per design, in study order.
+    pub list: Vec<DesignResult>,
+}
+
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Row<'a> {
+    Evaluated {
+        design: &'a Design,
+        traditional: crate::study::metrics::Selected<'a>,
+        hvrs: crate::study::metrics::Selected<'a>,
+        hvrs_linear: crate::study::metrics::Selected<'a>,
+    },
+    Infeasible {
+        design: &'a Design,
+        infeasible: &'a str,
+    },
+}
+
+impl Serialize for Rows {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let set = &self.set;
+        s.collect_seq(self.list.iter().map(|r| match r {
+            DesignResult::Evaluated {
+                design,
+                traditional,
+                hvrs,
+                hvrs_linear,
+            } => Row::Evaluated {
+                design,
+                traditional: set.of(traditional),
+                hvrs: set.of(hvrs),
+                hvrs_linear: set.of(hvrs_linear),
+            },
+            DesignResult::Infeasible { design, infeasible } => {
+                Row::Infeasible { design, infeasible }
+            }
+        }))
+    }
+}
+
+impl Evaluate {
+    fn one(&self, design: Design) -> DesignResult {
+        match self.model.evaluate_with(&design, self.metrics.needs()) {
+            Ok(m) => DesignResult::Evaluated {
+                design,
+                traditional: m.traditional,
+                hvrs: m.hvrs,
+                hvrs_linear: m.hvrs_linear,
+            },
+            Err(e) => DesignResult::Infeasible {
+                design,
+                infeasible: e.to_string(),
+            },
+        }
+    }
 }
 
 impl StudyKind for Evaluate {
@@ -96,6 +177,7 @@ impl StudyKind for Evaluate {
         let model = frequency_model(vehicle, road, grid, f.model.blend.blend(), ctx)?;
         Ok(Self {
             designs: resolve_list(&f.designs, ctx)?,
+            metrics: MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx)?,
             model,
             header: Header::new(f.description, f.plots),
         })
@@ -105,27 +187,31 @@ impl StudyKind for Evaluate {
         &self.header
     }
 
-    fn run(&self, _env: &Env) -> anyhow::Result<EvaluateOutput> {
-        let results = self
-            .designs
-            .iter()
-            .map(|&design| match self.model.evaluate(&design) {
-                Ok(m) => DesignResult::Evaluated {
-                    design,
-                    traditional: m.traditional,
-                    hvrs: m.hvrs,
-                    hvrs_linear: m.hvrs_linear,
-                },
-                Err(e) => DesignResult::Infeasible {
-                    design,
-                    infeasible: e.to_string(),
-                },
-            })
-            .collect();
+    fn run(&self, env: &Env) -> anyhow::Result<EvaluateOutput> {
+        let observer = env.observer;
+        observer.stage("evaluate", self.designs.len());
+        let mut list = Vec::with_capacity(self.designs.len());
+        for chunk in self.designs.chunks(CHUNK) {
+            if observer.interrupted() {
+                break;
+            }
+            list.par_extend(chunk.par_iter().map(|&d| {
+                let r = self.one(d);
+                observer.advance(1);
+                r
+            }));
+        }
+        observer.finish();
+        let metrics = self.metrics.metrics();
         Ok(EvaluateOutput {
-            results,
+            metrics: metrics.iter().map(|m| m.name()).collect(),
+            units: metrics.iter().map(|m| (m.name(), m.unit())).collect(),
+            evaluations: list.len(),
+            results: Rows {
+                set: self.metrics.clone(),
+                list,
+            },
             conventions: Conventions::of(&self.model),
-            evaluations: self.designs.len(),
         })
     }
 
@@ -134,50 +220,72 @@ impl StudyKind for Evaluate {
     }
 
     fn summary(&self, out: &EvaluateOutput) -> String {
+        // Up to three of the reported metrics, each in the three models.
+        let shown: Vec<_> = self.metrics.metrics().iter().take(3).copied().collect();
         let mut s = format!(
-            "{:>4} {:>6} {:>6} {:>7} {:>6} {:>6} | {:>9} {:>9} {:>9} | {:>8} {:>8}\n",
-            "#",
-            "delta",
-            "chi",
-            "vsigma",
-            "u_h",
-            "xi",
-            "P_trad W",
-            "P_hvrs W",
-            "P_lin W",
-            "a_trad",
-            "a_hvrs"
+            "{:>5} {:>6} {:>6} {:>8} {:>6} {:>6}",
+            "#", "delta", "chi", "varsigma", "u_h", "xi"
         );
-        for (i, r) in out.results.iter().enumerate() {
+        for m in &shown {
+            s.push_str(&format!(
+                " | {:<32}",
+                format!("{} ({})", m.name(), m.unit())
+            ));
+        }
+        s.push('\n');
+        s.push_str(&format!("{:>42}", ""));
+        for _ in &shown {
+            s.push_str(&format!(
+                " | {:>10} {:>10} {:>10}",
+                "trad", "hvrs", "linear"
+            ));
+        }
+        s.push('\n');
+        let rows = &out.results.list;
+        for (i, r) in rows.iter().enumerate().take(SUMMARY_ROWS) {
             let (DesignResult::Evaluated { design: d, .. }
             | DesignResult::Infeasible { design: d, .. }) = r;
-            let head = format!(
-                "{:>4} {:>6.3} {:>6.3} {:>7.4} {:>6.3} {:>6.3}",
+            s.push_str(&format!(
+                "{:>5} {:>6.3} {:>6.3} {:>8.4} {:>6.3} {:>6.3}",
                 i,
                 d.delta(),
                 d.chi(),
                 d.varsigma(),
                 d.u_h(),
                 d.xi()
-            );
+            ));
             match r {
                 DesignResult::Evaluated {
                     traditional,
                     hvrs,
                     hvrs_linear,
                     ..
-                } => s.push_str(&format!(
-                    "{head} | {:>9.1} {:>9.1} {:>9.1} | {:>8.4} {:>8.4}\n",
-                    traditional.power_total,
-                    hvrs.power_total,
-                    hvrs_linear.power_total,
-                    traditional.accel_rms,
-                    hvrs.accel_rms
-                )),
+                } => {
+                    for m in &shown {
+                        s.push_str(" |");
+                        for v in [traditional, hvrs, hvrs_linear] {
+                            s.push_str(&format!(" {:>10}", crate::report::sig5(m.get(v))));
+                        }
+                    }
+                }
                 DesignResult::Infeasible { infeasible, .. } => {
-                    s.push_str(&format!("{head} | infeasible: {infeasible}\n"))
+                    s.push_str(&format!(" | infeasible: {infeasible}"))
                 }
             }
+            s.push('\n');
+        }
+        if rows.len() > SUMMARY_ROWS {
+            s.push_str(&format!(
+                "  ... {} more designs in the result file\n",
+                rows.len() - SUMMARY_ROWS
+            ));
+        }
+        if rows.len() < self.designs.len() {
+            s.push_str(&format!(
+                "  interrupted after {} of {} designs\n",
+                rows.len(),
+                self.designs.len()
+            ));
         }
         s
     }

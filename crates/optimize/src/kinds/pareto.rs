@@ -545,7 +545,7 @@ impl StudyKind for Pareto {
         Extras {
             csv: (self.csv || env.csv).then(|| {
                 let v: Vec<&Verdict> = out.front.iter().map(|p| &p.verdict).collect();
-                csv_of(&out.points, &v)
+                csv_of(&out.points, &v, &crate::study::metrics::MetricSet::all())
             }),
             markdown: None,
         }

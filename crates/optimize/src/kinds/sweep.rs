@@ -9,12 +9,13 @@ use crate::error::StudyError;
 use crate::problem::Point;
 use crate::report::Conventions;
 use crate::search::{Space as SearchSpace, sample};
+use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Extras, Header, StudyKind};
 use crate::verdict::Verdict;
 use serde::{Deserialize, Serialize};
-use suspension::{Design, Metrics};
+use suspension::Design;
 
 /// The file.
 #[derive(schemars::JsonSchema, Deserialize)]
@@ -52,6 +53,9 @@ pub struct SweepFile {
     /// How the box is sampled.
     #[serde(default)]
     sweep: SweepSpecFile,
+    /// The metrics to report, by name (default: every metric). Leaving out
+    /// the average amplitudes (`*_avg`) saves a square root per frequency.
+    metrics: Option<Vec<String>>,
     /// Sweeps always write CSV.
     #[serde(default)]
     #[allow(dead_code)]
@@ -102,6 +106,8 @@ pub struct Sweep {
     pub seed: u64,
     /// The sample.
     pub method: SweepMethod,
+    /// The metrics reported.
+    pub metrics: MetricSet,
 }
 
 /// One design of the sweep, as written.
@@ -114,8 +120,8 @@ struct SweepPoint<'a> {
     feasible_model: bool,
     /// Every constraint holds in the linear model.
     feasible_linear: bool,
-    metrics: &'a Metrics,
-    linear: &'a Option<Metrics>,
+    metrics: Selected<'a>,
+    linear: Option<Selected<'a>>,
 }
 
 /// The sweep's designs with their verdicts (model, linear), written as a list.
@@ -125,6 +131,8 @@ pub struct SweepRows {
     pub points: Vec<Point>,
     /// Whether each holds in the study's model and in the linear model.
     pub holds: Vec<(bool, bool)>,
+    /// The metrics written.
+    pub set: MetricSet,
 }
 
 impl Serialize for SweepRows {
@@ -138,8 +146,8 @@ impl Serialize for SweepRows {
                     feasible: q.feasible(),
                     feasible_model: h.0,
                     feasible_linear: h.1,
-                    metrics: &q.payload.metrics,
-                    linear: &q.payload.linear,
+                    metrics: self.set.of(&q.payload.metrics),
+                    linear: q.payload.linear.as_ref().map(|l| self.set.of(l)),
                 }),
         )
     }
@@ -148,6 +156,10 @@ impl Serialize for SweepRows {
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct SweepOutput {
+    /// The metrics reported, by name, in result order.
+    pub metrics: Vec<&'static str>,
+    /// The SI unit of each metric reported.
+    pub units: std::collections::BTreeMap<&'static str, &'static str>,
     /// Every design, in sample order: design, feasibility, metrics, linear.
     pub designs: SweepRows,
     /// Model evaluations.
@@ -218,6 +230,7 @@ impl StudyKind for Sweep {
             space,
             seed: f.seed,
             method,
+            metrics: MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx)?,
         })
     }
 
@@ -235,9 +248,10 @@ impl StudyKind for Sweep {
 
     fn run(&self, env: &Env) -> anyhow::Result<SweepOutput> {
         let seed = env.seed.unwrap_or(self.seed);
-        // A sweep reports every metric: no lean evaluation.
+        // What the reported metrics and the constraints need, nothing more.
         let mut problem = self.space.problem.clone();
-        problem.needs = crate::problem::Needs::ALL;
+        let asked = self.metrics.needs();
+        problem.needs.means |= asked.means;
         let space = SearchSpace::new(&problem);
         let xs = match self.method {
             SweepMethod::Sobol(n) => sample::sobol(n, space.dim(), seed),
@@ -253,7 +267,18 @@ impl StudyKind for Sweep {
             })
             .collect();
         Ok(SweepOutput {
-            designs: SweepRows { points, holds },
+            metrics: self.metrics.metrics().iter().map(|m| m.name()).collect(),
+            units: self
+                .metrics
+                .metrics()
+                .iter()
+                .map(|m| (m.name(), m.unit()))
+                .collect(),
+            designs: SweepRows {
+                points,
+                holds,
+                set: self.metrics.clone(),
+            },
             evaluations: space.evaluations(),
             failed_evaluations: failed,
             constraints: self.space.constraints.clone(),
@@ -284,7 +309,11 @@ impl StudyKind for Sweep {
                     .iter()
                     .map(|q| Verdict::of(&self.space, &q.payload, None))
                     .collect();
-                csv_of(&out.designs.points, &v.iter().collect::<Vec<_>>())
+                csv_of(
+                    &out.designs.points,
+                    &v.iter().collect::<Vec<_>>(),
+                    &self.metrics,
+                )
             }),
             markdown: None,
         }

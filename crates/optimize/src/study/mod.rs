@@ -8,6 +8,7 @@ pub mod designs;
 pub mod element;
 mod header;
 pub mod kind;
+pub mod metrics;
 pub mod model;
 pub mod road;
 pub mod vehicle;

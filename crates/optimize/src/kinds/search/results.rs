@@ -73,15 +73,19 @@ impl ConstraintState {
 /// constraint holds in the study's model, the linear model and the time
 /// domain (empty when not simulated), every metric, and every metric of the
 /// unblended model prefixed `linear_`.
-pub fn csv_of(points: &[crate::problem::Point], verdicts: &[&crate::verdict::Verdict]) -> String {
+pub fn csv_of(
+    points: &[crate::problem::Point],
+    verdicts: &[&crate::verdict::Verdict],
+    set: &crate::study::metrics::MetricSet,
+) -> String {
     let mut out = String::from(
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain",
     );
-    for m in Metric::ALL {
+    for m in set.metrics() {
         out.push(',');
         out.push_str(m.name());
     }
-    for m in Metric::ALL {
+    for m in set.metrics() {
         out.push_str(",linear_");
         out.push_str(m.name());
     }
@@ -101,10 +105,10 @@ pub fn csv_of(points: &[crate::problem::Point], verdicts: &[&crate::verdict::Ver
                 .as_ref()
                 .map_or(String::new(), |t| t.feasible.to_string())
         ));
-        for m in Metric::ALL {
+        for m in set.metrics() {
             out.push_str(&format!(",{}", m.get(&p.payload.metrics)));
         }
-        for m in Metric::ALL {
+        for m in set.metrics() {
             match &p.payload.linear {
                 Some(l) => out.push_str(&format!(",{}", m.get(l))),
                 None => out.push(','),

@@ -169,6 +169,46 @@ fn metrics_limits_evaluate_and_sweep_to_the_metrics_named() {
     assert!(!dir.path().join("results/bad.json").exists());
 }
 
+/// A parallel evaluate writes the same bytes (timing and thread count aside)
+/// on one and two threads, in study order, across several parallel chunks.
+#[test]
+fn evaluate_is_byte_identical_on_one_and_two_threads() {
+    let dir = tempfile::tempdir().unwrap();
+    let designs: Vec<serde_json::Value> = (0..9000)
+        .map(|i| {
+            let t = f64::from(i) / 9000.0;
+            serde_json::json!({"delta": 0.5 + 4.0 * t, "chi": 1.0 + 19.0 * (1.0 - t),
+                "varsigma": 0.005 + 0.04 * ((7.0 * t) % 1.0), "u_h": 0.05 + 0.4 * ((3.0 * t) % 1.0),
+                "xi": 0.15 + 0.3 * ((11.0 * t) % 1.0)})
+        })
+        .collect();
+    std::fs::write(
+        dir.path().join("ev.json"),
+        serde_json::json!({"kind": "evaluate", "designs": designs, "metrics": ["power_damper", "accel_rms"]})
+            .to_string(),
+    )
+    .unwrap();
+    let body = |threads: &str| {
+        let out = format!("t{threads}.json");
+        let o = optimize(
+            &["ev.json", "--quiet", "--threads", threads, "--out", &out],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = std::fs::read_to_string(dir.path().join(&out)).unwrap();
+        let cut = text.find("\"provenance\"").unwrap();
+        text[..cut].to_string()
+    };
+    let (one, two) = (body("1"), body("2"));
+    assert!(one == two, "results differ between 1 and 2 threads");
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("t2.json")).unwrap())
+            .unwrap();
+    let r = v["results"].as_array().unwrap();
+    assert_eq!(r.len(), 9000);
+    assert_eq!(r[8999]["design"]["delta"], designs[8999]["delta"]);
+}
+
 /// Every bad study: exit 2, one line on stderr naming what is wrong, no panic,
 /// no output file, an existing output file untouched.
 #[test]

@@ -453,3 +453,60 @@ fn a_stiff_linear_design_steps_by_its_substepped_map_as_rk4_at_the_fine_step() {
         )
     );
 }
+
+/// The gas spring exactly as Eq. 32 writes it, called through the trait
+/// object (not the crate's shipped law, which the inner loop tabulates).
+#[derive(Debug)]
+struct ExactGas(GasSpring);
+
+impl suspension::time::ForceElement for ExactGas {
+    fn name(&self) -> &'static str {
+        "gas spring (exact law)"
+    }
+    fn state(&self, s: f64, _sd: f64) -> suspension::time::ElementState {
+        let (force, energy) = self.0.force_energy(s);
+        suspension::time::ElementState {
+            force,
+            power: 0.0,
+            energy,
+            engaged: false,
+        }
+    }
+    fn linearised(&self) -> suspension::time::Linearised {
+        suspension::time::Linearised {
+            stiffness: self.0.stiffness_at_rest(),
+            damping: 0.0,
+        }
+    }
+}
+
+/// The tabulated gas spring of the inner loop against the exact law on the
+/// paper's run: every metric within 1e-12 relative (the table is within
+/// 2e-12 of the law; measured: 8e-15 at most, on the stroke peak), the
+/// energy residual within 1e-12 absolute.
+#[test]
+fn tabulated_gas_spring_simulates_as_the_exact_law() {
+    let road = paper_road();
+    let (_, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let cfg = SimulationConfig::default();
+    let shipped = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap();
+    let exact = HvrsElement::new()
+        .with(ExactGas(GasSpring::paper()))
+        .with(suspension::time::OneWayDamper::new(e.ch, 0.1).unwrap());
+    let a = run(
+        &TimeModel::with_element(&hvrs, shipped).unwrap(),
+        road,
+        &cfg,
+    );
+    let b = run(&TimeModel::with_element(&hvrs, exact).unwrap(), road, &cfg);
+    for m in suspension::TimeMetric::ALL {
+        let (x, y) = (m.get(&a), m.get(&b));
+        if *m == suspension::TimeMetric::EnergyResidual {
+            assert!((x - y).abs() < 1e-12, "{}: {x} vs {y}", m.name());
+        } else if y != 0.0 {
+            let rel = (x - y).abs() / y.abs();
+            assert!(rel < 1e-12, "{}: {x} vs {y} ({rel:e})", m.name());
+        }
+    }
+}

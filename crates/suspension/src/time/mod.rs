@@ -20,8 +20,8 @@ mod stepper;
 pub mod welch;
 
 pub use element::{
-    ElementState, EndStop, ForceElement, GasSpring, HvrsElement, LinearDamper, LinearSpring,
-    Linearised, OneWayDamper,
+    ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
+    LinearSpring, Linearised, OneWayDamper,
 };
 pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};

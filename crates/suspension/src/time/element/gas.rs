@@ -59,24 +59,33 @@ impl GasSpring {
         self.area() * self.p0 * self.m / self.l0
     }
 
-    /// Force (N) and stored energy (J) at stroke `s` (m).
-    #[inline]
+    /// Energy (J), force (N) and stiffness dF/d|s| (N/m) of the law itself
+    /// at |s| = `a` (m), 0 ≤ a < L0, without the tangent continuation. With
+    /// u = ln(L0/(L0 − a)): F = A·p0·(eᵐᵘ − 1) and
+    /// E = A·p0·L0·[(e⁽ᵐ⁻¹⁾ᵘ − 1)/(m − 1) + e⁻ᵘ − 1], each term by `expm1`
+    /// so that small strokes keep their digits (E ≈ k·a²/2 is a difference
+    /// of two terms ≈ u).
+    pub fn exact_law(&self, a: f64) -> (f64, f64, f64) {
+        let ap = self.area() * self.p0;
+        let u = -(-a / self.l0).ln_1p();
+        (
+            ap * self.l0 * (((self.m - 1.0) * u).exp_m1() / (self.m - 1.0) + (-u).exp_m1()),
+            ap * (self.m * u).exp_m1(),
+            ap * self.m / self.l0 * ((self.m + 1.0) * u).exp(),
+        )
+    }
+
+    /// Force (N) and stored energy (J) at stroke `s` (m), by the exact law
+    /// (the integrators' inner loop uses [`GasTable`](super::GasTable), the
+    /// same law tabulated).
     pub fn force_energy(&self, s: f64) -> (f64, f64) {
         let a = s.abs();
-        let ap = self.area() * self.p0;
         let guard = GAS_GUARD * self.l0;
-        let law = |a: f64| {
-            let r = self.l0 / (self.l0 - a);
-            let rm1 = ((self.m - 1.0) * r.ln()).exp();
-            let force = ap * (rm1 * r - 1.0);
-            let energy = ap * (self.l0 / (self.m - 1.0) * (rm1 - 1.0) - a);
-            (force, energy)
-        };
         let (f, e) = if a <= guard {
-            law(a)
+            let (e, f, _) = self.exact_law(a);
+            (f, e)
         } else {
-            let (fg, eg) = law(guard);
-            let k = ap * self.m / self.l0 * (self.l0 / (self.l0 - guard)).powf(self.m + 1.0);
+            let (eg, fg, k) = self.exact_law(guard);
             let x = a - guard;
             (fg + k * x, eg + fg * x + 0.5 * k * x * x)
         };

@@ -11,11 +11,13 @@
 
 mod endstop;
 mod gas;
+mod gas_table;
 mod linear;
 mod valve;
 
 pub use endstop::EndStop;
 pub use gas::{GAS_GUARD, GasSpring};
+pub use gas_table::GasTable;
 pub use linear::{LinearDamper, LinearSpring};
 pub use valve::OneWayDamper;
 
@@ -115,12 +117,13 @@ impl Law {
 }
 
 /// Laws acting in parallel between one pair of nodes, as the inner loop
-/// holds them: the first gas spring, valve and end-stop each in a slot of its
-/// own (called without a loop or a match), any further law in `rest`. The
-/// states are summed in that order: gas, valve, end-stop, the rest.
+/// holds them: the first gas spring (tabulated, [`GasTable`]), valve and
+/// end-stop each in a slot of its own (called without a loop or a match), any
+/// further law in `rest`. The states are summed in that order: gas, valve,
+/// end-stop, the rest.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Laws {
-    gas: Option<GasSpring>,
+    gas: Option<GasTable>,
     valve: Option<OneWayDamper>,
     endstop: Option<EndStop>,
     rest: Vec<Law>,
@@ -130,7 +133,9 @@ impl Laws {
     /// Adds a law.
     pub(crate) fn push(&mut self, law: Law) {
         match law {
-            Law::Builtin(Builtin::Gas(g)) if self.gas.is_none() => self.gas = Some(g),
+            Law::Builtin(Builtin::Gas(g)) if self.gas.is_none() => {
+                self.gas = Some(GasTable::new(&g))
+            }
             Law::Builtin(Builtin::Valve(v)) if self.valve.is_none() => self.valve = Some(v),
             Law::Builtin(Builtin::EndStop(e)) if self.endstop.is_none() => self.endstop = Some(e),
             other => self.rest.push(other),
@@ -148,7 +153,13 @@ impl Laws {
             out.engaged |= st.engaged;
         };
         if let Some(g) = &self.gas {
-            add(g.state(s, sd));
+            let (force, energy) = g.force_energy(s);
+            add(ElementState {
+                force,
+                power: 0.0,
+                energy,
+                engaged: false,
+            });
         }
         if let Some(v) = &self.valve {
             add(v.state(s, sd));

@@ -103,9 +103,10 @@ fn dispatched_kernel_is_bitwise_the_portable_one() {
 
 #[test]
 fn every_plan_equals_the_reference_to_1e_12() {
-    // Each combination of what a call computes (the averages, the blend)
-    // against the complex-solve reference: the metrics it computes agree to
-    // 1e-12, the ones it leaves out are NaN (averages) or unblended (blend).
+    // Each combination of what a call computes (the averages, the blend,
+    // the traditional car's own sums) against the complex-solve reference:
+    // the metrics it computes agree to 1e-12, the ones it leaves out are NaN
+    // (averages, the traditional car) or unblended (blend).
     use suspension::frequency::fast::Needs;
     let mut designs = random_designs(15, 11);
     designs.push(Design::paper());
@@ -119,14 +120,17 @@ fn every_plan_equals_the_reference_to_1e_12() {
         .unwrap();
         for d in &designs {
             let slow = model.evaluate_reference(d).unwrap();
-            for means in [false, true] {
-                for with_blend in [false, true] {
+            for (means, with_blend, traditional) in
+                (0..8).map(|i| (i & 1 > 0, i & 2 > 0, i & 4 > 0))
+            {
+                {
                     let fast = model
                         .evaluate_with(
                             d,
                             Needs {
                                 means,
                                 blend: with_blend,
+                                traditional,
                             },
                         )
                         .unwrap();
@@ -135,14 +139,14 @@ fn every_plan_equals_the_reference_to_1e_12() {
                     } else {
                         &slow.hvrs_linear
                     };
-                    for (a, b) in [
-                        (&fast.traditional, &slow.traditional),
-                        (&fast.hvrs_linear, &slow.hvrs_linear),
-                        (&fast.hvrs, blended_ref),
+                    for (a, b, computed) in [
+                        (&fast.traditional, &slow.traditional, traditional),
+                        (&fast.hvrs_linear, &slow.hvrs_linear, true),
+                        (&fast.hvrs, blended_ref, true),
                     ] {
                         for m in Metric::ALL {
                             let (x, y) = (m.get(a), m.get(b));
-                            if m.name().ends_with("_avg") && !means {
+                            if !computed || (m.name().ends_with("_avg") && !means) {
                                 assert!(x.is_nan(), "{}", m.name());
                                 continue;
                             }

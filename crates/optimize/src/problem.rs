@@ -191,8 +191,15 @@ impl SuspensionProblem {
         }
     }
 
-    /// The needs of a search with these objectives and constraints.
-    pub fn needs_for(objectives: &[Metric], constraints: &[Constraint]) -> Needs {
+    /// The needs of a search of `configuration` with these objectives and
+    /// constraints: the average amplitudes only when one is used, the
+    /// traditional car's own sums only when it is the configuration searched
+    /// (constraints relative to it use the stored reference).
+    pub fn needs_for(
+        configuration: Configuration,
+        objectives: &[Metric],
+        constraints: &[Constraint],
+    ) -> Needs {
         let avg = objectives
             .iter()
             .chain(constraints.iter().map(|c| &c.metric))
@@ -200,6 +207,7 @@ impl SuspensionProblem {
         Needs {
             means: avg,
             blend: true,
+            traditional: configuration == Configuration::Traditional,
         }
     }
 

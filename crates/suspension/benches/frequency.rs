@@ -101,6 +101,7 @@ fn kernel_only(b: Bencher, which: &str) {
         Needs {
             means: false,
             blend: true,
+            traditional: true,
         }
     } else {
         Needs::ALL
@@ -124,6 +125,21 @@ fn kernel_only(b: Bencher, which: &str) {
     }
 }
 
+/// One design as a search of the HVRS evaluates it: no averages, and the
+/// traditional car only at the frequencies where the blend mixes it in.
+#[divan::bench]
+fn fast_paper_design_search(b: Bencher) {
+    use suspension::frequency::fast::Needs;
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let needs = Needs {
+        means: false,
+        blend: true,
+        traditional: false,
+    };
+    b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
+}
+
 /// One design, the metrics a search needs (no averages), fast path.
 #[divan::bench]
 fn fast_paper_design_lean(b: Bencher) {
@@ -133,6 +149,7 @@ fn fast_paper_design_lean(b: Bencher) {
     let needs = Needs {
         means: false,
         blend: true,
+        traditional: true,
     };
     b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
 }

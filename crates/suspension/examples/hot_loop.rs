@@ -11,6 +11,7 @@ fn main() {
         suspension::frequency::fast::Needs {
             means: false,
             blend: true,
+            traditional: true,
         }
     } else {
         suspension::frequency::fast::Needs::ALL

@@ -11,6 +11,7 @@ fn main() {
             Needs {
                 means: false,
                 blend: true,
+                traditional: true,
             },
         ),
         (
@@ -18,6 +19,7 @@ fn main() {
             Needs {
                 means: false,
                 blend: false,
+                traditional: true,
             },
         ),
         ("all", Needs::ALL),

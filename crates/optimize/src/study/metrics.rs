@@ -81,6 +81,7 @@ impl MetricSet {
         Needs {
             means: self.0.iter().any(|m| is_average(*m)),
             blend: true,
+            traditional: true,
         }
     }
 

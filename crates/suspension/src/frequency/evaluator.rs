@@ -2,7 +2,7 @@
 //! the blend. The fast path and the readable reference give the same numbers.
 
 use super::blend::{Blend, Peak, blend_magnitudes, reference_peak};
-use super::fast::{BandSums, Needs, pair_sums};
+use super::fast::{BandSums, Needs, Traditional, pair_sums_with};
 use super::grid::FrequencyGrid;
 use super::spectral::{DamperCoefficients, Magnitudes, assemble, metrics};
 use super::transfer::TransferSet;
@@ -114,12 +114,25 @@ impl FrequencyModel {
 
     /// The metrics of a design that `needs` asks for: without
     /// [`Needs::means`] the average amplitudes are NaN, without
-    /// [`Needs::blend`] the blended metrics equal the unblended ones (the
-    /// mean squares, RMS values and powers are always computed).
+    /// [`Needs::blend`] the blended metrics equal the unblended ones, without
+    /// [`Needs::traditional`] the traditional car's metrics are NaN (the mean
+    /// squares, RMS values and powers of the HVRS are always computed).
     pub fn evaluate_with(&self, design: &Design, needs: Needs) -> Result<PairMetrics> {
         let (trad, hvrs) = self.networks(design)?;
-        let (tt, th) = (TransferSet::new(&trad), TransferSet::new(&hvrs));
-        let sums = pair_sums(&tt, &th, &self.grid, self.blend, self.mh(design), needs);
+        let th = TransferSet::new(&hvrs);
+        let traditional = if needs.traditional {
+            Traditional::Set(&TransferSet::new(&trad))
+        } else {
+            Traditional::Network(&trad)
+        };
+        let sums = pair_sums_with(
+            traditional,
+            &th,
+            &self.grid,
+            self.blend,
+            self.mh(design),
+            needs,
+        );
         let gv = self.road.velocity_psd();
         let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
         let p = PairMetrics {
@@ -127,21 +140,22 @@ impl FrequencyModel {
             hvrs: from_sums(&sums.blended, ch, gv),
             hvrs_linear: from_sums(&sums.hvrs, ch, gv),
         };
-        if needs.means {
-            finite(p)
+        let no_means = |mut m: Metrics| {
+            m.accel_avg = f64::NAN;
+            m.dyn_load_avg = f64::NAN;
+            m.deflection_avg = f64::NAN;
+            m
+        };
+        let p = if needs.means {
+            p
         } else {
-            let no_means = |mut m: Metrics| {
-                m.accel_avg = f64::NAN;
-                m.dyn_load_avg = f64::NAN;
-                m.deflection_avg = f64::NAN;
-                m
-            };
-            finite_but_means(PairMetrics {
+            PairMetrics {
                 traditional: no_means(p.traditional),
                 hvrs: no_means(p.hvrs),
                 hvrs_linear: no_means(p.hvrs_linear),
-            })
-        }
+            }
+        };
+        finite_where(p, needs)
     }
 
     /// Every metric of a design by complex solves per frequency (readable, slow).
@@ -178,16 +192,21 @@ fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
     assemble(|k| gv * s.squares[k], mean, c)
 }
 
-/// As [`finite`], the average amplitudes (not computed) aside.
-fn finite_but_means(p: PairMetrics) -> Result<PairMetrics> {
-    for (name, m) in [
-        ("traditional", &p.traditional),
-        ("hvrs", &p.hvrs),
-        ("hvrs_linear", &p.hvrs_linear),
-    ] {
+/// As [`finite`], for what `needs` computed only (the average amplitudes
+/// and the traditional car may be left out, as NaN).
+fn finite_where(p: PairMetrics, needs: Needs) -> Result<PairMetrics> {
+    let models = [
+        ("traditional", &p.traditional, needs.traditional),
+        ("hvrs", &p.hvrs, true),
+        ("hvrs_linear", &p.hvrs_linear, true),
+    ];
+    for (name, m, computed) in models {
+        if !computed {
+            continue;
+        }
         if let Some(metric) = Metric::ALL
             .iter()
-            .filter(|k| !k.name().ends_with("_avg"))
+            .filter(|k| needs.means || !k.name().ends_with("_avg"))
             .find(|k| !k.get(m).is_finite())
         {
             return Err(ModelError::NotFinite {

@@ -29,7 +29,7 @@
 use super::blend::Blend;
 use super::grid::{FrequencyGrid, LANES};
 use super::transfer::TransferSet;
-use crate::network::{OutputKind, PerOutput};
+use crate::network::{Network, OutputKind, PerOutput};
 use crate::poly::CAPACITY;
 
 pub use super::baseline::{BandSums, PairSums};
@@ -52,6 +52,10 @@ pub struct Needs {
     /// The blend (with the model's reading); `false` leaves `blended` equal
     /// to the unblended HVRS.
     pub blend: bool,
+    /// The traditional car's own sums; `false` leaves them NaN (a search
+    /// of the HVRS needs the traditional car only where the blend mixes it
+    /// in, and then only at those frequencies).
+    pub traditional: bool,
 }
 
 impl Needs {
@@ -59,7 +63,28 @@ impl Needs {
     pub const ALL: Needs = Needs {
         means: true,
         blend: true,
+        traditional: true,
     };
+}
+
+/// The traditional car of a pair, as the kernel receives it: its transfer
+/// set, or its network to build the set from only when the kernel needs it
+/// ([`Needs::traditional`], or a frequency where the blend mixes it in).
+#[derive(Clone, Copy)]
+pub enum Traditional<'a> {
+    /// Built already.
+    Set(&'a TransferSet),
+    /// Built on demand.
+    Network(&'a Network),
+}
+
+impl Traditional<'_> {
+    fn net(self) -> Net {
+        match self {
+            Traditional::Set(s) => Net::new(s),
+            Traditional::Network(n) => Net::new(&TransferSet::new(n)),
+        }
+    }
 }
 
 /// One output: P(x) and whether the denominator keeps x.
@@ -141,6 +166,18 @@ pub fn pair_sums(
     mh: f64,
     needs: Needs,
 ) -> PairSums {
+    pair_sums_with(Traditional::Set(traditional), hvrs, grid, blend, mh, needs)
+}
+
+/// [`pair_sums`] with the traditional car built only if needed.
+pub fn pair_sums_with(
+    traditional: Traditional,
+    hvrs: &TransferSet,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
@@ -152,7 +189,7 @@ pub fn pair_sums(
             return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh, needs) };
         }
     }
-    pair_sums_portable(traditional, hvrs, grid, blend, mh, needs)
+    kernel(traditional, hvrs, grid, blend, mh, needs)
 }
 
 /// [`pair_sums`] compiled for the baseline instruction set only.
@@ -164,13 +201,13 @@ pub fn pair_sums_portable(
     mh: f64,
     needs: Needs,
 ) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh, needs)
+    kernel(Traditional::Set(traditional), hvrs, grid, blend, mh, needs)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn pair_sums_avx2(
-    traditional: &TransferSet,
+    traditional: Traditional,
     hvrs: &TransferSet,
     grid: &FrequencyGrid,
     blend: Blend,
@@ -183,7 +220,7 @@ unsafe fn pair_sums_avx2(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn pair_sums_avx512(
-    traditional: &TransferSet,
+    traditional: Traditional,
     hvrs: &TransferSet,
     grid: &FrequencyGrid,
     blend: Blend,
@@ -346,26 +383,32 @@ fn point_abs2(net: &Net, x: f64) -> [f64; KINDS] {
 
 #[inline(always)]
 fn kernel(
-    traditional: &TransferSet,
+    traditional: Traditional,
     hvrs: &TransferSet,
     grid: &FrequencyGrid,
     blend: Blend,
     mh: f64,
     needs: Needs,
 ) -> PairSums {
-    let (nt, nh) = (Net::new(traditional), Net::new(hvrs));
+    let nh = Net::new(hvrs);
     let def = nh.outputs[DEFORMATION].filter(|_| needs.blend && blend != Blend::None);
     let test = def.as_ref().map(|def| BlendTest {
         def,
         mh2: mh * mh,
         displacement: blend == Blend::Displacement,
     });
-    let pt = pass_for(&nt, grid, needs.means, None);
     let ph = pass_for(&nh, grid, needs.means, test);
-    let traditional = pt.reduce(&nt);
+    let nt = (needs.traditional || !ph.blended.is_empty()).then(|| traditional.net());
+    let traditional = match &nt {
+        Some(nt) if needs.traditional => pass_for(nt, grid, needs.means, None).reduce(nt),
+        _ => BandSums {
+            squares: PerOutput::from_fn(|_| f64::NAN),
+            means: [f64::NAN; AVERAGED],
+        },
+    };
     let hvrs = ph.reduce(&nh);
     let mut blended = hvrs;
-    if def.is_some() {
+    if let (Some(_), Some(nt)) = (def, &nt) {
         let mut corr_squares = [0.0; KINDS];
         let mut corr_means = [0.0; AVERAGED];
         for &i in &ph.blended {

@@ -325,7 +325,7 @@ impl SpaceFile<'_> {
                 &serde_json::json!([]),
             ));
         }
-        let needs = SuspensionProblem::needs_for(&objectives, &constraints);
+        let needs = SuspensionProblem::needs_for(configuration, &objectives, &constraints);
         let mut problem = SuspensionProblem {
             variables,
             objectives,

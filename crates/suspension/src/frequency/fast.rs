@@ -413,7 +413,7 @@ fn kernel(
         let mut corr_means = [0.0; AVERAGED];
         for &i in &ph.blended {
             let (x, w, wm) = (grid.x[i], grid.trapezoid[i], grid.mean[i]);
-            let (ht, hh) = (point_abs2(&nt, x), point_abs2(&nh, x));
+            let (ht, hh) = (point_abs2(nt, x), point_abs2(&nh, x));
             let sh2 = if blend == Blend::Displacement {
                 hh[DEFORMATION] * x
             } else {

@@ -29,11 +29,8 @@ fn main() -> ExitCode {
 
 fn run(args: &Args) -> anyhow::Result<()> {
     if let Some(optimize::cli::Command::Schema) = args.command {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&optimize::study::schema())?
-        );
-        return Ok(());
+        let schema = serde_json::to_string_pretty(&optimize::study::schema())?;
+        return say(&format!("{schema}\n"));
     }
     let Some(study_path) = args.study.as_ref() else {
         anyhow::bail!("no study file given (see optimize --help)");
@@ -51,6 +48,32 @@ fn run(args: &Args) -> anyhow::Result<()> {
         }
         .into());
     }
+    // A directory named on the command line must exist (a typo must not
+    // create one); only the default `results/` is created as needed.
+    let missing_dir = |flag: &str, path: &std::path::Path, what: &str| -> anyhow::Result<()> {
+        match path.parent() {
+            Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(StudyError::Value {
+                path: study_path.clone(),
+                field: flag.into(),
+                message: format!(
+                    "{what} {:?} does not exist (create it first)",
+                    dir.display().to_string()
+                ),
+                got: format!("{:?}", path.display().to_string()),
+            }
+            .into()),
+            _ => Ok(()),
+        }
+    };
+    if let Some(o) = &args.out {
+        missing_dir("--out", o, "the directory")?;
+    }
+    if let Some(m) = &args.markdown {
+        missing_dir("--markdown", m, "the directory")?;
+    }
+    if let Some(p) = &args.plots {
+        missing_dir("--plots", p, "the parent directory")?;
+    }
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new()
             .num_threads(usize::from(n))
@@ -61,6 +84,12 @@ fn run(args: &Args) -> anyhow::Result<()> {
     if !args.quiet {
         for w in study.warnings() {
             eprintln!("warning: {}: {w}", study_path.display());
+        }
+        if args.seed.is_some() && !study.seeded() {
+            eprintln!(
+                "note: --seed has no effect: {} studies draw no random numbers",
+                study.kind()
+            );
         }
     }
     let outcome = optimize::run(
@@ -98,14 +127,33 @@ fn run(args: &Args) -> anyhow::Result<()> {
         let figures = outcome.figures()?;
         let files = optimize::plot::write_plots(&figures, dir)?;
         if !args.quiet {
-            println!("wrote {} figures to {}", files.len(), dir.display());
+            say(&format!(
+                "wrote {} figures to {}\n",
+                files.len(),
+                dir.display()
+            ))?;
         }
     }
     if optimize::interrupt::interrupted() {
         eprintln!("interrupted: wrote the partial result to {}", out.display());
     } else if !args.quiet {
-        print!("{}", outcome.summary());
-        println!("wrote {}", out.display());
+        say(&outcome.summary())?;
+        let csv = outcome.csv().map(|_| out.with_extension("csv"));
+        match csv {
+            Some(c) => say(&format!("wrote {} and {}\n", out.display(), c.display()))?,
+            None => say(&format!("wrote {}\n", out.display()))?,
+        }
     }
     Ok(())
+}
+
+/// Writes to standard output; a reader that has gone (`optimize schema |
+/// head`) ends the output quietly instead of a broken-pipe panic.
+fn say(text: &str) -> anyhow::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        r => r.context("writing to standard output"),
+    }
 }

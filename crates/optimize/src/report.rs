@@ -159,6 +159,12 @@ pub fn content_hash(text: &str) -> String {
 /// `v` with five significant digits for a terminal table: fixed-point from
 /// 1e-3 to below 1e6, scientific outside (`1.2346e-5`), `NaN`/`inf` as such.
 pub fn sig5(v: f64) -> String {
+    sig(v, 5)
+}
+
+/// `v` with `n` (1 to 17) significant digits, as [`sig5`].
+pub fn sig(v: f64, n: usize) -> String {
+    let n = n.clamp(1, 17) as i32;
     if !v.is_finite() {
         return format!("{v}");
     }
@@ -167,15 +173,15 @@ pub fn sig5(v: f64) -> String {
     }
     let e = v.abs().log10().floor() as i32;
     // Rounding can carry into the next decade (99999.5 -> 1.0000e5).
-    let e = if (v.abs() / 10f64.powi(e)) >= 9.99995 {
+    let e = if (v.abs() / 10f64.powi(e)) >= 10.0 - 5.0 * 10f64.powi(-n) {
         e + 1
     } else {
         e
     };
     if (-3..6).contains(&e) {
-        format!("{:.*}", (4 - e).max(0) as usize, v)
+        format!("{:.*}", (n - 1 - e).max(0) as usize, v)
     } else {
-        format!("{v:.4e}")
+        format!("{v:.*e}", (n - 1) as usize)
     }
 }
 
@@ -195,5 +201,8 @@ mod tests {
         assert_eq!(sig5(0.0), "0");
         assert_eq!(sig5(f64::NAN), "NaN");
         assert_eq!(sig5(2.5e7), "2.5000e7");
+        assert_eq!(super::sig(0.005, 4), "0.005000");
+        assert_eq!(super::sig(1000.0, 4), "1000");
+        assert_eq!(super::sig(9.9996, 4), "10.00");
     }
 }

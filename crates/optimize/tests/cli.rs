@@ -230,12 +230,12 @@ fn bad_studies_fail_cleanly() {
         (
             "string for number",
             "{\"kind\": \"evaluate\", \"designs\": [{\"delta\": \"1.5\", \"chi\": 5, \"varsigma\": 0.01, \"u_h\": 0.1, \"xi\": 0.25}]}".into(),
-            "designs[0].delta: invalid type: string",
+            "designs[0].delta: expected a number, got the string \"1.5\"",
         ),
         (
             "null",
             format!("{{\"kind\": \"evaluate\", \"vehicle\": {{\"ms\": null}}, \"designs\": [{design}]}}"),
-            "vehicle.ms: invalid type: null",
+            "vehicle.ms: expected a number, got null",
         ),
         (
             "too large",
@@ -316,7 +316,7 @@ fn bad_studies_fail_cleanly() {
         (
             "plots not a string",
             r#"{"kind": "reproduce", "plots": 3}"#.into(),
-            "plots: invalid type",
+            "plots: expected a string, got 3",
         ),
         (
             "exact spectrum with an infinite metric",
@@ -337,6 +337,31 @@ fn bad_studies_fail_cleanly() {
             "time domain in feasible_in",
             r#"{"kind": "pareto", "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_total", "accel_rms"], "feasible_in": ["time_domain"]}"#.into(),
             "feasible_in[0]: unknown variant `time_domain`",
+        ),
+        (
+            "object for road",
+            format!("{{\"kind\": \"evaluate\", \"road\": \"D\", \"designs\": [{design}]}}"),
+            "road: expected an object with keys \"class\", \"speed_kmh\"",
+        ),
+        (
+            "negative count",
+            r#"{"kind": "sweep", "sweep": {"samples": -3}}"#.into(),
+            "sweep.samples: expected a whole number ≥ 0, got -3",
+        ),
+        (
+            "fractional count",
+            r#"{"kind": "sweep", "sweep": {"samples": 1.5}}"#.into(),
+            "sweep.samples: expected a whole number ≥ 0, got 1.5",
+        ),
+        (
+            "object for list",
+            r#"{"kind": "evaluate", "designs": {"delta": 1}}"#.into(),
+            "designs: expected a list [...], got an object",
+        ),
+        (
+            "variable neither number nor range",
+            r#"{"kind": "pareto", "variables": {"xi": "a"}, "objectives": ["power_total", "accel_rms"]}"#.into(),
+            "variables.xi: is none of the allowed forms (a number to fix the variable, or [min, max] to search it)",
         ),
         (
             "unknown blend",
@@ -370,6 +395,12 @@ fn bad_studies_fail_cleanly() {
             err.contains(expected),
             "{name}: expected {expected:?} in {err}"
         );
+        // The user's words, never Rust's types.
+        for rust in [
+            "f64", "usize", "u64", "struct ", "sequence", "untagged", "Value",
+        ] {
+            assert!(!err.contains(rust), "{name}: {rust:?} in {err}");
+        }
         assert!(!err.contains("panicked"), "{name}: {err}");
         assert!(!fresh.exists(), "{name}: output created");
         // Existing output: left untouched.
@@ -417,6 +448,93 @@ fn missing_file_directory_study_and_directory_out() {
     assert!(!dir.path().join("results").exists());
 }
 
+/// Directories named on the command line must exist (a typo creates none),
+/// the default `results/` is created; `--seed` on a kind without randomness
+/// is a note, not an error; `"description": null` is accepted (as absent);
+/// implausible values are one-line errors naming them.
+#[test]
+fn command_line_directories_seed_note_and_plausibility() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = dir.path().join("ev.json");
+    std::fs::write(
+        &study,
+        r#"{"kind": "evaluate", "description": null, "designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}]}"#,
+    )
+    .unwrap();
+    for (flag, path) in [
+        ("--out", "typo/r.json"),
+        ("--plots", "typo/deeper/figs"),
+        ("--markdown", "typo/r.md"),
+    ] {
+        let o = optimize(&["ev.json", flag, path], dir.path());
+        assert_eq!(o.status.code(), Some(2), "{flag}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains(&format!("{flag}: ")) && stderr(&o).contains("does not exist"),
+            "{}",
+            stderr(&o)
+        );
+        assert!(
+            !dir.path().join("typo").exists(),
+            "{flag} created a directory"
+        );
+        assert!(!dir.path().join("results").exists());
+    }
+    let o = optimize(&["ev.json", "--seed", "7"], dir.path());
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o).trim(),
+        "note: --seed has no effect: evaluate studies draw no random numbers"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("results/ev.json")).unwrap())
+            .unwrap();
+    assert!(v["description"].is_null());
+    for (text, want) in [
+        (
+            r#"{"kind": "evaluate", "designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 1e6}]}"#,
+            "designs[0].xi: is not plausible for the damping ratio ξ: at most 10",
+        ),
+        (
+            r#"{"kind": "evaluate", "road": {"speed_kmh": 1e6}, "designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}]}"#,
+            "road.speed_kmh: is not plausible",
+        ),
+        (
+            r#"{"kind": "pareto", "variables": {"xi": [0.1, 600]}, "objectives": ["power_total", "accel_rms"]}"#,
+            "variables.xi[1]: is not plausible",
+        ),
+    ] {
+        std::fs::write(dir.path().join("bad.json"), text).unwrap();
+        let o = optimize(&["bad.json"], dir.path());
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert_eq!(stderr(&o).lines().count(), 1, "{}", stderr(&o));
+        assert!(stderr(&o).contains(want), "{}", stderr(&o));
+    }
+}
+
+/// A reader that goes away early (`optimize schema | head`) ends the
+/// output quietly: exit 0, no panic, no backtrace.
+#[test]
+fn a_closed_pipe_ends_output_quietly() {
+    use std::process::Stdio;
+    let dir = tempfile::tempdir().unwrap();
+    let evaluate = repo().join("studies/evaluate.json");
+    let evaluate = evaluate.to_str().unwrap();
+    for args in [vec!["schema"], vec![evaluate, "--out", "r.json"]] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_optimize"))
+            .args(&args)
+            .current_dir(dir.path())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    }
+    assert!(dir.path().join("r.json").exists());
+}
+
 #[test]
 fn simulate_writes_time_metrics_and_spectra() {
     let dir = tempfile::tempdir().unwrap();
@@ -460,6 +578,29 @@ fn simulate_writes_time_metrics_and_spectra() {
         );
     }
     assert_eq!(v["conventions"]["hvrs_element"]["type"], "gas_spring");
+    // --seed draws another road: recorded, and the metrics move.
+    let o = optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            "s2.json",
+            "--quiet",
+            "--seed",
+            "2",
+        ],
+        dir.path(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s2.json")).unwrap())
+            .unwrap();
+    assert_eq!(w["conventions"]["profile"]["seed"], 2);
+    assert_eq!(w["provenance"]["seed"], 2);
+    assert_eq!(v["provenance"]["seed"], v["conventions"]["profile"]["seed"]);
+    assert_ne!(
+        w["results"][0]["hvrs"]["power_total"],
+        r["hvrs"]["power_total"]
+    );
 }
 
 #[test]

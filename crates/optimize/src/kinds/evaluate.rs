@@ -222,8 +222,10 @@ impl StudyKind for Evaluate {
     fn summary(&self, out: &EvaluateOutput) -> String {
         // Up to three of the reported metrics, each in the three models.
         let shown: Vec<_> = self.metrics.metrics().iter().take(3).copied().collect();
+        let sig = crate::report::sig5;
+        let var = |v: f64| crate::report::sig(v, 4);
         let mut s = format!(
-            "{:>5} {:>6} {:>6} {:>8} {:>6} {:>6}",
+            "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
             "#", "delta", "chi", "varsigma", "u_h", "xi"
         );
         for m in &shown {
@@ -233,7 +235,7 @@ impl StudyKind for Evaluate {
             ));
         }
         s.push('\n');
-        s.push_str(&format!("{:>42}", ""));
+        s.push_str(&format!("{:>50}", ""));
         for _ in &shown {
             s.push_str(&format!(
                 " | {:>10} {:>10} {:>10}",
@@ -246,13 +248,13 @@ impl StudyKind for Evaluate {
             let (DesignResult::Evaluated { design: d, .. }
             | DesignResult::Infeasible { design: d, .. }) = r;
             s.push_str(&format!(
-                "{:>5} {:>6.3} {:>6.3} {:>8.4} {:>6.3} {:>6.3}",
+                "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
                 i,
-                d.delta(),
-                d.chi(),
-                d.varsigma(),
-                d.u_h(),
-                d.xi()
+                var(d.delta()),
+                var(d.chi()),
+                var(d.varsigma()),
+                var(d.u_h()),
+                var(d.xi())
             ));
             match r {
                 DesignResult::Evaluated {
@@ -264,7 +266,7 @@ impl StudyKind for Evaluate {
                     for m in &shown {
                         s.push_str(" |");
                         for v in [traditional, hvrs, hvrs_linear] {
-                            s.push_str(&format!(" {:>10}", crate::report::sig5(m.get(v))));
+                            s.push_str(&format!(" {:>10}", sig(m.get(v))));
                         }
                     }
                 }

@@ -360,8 +360,15 @@ impl Simulate {
         Ok(())
     }
 
-    fn conventions(&self) -> SimulateConventions {
-        let p = &self.profile;
+    /// The road profile a run uses: the study's, with `--seed` over its seed.
+    fn profile_for(&self, env: &Env) -> ProfileSpec {
+        ProfileSpec {
+            seed: env.seed.unwrap_or(self.profile.seed),
+            ..self.profile
+        }
+    }
+
+    fn conventions(&self, p: &ProfileSpec) -> SimulateConventions {
         SimulateConventions {
             base: Conventions::time_domain(&self.model),
             profile: ProfileReport {
@@ -396,6 +403,7 @@ impl Simulate {
 
 impl StudyKind for Simulate {
     const NAME: &'static str = "simulate";
+    const SEEDED: bool = true;
     type File = SimulateFile;
     type Output = SimulateOutput;
 
@@ -462,8 +470,13 @@ impl StudyKind for Simulate {
         &self.header
     }
 
+    fn seed(&self, env: &Env) -> Option<u64> {
+        Some(self.profile_for(env).seed)
+    }
+
     fn run(&self, env: &Env) -> anyhow::Result<SimulateOutput> {
-        let road = RoadSamples::generate(&self.profile, self.road_spacing()).map_err(|source| {
+        let profile = self.profile_for(env);
+        let road = RoadSamples::generate(&profile, self.road_spacing()).map_err(|source| {
             crate::error::RunError::Model {
                 context: "generating the road profile".into(),
                 source,
@@ -512,7 +525,7 @@ impl StudyKind for Simulate {
         obs.finish();
         Ok(SimulateOutput {
             results,
-            conventions: self.conventions(),
+            conventions: self.conventions(&profile),
             evaluations: 2 * self.designs.len(),
         })
     }

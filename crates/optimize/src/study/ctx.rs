@@ -42,6 +42,7 @@ impl<'a> Ctx<'a> {
         let message = msg
             .rsplit_once(" at line ")
             .map_or(msg.clone(), |(m, _)| m.to_string());
+        let message = in_words(&message);
         StudyError::Syntax {
             path: self.file(),
             field,
@@ -102,6 +103,90 @@ impl<'a> Ctx<'a> {
             )
         })
     }
+}
+
+/// serde's message in the words of a study file rather than of Rust types:
+/// `invalid type: string "x", expected f64` becomes `expected a number, got
+/// the string "x"`; a struct is named by its keys.
+pub fn in_words(message: &str) -> String {
+    let body = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "));
+    if let Some((got, expected)) = body.and_then(|b| b.rsplit_once(", expected ")) {
+        return format!(
+            "expected {}, got {}",
+            expected_words(expected),
+            got_words(got)
+        );
+    }
+    if let Some(name) = message.strip_prefix("data did not match any variant of untagged enum ") {
+        return format!(
+            "is none of the allowed forms ({})",
+            untagged_forms(name).unwrap_or("see docs/study-format.md")
+        );
+    }
+    message.to_string()
+}
+
+fn expected_words(e: &str) -> String {
+    match e {
+        "f64" | "f32" => "a number".into(),
+        "usize" | "u64" | "u32" | "u16" | "u8" => "a whole number ≥ 0".into(),
+        "isize" | "i64" | "i32" | "i16" | "i8" => "a whole number".into(),
+        "a sequence" => "a list [...]".into(),
+        "a boolean" => "true or false".into(),
+        "unit" => "null".into(),
+        _ => match e.strip_prefix("struct ") {
+            Some(name) => match keys_of(name) {
+                Some(keys) if !keys.is_empty() => {
+                    format!("an object with keys {}", keys.join(", "))
+                }
+                _ => "an object {...}".into(),
+            },
+            None => e.to_string(),
+        },
+    }
+}
+
+fn got_words(g: &str) -> String {
+    let tick = |s: &str| s.trim_matches('`').to_string();
+    if let Some(v) = g.strip_prefix("floating point ") {
+        return tick(v);
+    }
+    if let Some(v) = g.strip_prefix("integer ") {
+        return tick(v);
+    }
+    if let Some(v) = g.strip_prefix("boolean ") {
+        return tick(v);
+    }
+    if let Some(v) = g.strip_prefix("string ") {
+        return format!("the string {v}");
+    }
+    match g {
+        "map" => "an object".into(),
+        "sequence" => "a list".into(),
+        "unit value" | "null" => "null".into(),
+        other => other.to_string(),
+    }
+}
+
+/// The keys of a study-file struct, from the JSON Schema of every kind.
+fn keys_of(name: &str) -> Option<Vec<String>> {
+    let schema = super::schema();
+    let props = schema
+        .get("$defs")?
+        .get(name)?
+        .get("properties")?
+        .as_object()?;
+    Some(props.keys().map(|k| format!("\"{k}\"")).collect())
+}
+
+/// What an untagged enum of a study file accepts.
+fn untagged_forms(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "VariableFile" => "a number to fix the variable, or [min, max] to search it",
+        _ => return None,
+    })
 }
 
 /// A number as JSON would write it (NaN and infinities cannot come from JSON,

@@ -24,8 +24,18 @@ pub struct DesignFile {
 impl DesignFile {
     /// The validated design (errors name `<field>.<variable>`).
     pub fn resolve(&self, field: &str, ctx: &Ctx) -> Result<Design, StudyError> {
-        Design::new(self.delta, self.chi, self.varsigma, self.u_h, self.xi)
-            .map_err(|e| ctx.model(field, e))
+        let d = Design::new(self.delta, self.chi, self.varsigma, self.u_h, self.xi)
+            .map_err(|e| ctx.model(field, e))?;
+        for (name, v) in [
+            ("delta", self.delta),
+            ("chi", self.chi),
+            ("varsigma", self.varsigma),
+            ("u_h", self.u_h),
+            ("xi", self.xi),
+        ] {
+            super::plausible::check(ctx, &format!("{field}.{name}"), name, v)?;
+        }
+        Ok(d)
     }
 }
 

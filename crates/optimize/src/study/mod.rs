@@ -10,6 +10,7 @@ mod header;
 pub mod kind;
 pub mod metrics;
 pub mod model;
+pub mod plausible;
 pub mod road;
 pub mod vehicle;
 

@@ -51,12 +51,12 @@ fn road(class: &str, speed_kmh: f64, value: ClassValueFile, ctx: &Ctx) -> Result
             &serde_json::Value::String(class.into()),
         )
     })?;
-    Ok(Road::from_kmh(class, speed_kmh)
-        .map_err(|e| ctx.model("road", e))?
-        .with_class_value(match value {
-            ClassValueFile::GeometricMean => ClassValue::GeometricMean,
-            ClassValueFile::UpperLimit => ClassValue::UpperLimit,
-        }))
+    let road = Road::from_kmh(class, speed_kmh).map_err(|e| ctx.model("road", e))?;
+    super::plausible::check(ctx, "road.speed_kmh", "speed_kmh", speed_kmh)?;
+    Ok(road.with_class_value(match value {
+        ClassValueFile::GeometricMean => ClassValue::GeometricMean,
+        ClassValueFile::UpperLimit => ClassValue::UpperLimit,
+    }))
 }
 
 /// The road block of a simulation: the frequency-domain keys plus the profile's.

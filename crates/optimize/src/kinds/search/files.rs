@@ -237,6 +237,7 @@ impl VariablesFile {
             variables[i] = match v {
                 VariableFile::Fixed(x) => {
                     ctx.positive(&field, x)?;
+                    crate::study::plausible::check(ctx, &field, name, x)?;
                     Variable::Fixed(x)
                 }
                 VariableFile::Range([lo, hi]) => {
@@ -254,6 +255,7 @@ impl VariablesFile {
                             &serde_json::json!(hi),
                         ));
                     }
+                    crate::study::plausible::check(ctx, &format!("{field}[1]"), name, hi)?;
                     Variable::Range(lo, hi)
                 }
             };

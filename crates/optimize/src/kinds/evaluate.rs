@@ -4,7 +4,7 @@
 //! all), computed in parallel and written in study order.
 
 use crate::error::StudyError;
-use crate::plot::design_charts;
+use crate::plot::{MAX_DESIGN_FIGURES, design_charts};
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
 use crate::study::metrics::MetricSet;
@@ -292,11 +292,19 @@ impl StudyKind for Evaluate {
         s
     }
 
-    /// The first design's frequency responses and powers against speed.
+    /// Each design's frequency responses and powers against speed, for the
+    /// first [`MAX_DESIGN_FIGURES`] designs (`response_accel.svg` for the
+    /// first, `response_accel_<i>.svg` for design i after it).
     fn charts(&self, _out: &EvaluateOutput) -> anyhow::Result<Vec<Figure>> {
-        match self.designs.first() {
-            Some(d) => design_charts(&self.model, d),
-            None => Ok(Vec::new()),
+        let mut figures = Vec::new();
+        for (i, d) in self.designs.iter().enumerate().take(MAX_DESIGN_FIGURES) {
+            let suffix = if i == 0 {
+                String::new()
+            } else {
+                format!("_{i}")
+            };
+            figures.extend(design_charts(&self.model, d, &suffix)?);
         }
+        Ok(figures)
     }
 }

@@ -7,7 +7,7 @@ use super::search::{
     VariablesFile, csv_of, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
-use crate::plot::{Chart, Series};
+use crate::plot::{Chart, Look, Mark, Series, tick_label};
 use crate::problem::ModelKind;
 use crate::problem::Point;
 use crate::report::Conventions;
@@ -464,6 +464,37 @@ impl StudyKind for Pareto {
         let r = &self.space.reference;
         let reference: Vec<f64> = p.objectives.iter().map(|o| o.get(&r.metrics)).collect();
         let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
+        let road = self.space.model.road();
+        let mut notes = vec![
+            format!(
+                "road: ISO 8608 class {}, {} km/h",
+                road.class().letter(),
+                tick_label(road.speed() * 3.6)
+            ),
+            format!(
+                "model: {}, constraints held in {}",
+                match self.space.model.blend() {
+                    suspension::Blend::None => "linear (no blend)".to_string(),
+                    b => format!("the paper's P(H) blend ({})", b.name()),
+                },
+                p.feasible_in
+                    .iter()
+                    .map(|m| m.name())
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            ),
+        ];
+        for c in &self.space.constraints {
+            notes.push(match c.relative_to {
+                Some(_) => format!(
+                    "{} ≤ {} × the traditional reference ({})",
+                    c.metric,
+                    tick_label(c.max),
+                    tick_label(c.max_si)
+                ),
+                None => format!("{} ≤ {}", c.metric, tick_label(c.max_si)),
+            });
+        }
         let figures = pairs
             .into_iter()
             .map(|(i, j)| {
@@ -480,19 +511,21 @@ impl StudyKind for Pareto {
                 let mut list = Vec::new();
                 let holding = split(true);
                 if !holding.is_empty() {
-                    list.push(Series {
-                        name: "front".into(),
-                        points: holding,
-                        markers: true,
-                    });
+                    list.push(Series::new(
+                        Look::Front,
+                        Mark::Circle,
+                        "front, holds physically",
+                        holding,
+                    ));
                 }
                 let failing = split(false);
                 if !failing.is_empty() {
-                    list.push(Series {
-                        name: "front, fails physically".into(),
-                        points: failing,
-                        markers: true,
-                    });
+                    list.push(Series::new(
+                        Look::FrontFails,
+                        Mark::Ring,
+                        "front, fails physically",
+                        failing,
+                    ));
                 }
                 if let Some(q) = &paper {
                     let name = if q.feasible() {
@@ -500,17 +533,19 @@ impl StudyKind for Pareto {
                     } else {
                         "paper's design (infeasible)"
                     };
-                    list.push(Series {
-                        name: name.into(),
-                        points: vec![(q.objectives[i], q.objectives[j])],
-                        markers: true,
-                    });
+                    list.push(Series::new(
+                        Look::Paper,
+                        Mark::Triangle,
+                        name,
+                        vec![(q.objectives[i], q.objectives[j])],
+                    ));
                 }
-                list.push(Series {
-                    name: "traditional reference (ξ 0.25)".into(),
-                    points: vec![(reference[i], reference[j])],
-                    markers: true,
-                });
+                list.push(Series::new(
+                    Look::Traditional,
+                    Mark::Square,
+                    "traditional reference (ξ 0.25)",
+                    vec![(reference[i], reference[j])],
+                ));
                 Figure {
                     file: if k == 2 {
                         "front.svg".into()
@@ -518,7 +553,7 @@ impl StudyKind for Pareto {
                         format!("front-{}-{}.svg", i + 1, j + 1)
                     },
                     chart: Chart {
-                        legend_left: false,
+                        notes: notes.clone(),
                         title: if k == 2 {
                             "Pareto front".into()
                         } else {

@@ -73,7 +73,7 @@ impl StudyKind for Reproduce {
     }
 
     fn charts(&self, _out: &ReproduceOutput) -> anyhow::Result<Vec<Figure>> {
-        design_charts(&FrequencyModel::paper()?, &Design::paper())
+        design_charts(&FrequencyModel::paper()?, &Design::paper(), "")
     }
 
     fn extras(&self, out: &ReproduceOutput, _env: &Env) -> Extras {

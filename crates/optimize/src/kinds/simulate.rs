@@ -2,7 +2,7 @@
 //! design on one random road in the time domain.
 
 use crate::error::StudyError;
-use crate::plot::{Chart, line};
+use crate::plot::{Chart, Look, Mark, Series, tick_label};
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
 use crate::study::element::{
@@ -586,6 +586,28 @@ impl StudyKind for Simulate {
             return Ok(Vec::new());
         };
         let mut figures = Vec::new();
+        let hvrs_name = format!("HVRS, {}", self.element.label());
+        let hvrs_look = match self.element {
+            ElementChoice::Linear => Look::HvrsLinear,
+            ElementChoice::GasSpring { .. } => Look::GasSpring,
+        };
+        let p = &self.profile;
+        let notes = vec![
+            format!(
+                "first design: δ\u{a0}{}, χ\u{a0}{}, ς\u{a0}{}, u_h\u{a0}{}, ξ\u{a0}{}",
+                tick_label(self.designs[0].delta()),
+                tick_label(self.designs[0].chi()),
+                tick_label(self.designs[0].varsigma()),
+                tick_label(self.designs[0].u_h()),
+                tick_label(self.designs[0].xi())
+            ),
+            format!(
+                "road: ISO 8608 class {}, {} km/h, {} s periodic profile (Welch PSD)",
+                self.model.road().class().letter(),
+                tick_label(self.model.road().speed() * 3.6),
+                tick_label(p.duration_s)
+            ),
+        ];
         type Pick = fn(&Psd) -> &[f64];
         let picks: [(&str, &str, &str, Pick); 3] = [
             (
@@ -619,13 +641,16 @@ impl StudyKind for Simulate {
             figures.push(Figure {
                 file: format!("psd_{key}.svg"),
                 chart: Chart {
-                    legend_left: false,
                     title: title.into(),
                     x_label: "frequency (Hz)".into(),
                     y_label: unit.into(),
                     x_log: true,
                     y_log: true,
-                    series: vec![line("traditional", curve(t)), line("HVRS", curve(h))],
+                    series: vec![
+                        Series::new(Look::Traditional, Mark::Solid(3), "traditional", curve(t)),
+                        Series::line(hvrs_look, &hvrs_name, curve(h)),
+                    ],
+                    notes: notes.clone(),
                 },
             });
         }

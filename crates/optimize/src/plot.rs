@@ -157,7 +157,16 @@ pub fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
             &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]
         };
         let mut v: Vec<f64> = (d0..=d1)
-            .flat_map(|d| steps.iter().map(move |m| m * 10f64.powi(d)))
+            // m/10⁻ᵈ rather than m·10ᵈ for d < 0: 6/10 is 0.6, 6·0.1 is not.
+            .flat_map(|d| {
+                steps.iter().map(move |m| {
+                    if d < 0 {
+                        m / 10f64.powi(-d)
+                    } else {
+                        m * 10f64.powi(d)
+                    }
+                })
+            })
             .filter(inside)
             .collect();
         // A decade axis spanning many decades: every second or third decade.
@@ -678,7 +687,17 @@ mod tests {
     #[test]
     fn ticks_are_round_and_labels_short() {
         assert_eq!(ticks(0.07, 130.0, true), vec![0.1, 1.0, 10.0, 100.0]);
-        assert_eq!(ticks(0.35, 2.2, true), vec![0.5, 1.0, 2.0]);
+        assert_eq!(
+            ticks(0.35, 2.2, true),
+            vec![0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 2.0]
+        );
+        assert_eq!(
+            ticks(0.35, 22.0, true),
+            vec![0.5, 1.0, 2.0, 5.0, 10.0, 20.0]
+        );
+        assert_eq!(ticks(3e-5, 2e4, true).len(), 9);
+        let wide = ticks(1e-10, 1e10, true);
+        assert!(wide.len() <= 10 && wide.len() >= 5, "{wide:?}");
         let lin = ticks(-0.03, 0.93, false);
         assert_eq!(lin, vec![0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]);
         assert_eq!(

@@ -49,6 +49,7 @@ compare:
 figures:
     cargo build --release -p optimize
     command -v rsvg-convert >/dev/null || apt-get install -y librsvg2-bin
+    mkdir -p results/figures
     for s in studies/*.json; do n=$(basename $s .json); ./target/release/optimize $s --quiet --out results/figures/$n.json --plots results/figures/$n; done
     for f in results/figures/*/*.svg; do rsvg-convert "$f" -o "${f%.svg}.png"; done
     ls results/figures/*/*.png | wc -l

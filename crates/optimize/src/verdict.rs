@@ -59,6 +59,24 @@ pub struct Verdict {
     pub time_domain: Option<ModelVerdict>,
 }
 
+impl ModelVerdict {
+    /// A terminal table's cell: `holds`, or the worst broken constraint and
+    /// its value over its limit (`dyn_load_rms 1.28×`).
+    pub fn cell(&self) -> String {
+        if self.feasible {
+            return "holds".into();
+        }
+        match self
+            .violations
+            .iter()
+            .max_by(|a, b| a.ratio.total_cmp(&b.ratio))
+        {
+            Some(v) => format!("{} {:.3}×", v.metric, v.ratio),
+            None => "not judged".into(),
+        }
+    }
+}
+
 fn judge(
     space: &Space,
     get: impl Fn(Metric) -> Option<f64>,

@@ -746,11 +746,27 @@ fn format_csv_writes_the_front_beside_the_json() {
             out.to_str().unwrap(),
             "--format",
             "csv",
-            "--quiet",
         ],
         dir.path(),
     );
     assert!(o.status.success(), "{}", stderr(&o));
+    // The summary: units, the reference row, variables as in study files,
+    // verdicts in words, the hypervolume's reference point, both files.
+    let summary = String::from_utf8_lossy(&o.stdout);
+    for want in [
+        "power_damper (W)",
+        "accel_rms (m/s^2)",
+        "varsigma",
+        "\n  ref ",
+        "linear model",
+        "holds",
+        "not simulated",
+        "W·m/s^2 against the reference point (power_damper ",
+        "small-out.json and ",
+        "small-out.csv",
+    ] {
+        assert!(summary.contains(want), "{want:?} missing in\n{summary}");
+    }
     let v: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
     let csv = std::fs::read_to_string(dir.path().join("small-out.csv")).unwrap();

@@ -410,28 +410,100 @@ impl StudyKind for Pareto {
         for w in &out.warnings {
             s.push_str(&format!("warning: {w}\n"));
         }
+        let metrics: Vec<suspension::Metric> = self.space.problem.objectives.clone();
+        let sig = crate::report::sig5;
+        let var = |v: f64| crate::report::sig(v, 4);
         s.push_str(&format!(
-            "hypervolume {:.6e} against {:?}\n",
-            hv.value, hv.reference_point
-        ));
-        s.push_str(&format!("{:>4}  ", "#"));
-        for n in names {
-            s.push_str(&format!("{n:>14} "));
-        }
-        s.push_str(" delta    chi      vsigma   u_h      xi\n");
-        for (i, q) in out.points.iter().enumerate() {
-            let d = &q.payload.design;
-            s.push_str(&format!("{i:>4}  "));
-            for v in &q.objectives {
-                s.push_str(&format!("{v:>14.6} "));
+            "hypervolume {} {} against the reference point ({}){}\n",
+            sig(hv.value),
+            metrics
+                .iter()
+                .map(|m| m.unit())
+                .collect::<Vec<_>>()
+                .join("·"),
+            metrics
+                .iter()
+                .zip(&hv.reference_point)
+                .map(|(m, v)| format!("{} {} {}", m.name(), sig(*v), m.unit()))
+                .collect::<Vec<_>>()
+                .join(", "),
+            if hv.reference_given {
+                ", as the study gives it"
+            } else {
+                ", the front's worst values + 10 % of its range"
             }
+        ));
+        // Objectives in the study's model, the design, and the verdict of the
+        // physical models; the traditional reference first.
+        let width = 16;
+        s.push_str(&format!(
+            "objectives in the study's model ({}); constraints judged in the physical models:\n",
+            match self.space.model.blend() {
+                suspension::Blend::None => "linear, no blend".to_string(),
+                b => format!("with the paper's P(H) blend, {} reading", b.name()),
+            }
+        ));
+        s.push_str(&format!("{:>5} ", "#"));
+        for m in &metrics {
             s.push_str(&format!(
-                " {:<8.4} {:<8.4} {:<8.5} {:<8.4} {:<8.4}\n",
-                d.delta(),
-                d.chi(),
-                d.varsigma(),
-                d.u_h(),
-                d.xi()
+                "{:>width$} ",
+                format!("{} ({})", m.name(), m.unit())
+            ));
+        }
+        s.push_str(&format!(
+            "{:>8} {:>8} {:>8} {:>8} {:>8}  {:<22} {}\n",
+            "delta", "chi", "varsigma", "u_h", "xi", "linear model", "time domain"
+        ));
+        let r = &self.space.reference;
+        s.push_str(&format!("{:>5} ", "ref"));
+        for m in &metrics {
+            s.push_str(&format!("{:>width$} ", sig(m.get(&r.metrics))));
+        }
+        s.push_str(&format!(
+            "{:>8} {:>8} {:>8} {:>8} {:>8}  traditional car at ξ = {}\n",
+            "–",
+            "–",
+            "–",
+            "–",
+            var(r.xi),
+            var(r.xi)
+        ));
+        // At most 40 rows, evenly spread over the front with both ends.
+        let n = out.front.len();
+        let rows: Vec<usize> = if n <= 40 {
+            (0..n).collect()
+        } else {
+            let mut v: Vec<usize> = (0..40).map(|k| k * (n - 1) / 39).collect();
+            v.dedup();
+            v
+        };
+        for &i in &rows {
+            let (q, f) = (&out.points[i], &out.front[i]);
+            let d = &q.payload.design;
+            s.push_str(&format!("{i:>5} "));
+            for v in &q.objectives {
+                s.push_str(&format!("{:>width$} ", sig(*v)));
+            }
+            let td = f
+                .verdict
+                .time_domain
+                .as_ref()
+                .map_or_else(|| "not simulated".to_string(), |t| t.cell());
+            s.push_str(&format!(
+                "{:>8} {:>8} {:>8} {:>8} {:>8}  {:<22} {}\n",
+                var(d.delta()),
+                var(d.chi()),
+                var(d.varsigma()),
+                var(d.u_h()),
+                var(d.xi()),
+                f.verdict.linear.cell(),
+                td
+            ));
+        }
+        if rows.len() < n {
+            s.push_str(&format!(
+                "  ({} of {n} points shown, evenly spread; the result file has every one)\n",
+                rows.len()
             ));
         }
         s.push_str(&crate::verdict::objective_ranges(

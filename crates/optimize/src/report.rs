@@ -146,6 +146,22 @@ impl Conventions {
     }
 }
 
+/// The SI unit of every frequency-domain metric, by name (a result's `"units"`).
+pub fn units() -> std::collections::BTreeMap<&'static str, &'static str> {
+    suspension::Metric::ALL
+        .iter()
+        .map(|m| (m.name(), m.unit()))
+        .collect()
+}
+
+/// The SI unit of every time-domain metric, by name.
+pub fn time_units() -> std::collections::BTreeMap<&'static str, &'static str> {
+    suspension::TimeMetric::ALL
+        .iter()
+        .map(|m| (m.name(), m.unit()))
+        .collect()
+}
+
 /// A stable content hash of the study text (FNV-1a, 64 bit, hex).
 pub fn content_hash(text: &str) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;

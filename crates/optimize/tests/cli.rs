@@ -578,6 +578,8 @@ fn simulate_writes_time_metrics_and_spectra() {
         );
     }
     assert_eq!(v["conventions"]["hvrs_element"]["type"], "gas_spring");
+    assert_eq!(v["units"]["hvrs_stroke_peak"], "m");
+    assert_eq!(v["units"]["energy_residual"], "1");
     // --seed draws another road: recorded, and the metrics move.
     let o = optimize(
         &[
@@ -776,6 +778,8 @@ fn format_csv_writes_the_front_beside_the_json() {
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total"
     ));
     assert!(header.contains("linear_accel_rms"));
+    assert_eq!(v["units"]["accel_rms"], "m/s^2");
+    assert_eq!(v["units"]["power_damper"], "W");
     assert_eq!(lines.count(), v["front"].as_array().unwrap().len());
 }
 

@@ -173,6 +173,8 @@ pub enum StartReport {
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct OptimiseOutput {
+    /// The SI unit of each metric, by name.
+    pub units: std::collections::BTreeMap<&'static str, &'static str>,
     /// The optimum (none when every start failed).
     pub optimum: Option<Optimum>,
     /// The start's figures.
@@ -361,6 +363,7 @@ impl StudyKind for Optimise {
             }
         });
         Ok(OptimiseOutput {
+            units: crate::report::units(),
             optimum,
             start,
             constraints: self.space.constraints.clone(),

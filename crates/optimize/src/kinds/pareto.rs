@@ -144,6 +144,8 @@ pub struct Hypervolume {
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct ParetoOutput {
+    /// The SI unit of each metric, by name.
+    pub units: std::collections::BTreeMap<&'static str, &'static str>,
     /// The front, sorted by the first objective.
     pub front: Vec<FrontPoint>,
     /// Its hypervolume (none for an empty front).
@@ -336,6 +338,7 @@ impl StudyKind for Pareto {
             .collect();
         let verdicts: Vec<Verdict> = front.iter().map(|p| p.verdict.clone()).collect();
         Ok(ParetoOutput {
+            units: crate::report::units(),
             verdicts: Verdicts::of(&verdicts),
             front,
             hypervolume,

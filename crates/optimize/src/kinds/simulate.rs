@@ -324,6 +324,8 @@ pub struct SimulateConventions {
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct SimulateOutput {
+    /// The SI unit of each metric, by name.
+    pub units: std::collections::BTreeMap<&'static str, &'static str>,
     /// One entry per design, in study order.
     pub results: Vec<DesignRun>,
     /// The conventions the numbers depend on.
@@ -524,6 +526,7 @@ impl StudyKind for Simulate {
             .collect();
         obs.finish();
         Ok(SimulateOutput {
+            units: crate::report::time_units(),
             results,
             conventions: self.conventions(&profile),
             evaluations: 2 * self.designs.len(),

@@ -391,22 +391,38 @@ impl StudyKind for Optimise {
         let Some(o) = &out.optimum else {
             return "no optimum: every start failed\n".into();
         };
-        let name = self.space.problem.objectives[0].name();
+        let metric = self.space.problem.objectives[0];
+        let (name, unit) = (metric.name(), metric.unit());
+        let (sig, var) = (crate::report::sig5, |v: f64| crate::report::sig(v, 4));
         let d = &o.design;
         let mut s = format!(
-            "optimum {name} = {:.6} ({}) at delta {:.4}, chi {:.4}, varsigma {:.5}, u_h {:.4}, xi {:.4}\n",
-            o.objective.0[0].1,
-            if o.feasible { "feasible" } else { "infeasible" },
-            d.delta(),
-            d.chi(),
-            d.varsigma(),
-            d.u_h(),
-            d.xi()
+            "optimum {name} = {} {unit} ({}) at delta {}, chi {}, varsigma {}, u_h {}, xi {}\n",
+            sig(o.objective.0[0].1),
+            if o.feasible {
+                "holds every constraint"
+            } else {
+                "breaks a constraint"
+            },
+            var(d.delta()),
+            var(d.chi()),
+            var(d.varsigma()),
+            var(d.u_h()),
+            var(d.xi())
         );
         for a in &o.active_constraints {
+            let m = suspension::Metric::from_name(a.metric);
+            let unit = match m.map_or("", |m| m.unit()) {
+                "1" => String::new(),
+                u => format!(" {u}"),
+            };
             s.push_str(&format!(
-                "  active: {}\n",
-                serde_json::to_string(a).unwrap_or_default()
+                "  active: {} = {}{unit} at its limit {}{unit} in the {} model; relaxing the limit by 1 % changes {name} by {} {}\n",
+                a.metric,
+                sig(a.value),
+                sig(a.max),
+                a.model.name(),
+                sig(-0.01 * a.multiplier),
+                metric.unit()
             ));
         }
         s.push_str(&o.verdict.lines("  optimum"));
@@ -418,7 +434,13 @@ impl StudyKind for Optimise {
         }) = &out.start
         {
             s.push_str(&format!(
-                "  start: {name} = {objective}, feasible {feasible}\n"
+                "  start: {name} = {} {unit}, {}\n",
+                sig(*objective),
+                if *feasible {
+                    "holds every constraint"
+                } else {
+                    "breaks a constraint (below)"
+                }
             ));
             s.push_str(&verdict.lines("  start"));
         }

@@ -538,18 +538,16 @@ impl StudyKind for Simulate {
     }
 
     fn summary(&self, out: &SimulateOutput) -> String {
+        let sig = crate::report::sig5;
+        let hvrs = format!("HVRS, {}", self.element.label());
         let mut s = format!(
-            "{:>4} | {:>9} {:>9} | {:>8} {:>8} | {:>8} {:>8} {:>8} | {:>9}\n",
-            "#",
-            "P_trad W",
-            "P_hvrs W",
-            "a_trad",
-            "a_hvrs",
-            "Pc_hvrs",
-            "Pu_hvrs",
-            "Ph_hvrs",
-            "residual"
+            "time domain, one road period after the warm-up; the traditional car beside the {hvrs}\n{:>5} | {:>21} | {:>21} | {:>32} | {:>10}\n",
+            "#", "total power (W)", "accel_rms (m/s^2)", "HVRS powers (W)", "energy"
         );
+        s.push_str(&format!(
+            "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}\n",
+            "", "trad", "hvrs", "trad", "hvrs", "shock abs.", "tyre", "HVRS damp.", "residual"
+        ));
         for (i, r) in out.results.iter().enumerate() {
             match r {
                 DesignRun::Simulated {
@@ -557,19 +555,19 @@ impl StudyKind for Simulate {
                     hvrs: h,
                     ..
                 } => s.push_str(&format!(
-                    "{:>4} | {:>9.1} {:>9.1} | {:>8.4} {:>8.4} | {:>8.1} {:>8.1} {:>8.1} | {:>9.1e}\n",
+                    "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}\n",
                     i,
-                    t.power_total,
-                    h.power_total,
-                    t.accel_rms,
-                    h.accel_rms,
-                    h.power_damper,
-                    h.power_tyre,
-                    h.power_hvrs,
-                    h.energy_residual
+                    sig(t.power_total),
+                    sig(h.power_total),
+                    sig(t.accel_rms),
+                    sig(h.accel_rms),
+                    sig(h.power_damper),
+                    sig(h.power_tyre),
+                    sig(h.power_hvrs),
+                    crate::report::sig(h.energy_residual, 2)
                 )),
                 DesignRun::Infeasible { infeasible, .. } => {
-                    s.push_str(&format!("{i:>4} | infeasible: {infeasible}\n"))
+                    s.push_str(&format!("{i:>5} | infeasible: {infeasible}\n"))
                 }
             }
         }

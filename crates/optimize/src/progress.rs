@@ -31,6 +31,15 @@ impl crate::search::Observer for Progress {
     }
     fn advance(&self, n: usize) {
         self.bar.inc(n as u64);
+        // A stage whose work grows as it goes (a front's refinement) raises
+        // its total: the count never runs past it.
+        if self
+            .bar
+            .length()
+            .is_some_and(|len| self.bar.position() > len)
+        {
+            self.bar.set_length(self.bar.position());
+        }
     }
     fn interrupted(&self) -> bool {
         crate::interrupt::interrupted()

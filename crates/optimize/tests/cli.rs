@@ -153,7 +153,7 @@ fn metrics_limits_evaluate_and_sweep_to_the_metrics_named() {
     let csv = std::fs::read_to_string(dir.path().join("out-sweep.csv")).unwrap();
     assert_eq!(
         csv.lines().next().unwrap(),
-        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total,accel_avg,linear_power_total,linear_accel_avg"
+        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total_W,accel_avg_per_s,linear_power_total_W,linear_accel_avg_per_s"
     );
     let mut bad = full.clone();
     bad["metrics"] = serde_json::json!(["power_damper", "acel_rms"]);
@@ -737,7 +737,7 @@ fn format_csv_writes_the_front_beside_the_json() {
         r#"{"kind": "pareto", "variables": {"delta": [0.3, 5], "xi": [0.1, 0.6]},
             "objectives": ["power_damper", "accel_rms"], "model": {"blend": "none"},
             "exploration": {"samples": 256}, "front": {"points": 8, "spacing": 0.1}, "refinement": {"starts": 1, "max_iterations": 20},
-            "verify": false}"#,
+            "verify": {"duration_s": 20}}"#,
     )
     .unwrap();
     let out = dir.path().join("small-out.json");
@@ -762,7 +762,6 @@ fn format_csv_writes_the_front_beside_the_json() {
         "\n  ref ",
         "linear model",
         "holds",
-        "not simulated",
         "W·m/s^2 against the reference point (power_damper ",
         "small-out.json and ",
         "small-out.csv",
@@ -777,7 +776,16 @@ fn format_csv_writes_the_front_beside_the_json() {
     assert!(header.starts_with(
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total"
     ));
-    assert!(header.contains("linear_accel_rms"));
+    assert!(header.contains("linear_accel_rms_m_s2") && header.contains("power_damper_W"));
+    // The time-domain columns of the verification, filled for every point.
+    let td = header
+        .split(',')
+        .position(|c| c == "time_domain_power_damper_W")
+        .unwrap();
+    for row in csv.lines().skip(1) {
+        let v: f64 = row.split(',').nth(td).unwrap().parse().unwrap();
+        assert!(v > 0.0, "{row}");
+    }
     assert_eq!(v["units"]["accel_rms"], "m/s^2");
     assert_eq!(v["units"]["power_damper"], "W");
     assert_eq!(lines.count(), v["front"].as_array().unwrap().len());

@@ -655,7 +655,27 @@ impl StudyKind for Pareto {
         Extras {
             csv: (self.csv || env.csv).then(|| {
                 let v: Vec<&Verdict> = out.front.iter().map(|p| &p.verdict).collect();
-                csv_of(&out.points, &v, &crate::study::metrics::MetricSet::all())
+                // The searched configuration's simulation, where verified.
+                let traditional =
+                    self.space.problem.configuration == crate::problem::Configuration::Traditional;
+                let time: Vec<Option<&suspension::TimeMetrics>> = out
+                    .front
+                    .iter()
+                    .map(|f| match &f.verification.time_domain {
+                        Some(TimeDomainCheck::Simulated {
+                            traditional: t,
+                            hvrs,
+                            ..
+                        }) => Some(if traditional { t } else { hvrs }),
+                        _ => None,
+                    })
+                    .collect();
+                csv_of(
+                    &out.points,
+                    &v,
+                    &crate::study::metrics::MetricSet::all(),
+                    self.verify.is_some().then_some(time.as_slice()),
+                )
             }),
             markdown: None,
         }

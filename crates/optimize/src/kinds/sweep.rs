@@ -313,6 +313,7 @@ impl StudyKind for Sweep {
                     &out.designs.points,
                     &v.iter().collect::<Vec<_>>(),
                     &self.metrics,
+                    None,
                 )
             }),
             markdown: None,

@@ -69,28 +69,54 @@ impl ConstraintState {
     }
 }
 
+/// A column name with its unit: `power_total_W`, `accel_rms_m_s2`,
+/// `accel_avg_per_s`; ratios (unit 1) have none.
+pub fn csv_column(name: &str, unit: &str) -> String {
+    let suffix = match unit {
+        "1" => "",
+        "m/s^2" => "m_s2",
+        "1/s" => "per_s",
+        "s/m" => "s_per_m",
+        u => u,
+    };
+    if suffix.is_empty() {
+        name.to_string()
+    } else {
+        format!("{name}_{suffix}")
+    }
+}
+
 /// The CSV of evaluated points: the five variables, whether every
 /// constraint holds in the study's model, the linear model and the time
-/// domain (empty when not simulated), every metric, and every metric of the
-/// unblended model prefixed `linear_`.
+/// domain (empty when not simulated), the chosen metrics, the same of the
+/// unblended model prefixed `linear_`, and with `time` the time-domain
+/// metrics prefixed `time_domain_` (empty where a point was not simulated);
+/// every metric column carries its unit (`power_total_W`).
 pub fn csv_of(
     points: &[crate::problem::Point],
     verdicts: &[&crate::verdict::Verdict],
     set: &crate::study::metrics::MetricSet,
+    time: Option<&[Option<&suspension::TimeMetrics>]>,
 ) -> String {
     let mut out = String::from(
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain",
     );
     for m in set.metrics() {
         out.push(',');
-        out.push_str(m.name());
+        out.push_str(&csv_column(m.name(), m.unit()));
     }
     for m in set.metrics() {
         out.push_str(",linear_");
-        out.push_str(m.name());
+        out.push_str(&csv_column(m.name(), m.unit()));
+    }
+    if time.is_some() {
+        for m in suspension::TimeMetric::ALL {
+            out.push_str(",time_domain_");
+            out.push_str(&csv_column(m.name(), m.unit()));
+        }
     }
     out.push('\n');
-    for (p, v) in points.iter().zip(verdicts) {
+    for (i, (p, v)) in points.iter().zip(verdicts).enumerate() {
         let d = &p.payload.design;
         out.push_str(&format!(
             "{},{},{},{},{},{},{},{}",
@@ -112,6 +138,14 @@ pub fn csv_of(
             match &p.payload.linear {
                 Some(l) => out.push_str(&format!(",{}", m.get(l))),
                 None => out.push(','),
+            }
+        }
+        if let Some(time) = time {
+            for m in suspension::TimeMetric::ALL {
+                match time.get(i).copied().flatten() {
+                    Some(t) => out.push_str(&format!(",{}", m.get(t))),
+                    None => out.push(','),
+                }
             }
         }
         out.push('\n');

@@ -85,12 +85,18 @@ impl GasSpring {
             let (e, f, _) = self.exact_law(a);
             (f, e)
         } else {
-            let (eg, fg, k) = self.exact_law(guard);
-            let x = a - guard;
-            (fg + k * x, eg + fg * x + 0.5 * k * x * x)
+            beyond_guard(self.exact_law(guard), a - guard)
         };
         (f.copysign(s), e)
     }
+}
+
+/// Force (N) and energy (J) `x` (m) beyond the guard, along the tangent of
+/// the law's (energy, force, stiffness) there: the C¹ continuation that keeps
+/// every integrator away from the singularity at L0.
+#[inline(always)]
+pub(super) fn beyond_guard((e, f, k): (f64, f64, f64), x: f64) -> (f64, f64) {
+    (f + k * x, e + f * x + 0.5 * k * x * x)
 }
 
 impl ForceElement for GasSpring {

@@ -13,7 +13,7 @@
 //! of the exact law from 0.1 mm of stroke up to the guard (tested; 768 cells,
 //! 37 KB). The octave and the cell come from the bits of d, with no logarithm.
 
-use super::gas::{GAS_GUARD, GasSpring};
+use super::gas::{GAS_GUARD, GasSpring, beyond_guard};
 
 /// Equal cells per binary octave of d.
 pub const CELLS_PER_OCTAVE: usize = 128;
@@ -31,7 +31,7 @@ pub struct GasTable {
     cells: Box<[[f64; 6]]>,
     /// Per octave: dt/d|s| = −1/(L0·h_d), 1/m.
     dt_da: [f64; OCTAVES],
-    /// The guard stroke, m, and the law's force (N), energy (J) and stiffness
+    /// The guard stroke, m, and the law's energy (J), force (N) and stiffness
     /// (N/m) there: beyond it the force continues along its tangent.
     guard: f64,
     at_guard: (f64, f64, f64),
@@ -60,13 +60,12 @@ impl GasTable {
             }
         }
         let guard = GAS_GUARD * l0;
-        let (e, f, k) = gas.exact_law(guard);
         Self {
             inv_l0: 1.0 / l0,
             cells: cells.into_boxed_slice(),
             dt_da,
             guard,
-            at_guard: (f, e, k),
+            at_guard: gas.exact_law(guard),
         }
     }
 
@@ -96,9 +95,7 @@ impl GasTable {
                 c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
             (de_dt * self.dt_da[octave], e)
         } else {
-            let (fg, eg, k) = self.at_guard;
-            let x = a - self.guard;
-            (fg + k * x, eg + fg * x + 0.5 * k * x * x)
+            beyond_guard(self.at_guard, a - self.guard)
         };
         (f.copysign(s), e)
     }

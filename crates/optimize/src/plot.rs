@@ -441,6 +441,28 @@ pub fn svg(chart: &Chart) -> anyhow::Result<String> {
     Ok(buf)
 }
 
+/// A figure note naming a design's five variables (`{prefix}: δ 1.5, …`),
+/// each symbol bound to its value so a wrapped note keeps them together.
+pub fn design_note(prefix: &str, d: &Design) -> String {
+    format!(
+        "{prefix}: δ\u{a0}{}, χ\u{a0}{}, ς\u{a0}{}, u_h\u{a0}{}, ξ\u{a0}{}",
+        tick_label(d.delta()),
+        tick_label(d.chi()),
+        tick_label(d.varsigma()),
+        tick_label(d.u_h()),
+        tick_label(d.xi())
+    )
+}
+
+/// A figure note naming the road: `road: ISO 8608 class D, 60 km/h`.
+pub fn road_note(road: &Road) -> String {
+    format!(
+        "road: ISO 8608 class {}, {} km/h",
+        road.class().letter(),
+        tick_label(road.speed() * 3.6)
+    )
+}
+
 /// Designs of an `evaluate` study drawn at most (each its own set of files).
 pub const MAX_DESIGN_FIGURES: usize = 10;
 
@@ -464,19 +486,8 @@ pub fn design_charts(
     let blend = model.blend().name();
     let road = model.road();
     let notes = vec![
-        format!(
-            "design: δ\u{a0}{}, χ\u{a0}{}, ς\u{a0}{}, u_h\u{a0}{}, ξ\u{a0}{}",
-            tick_label(design.delta()),
-            tick_label(design.chi()),
-            tick_label(design.varsigma()),
-            tick_label(design.u_h()),
-            tick_label(design.xi())
-        ),
-        format!(
-            "road: ISO 8608 class {}, {} km/h",
-            road.class().letter(),
-            tick_label(road.speed() * 3.6)
-        ),
+        design_note("design", design),
+        road_note(road),
         if blended {
             format!(
                 "The P(H) blend ({blend} reading) mixes two systems' magnitudes: the paper's heuristic, not a physical model."

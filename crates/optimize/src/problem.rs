@@ -203,7 +203,7 @@ impl SuspensionProblem {
         let avg = objectives
             .iter()
             .chain(constraints.iter().map(|c| &c.metric))
-            .any(|m| m.name().ends_with("_avg"));
+            .any(|m| m.is_average());
         Needs {
             means: avg,
             blend: true,

@@ -146,12 +146,13 @@ impl Conventions {
     }
 }
 
-/// The SI unit of every frequency-domain metric, by name (a result's `"units"`).
-pub fn units() -> std::collections::BTreeMap<&'static str, &'static str> {
-    suspension::Metric::ALL
-        .iter()
-        .map(|m| (m.name(), m.unit()))
-        .collect()
+/// The model a study's numbers are in, in words: `linear, no blend`, or
+/// `the paper's P(H) blend, velocity reading`.
+pub fn blend_words(blend: suspension::Blend) -> String {
+    match blend {
+        suspension::Blend::None => "linear, no blend".into(),
+        b => format!("the paper's P(H) blend, {} reading", b.name()),
+    }
 }
 
 /// The SI unit of every time-domain metric, by name.

@@ -109,6 +109,18 @@ define_metrics! {
     endstop_fraction => EndstopFraction, "1";
 }
 
+impl Metric {
+    /// Whether this is one of the paper's average amplitudes (`*_avg`): a
+    /// mean of |H| on the grid, which costs a square root per frequency and
+    /// has no meaning over an infinite band or in the time domain.
+    pub fn is_average(self) -> bool {
+        matches!(
+            self,
+            Metric::AccelAvg | Metric::DynLoadAvg | Metric::DeflectionAvg
+        )
+    }
+}
+
 impl Metrics {
     /// The first metric that is not finite, if any.
     pub fn first_non_finite(&self) -> Option<Metric> {
@@ -134,5 +146,8 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), Metric::ALL.len());
         assert_eq!(Metric::from_name("power_totl"), None);
+        for m in Metric::ALL {
+            assert_eq!(m.is_average(), m.name().ends_with("_avg"), "{}", m.name());
+        }
     }
 }

@@ -15,6 +15,7 @@ use crate::study::{Ctx, Env, Figure, Header, StudyKind};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use suspension::frequency::fast::Needs;
 use suspension::{Design, FrequencyModel, Metrics};
 
 /// The file.
@@ -149,8 +150,8 @@ impl Serialize for Rows {
 }
 
 impl Evaluate {
-    fn one(&self, design: Design) -> DesignResult {
-        match self.model.evaluate_with(&design, self.metrics.needs()) {
+    fn one(&self, design: Design, needs: Needs) -> DesignResult {
+        match self.model.evaluate_with(&design, needs) {
             Ok(m) => DesignResult::Evaluated {
                 design,
                 traditional: m.traditional,
@@ -190,22 +191,22 @@ impl StudyKind for Evaluate {
     fn run(&self, env: &Env) -> anyhow::Result<EvaluateOutput> {
         let observer = env.observer;
         observer.stage("evaluate", self.designs.len());
+        let needs = self.metrics.needs();
         let mut list = Vec::with_capacity(self.designs.len());
         for chunk in self.designs.chunks(CHUNK) {
             if observer.interrupted() {
                 break;
             }
             list.par_extend(chunk.par_iter().map(|&d| {
-                let r = self.one(d);
+                let r = self.one(d, needs);
                 observer.advance(1);
                 r
             }));
         }
         observer.finish();
-        let metrics = self.metrics.metrics();
         Ok(EvaluateOutput {
-            metrics: metrics.iter().map(|m| m.name()).collect(),
-            units: metrics.iter().map(|m| (m.name(), m.unit())).collect(),
+            metrics: self.metrics.names(),
+            units: self.metrics.units(),
             evaluations: list.len(),
             results: Rows {
                 set: self.metrics.clone(),

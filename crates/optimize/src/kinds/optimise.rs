@@ -363,7 +363,7 @@ impl StudyKind for Optimise {
             }
         });
         Ok(OptimiseOutput {
-            units: crate::report::units(),
+            units: crate::study::metrics::MetricSet::all().units(),
             optimum,
             start,
             constraints: self.space.constraints.clone(),

@@ -7,7 +7,7 @@ use super::search::{
     VariablesFile, csv_of, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
-use crate::plot::{Chart, Look, Mark, Series, tick_label};
+use crate::plot::{Chart, Look, Mark, Series, road_note, tick_label};
 use crate::problem::ModelKind;
 use crate::problem::Point;
 use crate::report::Conventions;
@@ -338,7 +338,7 @@ impl StudyKind for Pareto {
             .collect();
         let verdicts: Vec<Verdict> = front.iter().map(|p| p.verdict.clone()).collect();
         Ok(ParetoOutput {
-            units: crate::report::units(),
+            units: crate::study::metrics::MetricSet::all().units(),
             verdicts: Verdicts::of(&verdicts),
             front,
             hypervolume,
@@ -441,10 +441,7 @@ impl StudyKind for Pareto {
         let width = 16;
         s.push_str(&format!(
             "objectives in the study's model ({}); constraints judged in the physical models:\n",
-            match self.space.model.blend() {
-                suspension::Blend::None => "linear, no blend".to_string(),
-                b => format!("with the paper's P(H) blend, {} reading", b.name()),
-            }
+            crate::report::blend_words(self.space.model.blend())
         ));
         s.push_str(&format!("{:>5} ", "#"));
         for m in &metrics {
@@ -541,17 +538,10 @@ impl StudyKind for Pareto {
         let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
         let road = self.space.model.road();
         let mut notes = vec![
+            road_note(road),
             format!(
-                "road: ISO 8608 class {}, {} km/h",
-                road.class().letter(),
-                tick_label(road.speed() * 3.6)
-            ),
-            format!(
-                "model: {}, constraints held in {}",
-                match self.space.model.blend() {
-                    suspension::Blend::None => "linear (no blend)".to_string(),
-                    b => format!("the paper's P(H) blend ({})", b.name()),
-                },
+                "model: {}; constraints held in {}",
+                crate::report::blend_words(self.space.model.blend()),
                 p.feasible_in
                     .iter()
                     .map(|m| m.name())

@@ -2,7 +2,7 @@
 //! design on one random road in the time domain.
 
 use crate::error::StudyError;
-use crate::plot::{Chart, Look, Mark, Series, tick_label};
+use crate::plot::{Chart, Look, Mark, Series, design_note, road_note, tick_label};
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
 use crate::study::element::{
@@ -592,21 +592,12 @@ impl StudyKind for Simulate {
             ElementChoice::Linear => Look::HvrsLinear,
             ElementChoice::GasSpring { .. } => Look::GasSpring,
         };
-        let p = &self.profile;
         let notes = vec![
+            design_note("first design", &self.designs[0]),
             format!(
-                "first design: δ\u{a0}{}, χ\u{a0}{}, ς\u{a0}{}, u_h\u{a0}{}, ξ\u{a0}{}",
-                tick_label(self.designs[0].delta()),
-                tick_label(self.designs[0].chi()),
-                tick_label(self.designs[0].varsigma()),
-                tick_label(self.designs[0].u_h()),
-                tick_label(self.designs[0].xi())
-            ),
-            format!(
-                "road: ISO 8608 class {}, {} km/h, {} s periodic profile (Welch PSD)",
-                self.model.road().class().letter(),
-                tick_label(self.model.road().speed() * 3.6),
-                tick_label(p.duration_s)
+                "{}, {} s periodic profile (Welch PSD)",
+                road_note(self.model.road()),
+                tick_label(self.profile.duration_s)
             ),
         ];
         type Pick = fn(&Psd) -> &[f64];

@@ -129,8 +129,8 @@ struct SweepPoint<'a> {
 pub struct SweepRows {
     /// The evaluated points, in sample order.
     pub points: Vec<Point>,
-    /// Whether each holds in the study's model and in the linear model.
-    pub holds: Vec<(bool, bool)>,
+    /// Each point's constraints judged in the study's and the linear model.
+    pub verdicts: Vec<Verdict>,
     /// The metrics written.
     pub set: MetricSet,
 }
@@ -140,12 +140,12 @@ impl Serialize for SweepRows {
         s.collect_seq(
             self.points
                 .iter()
-                .zip(&self.holds)
-                .map(|(q, h)| SweepPoint {
+                .zip(&self.verdicts)
+                .map(|(q, v)| SweepPoint {
                     design: &q.payload.design,
                     feasible: q.feasible(),
-                    feasible_model: h.0,
-                    feasible_linear: h.1,
+                    feasible_model: v.model.feasible,
+                    feasible_linear: v.linear.feasible,
                     metrics: self.set.of(&q.payload.metrics),
                     linear: q.payload.linear.as_ref().map(|l| self.set.of(l)),
                 }),
@@ -259,24 +259,16 @@ impl StudyKind for Sweep {
         };
         let (points, failed) = space.evaluate_all(&xs, env.observer, "sweep");
         env.observer.finish();
-        let holds = points
+        let verdicts = points
             .iter()
-            .map(|q| {
-                let v = Verdict::of(&self.space, &q.payload, None);
-                (v.model.feasible, v.linear.feasible)
-            })
+            .map(|q| Verdict::of(&self.space, &q.payload, None))
             .collect();
         Ok(SweepOutput {
-            metrics: self.metrics.metrics().iter().map(|m| m.name()).collect(),
-            units: self
-                .metrics
-                .metrics()
-                .iter()
-                .map(|m| (m.name(), m.unit()))
-                .collect(),
+            metrics: self.metrics.names(),
+            units: self.metrics.units(),
             designs: SweepRows {
                 points,
-                holds,
+                verdicts,
                 set: self.metrics.clone(),
             },
             evaluations: space.evaluations(),
@@ -303,15 +295,9 @@ impl StudyKind for Sweep {
     fn extras(&self, out: &SweepOutput, _env: &Env) -> Extras {
         Extras {
             csv: Some({
-                let v: Vec<Verdict> = out
-                    .designs
-                    .points
-                    .iter()
-                    .map(|q| Verdict::of(&self.space, &q.payload, None))
-                    .collect();
                 csv_of(
                     &out.designs.points,
-                    &v.iter().collect::<Vec<_>>(),
+                    &out.designs.verdicts.iter().collect::<Vec<_>>(),
                     &self.metrics,
                     None,
                 )

@@ -7,6 +7,7 @@ use super::Ctx;
 use crate::error::StudyError;
 use serde::ser::SerializeMap;
 use serde::{Serialize, Serializer};
+use std::collections::BTreeMap;
 use suspension::frequency::fast::Needs;
 use suspension::{Metric, Metrics};
 
@@ -43,17 +44,13 @@ impl MetricSet {
         let mut chosen = Vec::with_capacity(names.len());
         for (i, name) in names.iter().enumerate() {
             let here = format!("{field}[{i}]");
-            let got = serde_json::Value::String(name.clone());
-            let m = Metric::from_name(name).ok_or_else(|| {
-                let all: Vec<&str> = Metric::ALL.iter().map(|m| m.name()).collect();
-                ctx.value(
-                    &here,
-                    &format!("unknown metric; one of {}", all.join(", ")),
-                    &got,
-                )
-            })?;
+            let m = named(name, &here, ctx)?;
             if chosen.contains(&m) {
-                return Err(ctx.value(&here, "is listed twice", &got));
+                return Err(ctx.value(
+                    &here,
+                    "is listed twice",
+                    &serde_json::Value::String(name.clone()),
+                ));
             }
             chosen.push(m);
         }
@@ -66,20 +63,20 @@ impl MetricSet {
         &self.0
     }
 
-    /// Whether every metric is chosen.
-    pub fn is_all(&self) -> bool {
-        self.0.len() == Metric::ALL.len()
+    /// Their names, in result order (a result's `"metrics"`).
+    pub fn names(&self) -> Vec<&'static str> {
+        self.0.iter().map(|m| m.name()).collect()
     }
 
-    /// Whether `m` is chosen.
-    pub fn contains(&self, m: Metric) -> bool {
-        self.0.contains(&m)
+    /// Each one's SI unit, by name (a result's `"units"`).
+    pub fn units(&self) -> BTreeMap<&'static str, &'static str> {
+        self.0.iter().map(|m| (m.name(), m.unit())).collect()
     }
 
     /// What the evaluator must compute for these metrics.
     pub fn needs(&self) -> Needs {
         Needs {
-            means: self.0.iter().any(|m| is_average(*m)),
+            means: self.0.iter().any(|m| m.is_average()),
             blend: true,
             traditional: true,
         }
@@ -91,12 +88,17 @@ impl MetricSet {
     }
 }
 
-/// Whether `m` is an average amplitude (a square root per frequency).
-pub fn is_average(m: Metric) -> bool {
-    matches!(
-        m,
-        Metric::AccelAvg | Metric::DynLoadAvg | Metric::DeflectionAvg
-    )
+/// The metric called `name` at `field`, or an error naming the field, the
+/// value and every metric allowed (objectives, constraints, `"metrics"`).
+pub fn named(name: &str, field: &str, ctx: &Ctx) -> Result<Metric, StudyError> {
+    Metric::from_name(name).ok_or_else(|| {
+        let all: Vec<&str> = Metric::ALL.iter().map(|m| m.name()).collect();
+        ctx.value(
+            field,
+            &format!("unknown metric; one of {}", all.join(", ")),
+            &serde_json::Value::String(name.into()),
+        )
+    })
 }
 
 /// A [`Metrics`] seen through a [`MetricSet`]: serialises as an object with
@@ -130,7 +132,9 @@ mod tests {
     fn absent_means_every_metric_and_serialises_like_metrics() {
         let ctx = Ctx::new(Path::new("s.json"));
         let set = MetricSet::resolve(None, "metrics", &ctx).unwrap();
-        assert!(set.is_all());
+        assert_eq!(set, MetricSet::all());
+        assert_eq!(set.names().len(), Metric::ALL.len());
+        assert_eq!(set.units()["accel_rms"], "m/s^2");
         assert_eq!(set.needs(), Needs::ALL);
         let m = Metrics {
             power_total: 1.5,

@@ -206,7 +206,7 @@ fn finite_where(p: PairMetrics, needs: Needs) -> Result<PairMetrics> {
         }
         if let Some(metric) = Metric::ALL
             .iter()
-            .filter(|k| needs.means || !k.name().ends_with("_avg"))
+            .filter(|k| needs.means || !k.is_average())
             .find(|k| !k.get(m).is_finite())
         {
             return Err(ModelError::NotFinite {

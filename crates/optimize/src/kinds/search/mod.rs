@@ -208,15 +208,8 @@ impl SpaceFile<'_> {
             Evaluator::Band(model.clone())
         };
         let metric = |name: &str, field: &str| -> Result<Metric, StudyError> {
-            let m = Metric::from_name(name).ok_or_else(|| {
-                let names: Vec<&str> = Metric::ALL.iter().map(|m| m.name()).collect();
-                ctx.value(
-                    field,
-                    &format!("unknown metric; one of {}", names.join(", ")),
-                    &serde_json::Value::String(name.into()),
-                )
-            })?;
-            if exact && name.ends_with("_avg") {
+            let m = crate::study::metrics::named(name, field, ctx)?;
+            if exact && m.is_average() {
                 return Err(ctx.value(
                     field,
                     "average amplitudes are defined on a grid only, not with the exact spectrum",

@@ -32,8 +32,7 @@ fn go(text: &str) -> Value {
         path,
         RunOptions {
             quiet: true,
-            seed: None,
-            csv: false,
+            ..RunOptions::default()
         },
     )
     .expect("runs")

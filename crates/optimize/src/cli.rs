@@ -1,5 +1,6 @@
 //! Command-line arguments.
 
+use crate::shard::Shard;
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
 
@@ -12,6 +13,8 @@ use std::path::PathBuf;
 ///   optimize studies/pareto.json --threads 2    the Pareto front, on 2 threads
 ///   optimize studies/evaluate.json --plots figs frequency responses and powers as SVG
 ///   optimize schema                             the JSON Schema of study files
+///   optimize studies/sweep.json --shard 0/4     the first of four pieces of a sweep
+///   optimize merge results/*-of-4.json --out r.json   the four pieces as one result
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -43,6 +46,11 @@ pub struct Args {
     /// Seed of the search's sampling, overriding the study's "seed".
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
+    /// Run only piece I (from 0) of N of the study's designs or sample
+    /// points (sweep, evaluate, simulate); `optimize merge` joins the pieces.
+    /// In a Slurm array job the task's index and count are used without it.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<Shard>,
 }
 
 /// Subcommands.
@@ -50,6 +58,20 @@ pub struct Args {
 pub enum Command {
     /// Print the JSON Schema of study files to stdout.
     Schema,
+    /// Merge the results of a study's shards (runs with --shard I/N) into
+    /// the result of the whole study, as one run would have written it.
+    Merge {
+        /// The shards' result files, in any order, each shard once.
+        #[arg(required = true, value_name = "SHARD")]
+        shards: Vec<PathBuf>,
+        /// Where to write the merged result (and its CSV beside it, when the
+        /// shards have one).
+        #[arg(long, value_name = "PATH")]
+        out: PathBuf,
+        /// Print nothing but errors.
+        #[arg(long)]
+        quiet: bool,
+    },
 }
 
 /// Extra output formats.

@@ -15,6 +15,7 @@ pub mod cli;
 pub mod error;
 pub mod interrupt;
 pub mod kinds;
+pub mod merge;
 pub mod output;
 pub mod plot;
 pub mod problem;
@@ -22,12 +23,16 @@ pub mod progress;
 pub mod report;
 pub mod reproduce;
 pub mod search;
+pub mod shard;
 pub mod study;
 pub mod verdict;
 pub mod verify;
 
-use std::path::Path;
-use study::kind::{Envelope, Finished, Provenance};
+use error::StudyError;
+use output::{Doc, Target};
+use shard::{Shard, ShardRecord};
+use std::path::{Path, PathBuf};
+use study::kind::{Envelope, Finished, Head, Provenance, Tail};
 use study::{Env, Figure, Study};
 
 /// How a run reports progress and which overrides apply.
@@ -39,26 +44,35 @@ pub struct RunOptions {
     pub seed: Option<u64>,
     /// Forces CSV output of fronts (search studies).
     pub csv: bool,
+    /// Runs only this piece of the study's work list (kinds that have one).
+    pub shard: Option<Shard>,
 }
 
 /// What a run produced: the kind's typed result and the envelope around it.
 pub struct Outcome<'a> {
     finished: Box<dyn Finished + 'a>,
     envelope: Envelope,
+    written: output::doc::Written,
+    csv_path: Option<PathBuf>,
 }
 
 impl Outcome<'_> {
-    /// The result document as a JSON value (for tests and tools; the CLI
-    /// writes it with [`Outcome::write_json`]).
+    /// The result document as a JSON value, for a run into memory ([`run`];
+    /// `Null` after [`run_into`] files).
     pub fn json(&self) -> serde_json::Value {
-        self.finished
-            .to_value(&self.envelope)
+        self.written
+            .json
+            .as_deref()
+            .and_then(|b| serde_json::from_slice(b).ok())
             .unwrap_or(serde_json::Value::Null)
     }
 
-    /// Writes the result document as pretty JSON.
-    pub fn write_json(&self, w: &mut dyn std::io::Write) -> serde_json::Result<()> {
-        self.finished.write_json(&self.envelope, w)
+    /// The result document's text, for a run into memory.
+    pub fn text(&self) -> Option<&str> {
+        self.written
+            .json
+            .as_deref()
+            .and_then(|b| std::str::from_utf8(b).ok())
     }
 
     /// The study's kind.
@@ -81,9 +95,17 @@ impl Outcome<'_> {
         self.finished.extras().markdown.as_deref()
     }
 
-    /// The CSV table (sweeps, and fronts when asked for).
+    /// The CSV table of a run into memory.
     pub fn csv(&self) -> Option<&str> {
-        self.finished.extras().csv.as_deref()
+        self.written
+            .csv
+            .as_deref()
+            .and_then(|b| std::str::from_utf8(b).ok())
+    }
+
+    /// Where the CSV table was written, for a run into files that has one.
+    pub fn csv_path(&self) -> Option<&Path> {
+        self.csv_path.as_deref()
     }
 
     /// The figures.
@@ -92,23 +114,74 @@ impl Outcome<'_> {
     }
 }
 
-/// Runs a parsed study. `study_text` is hashed into the provenance; `path`
-/// names the study in errors.
+/// Runs a parsed study into memory (tests and tools): the result document
+/// and CSV are in the [`Outcome`].
 pub fn run<'a>(
     study: &'a dyn Study,
     study_text: &str,
     path: &Path,
     opts: RunOptions,
 ) -> anyhow::Result<Outcome<'a>> {
+    run_into(study, study_text, path, opts, Target::Memory)
+}
+
+/// Runs a parsed study, writing its result document (and CSV) to `target`
+/// as it goes; nothing appears there unless the run ends, complete or
+/// interrupted. `study_text` is hashed into the provenance; `path` names
+/// the study in errors.
+pub fn run_into<'a>(
+    study: &'a dyn Study,
+    study_text: &str,
+    path: &Path,
+    opts: RunOptions,
+    target: Target,
+) -> anyhow::Result<Outcome<'a>> {
     let started = std::time::Instant::now();
     let progress = progress::Progress::new(opts.quiet);
+    let doc = Doc::new(target)?;
     let env = Env {
         path,
         observer: &progress,
         seed: opts.seed,
         csv: opts.csv,
+        shard: opts.shard,
+        doc: &doc,
     };
+    let work = study.work();
+    let shard = match (opts.shard, work) {
+        (None, _) => None,
+        (Some(s), Some(w)) => Some(ShardRecord {
+            index: s.index,
+            count: s.count,
+            rows: w.rows.into(),
+            range: {
+                let r = s.range(w.len);
+                [r.start, r.end]
+            },
+            of: w.len,
+        }),
+        (Some(s), None) => {
+            return Err(StudyError::Value {
+                path: path.to_path_buf(),
+                field: "--shard".into(),
+                message: format!(
+                    "{} studies run whole; sweep, evaluate and simulate studies can be sharded",
+                    study.kind()
+                ),
+                got: format!("{s}"),
+            }
+            .into());
+        }
+    };
+    doc.fields(&Head {
+        kind: study.kind(),
+        description: study.header().description.as_deref(),
+    })?;
     let finished = study.run(&env)?;
+    finished.write_output(&doc)?;
+    if let Some(csv) = &finished.extras().csv {
+        doc.csv(csv)?;
+    }
     let complete = !interrupt::interrupted();
     let envelope = Envelope {
         kind: study.kind(),
@@ -117,7 +190,10 @@ pub fn run<'a>(
         reason: if complete {
             finished.reason()
         } else {
-            Some(interrupt::REASON.into())
+            Some(match finished.done() {
+                Some(done) => format!("{} ({done})", interrupt::REASON),
+                None => interrupt::REASON.into(),
+            })
         },
         provenance: Provenance {
             tool: "optimize",
@@ -128,9 +204,23 @@ pub fn run<'a>(
             threads: rayon::current_num_threads(),
             evaluations: finished.evaluations(),
             wall_time_s: started.elapsed().as_secs_f64(),
+            shard,
+            merged_shards: None,
         },
     };
-    Ok(Outcome { finished, envelope })
+    doc.fields(&Tail {
+        complete,
+        reason: envelope.reason.as_deref(),
+        provenance: &envelope.provenance,
+    })?;
+    let csv_path = doc.csv_path().map(Path::to_path_buf);
+    let written = doc.finish()?;
+    Ok(Outcome {
+        finished,
+        envelope,
+        written,
+        csv_path,
+    })
 }
 
 /// Reads a study file: its text and the validated study.

@@ -5,7 +5,10 @@ use anyhow::Context;
 use clap::Parser;
 use optimize::cli::Args;
 use optimize::error::StudyError;
-use optimize::output::{default_output, write_atomic};
+use optimize::merge::MergeError;
+use optimize::output::{Target, default_output, write_atomic};
+use optimize::shard::Shard;
+use std::path::Path;
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -18,7 +21,11 @@ fn main() -> ExitCode {
         Err(_) if optimize::interrupt::interrupted() => ExitCode::from(130),
         Err(e) => {
             eprintln!("error: {e:#}");
-            if e.downcast_ref::<StudyError>().is_some() {
+            let input = matches!(
+                e.downcast_ref::<MergeError>(),
+                Some(MergeError::Shard { .. } | MergeError::Missing(_))
+            );
+            if input || e.downcast_ref::<StudyError>().is_some() {
                 ExitCode::from(2)
             } else {
                 ExitCode::from(1)
@@ -28,51 +35,38 @@ fn main() -> ExitCode {
 }
 
 fn run(args: &Args) -> anyhow::Result<()> {
-    if let Some(optimize::cli::Command::Schema) = args.command {
-        let schema = serde_json::to_string_pretty(&optimize::study::schema())?;
-        return say(&format!("{schema}\n"));
+    match &args.command {
+        Some(optimize::cli::Command::Schema) => {
+            let schema = serde_json::to_string_pretty(&optimize::study::schema())?;
+            return say(&format!("{schema}\n"));
+        }
+        Some(optimize::cli::Command::Merge { shards, out, quiet }) => {
+            return merge(shards, out, *quiet);
+        }
+        None => {}
     }
     let Some(study_path) = args.study.as_ref() else {
         anyhow::bail!("no study file given (see optimize --help)");
     };
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| default_output(study_path));
-    if out.is_dir() {
-        return Err(StudyError::Value {
-            path: study_path.clone(),
-            field: "--out".into(),
-            message: "is a directory".into(),
-            got: format!("{:?}", out.display().to_string()),
-        }
-        .into());
-    }
-    // A directory named on the command line must exist (a typo must not
-    // create one); only the default `results/` is created as needed.
-    let missing_dir = |flag: &str, path: &std::path::Path, what: &str| -> anyhow::Result<()> {
-        match path.parent() {
-            Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(StudyError::Value {
-                path: study_path.clone(),
-                field: flag.into(),
-                message: format!(
-                    "{what} {:?} does not exist (create it first)",
-                    dir.display().to_string()
-                ),
-                got: format!("{:?}", path.display().to_string()),
-            }
-            .into()),
-            _ => Ok(()),
-        }
+    let value_error = |field: &str, message: String, got: String| StudyError::Value {
+        path: study_path.clone(),
+        field: field.into(),
+        message,
+        got,
     };
     if let Some(o) = &args.out {
-        missing_dir("--out", o, "the directory")?;
+        not_a_directory(o, |m, g| value_error("--out", m, g))?;
+        missing_dir(o, "the directory", |m, g| value_error("--out", m, g))?;
     }
     if let Some(m) = &args.markdown {
-        missing_dir("--markdown", m, "the directory")?;
+        missing_dir(m, "the directory", |msg, g| {
+            value_error("--markdown", msg, g)
+        })?;
     }
     if let Some(p) = &args.plots {
-        missing_dir("--plots", p, "the parent directory")?;
+        missing_dir(p, "the parent directory", |m, g| {
+            value_error("--plots", m, g)
+        })?;
     }
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new()
@@ -81,6 +75,41 @@ fn run(args: &Args) -> anyhow::Result<()> {
             .context("setting up the worker threads")?;
     }
     let (text, study) = optimize::load(study_path)?;
+    if args.markdown.is_some() && !study.markdown() {
+        return Err(value_error(
+            "--markdown",
+            "only reproduce studies have a Markdown table".into(),
+            format!("{:?}", study.kind()),
+        )
+        .into());
+    }
+    // The piece to run: --shard, else a Slurm array task's (for kinds that
+    // have pieces; others run whole, with a note).
+    let shard = match (args.shard, Shard::from_slurm(|k| std::env::var(k).ok())) {
+        (Some(s), _) => Some(s),
+        (None, Some(slurm)) if study.work().is_some() => Some(slurm.map_err(|m| {
+            value_error(
+                "SLURM_ARRAY_TASK_ID",
+                m,
+                std::env::var("SLURM_ARRAY_TASK_ID").unwrap_or_default(),
+            )
+        })?),
+        (None, Some(_)) => {
+            if !args.quiet {
+                eprintln!(
+                    "note: in a Slurm array job, but {} studies run whole: every task runs all of it",
+                    study.kind()
+                );
+            }
+            None
+        }
+        (None, None) => None,
+    };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_output(study_path, shard));
+    not_a_directory(&out, |m, g| value_error("--out", m, g))?;
     if !args.quiet {
         for w in study.warnings() {
             eprintln!("warning: {}: {w}", study_path.display());
@@ -92,7 +121,7 @@ fn run(args: &Args) -> anyhow::Result<()> {
             );
         }
     }
-    let outcome = optimize::run(
+    let outcome = optimize::run_into(
         study.as_ref(),
         &text,
         study_path,
@@ -100,28 +129,15 @@ fn run(args: &Args) -> anyhow::Result<()> {
             quiet: args.quiet,
             seed: args.seed,
             csv: args.format == Some(optimize::cli::Format::Csv),
+            shard,
+        },
+        Target::Files {
+            json: out.clone(),
+            csv: out.with_extension("csv"),
         },
     )?;
-    if args.markdown.is_some() && outcome.markdown().is_none() {
-        return Err(StudyError::Value {
-            path: study_path.clone(),
-            field: "--markdown".into(),
-            message: "only reproduce studies have a Markdown table".into(),
-            got: format!("{:?}", outcome.kind()),
-        }
-        .into());
-    }
-    let mut text = Vec::new();
-    outcome
-        .write_json(&mut text)
-        .context("serialising the result")?;
-    text.push(b'\n');
-    write_atomic(&out, &text)?;
     if let (Some(path), Some(md)) = (&args.markdown, outcome.markdown()) {
         write_atomic(path, md.as_bytes())?;
-    }
-    if let Some(csv) = outcome.csv() {
-        write_atomic(&out.with_extension("csv"), csv.as_bytes())?;
     }
     if let Some(dir) = args.plots.as_deref().or(study.header().plots()) {
         let figures = outcome.figures()?;
@@ -138,13 +154,71 @@ fn run(args: &Args) -> anyhow::Result<()> {
         eprintln!("interrupted: wrote the partial result to {}", out.display());
     } else if !args.quiet {
         say(&outcome.summary())?;
-        let csv = outcome.csv().map(|_| out.with_extension("csv"));
-        match csv {
+        match outcome.csv_path() {
             Some(c) => say(&format!("wrote {} and {}\n", out.display(), c.display()))?,
             None => say(&format!("wrote {}\n", out.display()))?,
         }
     }
     Ok(())
+}
+
+/// `optimize merge`.
+fn merge(shards: &[std::path::PathBuf], out: &Path, quiet: bool) -> anyhow::Result<()> {
+    let error = |message: String, got: String| MergeError::Shard {
+        path: out.to_path_buf(),
+        message: format!("--out: {message} (got {got})"),
+    };
+    not_a_directory(out, error)?;
+    missing_dir(out, "the directory", error)?;
+    let merged = optimize::merge::merge(shards, out)?;
+    if !quiet {
+        let csv = merged
+            .csv
+            .map(|c| format!(" and {}", c.display()))
+            .unwrap_or_default();
+        say(&format!(
+            "merged {} shards ({} rows) into {}{csv}\n",
+            merged.shards,
+            merged.rows,
+            out.display()
+        ))?;
+    }
+    Ok(())
+}
+
+/// An output path that is a directory is an error.
+fn not_a_directory<E: Into<anyhow::Error>>(
+    path: &Path,
+    error: impl Fn(String, String) -> E,
+) -> anyhow::Result<()> {
+    if path.is_dir() {
+        return Err(error(
+            "is a directory".into(),
+            format!("{:?}", path.display().to_string()),
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// A directory named on the command line must exist (a typo must not
+/// create one); only the default `results/` is created as needed.
+fn missing_dir<E: Into<anyhow::Error>>(
+    path: &Path,
+    what: &str,
+    error: impl Fn(String, String) -> E,
+) -> anyhow::Result<()> {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(error(
+            format!(
+                "{what} {:?} does not exist (create it first)",
+                dir.display().to_string()
+            ),
+            format!("{:?}", path.display().to_string()),
+        )
+        .into()),
+        _ => Ok(()),
+    }
 }
 
 /// Writes to standard output; a reader that has gone (`optimize schema |

@@ -19,8 +19,7 @@ fn run_text(text: &str) -> Value {
         path,
         RunOptions {
             quiet: true,
-            seed: None,
-            csv: false,
+            ..RunOptions::default()
         },
     )
     .unwrap()

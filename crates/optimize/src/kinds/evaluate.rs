@@ -4,6 +4,7 @@
 //! all), computed in parallel and written in study order.
 
 use crate::error::StudyError;
+use crate::output::row_text;
 use crate::plot::{MAX_DESIGN_FIGURES, design_charts};
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
@@ -12,6 +13,7 @@ use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -88,30 +90,36 @@ pub enum DesignResult {
     },
 }
 
-/// The result.
+/// The result's fields before its rows.
+#[derive(Serialize)]
+struct EvaluateHead<'a> {
+    /// The metrics reported, by name, in result order.
+    metrics: Vec<&'static str>,
+    /// The SI unit of each metric reported.
+    units: &'a BTreeMap<&'static str, &'static str>,
+}
+
+/// The result, after its rows (which the run writes as it goes, under
+/// `"results"`: one entry per design, in study order, with the study's
+/// metrics of the three models or why the model refused it).
 #[derive(Debug, Serialize)]
 pub struct EvaluateOutput {
-    /// The metrics reported, by name, in result order.
-    pub metrics: Vec<&'static str>,
-    /// The SI unit of each metric reported.
-    pub units: BTreeMap<&'static str, &'static str>,
-    /// One entry per design, in study order.
-    pub results: Rows,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
     /// Designs evaluated.
     pub evaluations: usize,
+    /// The first rows (for the summary).
+    #[serde(skip)]
+    pub first: Vec<DesignResult>,
+    /// The study's index of the first design run (a shard's start).
+    #[serde(skip)]
+    pub start: usize,
+    /// Designs this run was asked for.
+    #[serde(skip)]
+    pub asked: usize,
 }
 
-/// The designs' results, serialised with the study's metrics only.
-#[derive(Debug)]
-pub struct Rows {
-    /// The metrics written.
-    pub set: MetricSet,
-    /// One entry per design, in study order.
-    pub list: Vec<DesignResult>,
-}
-
+/// One design's row as written: the study's metrics only.
 #[derive(Serialize)]
 #[serde(untagged)]
 enum Row<'a> {
@@ -127,10 +135,9 @@ enum Row<'a> {
     },
 }
 
-impl Serialize for Rows {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let set = &self.set;
-        s.collect_seq(self.list.iter().map(|r| match r {
+impl<'a> Row<'a> {
+    fn of(r: &'a DesignResult, set: &'a MetricSet) -> Self {
+        match r {
             DesignResult::Evaluated {
                 design,
                 traditional,
@@ -145,7 +152,7 @@ impl Serialize for Rows {
             DesignResult::Infeasible { design, infeasible } => {
                 Row::Infeasible { design, infeasible }
             }
-        }))
+        }
     }
 }
 
@@ -168,6 +175,7 @@ impl Evaluate {
 
 impl StudyKind for Evaluate {
     const NAME: &'static str = "evaluate";
+    const ROWS: Option<&'static str> = Some("results");
     type File = EvaluateFile;
     type Output = EvaluateOutput;
 
@@ -188,36 +196,65 @@ impl StudyKind for Evaluate {
         &self.header
     }
 
+    fn work_len(&self) -> usize {
+        self.designs.len()
+    }
+
     fn run(&self, env: &Env) -> anyhow::Result<EvaluateOutput> {
         let observer = env.observer;
-        observer.stage("evaluate", self.designs.len());
+        let range = env.range(self.designs.len());
+        observer.stage("evaluate", range.len());
         let needs = self.metrics.needs();
-        let mut list = Vec::with_capacity(self.designs.len());
-        for chunk in self.designs.chunks(CHUNK) {
+        let units = self.metrics.units();
+        env.doc.fields(&EvaluateHead {
+            metrics: self.metrics.names(),
+            units: &units,
+        })?;
+        env.doc.begin_rows("results")?;
+        let mut first = Vec::new();
+        let mut written = 0;
+        for chunk in self.designs[range.clone()].chunks(CHUNK) {
             if observer.interrupted() {
                 break;
             }
-            list.par_extend(chunk.par_iter().map(|&d| {
-                let r = self.one(d, needs);
-                observer.advance(1);
-                r
-            }));
+            let rows = chunk
+                .par_iter()
+                .map(|&d| {
+                    let r = self.one(d, needs);
+                    let text = row_text(&Row::of(&r, &self.metrics));
+                    observer.advance(1);
+                    text.map(|t| (t, r))
+                })
+                .collect::<std::io::Result<Vec<_>>>()
+                .context("writing a design's result")?;
+            for (text, r) in rows {
+                env.doc.row_raw(&text)?;
+                if first.len() < SUMMARY_ROWS {
+                    first.push(r);
+                }
+                written += 1;
+            }
         }
+        env.doc.end_rows()?;
         observer.finish();
         Ok(EvaluateOutput {
-            metrics: self.metrics.names(),
-            units: self.metrics.units(),
-            evaluations: list.len(),
-            results: Rows {
-                set: self.metrics.clone(),
-                list,
-            },
+            evaluations: written,
             conventions: Conventions::of(&self.model),
+            first,
+            start: range.start,
+            asked: range.len(),
         })
     }
 
     fn evaluations(&self, out: &EvaluateOutput) -> usize {
         out.evaluations
+    }
+
+    fn done(&self, out: &EvaluateOutput) -> Option<String> {
+        Some(format!(
+            "{} of {} designs written",
+            out.evaluations, out.asked
+        ))
     }
 
     fn summary(&self, out: &EvaluateOutput) -> String {
@@ -244,13 +281,12 @@ impl StudyKind for Evaluate {
             ));
         }
         s.push('\n');
-        let rows = &out.results.list;
-        for (i, r) in rows.iter().enumerate().take(SUMMARY_ROWS) {
+        for (i, r) in out.first.iter().enumerate() {
             let (DesignResult::Evaluated { design: d, .. }
             | DesignResult::Infeasible { design: d, .. }) = r;
             s.push_str(&format!(
                 "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
-                i,
+                out.start + i,
                 var(d.delta()),
                 var(d.chi()),
                 var(d.varsigma()),
@@ -277,28 +313,30 @@ impl StudyKind for Evaluate {
             }
             s.push('\n');
         }
-        if rows.len() > SUMMARY_ROWS {
+        if out.evaluations > out.first.len() {
             s.push_str(&format!(
                 "  ... {} more designs in the result file\n",
-                rows.len() - SUMMARY_ROWS
+                out.evaluations - out.first.len()
             ));
         }
-        if rows.len() < self.designs.len() {
+        if out.evaluations < out.asked {
             s.push_str(&format!(
                 "  interrupted after {} of {} designs\n",
-                rows.len(),
-                self.designs.len()
+                out.evaluations, out.asked
             ));
         }
         s
     }
 
     /// Each design's frequency responses and powers against speed, for the
-    /// first [`MAX_DESIGN_FIGURES`] designs (`response_accel.svg` for the
-    /// first, `response_accel_<i>.svg` for design i after it).
-    fn charts(&self, _out: &EvaluateOutput) -> anyhow::Result<Vec<Figure>> {
+    /// first [`MAX_DESIGN_FIGURES`] designs run (`response_accel.svg` for the
+    /// first, `response_accel_<i>.svg` for design i after it, i the study's
+    /// index).
+    fn charts(&self, out: &EvaluateOutput) -> anyhow::Result<Vec<Figure>> {
         let mut figures = Vec::new();
-        for (i, d) in self.designs.iter().enumerate().take(MAX_DESIGN_FIGURES) {
+        let run = &self.designs[out.start..out.start + out.asked];
+        for (k, d) in run.iter().enumerate().take(MAX_DESIGN_FIGURES) {
+            let i = out.start + k;
             let suffix = if i == 0 {
                 String::new()
             } else {

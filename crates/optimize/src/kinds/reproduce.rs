@@ -41,6 +41,7 @@ pub struct ReproduceOutput {
 
 impl StudyKind for Reproduce {
     const NAME: &'static str = "reproduce";
+    const MARKDOWN: bool = true;
     type File = ReproduceFile;
     type Output = ReproduceOutput;
 

@@ -2,6 +2,7 @@
 //! design on one random road in the time domain.
 
 use crate::error::StudyError;
+use crate::output::row_text;
 use crate::plot::{Chart, Look, Mark, Series, design_note, road_note, tick_label};
 use crate::report::Conventions;
 use crate::study::designs::{DesignFile, resolve_list};
@@ -12,6 +13,7 @@ use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::ProfileFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::time::{
@@ -198,7 +200,7 @@ pub enum DesignRun {
         #[serde(skip_serializing_if = "Option::is_none")]
         spectra: Option<SpectraPair>,
     },
-    /// The model refused the design, or the run was interrupted.
+    /// The model refused the design.
     Infeasible {
         /// The design.
         design: Design,
@@ -321,18 +323,37 @@ pub struct SimulateConventions {
     endstop: Option<EndstopChoice>,
 }
 
-/// The result.
+/// The result's fields before its rows.
+#[derive(Serialize)]
+struct SimulateHead {
+    /// The SI unit of each metric, by name.
+    units: std::collections::BTreeMap<&'static str, &'static str>,
+}
+
+/// The result, after its rows (which the run writes as it goes, under
+/// `"results"`: one entry per design, in study order, with both
+/// simulations' metrics, their spectra when recorded, or why there are
+/// none).
 #[derive(Debug, Serialize)]
 pub struct SimulateOutput {
-    /// The SI unit of each metric, by name.
-    pub units: std::collections::BTreeMap<&'static str, &'static str>,
-    /// One entry per design, in study order.
-    pub results: Vec<DesignRun>,
     /// The conventions the numbers depend on.
     pub conventions: SimulateConventions,
     /// Simulations run (two per design).
     pub evaluations: usize,
+    /// The first rows (for the summary; the first one's spectra for the
+    /// figures).
+    #[serde(skip)]
+    pub first: Vec<DesignRun>,
+    /// The study's index of the first design run (a shard's start).
+    #[serde(skip)]
+    pub start: usize,
+    /// Designs written, and asked for.
+    #[serde(skip)]
+    pub written: (usize, usize),
 }
+
+/// Rows of the summary table at most (the result file has every design).
+const SUMMARY_ROWS: usize = 20;
 
 impl Simulate {
     /// Sampling of the road for the study's integrator, s.
@@ -367,6 +388,32 @@ impl Simulate {
         ProfileSpec {
             seed: env.seed.unwrap_or(self.profile.seed),
             ..self.profile
+        }
+    }
+
+    /// Both simulations of one design on the road.
+    fn one(&self, design: Design, road: &RoadSamples) -> DesignRun {
+        let run = || -> Result<(Simulation, Simulation), ModelError> {
+            let (t, h) = time_models(&self.model, self.element, self.endstop, &design)?;
+            Ok((
+                simulate(&t, road, &self.config)?,
+                simulate(&h, road, &self.config)?,
+            ))
+        };
+        match run() {
+            Ok((t, h)) => DesignRun::Simulated {
+                design,
+                traditional: t.metrics,
+                hvrs: h.metrics,
+                spectra: t.spectra.is_some().then(|| SpectraPair {
+                    traditional: recorded(t, self.export_series),
+                    hvrs: recorded(h, self.export_series),
+                }),
+            },
+            Err(e) => DesignRun::Infeasible {
+                design,
+                infeasible: e.to_string(),
+            },
         }
     }
 
@@ -405,6 +452,7 @@ impl Simulate {
 
 impl StudyKind for Simulate {
     const NAME: &'static str = "simulate";
+    const ROWS: Option<&'static str> = Some("results");
     const SEEDED: bool = true;
     type File = SimulateFile;
     type Output = SimulateOutput;
@@ -476,6 +524,10 @@ impl StudyKind for Simulate {
         Some(self.profile_for(env).seed)
     }
 
+    fn work_len(&self) -> usize {
+        self.designs.len()
+    }
+
     fn run(&self, env: &Env) -> anyhow::Result<SimulateOutput> {
         let profile = self.profile_for(env);
         let road = RoadSamples::generate(&profile, self.road_spacing()).map_err(|source| {
@@ -487,50 +539,58 @@ impl StudyKind for Simulate {
         // Validation errors here are the study's (exit 2), found before any work.
         self.check(&road, &Ctx::new(env.path))?;
         let obs = env.observer;
-        obs.stage("simulate", self.designs.len());
-        let results = self
-            .designs
-            .par_iter()
-            .map(|&design| {
-                if obs.interrupted() {
-                    return DesignRun::Infeasible {
-                        design,
-                        infeasible: "interrupted".into(),
-                    };
+        let range = env.range(self.designs.len());
+        obs.stage("simulate", range.len());
+        env.doc.fields(&SimulateHead {
+            units: crate::report::time_units(),
+        })?;
+        env.doc.begin_rows("results")?;
+        // A few designs per worker at a time (each is a long simulation),
+        // written in study order; memory holds one chunk's rows.
+        let chunk_len = 4 * rayon::current_num_threads();
+        let mut first = Vec::new();
+        let mut written = 0;
+        'chunks: for chunk in self.designs[range.clone()].chunks(chunk_len) {
+            let rows: Vec<Option<(String, DesignRun)>> = chunk
+                .par_iter()
+                .map(|&design| {
+                    if obs.interrupted() {
+                        return Ok(None);
+                    }
+                    let r = self.one(design, &road);
+                    obs.advance(1);
+                    row_text(&r).map(|t| Some((t, r)))
+                })
+                .collect::<std::io::Result<_>>()
+                .context("writing a design's simulation")?;
+            // The rows before the first one skipped: the result ends there.
+            for row in rows {
+                let Some((text, r)) = row else {
+                    break 'chunks;
+                };
+                env.doc.row_raw(&text)?;
+                if first.len() < SUMMARY_ROWS {
+                    first.push(r);
                 }
-                let run = || -> Result<(Simulation, Simulation), ModelError> {
-                    let (t, h) = time_models(&self.model, self.element, self.endstop, &design)?;
-                    Ok((
-                        simulate(&t, &road, &self.config)?,
-                        simulate(&h, &road, &self.config)?,
-                    ))
-                };
-                let out = match run() {
-                    Ok((t, h)) => DesignRun::Simulated {
-                        design,
-                        traditional: t.metrics,
-                        hvrs: h.metrics,
-                        spectra: t.spectra.is_some().then(|| SpectraPair {
-                            traditional: recorded(t, self.export_series),
-                            hvrs: recorded(h, self.export_series),
-                        }),
-                    },
-                    Err(e) => DesignRun::Infeasible {
-                        design,
-                        infeasible: e.to_string(),
-                    },
-                };
-                obs.advance(1);
-                out
-            })
-            .collect();
+                written += 1;
+            }
+        }
+        env.doc.end_rows()?;
         obs.finish();
         Ok(SimulateOutput {
-            units: crate::report::time_units(),
-            results,
             conventions: self.conventions(&profile),
-            evaluations: 2 * self.designs.len(),
+            evaluations: 2 * written,
+            first,
+            start: range.start,
+            written: (written, range.len()),
         })
+    }
+
+    fn done(&self, out: &SimulateOutput) -> Option<String> {
+        Some(format!(
+            "{} of {} designs written",
+            out.written.0, out.written.1
+        ))
     }
 
     fn evaluations(&self, out: &SimulateOutput) -> usize {
@@ -548,7 +608,8 @@ impl StudyKind for Simulate {
             "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}\n",
             "", "trad", "hvrs", "trad", "hvrs", "shock abs.", "tyre", "HVRS damp.", "residual"
         ));
-        for (i, r) in out.results.iter().enumerate() {
+        for (k, r) in out.first.iter().enumerate() {
+            let i = out.start + k;
             match r {
                 DesignRun::Simulated {
                     traditional: t,
@@ -571,6 +632,12 @@ impl StudyKind for Simulate {
                 }
             }
         }
+        if out.written.0 > out.first.len() {
+            s.push_str(&format!(
+                "  ... {} more designs in the result file\n",
+                out.written.0 - out.first.len()
+            ));
+        }
         s
     }
 
@@ -579,7 +646,7 @@ impl StudyKind for Simulate {
         let Some(DesignRun::Simulated {
             spectra: Some(pair),
             ..
-        }) = out.results.first()
+        }) = out.first.first()
         else {
             return Ok(Vec::new());
         };
@@ -593,7 +660,7 @@ impl StudyKind for Simulate {
             ElementChoice::GasSpring { .. } => Look::GasSpring,
         };
         let notes = vec![
-            design_note("first design", &self.designs[0]),
+            design_note("first design", &self.designs[out.start]),
             format!(
                 "{}, {} s periodic profile (Welch PSD)",
                 road_note(self.model.road()),

@@ -3,17 +3,20 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, FeasibleInFile, ObjectiveCount,
-    SearchModelFile, Space, SpaceFile, VariablesFile, csv_of, default_feasible_in, default_seed,
+    SearchModelFile, Space, SpaceFile, VariablesFile, csv_header, csv_row, default_feasible_in,
+    default_seed,
 };
 use crate::error::StudyError;
-use crate::problem::Point;
+use crate::output::row_text;
 use crate::report::Conventions;
 use crate::search::{Space as SearchSpace, sample};
 use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Extras, Header, StudyKind};
+use crate::study::{Ctx, Env, Header, StudyKind};
 use crate::verdict::Verdict;
+use anyhow::Context;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::Design;
 
@@ -124,44 +127,24 @@ struct SweepPoint<'a> {
     linear: Option<Selected<'a>>,
 }
 
-/// The sweep's designs with their verdicts (model, linear), written as a list.
-#[derive(Debug)]
-pub struct SweepRows {
-    /// The evaluated points, in sample order.
-    pub points: Vec<Point>,
-    /// Each point's constraints judged in the study's and the linear model.
-    pub verdicts: Vec<Verdict>,
-    /// The metrics written.
-    pub set: MetricSet,
+/// The result's fields before its designs.
+#[derive(Serialize)]
+struct SweepHead<'a> {
+    /// The metrics reported, by name, in result order.
+    metrics: Vec<&'static str>,
+    /// The SI unit of each metric reported.
+    units: &'a std::collections::BTreeMap<&'static str, &'static str>,
 }
 
-impl Serialize for SweepRows {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(
-            self.points
-                .iter()
-                .zip(&self.verdicts)
-                .map(|(q, v)| SweepPoint {
-                    design: &q.payload.design,
-                    feasible: q.feasible(),
-                    feasible_model: v.model.feasible,
-                    feasible_linear: v.linear.feasible,
-                    metrics: self.set.of(&q.payload.metrics),
-                    linear: q.payload.linear.as_ref().map(|l| self.set.of(l)),
-                }),
-        )
-    }
-}
+/// Designs per chunk: computed in parallel, then written in sample order
+/// (an interruption stops between chunks; memory is bounded by a chunk).
+const CHUNK: usize = 4096;
 
-/// The result.
+/// The result, after its designs (which the run writes as it goes, under
+/// `"designs"`, before these fields: every design in sample order with its
+/// feasibility, metrics and unblended metrics).
 #[derive(Debug, Serialize)]
 pub struct SweepOutput {
-    /// The metrics reported, by name, in result order.
-    pub metrics: Vec<&'static str>,
-    /// The SI unit of each metric reported.
-    pub units: std::collections::BTreeMap<&'static str, &'static str>,
-    /// Every design, in sample order: design, feasibility, metrics, linear.
-    pub designs: SweepRows,
     /// Model evaluations.
     pub evaluations: usize,
     /// Designs the model refused.
@@ -172,11 +155,31 @@ pub struct SweepOutput {
     pub seed: u64,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
+    /// Designs written.
+    #[serde(skip)]
+    pub written: usize,
+    /// Designs written that hold every constraint.
+    #[serde(skip)]
+    pub feasible: usize,
+    /// Sample points run (written or refused) and asked for.
+    #[serde(skip)]
+    pub run: (usize, usize),
+}
+
+impl Sweep {
+    /// Points in the whole sample.
+    fn len(&self) -> usize {
+        match self.method {
+            SweepMethod::Sobol(n) => n,
+            SweepMethod::Grid(k) => k.pow(self.space.problem.dim() as u32),
+        }
+    }
 }
 
 impl StudyKind for Sweep {
     const NAME: &'static str = "sweep";
     const SEEDED: bool = true;
+    const ROWS: Option<&'static str> = Some("designs");
     type File = SweepFile;
     type Output = SweepOutput;
 
@@ -246,6 +249,10 @@ impl StudyKind for Sweep {
         Some(env.seed.unwrap_or(self.seed))
     }
 
+    fn work_len(&self) -> usize {
+        self.len()
+    }
+
     fn run(&self, env: &Env) -> anyhow::Result<SweepOutput> {
         let seed = env.seed.unwrap_or(self.seed);
         // What the reported metrics and the constraints need, nothing more.
@@ -257,25 +264,66 @@ impl StudyKind for Sweep {
             SweepMethod::Sobol(n) => sample::sobol(n, space.dim(), seed),
             SweepMethod::Grid(k) => sample::grid(k, space.dim()),
         };
-        let (points, failed) = space.evaluate_all(&xs, env.observer, "sweep");
-        env.observer.finish();
-        let verdicts = points
-            .iter()
-            .map(|q| Verdict::of(&self.space, &q.payload, None))
-            .collect();
-        Ok(SweepOutput {
+        let range = env.range(xs.len());
+        let units = self.metrics.units();
+        env.doc.fields(&SweepHead {
             metrics: self.metrics.names(),
-            units: self.metrics.units(),
-            designs: SweepRows {
-                points,
-                verdicts,
-                set: self.metrics.clone(),
-            },
-            evaluations: space.evaluations(),
+            units: &units,
+        })?;
+        env.doc.begin_rows("designs")?;
+        env.doc.csv(&csv_header(&self.metrics, false))?;
+        env.observer.stage("sweep", range.len());
+        let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
+        for chunk in xs[range.clone()].chunks(CHUNK) {
+            if env.observer.interrupted() {
+                break;
+            }
+            let (points, refused) = space.evaluate_many(chunk, env.observer);
+            if env.observer.interrupted() {
+                // A chunk cut short is not written: the result ends at a
+                // chunk's end, in sample order.
+                break;
+            }
+            let rows = points
+                .par_iter()
+                .map(|q| {
+                    let v = Verdict::of(&self.space, &q.payload, None);
+                    let row = SweepPoint {
+                        design: &q.payload.design,
+                        feasible: q.feasible(),
+                        feasible_model: v.model.feasible,
+                        feasible_linear: v.linear.feasible,
+                        metrics: self.metrics.of(&q.payload.metrics),
+                        linear: q.payload.linear.as_ref().map(|l| self.metrics.of(l)),
+                    };
+                    Ok((
+                        row_text(&row)?,
+                        csv_row(q, &v, &self.metrics, None),
+                        q.feasible(),
+                    ))
+                })
+                .collect::<std::io::Result<Vec<_>>>()
+                .context("writing a design of the sweep")?;
+            for (json, csv, ok) in &rows {
+                env.doc.row_raw(json)?;
+                env.doc.csv(csv)?;
+                feasible += usize::from(*ok);
+            }
+            written += rows.len();
+            failed += refused;
+            run += chunk.len();
+        }
+        env.doc.end_rows()?;
+        env.observer.finish();
+        Ok(SweepOutput {
+            evaluations: written + failed,
             failed_evaluations: failed,
             constraints: self.space.constraints.clone(),
             seed,
             conventions: self.space.conventions(),
+            written,
+            feasible,
+            run: (run, range.len()),
         })
     }
 
@@ -283,26 +331,17 @@ impl StudyKind for Sweep {
         out.evaluations
     }
 
-    fn summary(&self, out: &SweepOutput) -> String {
-        let feasible = out.designs.points.iter().filter(|q| q.feasible()).count();
-        format!(
-            "{} designs evaluated, {feasible} feasible, {} failed\n",
-            out.designs.points.len(),
-            out.failed_evaluations
-        )
+    fn done(&self, out: &SweepOutput) -> Option<String> {
+        Some(format!(
+            "{} of {} sample points run, {} designs written",
+            out.run.0, out.run.1, out.written
+        ))
     }
 
-    fn extras(&self, out: &SweepOutput, _env: &Env) -> Extras {
-        Extras {
-            csv: Some({
-                csv_of(
-                    &out.designs.points,
-                    &out.designs.verdicts.iter().collect::<Vec<_>>(),
-                    &self.metrics,
-                    None,
-                )
-            }),
-            markdown: None,
-        }
+    fn summary(&self, out: &SweepOutput) -> String {
+        format!(
+            "{} designs evaluated, {} feasible, {} failed\n",
+            out.written, out.feasible, out.failed_evaluations
+        )
     }
 }

@@ -238,6 +238,16 @@ impl<'a, P: Problem> Space<'a, P> {
         stage: &str,
     ) -> (Vec<Point<P::Payload>>, usize) {
         observer.stage(stage, xs.len());
+        self.evaluate_many(xs, observer)
+    }
+
+    /// [`Space::evaluate_all`] within the observer's current stage: the
+    /// points evaluated, in input order, and how many the problem refused.
+    pub fn evaluate_many(
+        &self,
+        xs: &[Vec<f64>],
+        observer: &dyn Observer,
+    ) -> (Vec<Point<P::Payload>>, usize) {
         type Outcome<P> =
             Option<Result<Point<<P as Problem>::Payload>, EvaluationError<<P as Problem>::Error>>>;
         let results: Vec<Outcome<P>> = xs

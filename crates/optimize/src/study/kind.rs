@@ -6,9 +6,11 @@
 //! and validates itself).
 
 use super::{Ctx, Header};
-use crate::error::StudyError;
+use crate::error::{RunError, StudyError};
+use crate::output::Doc;
 use crate::plot::Chart;
 use crate::search::Observer;
+use crate::shard::{Shard, ShardRecord};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
@@ -22,6 +24,29 @@ pub struct Env<'a> {
     pub seed: Option<u64>,
     /// Also write CSV where the kind has a table.
     pub csv: bool,
+    /// The piece of the work list to run (kinds with a [`StudyKind::work`]
+    /// list); `None`: all of it.
+    pub shard: Option<Shard>,
+    /// The result document, written as the run goes: a kind with a long
+    /// list writes its fields before the list, then the list row by row
+    /// (and its CSV), and returns the fields after it as its output.
+    pub doc: &'a Doc,
+}
+
+impl Env<'_> {
+    /// The piece of a work list of `len` items this run computes.
+    pub fn range(&self, len: usize) -> std::ops::Range<usize> {
+        self.shard.map_or(0..len, |s| s.range(len))
+    }
+}
+
+/// A study's work list, which shards split.
+#[derive(Debug, Clone, Copy)]
+pub struct Work {
+    /// The result's field holding one row per item (`"designs"`).
+    pub rows: &'static str,
+    /// Items in the whole list (designs, sample points).
+    pub len: usize,
 }
 
 /// A figure: its file name in the plot directory and the chart.
@@ -47,11 +72,18 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     const NAME: &'static str;
     /// Its file type: serde with unknown keys denied, and its JSON Schema.
     type File: DeserializeOwned + schemars::JsonSchema;
-    /// Its result, serialised once into the result document.
+    /// Its result, serialised once into the result document (after what
+    /// the run wrote into [`Env::doc`] itself, if anything).
     type Output: Serialize + Send + Sync;
     /// Whether it draws random numbers from the study's `seed` (which
     /// `--seed` overrides).
     const SEEDED: bool = false;
+    /// Whether it writes a Markdown page (`--markdown`).
+    const MARKDOWN: bool = false;
+    /// For kinds whose result is one row per item of a work list, written
+    /// as computed in bounded memory and split by shards: the result's
+    /// field holding the rows. `None`: the kind runs whole.
+    const ROWS: Option<&'static str> = None;
 
     /// Validates a parsed file into the study (errors name the field).
     fn validate(file: Self::File, ctx: &Ctx) -> Result<Self, StudyError>;
@@ -76,6 +108,16 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     fn reason(&self, _out: &Self::Output) -> Option<String> {
         None
     }
+    /// Items in the study's work list (designs, sample points), for kinds
+    /// with [`StudyKind::ROWS`].
+    fn work_len(&self) -> usize {
+        0
+    }
+    /// How far an interrupted run got, in words (`"12288 of 1000000
+    /// designs"`).
+    fn done(&self, _out: &Self::Output) -> Option<String> {
+        None
+    }
     /// The figures of a finished run.
     fn charts(&self, _out: &Self::Output) -> anyhow::Result<Vec<Figure>> {
         Ok(Vec::new())
@@ -94,6 +136,10 @@ pub trait Study: Send + Sync {
     fn header(&self) -> &Header;
     /// Whether the kind draws random numbers (so a seed means something).
     fn seeded(&self) -> bool;
+    /// Whether it writes a Markdown page.
+    fn markdown(&self) -> bool;
+    /// The work list shards split, if the kind has one.
+    fn work(&self) -> Option<Work>;
     /// Warnings about the study's inputs.
     fn warnings(&self) -> Vec<String>;
     /// Runs it.
@@ -108,17 +154,16 @@ pub trait Finished: Send + Sync {
     fn seed(&self) -> Option<u64>;
     /// The kind's own reason for an unexpected result.
     fn reason(&self) -> Option<String>;
+    /// How far an interrupted run got, in words.
+    fn done(&self) -> Option<String>;
     /// The terminal summary.
     fn summary(&self) -> String;
     /// The figures.
     fn charts(&self) -> anyhow::Result<Vec<Figure>>;
     /// Files beside the JSON.
     fn extras(&self) -> &Extras;
-    /// The result document (the envelope's keys around the kind's result).
-    fn to_value(&self, envelope: &Envelope) -> serde_json::Result<serde_json::Value>;
-    /// Writes the result document as pretty JSON.
-    fn write_json(&self, envelope: &Envelope, w: &mut dyn std::io::Write)
-    -> serde_json::Result<()>;
+    /// Writes the kind's output (the fields after any it streamed).
+    fn write_output(&self, doc: &Doc) -> Result<(), RunError>;
 }
 
 /// The keys of every result document besides the kind's own.
@@ -156,18 +201,28 @@ pub struct Provenance {
     pub evaluations: usize,
     /// Wall time of the run, s.
     pub wall_time_s: f64,
+    /// The piece of the study this result holds, for a shard's result.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shard: Option<ShardRecord>,
+    /// The shards a merged result was made of.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub merged_shards: Option<usize>,
 }
 
+/// The document's first keys, before the kind's own.
 #[derive(Serialize)]
-struct Document<'a, O: Serialize> {
-    kind: &'static str,
-    description: Option<&'a str>,
-    #[serde(flatten)]
-    body: &'a O,
-    complete: bool,
+pub(crate) struct Head<'a> {
+    pub(crate) kind: &'static str,
+    pub(crate) description: Option<&'a str>,
+}
+
+/// The document's last keys, after the kind's own.
+#[derive(Serialize)]
+pub(crate) struct Tail<'a> {
+    pub(crate) complete: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
-    reason: Option<&'a str>,
-    provenance: &'a Provenance,
+    pub(crate) reason: Option<&'a str>,
+    pub(crate) provenance: &'a Provenance,
 }
 
 /// A validated study of kind K.
@@ -190,6 +245,15 @@ impl<K: StudyKind> Study for Parsed<K> {
     fn seeded(&self) -> bool {
         K::SEEDED
     }
+    fn markdown(&self) -> bool {
+        K::MARKDOWN
+    }
+    fn work(&self) -> Option<Work> {
+        K::ROWS.map(|rows| Work {
+            rows,
+            len: self.0.work_len(),
+        })
+    }
     fn warnings(&self) -> Vec<String> {
         self.0.warnings()
     }
@@ -205,19 +269,6 @@ impl<K: StudyKind> Study for Parsed<K> {
     }
 }
 
-impl<K: StudyKind> Ran<'_, K> {
-    fn document<'b>(&'b self, e: &'b Envelope) -> Document<'b, K::Output> {
-        Document {
-            kind: e.kind,
-            description: e.description.as_deref(),
-            body: &self.output,
-            complete: e.complete,
-            reason: e.reason.as_deref(),
-            provenance: &e.provenance,
-        }
-    }
-}
-
 impl<K: StudyKind> Finished for Ran<'_, K> {
     fn evaluations(&self) -> usize {
         self.study.evaluations(&self.output)
@@ -228,6 +279,9 @@ impl<K: StudyKind> Finished for Ran<'_, K> {
     fn reason(&self) -> Option<String> {
         self.study.reason(&self.output)
     }
+    fn done(&self) -> Option<String> {
+        self.study.done(&self.output)
+    }
     fn summary(&self) -> String {
         self.study.summary(&self.output)
     }
@@ -237,11 +291,8 @@ impl<K: StudyKind> Finished for Ran<'_, K> {
     fn extras(&self) -> &Extras {
         &self.extras
     }
-    fn to_value(&self, e: &Envelope) -> serde_json::Result<serde_json::Value> {
-        serde_json::to_value(self.document(e))
-    }
-    fn write_json(&self, e: &Envelope, w: &mut dyn std::io::Write) -> serde_json::Result<()> {
-        serde_json::to_writer_pretty(w, &self.document(e))
+    fn write_output(&self, doc: &Doc) -> Result<(), RunError> {
+        doc.fields(&self.output)
     }
 }
 
@@ -256,6 +307,8 @@ pub struct Entry {
     pub parse: ParseFn,
     /// The JSON Schema of its files.
     pub schema: fn() -> serde_json::Value,
+    /// The result's field of rows, for kinds that shard ([`StudyKind::ROWS`]).
+    pub rows: Option<&'static str>,
 }
 
 /// The registry entry of kind K.
@@ -264,6 +317,7 @@ pub const fn entry<K: StudyKind>() -> Entry {
         name: K::NAME,
         parse: parse_kind::<K>,
         schema: schema_of::<K>,
+        rows: K::ROWS,
     }
 }
 

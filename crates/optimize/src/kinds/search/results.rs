@@ -98,6 +98,16 @@ pub fn csv_of(
     set: &crate::study::metrics::MetricSet,
     time: Option<&[Option<&suspension::TimeMetrics>]>,
 ) -> String {
+    let mut out = csv_header(set, time.is_some());
+    for (i, (p, v)) in points.iter().zip(verdicts).enumerate() {
+        let t = time.map(|t| t.get(i).copied().flatten());
+        out.push_str(&csv_row(p, v, set, t));
+    }
+    out
+}
+
+/// The header line of [`csv_of`] (with its newline).
+pub fn csv_header(set: &crate::study::metrics::MetricSet, time: bool) -> String {
     let mut out = String::from(
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain",
     );
@@ -109,46 +119,60 @@ pub fn csv_of(
         out.push_str(",linear_");
         out.push_str(&csv_column(m.name(), m.unit()));
     }
-    if time.is_some() {
+    if time {
         for m in suspension::TimeMetric::ALL {
             out.push_str(",time_domain_");
             out.push_str(&csv_column(m.name(), m.unit()));
         }
     }
     out.push('\n');
-    for (i, (p, v)) in points.iter().zip(verdicts).enumerate() {
-        let d = &p.payload.design;
-        out.push_str(&format!(
-            "{},{},{},{},{},{},{},{}",
-            d.delta(),
-            d.chi(),
-            d.varsigma(),
-            d.u_h(),
-            d.xi(),
-            v.model.feasible,
-            v.linear.feasible,
-            v.time_domain
-                .as_ref()
-                .map_or(String::new(), |t| t.feasible.to_string())
-        ));
-        for m in set.metrics() {
-            out.push_str(&format!(",{}", m.get(&p.payload.metrics)));
+    out
+}
+
+/// One point's line of [`csv_of`] (with its newline); `time` is
+/// `Some(None)` for a point of a verified table that was not simulated.
+pub fn csv_row(
+    p: &crate::problem::Point,
+    v: &crate::verdict::Verdict,
+    set: &crate::study::metrics::MetricSet,
+    time: Option<Option<&suspension::TimeMetrics>>,
+) -> String {
+    use std::fmt::Write;
+    let d = &p.payload.design;
+    let mut out = format!(
+        "{},{},{},{},{},{},{},{}",
+        d.delta(),
+        d.chi(),
+        d.varsigma(),
+        d.u_h(),
+        d.xi(),
+        v.model.feasible,
+        v.linear.feasible,
+        v.time_domain
+            .as_ref()
+            .map_or(String::new(), |t| t.feasible.to_string())
+    );
+    for m in set.metrics() {
+        let _ = write!(out, ",{}", m.get(&p.payload.metrics));
+    }
+    for m in set.metrics() {
+        match &p.payload.linear {
+            Some(l) => {
+                let _ = write!(out, ",{}", m.get(l));
+            }
+            None => out.push(','),
         }
-        for m in set.metrics() {
-            match &p.payload.linear {
-                Some(l) => out.push_str(&format!(",{}", m.get(l))),
+    }
+    if let Some(time) = time {
+        for m in suspension::TimeMetric::ALL {
+            match time {
+                Some(t) => {
+                    let _ = write!(out, ",{}", m.get(t));
+                }
                 None => out.push(','),
             }
         }
-        if let Some(time) = time {
-            for m in suspension::TimeMetric::ALL {
-                match time.get(i).copied().flatten() {
-                    Some(t) => out.push_str(&format!(",{}", m.get(t))),
-                    None => out.push(','),
-                }
-            }
-        }
-        out.push('\n');
     }
+    out.push('\n');
     out
 }

@@ -1,0 +1,522 @@
+//! `optimize merge`: the results of a study's shards into the one result an
+//! unsharded run writes.
+//!
+//! Each shard's result is read twice as a stream, never whole: once to check
+//! it (same study, tool version and pieces, complete, every field but the
+//! counts equal to the first shard's), once to copy its rows as they stand.
+//! The merged document is the first shard's with the rows of every shard in
+//! order, the counts (`evaluations`, `failed_evaluations`) summed and a new
+//! provenance, so it is byte for byte the unsharded run's apart from the
+//! provenance (tested). A CSV table beside the shards is merged likewise.
+
+use crate::error::RunError;
+use crate::output::{AtomicFile, JsonStream};
+use crate::shard::{Shard, ShardRecord};
+use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
+use serde::{Deserialize, Serialize};
+use serde_json::value::RawValue;
+use std::io::{BufRead, BufReader, Write};
+use std::path::{Path, PathBuf};
+
+/// Fields after the rows that count work: summed over the shards. Every
+/// other field of the kind's must be the same in every shard.
+pub const SUMMED: &[&str] = &["evaluations", "failed_evaluations"];
+
+/// The envelope's own fields, made anew for the merged result.
+const ENVELOPE: &[&str] = &["complete", "reason", "provenance"];
+
+/// Why shards cannot be merged.
+#[derive(Debug, thiserror::Error)]
+pub enum MergeError {
+    /// One file is not a usable shard (unreadable, not a shard's result,
+    /// partial, from another study, a duplicate).
+    #[error("{}: {message}", path.display())]
+    Shard {
+        /// The shard's result file.
+        path: PathBuf,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// The set of shards is incomplete.
+    #[error("{0}")]
+    Missing(String),
+    /// Writing the merged result failed.
+    #[error(transparent)]
+    Write(#[from] RunError),
+}
+
+fn bad(path: &Path, message: impl Into<String>) -> MergeError {
+    MergeError::Shard {
+        path: path.to_path_buf(),
+        message: message.into(),
+    }
+}
+
+/// A field of a result as it stands in the file; `None` at the rows' place.
+type Fields = Vec<(String, Option<Box<RawValue>>)>;
+
+/// The provenance a shard's result carries.
+#[derive(Debug, Deserialize)]
+struct ProvenanceIn {
+    tool: String,
+    version: String,
+    kind: String,
+    study_fnv1a64: String,
+    seed: Option<u64>,
+    threads: usize,
+    wall_time_s: f64,
+    shard: Option<ShardRecord>,
+}
+
+/// The merged result's provenance (the keys of an unsharded run's, the
+/// shard's record replaced by their number).
+#[derive(Debug, Serialize)]
+struct MergedProvenance<'a> {
+    tool: &'a str,
+    version: &'a str,
+    kind: &'a str,
+    study_fnv1a64: &'a str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    seed: Option<u64>,
+    /// The most threads any shard ran on.
+    threads: usize,
+    /// Summed over the shards.
+    evaluations: u64,
+    /// The shards' wall times summed, s.
+    wall_time_s: f64,
+    merged_shards: usize,
+}
+
+/// One checked shard.
+struct ShardDoc {
+    path: PathBuf,
+    fields: Fields,
+    rows: usize,
+    record: ShardRecord,
+    provenance: ProvenanceIn,
+}
+
+impl ShardDoc {
+    fn raw(&self, key: &str) -> Option<&str> {
+        self.fields
+            .iter()
+            .find(|(k, _)| k == key)
+            .and_then(|(_, v)| v.as_deref())
+            .map(RawValue::get)
+    }
+}
+
+/// Reads a result document as a stream: every field's text but the rows',
+/// which go one by one to `on_row`. The rows' field is the one the
+/// document's kind names ([`crate::study::StudyKind::ROWS`]).
+fn read(
+    path: &Path,
+    on_row: &mut dyn FnMut(&RawValue) -> std::io::Result<()>,
+) -> Result<(Fields, usize), MergeError> {
+    let file = std::fs::File::open(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
+    let mut de = serde_json::Deserializer::from_reader(BufReader::with_capacity(1 << 20, file));
+    let mut rows = 0;
+    let fields = DocSeed {
+        on_row,
+        rows: &mut rows,
+    }
+    .deserialize(&mut de)
+    .and_then(|f| de.end().map(|()| f))
+    .map_err(|e| bad(path, format!("not a result document: {e}")))?;
+    Ok((fields, rows))
+}
+
+struct DocSeed<'a> {
+    on_row: &'a mut dyn FnMut(&RawValue) -> std::io::Result<()>,
+    rows: &'a mut usize,
+}
+
+impl<'de> DeserializeSeed<'de> for DocSeed<'_> {
+    type Value = Fields;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Fields, D::Error> {
+        d.deserialize_map(self)
+    }
+}
+
+impl<'de> Visitor<'de> for DocSeed<'_> {
+    type Value = Fields;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a result document (a JSON object)")
+    }
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Fields, A::Error> {
+        let mut fields = Fields::new();
+        let mut rows_key: Option<&'static str> = None;
+        while let Some(key) = map.next_key::<String>()? {
+            if rows_key == Some(key.as_str()) {
+                map.next_value_seed(RowsSeed {
+                    on_row: &mut *self.on_row,
+                    rows: &mut *self.rows,
+                })?;
+                fields.push((key, None));
+                continue;
+            }
+            let raw: Box<RawValue> = map.next_value()?;
+            if key == "kind" {
+                let kind: String = serde_json::from_str(raw.get()).map_err(de::Error::custom)?;
+                rows_key = crate::study::KINDS
+                    .iter()
+                    .find(|k| k.name == kind)
+                    .and_then(|k| k.rows);
+            }
+            fields.push((key, Some(raw)));
+        }
+        Ok(fields)
+    }
+}
+
+struct RowsSeed<'a> {
+    on_row: &'a mut dyn FnMut(&RawValue) -> std::io::Result<()>,
+    rows: &'a mut usize,
+}
+
+impl<'de> DeserializeSeed<'de> for RowsSeed<'_> {
+    type Value = ();
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
+        d.deserialize_seq(self)
+    }
+}
+
+impl<'de> Visitor<'de> for RowsSeed<'_> {
+    type Value = ();
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str("a list of rows")
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
+        while let Some(row) = seq.next_element::<Box<RawValue>>()? {
+            (self.on_row)(&row).map_err(de::Error::custom)?;
+            *self.rows += 1;
+        }
+        Ok(())
+    }
+}
+
+/// Reads and checks one shard's result on its own.
+fn check(path: &Path) -> Result<ShardDoc, MergeError> {
+    let (fields, rows) = read(path, &mut |_| Ok(()))?;
+    let get = |key: &str| {
+        fields
+            .iter()
+            .find(|(k, _)| k == key)
+            .and_then(|(_, v)| v.as_deref())
+    };
+    let provenance: ProvenanceIn = get("provenance")
+        .and_then(|p| serde_json::from_str(p.get()).ok())
+        .ok_or_else(|| bad(path, "not a result of optimize (no provenance)"))?;
+    let Some(record) = provenance.shard.clone() else {
+        return Err(bad(
+            path,
+            "not a shard's result (its provenance has no \"shard\"): \
+             only results of runs with --shard I/N are merged",
+        ));
+    };
+    if !fields.iter().any(|(k, v)| *k == record.rows && v.is_none()) {
+        return Err(bad(
+            path,
+            format!("has no list \"{}\" of rows to merge", record.rows),
+        ));
+    }
+    let shard = Shard::new(record.index, record.count).map_err(|e| bad(path, e))?;
+    let range = shard.range(record.of);
+    if [range.start, range.end] != record.range {
+        return Err(bad(
+            path,
+            format!(
+                "shard {shard} of {} items should hold items {}..{}, it says {}..{}",
+                record.of, range.start, range.end, record.range[0], record.range[1]
+            ),
+        ));
+    }
+    let complete: bool = get("complete")
+        .and_then(|c| serde_json::from_str(c.get()).ok())
+        .unwrap_or(false);
+    if !complete {
+        let reason: String = get("reason")
+            .and_then(|r| serde_json::from_str(r.get()).ok())
+            .unwrap_or_else(|| "no reason given".into());
+        return Err(bad(
+            path,
+            format!(
+                "shard {shard} is partial ({reason}): rerun it with --shard {shard} and merge again"
+            ),
+        ));
+    }
+    Ok(ShardDoc {
+        path: path.to_path_buf(),
+        fields,
+        rows,
+        record,
+        provenance,
+    })
+}
+
+/// Checks that `doc` comes from the same study and run as `first`.
+fn same_study(first: &ShardDoc, doc: &ShardDoc) -> Result<(), MergeError> {
+    let (a, b) = (&first.provenance, &doc.provenance);
+    let differs = |what: &str, x: &dyn std::fmt::Display, y: &dyn std::fmt::Display| {
+        bad(
+            &doc.path,
+            format!(
+                "from another run: its {what} is {y}, {}'s is {x}",
+                first.path.display()
+            ),
+        )
+    };
+    if a.kind != b.kind || a.study_fnv1a64 != b.study_fnv1a64 {
+        return Err(differs(
+            "study (kind, study_fnv1a64)",
+            &format!("{} {}", a.kind, a.study_fnv1a64),
+            &format!("{} {}", b.kind, b.study_fnv1a64),
+        ));
+    }
+    if a.tool != b.tool || a.version != b.version {
+        return Err(differs("tool version", &a.version, &b.version));
+    }
+    if first.record.count != doc.record.count || first.record.of != doc.record.of {
+        return Err(bad(
+            &doc.path,
+            format!(
+                "a piece of {} items split into {} shards, {}'s of {} items into {} \
+                 (merge the shards of one split)",
+                doc.record.of,
+                doc.record.count,
+                first.path.display(),
+                first.record.of,
+                first.record.count
+            ),
+        ));
+    }
+    let keys = |d: &ShardDoc| d.fields.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>();
+    if keys(first) != keys(doc) {
+        return Err(differs(
+            "list of fields",
+            &keys(first).join(", "),
+            &keys(doc).join(", "),
+        ));
+    }
+    for (key, raw) in &first.fields {
+        if SUMMED.contains(&key.as_str()) || ENVELOPE.contains(&key.as_str()) {
+            continue;
+        }
+        if let Some(raw) = raw
+            && doc.raw(key) != Some(raw.get())
+        {
+            return Err(bad(
+                &doc.path,
+                format!(
+                    "from another run: its \"{key}\" differs from {}'s (another --seed?)",
+                    first.path.display()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// What [`merge`] wrote.
+#[derive(Debug)]
+pub struct Merged {
+    /// Shards merged.
+    pub shards: usize,
+    /// Rows written.
+    pub rows: usize,
+    /// The CSV table written beside the result, if the shards had one.
+    pub csv: Option<PathBuf>,
+}
+
+/// Merges the shards' results at `paths` into `out` (and their CSV tables,
+/// `<shard>.csv`, into `out` with `.csv`). Every check runs before anything
+/// is written; an error leaves nothing at `out`.
+pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
+    let mut docs = Vec::new();
+    for p in paths {
+        docs.push(check(p)?);
+    }
+    let Some(first) = docs.first() else {
+        return Err(MergeError::Missing("no shard results given".into()));
+    };
+    for d in &docs[1..] {
+        same_study(first, d)?;
+    }
+    let count = first.record.count;
+    let mut by_index: Vec<Option<usize>> = vec![None; count];
+    for (i, d) in docs.iter().enumerate() {
+        if let Some(j) = by_index[d.record.index] {
+            return Err(bad(
+                &d.path,
+                format!(
+                    "shard {}/{count} again ({} holds it too; give each shard once)",
+                    d.record.index,
+                    docs[j].path.display()
+                ),
+            ));
+        }
+        by_index[d.record.index] = Some(i);
+    }
+    let missing: Vec<String> = (0..count)
+        .filter(|&i| by_index[i].is_none())
+        .map(|i| format!("{i}/{count}"))
+        .collect();
+    if !missing.is_empty() {
+        let many = missing.len() > 1;
+        let rerun = if many {
+            "run them with --shard I/N".to_string()
+        } else {
+            format!("run it with --shard {}", missing[0])
+        };
+        return Err(MergeError::Missing(format!(
+            "shard{} {} {} missing (the {} study of {}, study_fnv1a64 {}): none of the {} \
+             files given holds {}; {rerun} and merge again",
+            if many { "s" } else { "" },
+            missing.join(", "),
+            if many { "are" } else { "is" },
+            first.provenance.kind,
+            first.path.display(),
+            first.provenance.study_fnv1a64,
+            docs.len(),
+            if many { "them" } else { "it" },
+        )));
+    }
+    let order: Vec<&ShardDoc> = by_index.iter().flatten().map(|&i| &docs[i]).collect();
+    let csvs = csv_paths(&order)?;
+
+    let mut sums = Vec::new();
+    for key in SUMMED {
+        let mut total: Option<u64> = None;
+        for d in &order {
+            if let Some(raw) = d.raw(key) {
+                let n: u64 = raw
+                    .parse()
+                    .map_err(|_| bad(&d.path, format!("\"{key}\" is not a whole number: {raw}")))?;
+                total = Some(total.unwrap_or(0) + n);
+            }
+        }
+        if let Some(t) = total {
+            sums.push((*key, t));
+        }
+    }
+    let provenance = MergedProvenance {
+        tool: &first.provenance.tool,
+        version: &first.provenance.version,
+        kind: &first.provenance.kind,
+        study_fnv1a64: &first.provenance.study_fnv1a64,
+        seed: first.provenance.seed,
+        threads: order
+            .iter()
+            .map(|d| d.provenance.threads)
+            .max()
+            .unwrap_or(1),
+        evaluations: sums
+            .iter()
+            .find(|(k, _)| *k == "evaluations")
+            .map_or(0, |s| s.1),
+        wall_time_s: order.iter().map(|d| d.provenance.wall_time_s).sum(),
+        merged_shards: count,
+    };
+
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| MergeError::Write(RunError::Write { path, source })
+    };
+    let file = AtomicFile::create(out)?;
+    let mut json = JsonStream::new(file).map_err(io(out))?;
+    let mut rows = 0;
+    for (key, raw) in &order[0].fields {
+        match raw {
+            None => {
+                json.begin_rows(key).map_err(io(out))?;
+                for d in &order {
+                    let (_, n) = read(&d.path, &mut |row| json.row_raw(row.get()))?;
+                    if n != d.rows {
+                        return Err(bad(&d.path, "changed while being merged"));
+                    }
+                    rows += n;
+                }
+                json.end_rows().map_err(io(out))?;
+            }
+            Some(_) if key == "complete" => json.field_raw(key, "true").map_err(io(out))?,
+            Some(_) if key == "provenance" => {
+                let text = serde_json::to_string_pretty(&provenance)
+                    .map_err(|e| io(out)(e.into()))?
+                    .replace('\n', "\n  ");
+                json.field_raw(key, &text).map_err(io(out))?
+            }
+            Some(raw) => match sums.iter().find(|(k, _)| k == key) {
+                Some((_, total)) => json.field_raw(key, &total.to_string()).map_err(io(out))?,
+                None => json.field_raw(key, raw.get()).map_err(io(out))?,
+            },
+        }
+    }
+    let file = json.finish().map_err(io(out))?;
+    let csv = match csvs {
+        Some(paths) => {
+            let target = out.with_extension("csv");
+            let mut csv = AtomicFile::create(&target)?;
+            copy_csv(&paths, &mut csv).map_err(|(p, e)| bad(&p, e))?;
+            Some((csv, target))
+        }
+        None => None,
+    };
+    let csv = match csv {
+        Some((f, target)) => {
+            f.commit()?;
+            Some(target)
+        }
+        None => None,
+    };
+    file.commit()?;
+    Ok(Merged {
+        shards: count,
+        rows,
+        csv,
+    })
+}
+
+/// The shards' CSV tables (`<shard>.csv`), if any shard has one: then
+/// every shard must.
+fn csv_paths(order: &[&ShardDoc]) -> Result<Option<Vec<PathBuf>>, MergeError> {
+    let paths: Vec<PathBuf> = order.iter().map(|d| d.path.with_extension("csv")).collect();
+    let Some(has) = paths.iter().find(|p| p.is_file()) else {
+        return Ok(None);
+    };
+    if let Some(p) = paths.iter().find(|p| !p.is_file()) {
+        return Err(bad(
+            p,
+            format!(
+                "missing: {} has its CSV table beside it, so every shard must",
+                has.display()
+            ),
+        ));
+    }
+    Ok(Some(paths))
+}
+
+/// Copies the tables' lines, the header once (every header the same).
+fn copy_csv(paths: &[PathBuf], out: &mut dyn Write) -> Result<(), (PathBuf, String)> {
+    let mut header: Option<Vec<u8>> = None;
+    for p in paths {
+        let err = |e: std::io::Error| (p.clone(), format!("cannot read: {e}"));
+        let mut r = BufReader::with_capacity(1 << 20, std::fs::File::open(p).map_err(err)?);
+        let mut line = Vec::new();
+        r.read_until(b'\n', &mut line).map_err(err)?;
+        match &header {
+            None => {
+                out.write_all(&line).map_err(err)?;
+                header = Some(line);
+            }
+            Some(h) if *h != line => {
+                return Err((
+                    p.clone(),
+                    "its header differs from the first shard's table".into(),
+                ));
+            }
+            Some(_) => {}
+        }
+        std::io::copy(&mut r, out).map_err(err)?;
+    }
+    Ok(())
+}

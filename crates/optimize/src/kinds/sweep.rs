@@ -212,6 +212,16 @@ impl StudyKind for Sweep {
                         &serde_json::json!(0),
                     ));
                 }
+                if f.sweep.samples > sample::SOBOL_MAX {
+                    return Err(ctx.value(
+                        "sweep.samples",
+                        &format!(
+                            "must be at most {} (2^32, the Sobol index's range)",
+                            sample::SOBOL_MAX
+                        ),
+                        &serde_json::json!(f.sweep.samples),
+                    ));
+                }
                 SweepMethod::Sobol(f.sweep.samples)
             }
             SweepMethodFile::Grid => {
@@ -260,11 +270,12 @@ impl StudyKind for Sweep {
         let asked = self.metrics.needs();
         problem.needs.means |= asked.means;
         let space = SearchSpace::new(&problem);
-        let xs = match self.method {
-            SweepMethod::Sobol(n) => sample::sobol(n, space.dim(), seed),
-            SweepMethod::Grid(k) => sample::grid(k, space.dim()),
+        // The sample is drawn a chunk at a time: memory does not grow with it.
+        let points = |r: std::ops::Range<usize>| match self.method {
+            SweepMethod::Sobol(_) => sample::sobol_range(r, space.dim(), seed),
+            SweepMethod::Grid(k) => sample::grid_range(r, k, space.dim()),
         };
-        let range = env.range(xs.len());
+        let range = env.range(self.len());
         let units = self.metrics.units();
         env.doc.fields(&SweepHead {
             metrics: self.metrics.names(),
@@ -274,11 +285,12 @@ impl StudyKind for Sweep {
         env.doc.csv(&csv_header(&self.metrics, false))?;
         env.observer.stage("sweep", range.len());
         let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
-        for chunk in xs[range.clone()].chunks(CHUNK) {
+        for start in range.clone().step_by(CHUNK) {
             if env.observer.interrupted() {
                 break;
             }
-            let (points, refused) = space.evaluate_many(chunk, env.observer);
+            let chunk = points(start..(start + CHUNK).min(range.end));
+            let (points, refused) = space.evaluate_many(&chunk, env.observer);
             if env.observer.interrupted() {
                 // A chunk cut short is not written: the result ends at a
                 // chunk's end, in sample order.

@@ -1,10 +1,23 @@
 //! Exploration: an Owen-scrambled Sobol sample of the unit box
-//! (`sobol_burley`), the same for a seed on every machine.
+//! (`sobol_burley`), the same for a seed on every machine, and full
+//! factorial grids; either whole or any contiguous piece of it, point i
+//! being the same point whichever piece holds it.
+
+use std::ops::Range;
+
+/// Points a Sobol sample can hold (its index is 32 bits wide).
+pub const SOBOL_MAX: usize = 1 << 32;
 
 /// `n` points of the d-dimensional unit box, scrambled by `seed`.
 pub fn sobol(n: usize, d: usize, seed: u64) -> Vec<Vec<f64>> {
+    sobol_range(0..n, d, seed)
+}
+
+/// Points `range` of [`sobol`]`(n, d, seed)` for any n ≥ `range.end`
+/// (indices below [`SOBOL_MAX`]).
+pub fn sobol_range(range: Range<usize>, d: usize, seed: u64) -> Vec<Vec<f64>> {
     let s = (seed ^ (seed >> 32)) as u32;
-    (0..n)
+    range
         .map(|i| {
             (0..d)
                 .map(|k| f64::from(sobol_burley::sample(i as u32, k as u32, s)))
@@ -15,9 +28,13 @@ pub fn sobol(n: usize, d: usize, seed: u64) -> Vec<Vec<f64>> {
 
 /// A full-factorial grid with `per_axis` points per dimension (end points included).
 pub fn grid(per_axis: usize, d: usize) -> Vec<Vec<f64>> {
+    grid_range(0..per_axis.max(1).pow(d as u32), per_axis, d)
+}
+
+/// Points `range` of [`grid`]`(per_axis, d)`.
+pub fn grid_range(range: Range<usize>, per_axis: usize, d: usize) -> Vec<Vec<f64>> {
     let per_axis = per_axis.max(1);
-    let total = per_axis.pow(d as u32);
-    (0..total)
+    range
         .map(|mut i| {
             (0..d)
                 .map(|_| {
@@ -52,6 +69,14 @@ mod tests {
             }
             assert!(counts.iter().all(|&c| c == 16), "{counts:?}");
         }
+    }
+
+    #[test]
+    fn pieces_are_the_same_points_as_the_whole() {
+        let whole = sobol(300, 4, 7);
+        assert_eq!(sobol_range(120..300, 4, 7), whole[120..].to_vec());
+        let g = grid(4, 3);
+        assert_eq!(grid_range(10..40, 4, 3), g[10..40].to_vec());
     }
 
     #[test]

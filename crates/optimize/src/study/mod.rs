@@ -55,10 +55,17 @@ pub fn load(path: &Path) -> Result<Box<dyn Study>, StudyError> {
 /// Parses and validates study text; `path` is used in messages only.
 pub fn parse(text: &str, path: &Path) -> Result<Box<dyn Study>, StudyError> {
     let ctx = Ctx::new(path);
-    let top: serde_json::Value =
-        serde_json::from_str(text).map_err(|e| ctx.syntax(String::new(), e))?;
-    if !top.is_object() {
-        return Err(ctx.value("(top level)", "a study must be a JSON object", &top));
+    // Syntax, then the top level's type, without holding the whole file as
+    // a `Value` (a study of 10^5 designs would take ~100 MB as one).
+    // Only a file that is not a JSON object is parsed whole, for the
+    // message (serde_json's `Value` names trailing commas and the like).
+    use serde::de::IgnoredAny;
+    if serde_json::from_str::<std::collections::BTreeMap<String, IgnoredAny>>(text).is_err() {
+        let top: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| ctx.syntax(String::new(), e))?;
+        if !top.is_object() {
+            return Err(ctx.value("(top level)", "a study must be a JSON object", &top));
+        }
     }
     let kind = ctx.typed::<KindOnly>(text)?.kind;
     let name = match &kind {

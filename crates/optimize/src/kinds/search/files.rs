@@ -104,11 +104,11 @@ impl Default for ExplorationFile {
 impl ExplorationFile {
     /// The validated sample size.
     pub fn resolve(&self, ctx: &Ctx) -> Result<usize, StudyError> {
-        if self.samples == 0 {
+        if self.samples == 0 || self.samples > crate::search::sample::SOBOL_MAX {
             return Err(ctx.value(
                 "exploration.samples",
-                "must be at least 1",
-                &serde_json::json!(0),
+                "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
+                &serde_json::json!(self.samples),
             ));
         }
         Ok(self.samples)

@@ -29,6 +29,13 @@ bench:
     cargo bench -p suspension --bench time_domain
     cargo bench -p optimize --bench front
 
+# A real single-node Slurm on this machine: a sweep and a simulate study as array jobs with a
+# dependent merge, compared with unsharded runs (needs root; installs Debian's Slurm and munge).
+slurm:
+    cargo build --release -p optimize
+    command -v slurmctld >/dev/null || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends slurmd slurmctld slurm-client munge)
+    bash scripts/slurm/test.sh
+
 # Formatting and lints, as CI runs them.
 lint:
     cargo fmt --all --check

@@ -165,7 +165,7 @@ pub fn run_into<'a>(
                 path: path.to_path_buf(),
                 field: "--shard".into(),
                 message: format!(
-                    "{} studies run whole; sweep, evaluate and simulate studies can be sharded",
+                    "{} studies run whole; sweep, evaluate, simulate and pareto studies can be sharded",
                     study.kind()
                 ),
                 got: format!("{s}"),

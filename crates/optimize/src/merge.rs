@@ -8,10 +8,14 @@
 //! order, the counts (`evaluations`, `failed_evaluations`) summed and a new
 //! provenance, so it is byte for byte the unsharded run's apart from the
 //! provenance (tested). A CSV table beside the shards is merged likewise.
+//! Shards of a Pareto study's exploration ([`Sharding::Front`]) merge into
+//! the non-dominated union of their fronts, with its hypervolume and
+//! verdict counts recomputed: the front of the whole sample.
 
 use crate::error::RunError;
 use crate::output::{AtomicFile, JsonStream};
 use crate::shard::{Shard, ShardRecord};
+use crate::study::Sharding;
 use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
@@ -24,6 +28,23 @@ pub const SUMMED: &[&str] = &["evaluations", "failed_evaluations"];
 
 /// The envelope's own fields, made anew for the merged result.
 const ENVELOPE: &[&str] = &["complete", "reason", "provenance"];
+
+/// A front shard's fields that are its piece's own, made anew for the merge.
+const FRONT_FIELDS: &[&str] = &[
+    "front",
+    "hypervolume",
+    "verdicts",
+    "sampled_front",
+    "warnings",
+];
+
+/// How the shards' kind merges.
+fn sharding(kind: &str) -> Sharding {
+    crate::study::KINDS
+        .iter()
+        .find(|k| k.name == kind)
+        .map_or(Sharding::None, |k| k.sharding)
+}
 
 /// Why shards cannot be merged.
 #[derive(Debug, thiserror::Error)]
@@ -108,7 +129,7 @@ impl ShardDoc {
 
 /// Reads a result document as a stream: every field's text but the rows',
 /// which go one by one to `on_row`. The rows' field is the one the
-/// document's kind names ([`crate::study::StudyKind::ROWS`]).
+/// document's kind streams ([`crate::study::Sharding::Rows`]).
 fn read(
     path: &Path,
     on_row: &mut dyn FnMut(&RawValue) -> std::io::Result<()>,
@@ -161,7 +182,10 @@ impl<'de> Visitor<'de> for DocSeed<'_> {
                 rows_key = crate::study::KINDS
                     .iter()
                     .find(|k| k.name == kind)
-                    .and_then(|k| k.rows);
+                    .and_then(|k| match k.sharding {
+                        crate::study::Sharding::Rows(field) => Some(field),
+                        _ => None,
+                    });
             }
             fields.push((key, Some(raw)));
         }
@@ -214,7 +238,7 @@ fn check(path: &Path) -> Result<ShardDoc, MergeError> {
              only results of runs with --shard I/N are merged",
         ));
     };
-    if !fields.iter().any(|(k, v)| *k == record.rows && v.is_none()) {
+    if !fields.iter().any(|(k, _)| *k == record.rows) {
         return Err(bad(
             path,
             format!("has no list \"{}\" of rows to merge", record.rows),
@@ -298,8 +322,13 @@ fn same_study(first: &ShardDoc, doc: &ShardDoc) -> Result<(), MergeError> {
             &keys(doc).join(", "),
         ));
     }
+    let own: &[&str] = match sharding(&a.kind) {
+        Sharding::Front => FRONT_FIELDS,
+        _ => &[],
+    };
     for (key, raw) in &first.fields {
-        if SUMMED.contains(&key.as_str()) || ENVELOPE.contains(&key.as_str()) {
+        let key_ = key.as_str();
+        if SUMMED.contains(&key_) || ENVELOPE.contains(&key_) || own.contains(&key_) {
             continue;
         }
         if let Some(raw) = raw
@@ -332,6 +361,27 @@ pub struct Merged {
 /// `<shard>.csv`, into `out` with `.csv`). Every check runs before anything
 /// is written; an error leaves nothing at `out`.
 pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
+    // The merged result must not replace a shard (or a shard's table).
+    let same = |a: &Path, b: &Path| match (std::fs::canonicalize(a), b.parent()) {
+        (Ok(a), Some(dir)) => std::fs::canonicalize(if dir.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            dir
+        })
+        .is_ok_and(|d| b.file_name().is_some_and(|n| d.join(n) == a)),
+        _ => false,
+    };
+    for p in paths {
+        if same(p, out) || same(&p.with_extension("csv"), &out.with_extension("csv")) {
+            return Err(bad(
+                p,
+                format!(
+                    "is a shard being merged: --out {} would replace it (write the merge elsewhere)",
+                    out.display()
+                ),
+            ));
+        }
+    }
     let mut docs = Vec::new();
     for p in paths {
         docs.push(check(p)?);
@@ -424,6 +474,15 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
     };
     let file = AtomicFile::create(out)?;
     let mut json = JsonStream::new(file).map_err(io(out))?;
+    if sharding(&first.provenance.kind) == Sharding::Front {
+        let rows = write_front(&order, &sums, &provenance, &mut json, out)?;
+        json.finish().map_err(io(out))?.commit()?;
+        return Ok(Merged {
+            shards: count,
+            rows,
+            csv: None,
+        });
+    }
     let mut rows = 0;
     for (key, raw) in &order[0].fields {
         match raw {
@@ -474,6 +533,136 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
         rows,
         csv,
     })
+}
+
+/// A value's text as it stands in a document at depth 1.
+fn depth1(value: &impl Serialize) -> String {
+    serde_json::to_string_pretty(value)
+        .unwrap_or_else(|_| "null".into())
+        .replace('\n', "\n  ")
+}
+
+/// Writes the merged front of exploration shards: every field of the first
+/// shard's, the front the non-dominated union of the shards' (exact
+/// dominance, lexicographic order, as one exploration of the whole sample
+/// keeps it), its hypervolume (the study's reference point, or one derived
+/// from the merged front as a single run derives it), verdict counts,
+/// `sampled_front` and the counts recomputed. Returns the front's size.
+fn write_front(
+    order: &[&ShardDoc],
+    sums: &[(&str, u64)],
+    provenance: &MergedProvenance,
+    json: &mut JsonStream<AtomicFile>,
+    out: &Path,
+) -> Result<usize, MergeError> {
+    use serde_json::{Value, json};
+    let first = order[0];
+    let parse = |d: &ShardDoc, key: &str| -> Result<Value, MergeError> {
+        d.raw(key)
+            .and_then(|r| serde_json::from_str(r).ok())
+            .ok_or_else(|| bad(&d.path, format!("has no \"{key}\"")))
+    };
+    let names: Vec<String> = serde_json::from_value(parse(first, "objectives")?)
+        .map_err(|_| bad(&first.path, "\"objectives\" is not a list of names"))?;
+    let mut points: Vec<Value> = Vec::new();
+    let mut objectives: Vec<Vec<f64>> = Vec::new();
+    let mut given: Option<Vec<f64>> = None;
+    for d in order {
+        let Value::Array(front) = parse(d, "front")? else {
+            return Err(bad(&d.path, "\"front\" is not a list"));
+        };
+        for p in front {
+            let o: Option<Vec<f64>> = names.iter().map(|n| p["objectives"][n].as_f64()).collect();
+            objectives.push(o.ok_or_else(|| bad(&d.path, "a front point without its objectives"))?);
+            points.push(p);
+        }
+        let hv = parse(d, "hypervolume")?;
+        if hv["reference_given"] == true {
+            given = serde_json::from_value(hv["reference_point"].clone()).ok();
+        }
+    }
+    let refs: Vec<&[f64]> = objectives.iter().map(Vec::as_slice).collect();
+    let keep = crate::search::front::nondominated_exact(&refs);
+    let front: Vec<&Value> = keep.iter().map(|&i| &points[i]).collect();
+    let front_objectives: Vec<Vec<f64>> = keep.iter().map(|&i| objectives[i].clone()).collect();
+    let hypervolume = (!front.is_empty()).then(|| {
+        let reference = given.clone().unwrap_or_else(|| {
+            let r: Vec<&[f64]> = front_objectives.iter().map(Vec::as_slice).collect();
+            crate::search::pareto::derived_reference_of(&r, names.len())
+        });
+        json!({
+            "value": crate::search::front::hypervolume(&front_objectives, &reference),
+            "reference_point": reference,
+            "reference_given": given.is_some(),
+        })
+    });
+    // Verdict counts per model, as `Verdicts::of` counts them.
+    let mut verdicts = serde_json::Map::new();
+    for model in ["model", "linear", "time_domain"] {
+        let judged: Vec<&Value> = front
+            .iter()
+            .map(|p| &p["verdict"][model])
+            .filter(|v| v.is_object())
+            .collect();
+        if judged.is_empty() && model == "time_domain" {
+            continue;
+        }
+        let mut worst: Option<(String, f64)> = None;
+        for v in &judged {
+            for x in v["violations"].as_array().into_iter().flatten() {
+                if let (Some(m), Some(r)) = (x["metric"].as_str(), x["ratio"].as_f64())
+                    && worst.as_ref().is_none_or(|w| r > w.1)
+                {
+                    worst = Some((m.to_string(), r));
+                }
+            }
+        }
+        let mut c = serde_json::Map::new();
+        c.insert(
+            "feasible".into(),
+            json!(judged.iter().filter(|v| v["feasible"] == true).count()),
+        );
+        c.insert("points".into(), json!(judged.len()));
+        if let Some((m, r)) = worst {
+            c.insert("worst".into(), json!({"metric": m, "ratio": r}));
+        }
+        let unchecked = judged.iter().filter(|v| !v["error"].is_null()).count();
+        if unchecked > 0 {
+            c.insert("unchecked".into(), json!(unchecked));
+        }
+        verdicts.insert(model.into(), Value::Object(c));
+    }
+    let of = first.record.of;
+    let warnings = json!([format!(
+        "{}; the fronts of {} shards merged: samples 0..{of} of {of}",
+        crate::kinds::pareto::EXPLORATION_ONLY,
+        order.len()
+    )]);
+    let io = |source: std::io::Error| {
+        MergeError::Write(RunError::Write {
+            path: out.to_path_buf(),
+            source,
+        })
+    };
+    for (key, raw) in &first.fields {
+        let text = match key.as_str() {
+            "front" => depth1(&front),
+            "hypervolume" => depth1(&hypervolume),
+            "verdicts" => depth1(&verdicts),
+            "sampled_front" => front.len().to_string(),
+            "warnings" => depth1(&warnings),
+            "complete" => "true".into(),
+            "reason" if !front.is_empty() => continue,
+            "reason" => depth1(&"no feasible design in the whole sample"),
+            "provenance" => depth1(provenance),
+            k => match sums.iter().find(|(s, _)| *s == k) {
+                Some((_, total)) => total.to_string(),
+                None => raw.as_deref().map_or("null", RawValue::get).to_string(),
+            },
+        };
+        json.field_raw(key, &text).map_err(io)?;
+    }
+    Ok(front.len())
 }
 
 /// The shards' CSV tables (`<shard>.csv`), if any shard has one: then

@@ -354,6 +354,14 @@ fn bad_shards_and_bad_sets_are_one_line_errors_and_write_nothing() {
             .collect();
         assert!(leftovers.is_empty(), "{files:?}: {leftovers:?}");
     }
+    // The merge must not replace a shard.
+    let o = optimize(
+        &["merge", "p0.json", "p1.json", "p2.json", "--out", "p1.json"],
+        d,
+        &[],
+    );
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("p1.json") && stderr(&o).contains("would replace it"));
     // Rerunning the missing piece completes the set.
     ok(&optimize(
         &["merge", "p0.json", "p1.json", "p2.json", "--out", "m.json"],
@@ -367,7 +375,7 @@ fn bad_shards_and_bad_sets_are_one_line_errors_and_write_nothing() {
     // --shard on a kind that runs whole, and a bad --shard.
     let o = optimize(
         &[
-            repo_study("pareto.json").to_str().unwrap(),
+            repo_study("paper.json").to_str().unwrap(),
             "--shard",
             "0/2",
             "--out",
@@ -414,4 +422,75 @@ fn an_interrupted_sweep_is_a_valid_partial_document() {
     assert!(rows < 2_000_000);
     // The CSV holds the same rows.
     assert_eq!(read(&d.join("big-out.csv")).lines().count(), rows + 1);
+}
+
+#[test]
+fn exploration_shards_of_a_pareto_study_merge_to_the_whole_sample_front() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let mut study: serde_json::Value =
+        serde_json::from_str(&read(&repo_study("pareto.json"))).unwrap();
+    study["exploration"] = serde_json::json!({"samples": 6000});
+    std::fs::write(d.join("p.json"), study.to_string()).unwrap();
+    // The whole sample explored in one piece, and in four.
+    ok(&optimize(
+        &["p.json", "--quiet", "--shard", "0/1", "--out", "one.json"],
+        d,
+        &[],
+    ));
+    let mut args = vec!["merge".to_string()];
+    for i in 0..4 {
+        let out = format!("q{i}.json");
+        ok(&optimize(
+            &[
+                "p.json",
+                "--quiet",
+                "--shard",
+                &format!("{i}/4"),
+                "--out",
+                &out,
+            ],
+            d,
+            &[],
+        ));
+        args.push(out);
+    }
+    args.extend(["--out".into(), "merged.json".into()]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    ok(&optimize(&args, d, &[]));
+    let one: serde_json::Value = serde_json::from_str(&read(&d.join("one.json"))).unwrap();
+    let m: serde_json::Value = serde_json::from_str(&read(&d.join("merged.json"))).unwrap();
+    for key in [
+        "front",
+        "hypervolume",
+        "verdicts",
+        "sampled_front",
+        "evaluations",
+        "failed_evaluations",
+        "objectives",
+        "spacing",
+        "refinement",
+        "conventions",
+    ] {
+        assert_eq!(one[key], m[key], "{key}");
+    }
+    assert!(one["front"].as_array().unwrap().len() >= 3);
+    assert_eq!(m["complete"], true);
+    assert!(
+        m["warnings"][0]
+            .as_str()
+            .unwrap()
+            .starts_with("exploration only")
+    );
+    assert_eq!(m["spacing"]["stopped"], "exploration_only");
+    // Each piece's front is its own: some of its points are dominated by
+    // another piece's and left out of the merge.
+    let pieces: usize = (0..4)
+        .map(|i| {
+            let v: serde_json::Value =
+                serde_json::from_str(&read(&d.join(format!("q{i}.json")))).unwrap();
+            v["front"].as_array().unwrap().len()
+        })
+        .sum();
+    assert!(pieces > m["front"].as_array().unwrap().len());
 }

@@ -12,7 +12,7 @@ use crate::study::metrics::MetricSet;
 use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use crate::study::{Ctx, Env, Figure, Header, Sharding, StudyKind};
 use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -175,7 +175,7 @@ impl Evaluate {
 
 impl StudyKind for Evaluate {
     const NAME: &'static str = "evaluate";
-    const ROWS: Option<&'static str> = Some("results");
+    const SHARDING: Sharding = Sharding::Rows("results");
     type File = EvaluateFile;
     type Output = EvaluateOutput;
 

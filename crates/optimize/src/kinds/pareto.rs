@@ -15,7 +15,7 @@ use crate::search::pareto::{self, RefinementCounts, derived_reference};
 use crate::search::{Space as SearchSpace, front};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
+use crate::study::{Ctx, Env, Extras, Figure, Header, Sharding, StudyKind};
 use crate::verdict::{Verdict, Verdicts};
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
 use rayon::prelude::*;
@@ -184,8 +184,50 @@ pub struct ParetoOutput {
     reason: Option<&'static str>,
 }
 
+/// The words every explored piece and every merged front carries.
+pub const EXPLORATION_ONLY: &str = "exploration only: the feasible samples no other sample dominates, \
+     not refined by subproblems and not verified in the time domain";
+
+impl Pareto {
+    /// A shard's run: its piece of the exploration sample, as a front.
+    fn explore_piece(
+        &self,
+        settings: &pareto::Settings,
+        shard: crate::shard::Shard,
+        obs: &dyn crate::search::Observer,
+    ) -> pareto::Run<crate::problem::Evaluated> {
+        let range = shard.range(settings.samples);
+        let e = pareto::explore(&self.space.problem, settings, range.clone(), obs);
+        pareto::Run {
+            sampled_front: e.front.len(),
+            reason: e
+                .front
+                .is_empty()
+                .then_some("no feasible design in this piece of the sample"),
+            front: e.front,
+            refinement: Default::default(),
+            spacing: pareto::Spacing {
+                target: settings.spacing,
+                achieved: f64::NAN,
+                points_target: settings.points,
+                discontinuities: Vec::new(),
+                stopped: pareto::Stop::ExplorationOnly,
+            },
+            evaluations: e.evaluations,
+            failed: e.failed,
+            warnings: vec![format!(
+                "{EXPLORATION_ONLY}; samples {}..{} of {} (shard {shard}): `optimize merge` joins \
+                 the shards' fronts into the whole sample's",
+                range.start, range.end, settings.samples
+            )],
+            termination: e.termination,
+        }
+    }
+}
+
 impl StudyKind for Pareto {
     const NAME: &'static str = "pareto";
+    const SHARDING: Sharding = Sharding::Front;
     const SEEDED: bool = true;
     type File = ParetoFile;
     type Output = ParetoOutput;
@@ -269,7 +311,16 @@ impl StudyKind for Pareto {
             ..self.settings
         };
         let obs = env.observer;
-        let mut run = pareto::run(&self.space.problem, &settings, obs);
+        let (mut run, verify) = match env.shard {
+            None => (
+                pareto::run(&self.space.problem, &settings, obs),
+                &self.verify,
+            ),
+            // A shard explores its piece of the sample only; the merge of
+            // every piece's front is the whole sample's (not refined, so
+            // not verified either).
+            Some(shard) => (self.explore_piece(&settings, shard, obs), &None),
+        };
         for q in &mut run.front {
             q.payload = self.space.problem.evaluated(&q.payload);
         }
@@ -286,7 +337,7 @@ impl StudyKind for Pareto {
                 reference_given: self.reference_point.is_some(),
             }
         });
-        let checks: Vec<Option<TimeDomainCheck>> = match &self.verify {
+        let checks: Vec<Option<TimeDomainCheck>> = match verify {
             None => vec![None; run.front.len()],
             Some(spec) => {
                 let road = crate::verify::road(&self.space.model, spec, seed);
@@ -368,6 +419,10 @@ impl StudyKind for Pareto {
         out.reason.map(str::to_string)
     }
 
+    fn work_len(&self) -> usize {
+        self.settings.samples
+    }
+
     fn summary(&self, out: &ParetoOutput) -> String {
         let Some(hv) = &out.hypervolume else {
             return format!(
@@ -391,7 +446,9 @@ impl StudyKind for Pareto {
             .ok()
             .and_then(|v| v.as_str().map(str::to_string))
             .unwrap_or_default();
-        if names.len() == 2 {
+        if sp.stopped == pareto::Stop::ExplorationOnly {
+            s.push_str("spacing: not refined (exploration only)\n");
+        } else if names.len() == 2 {
             s.push_str(&format!(
                 "spacing: widest gap {:.2} % of the range (target {:.2} %, {} points asked){}; stopped: {stopped}\n",
                 100.0 * sp.achieved,
@@ -643,7 +700,9 @@ impl StudyKind for Pareto {
 
     fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {
         Extras {
-            csv: (self.csv || env.csv).then(|| {
+            // A shard's piece of a front has no table: the merged front is
+            // the result (its JSON).
+            csv: ((self.csv || env.csv) && env.shard.is_none()).then(|| {
                 let v: Vec<&Verdict> = out.front.iter().map(|p| &p.verdict).collect();
                 // The searched configuration's simulation, where verified.
                 let traditional =

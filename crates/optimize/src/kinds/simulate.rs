@@ -12,7 +12,7 @@ use crate::study::element::{
 use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::ProfileFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Figure, Header, StudyKind};
+use crate::study::{Ctx, Env, Figure, Header, Sharding, StudyKind};
 use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -452,7 +452,7 @@ impl Simulate {
 
 impl StudyKind for Simulate {
     const NAME: &'static str = "simulate";
-    const ROWS: Option<&'static str> = Some("results");
+    const SHARDING: Sharding = Sharding::Rows("results");
     const SEEDED: bool = true;
     type File = SimulateFile;
     type Output = SimulateOutput;

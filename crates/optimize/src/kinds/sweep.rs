@@ -13,7 +13,7 @@ use crate::search::{Space as SearchSpace, sample};
 use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Header, StudyKind};
+use crate::study::{Ctx, Env, Header, Sharding, StudyKind};
 use crate::verdict::Verdict;
 use anyhow::Context;
 use rayon::prelude::*;
@@ -179,7 +179,7 @@ impl Sweep {
 impl StudyKind for Sweep {
     const NAME: &'static str = "sweep";
     const SEEDED: bool = true;
-    const ROWS: Option<&'static str> = Some("designs");
+    const SHARDING: Sharding = Sharding::Rows("designs");
     type File = SweepFile;
     type Output = SweepOutput;
 

@@ -47,6 +47,23 @@ pub fn front<T: Clone>(points: &[Point<T>]) -> Vec<Point<T>> {
     out
 }
 
+/// Indices of the vectors no other vector dominates (exact [`dominates`]),
+/// an exact duplicate of an earlier one dropped, in [`lexicographic`] order.
+/// Exact, so that the front of a union is the front of its parts' fronts:
+/// pieces of a sample explored apart merge to the whole sample's front.
+pub fn nondominated_exact(objectives: &[&[f64]]) -> Vec<usize> {
+    let mut keep: Vec<usize> = (0..objectives.len())
+        .filter(|&i| {
+            !objectives
+                .iter()
+                .enumerate()
+                .any(|(j, q)| dominates(q, objectives[i]) || (j < i && *q == objectives[i]))
+        })
+        .collect();
+    keep.sort_by(|&a, &b| lexicographic(objectives[a], objectives[b]));
+    keep
+}
+
 /// Objective vectors ordered by the first objective, then the next (total
 /// order on floats).
 pub fn lexicographic(a: &[f64], b: &[f64]) -> std::cmp::Ordering {

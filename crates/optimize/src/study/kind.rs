@@ -40,10 +40,35 @@ impl Env<'_> {
     }
 }
 
+/// How a kind's runs split into shards and merge back.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sharding {
+    /// The kind runs whole.
+    None,
+    /// One row per item of the work list under this field, written as
+    /// computed in bounded memory; a merge concatenates the shards' rows.
+    Rows(&'static str),
+    /// A shard explores its piece of the sample and keeps its non-dominated
+    /// feasible points under `"front"`; a merge keeps the non-dominated
+    /// union and recomputes its hypervolume.
+    Front,
+}
+
+impl Sharding {
+    /// The result's field that a merge joins.
+    pub fn field(self) -> Option<&'static str> {
+        match self {
+            Sharding::None => None,
+            Sharding::Rows(f) => Some(f),
+            Sharding::Front => Some("front"),
+        }
+    }
+}
+
 /// A study's work list, which shards split.
 #[derive(Debug, Clone, Copy)]
 pub struct Work {
-    /// The result's field holding one row per item (`"designs"`).
+    /// The result's field a merge joins (`"designs"`, `"front"`).
     pub rows: &'static str,
     /// Items in the whole list (designs, sample points).
     pub len: usize,
@@ -80,10 +105,8 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     const SEEDED: bool = false;
     /// Whether it writes a Markdown page (`--markdown`).
     const MARKDOWN: bool = false;
-    /// For kinds whose result is one row per item of a work list, written
-    /// as computed in bounded memory and split by shards: the result's
-    /// field holding the rows. `None`: the kind runs whole.
-    const ROWS: Option<&'static str> = None;
+    /// How its runs split into shards (`--shard`) and merge back.
+    const SHARDING: Sharding = Sharding::None;
 
     /// Validates a parsed file into the study (errors name the field).
     fn validate(file: Self::File, ctx: &Ctx) -> Result<Self, StudyError>;
@@ -109,7 +132,7 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
         None
     }
     /// Items in the study's work list (designs, sample points), for kinds
-    /// with [`StudyKind::ROWS`].
+    /// that shard ([`StudyKind::SHARDING`]).
     fn work_len(&self) -> usize {
         0
     }
@@ -249,7 +272,7 @@ impl<K: StudyKind> Study for Parsed<K> {
         K::MARKDOWN
     }
     fn work(&self) -> Option<Work> {
-        K::ROWS.map(|rows| Work {
+        K::SHARDING.field().map(|rows| Work {
             rows,
             len: self.0.work_len(),
         })
@@ -307,8 +330,8 @@ pub struct Entry {
     pub parse: ParseFn,
     /// The JSON Schema of its files.
     pub schema: fn() -> serde_json::Value,
-    /// The result's field of rows, for kinds that shard ([`StudyKind::ROWS`]).
-    pub rows: Option<&'static str>,
+    /// How its shards merge ([`StudyKind::SHARDING`]).
+    pub sharding: Sharding,
 }
 
 /// The registry entry of kind K.
@@ -317,7 +340,7 @@ pub const fn entry<K: StudyKind>() -> Entry {
         name: K::NAME,
         parse: parse_kind::<K>,
         schema: schema_of::<K>,
-        rows: K::ROWS,
+        sharding: K::SHARDING,
     }
 }
 

@@ -16,7 +16,7 @@ pub mod vehicle;
 
 pub use ctx::Ctx;
 pub use header::Header;
-pub use kind::{Entry, Env, Extras, Figure, Study, StudyKind, Work};
+pub use kind::{Entry, Env, Extras, Figure, Sharding, Study, StudyKind, Work};
 
 use crate::error::StudyError;
 use crate::kinds;

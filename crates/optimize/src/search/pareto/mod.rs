@@ -29,7 +29,7 @@
 //! `gaps.rs` the two-objective gap refinement and chord passes; `grid.rs`
 //! the three-objective grid.
 
-use super::sample::sobol;
+use super::sample::{sobol, sobol_range};
 use super::{Evaluation, EvaluationError, Observer, Point, Problem, Space, Termination, sqp};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -92,6 +92,8 @@ pub enum Stop {
     GridSolved,
     /// No feasible point was found.
     NoFeasiblePoint,
+    /// Only a piece of the sample was explored (a shard): no refinement.
+    ExplorationOnly,
 }
 
 /// What the refinement did.
@@ -147,6 +149,62 @@ pub struct Run<T> {
     pub warnings: Vec<String>,
     /// Whether every stage ran.
     pub termination: Termination,
+}
+
+/// A piece of the exploration sample, explored alone (a shard).
+#[derive(Debug, Clone)]
+pub struct Explored<T> {
+    /// The piece's feasible points no other of its points dominates
+    /// ([`super::front::nondominated_exact`]), in lexicographic order.
+    pub front: Vec<Point<T>>,
+    /// Evaluations of the problem.
+    pub evaluations: usize,
+    /// Evaluations the problem refused (dropped).
+    pub failed: usize,
+    /// Whether every point was evaluated.
+    pub termination: Termination,
+}
+
+/// Sample points evaluated at a time by [`explore`] (memory holds one
+/// chunk and the front so far).
+const EXPLORE_CHUNK: usize = 4096;
+
+/// Explores points `range` of the study's Sobol sample (the sample of
+/// [`run`] with `settings.samples ≥ range.end`) and keeps their
+/// non-dominated feasible points: the front of the union of pieces is the
+/// front of the whole sample, so shards explored on many machines merge to
+/// what one exploration of the whole sample finds.
+pub fn explore<P: Problem>(
+    problem: &P,
+    settings: &Settings,
+    range: std::ops::Range<usize>,
+    observer: &dyn Observer,
+) -> Explored<P::Payload> {
+    let space = Space::new(problem);
+    observer.stage("exploration", range.len());
+    let mut front: Vec<Point<P::Payload>> = Vec::new();
+    let mut failed = 0;
+    for start in range.clone().step_by(EXPLORE_CHUNK) {
+        if observer.interrupted() {
+            break;
+        }
+        let end = (start + EXPLORE_CHUNK).min(range.end);
+        let xs = sobol_range(start..end, space.dim(), settings.seed);
+        let (points, refused) = space.evaluate_many(&xs, observer);
+        failed += refused;
+        front.extend(points.into_iter().filter(|p| p.feasible()));
+        let objectives: Vec<&[f64]> = front.iter().map(|p| p.objectives.as_slice()).collect();
+        let keep = super::front::nondominated_exact(&objectives);
+        let mut slots: Vec<Option<Point<P::Payload>>> = front.into_iter().map(Some).collect();
+        front = keep.into_iter().filter_map(|i| slots[i].take()).collect();
+    }
+    observer.finish();
+    Explored {
+        front,
+        evaluations: space.evaluations(),
+        failed,
+        termination: termination(observer),
+    }
 }
 
 /// Normalised Chebyshev distance under which two points are one.
@@ -427,11 +485,17 @@ fn termination(observer: &dyn Observer) -> Termination {
 /// The hypervolume reference derived from a front: the worst value of each
 /// objective plus 10 % of its spread (or of its magnitude for a single point).
 pub fn derived_reference<T>(front: &[Point<T>], k: usize) -> Vec<f64> {
+    let objectives: Vec<&[f64]> = front.iter().map(|p| p.objectives.as_slice()).collect();
+    derived_reference_of(&objectives, k)
+}
+
+/// [`derived_reference`] of a front's objective vectors.
+pub fn derived_reference_of(front: &[&[f64]], k: usize) -> Vec<f64> {
     (0..k)
         .map(|j| {
-            let (lo, hi) = front.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
-                (a.min(p.objectives[j]), b.max(p.objectives[j]))
-            });
+            let (lo, hi) = front
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[j]), b.max(p[j])));
             let spread = hi - lo;
             let s = if spread > 1e-12 * hi.abs().max(1e-300) {
                 spread

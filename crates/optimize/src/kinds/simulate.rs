@@ -209,6 +209,26 @@ pub enum DesignRun {
     },
 }
 
+impl DesignRun {
+    /// The run without its spectra and series (kept for the summary).
+    fn without_spectra(self) -> Self {
+        match self {
+            DesignRun::Simulated {
+                design,
+                traditional,
+                hvrs,
+                ..
+            } => DesignRun::Simulated {
+                design,
+                traditional,
+                hvrs,
+                spectra: None,
+            },
+            r => r,
+        }
+    }
+}
+
 /// Spectra of both configurations.
 #[derive(Debug, Serialize)]
 pub struct SpectraPair {
@@ -570,7 +590,12 @@ impl StudyKind for Simulate {
                 };
                 env.doc.row_raw(&text)?;
                 if first.len() < SUMMARY_ROWS {
-                    first.push(r);
+                    // The figures need the first design's spectra only.
+                    first.push(if first.is_empty() {
+                        r
+                    } else {
+                        r.without_spectra()
+                    });
                 }
                 written += 1;
             }

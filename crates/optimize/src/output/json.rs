@@ -58,7 +58,7 @@ impl<W: Write> JsonStream<W> {
     }
 
     /// Writes one field whose value is JSON text as it stands in a document
-    /// at this depth (a value read back with `serde_json::value::RawValue`).
+    /// at this depth (a value read back from a document as it stands).
     pub fn field_raw(&mut self, key: &str, raw: &str) -> io::Result<()> {
         self.next_field()?;
         serde_json::to_writer(&mut self.w, key)?;

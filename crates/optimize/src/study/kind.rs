@@ -24,8 +24,8 @@ pub struct Env<'a> {
     pub seed: Option<u64>,
     /// Also write CSV where the kind has a table.
     pub csv: bool,
-    /// The piece of the work list to run (kinds with a [`StudyKind::work`]
-    /// list); `None`: all of it.
+    /// The piece of the work list to run (kinds whose
+    /// [`StudyKind::SHARDING`] is not `None`); `None`: all of it.
     pub shard: Option<Shard>,
     /// The result document, written as the run goes: a kind with a long
     /// list writes its fields before the list, then the list row by row

@@ -1,9 +1,10 @@
 //! `optimize merge`: the results of a study's shards into the one result an
 //! unsharded run writes.
 //!
-//! Each shard's result is read twice as a stream, never whole: once to check
-//! it (same study, tool version and pieces, complete, every field but the
-//! counts equal to the first shard's), once to copy its rows as they stand.
+//! Each shard's result is read twice as a stream, never whole ([`scan`]):
+//! once to check it (JSON, same study, tool version and pieces, complete,
+//! every field but the counts equal to the first shard's), once to copy its
+//! rows as they stand.
 //! The merged document is the first shard's with the rows of every shard in
 //! order, the counts (`evaluations`, `failed_evaluations`) summed and a new
 //! provenance, so it is byte for byte the unsharded run's apart from the
@@ -16,9 +17,7 @@ use crate::error::RunError;
 use crate::output::{AtomicFile, JsonStream};
 use crate::shard::{Shard, ShardRecord};
 use crate::study::Sharding;
-use serde::de::{self, DeserializeSeed, MapAccess, SeqAccess, Visitor};
 use serde::{Deserialize, Serialize};
-use serde_json::value::RawValue;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
 
@@ -73,8 +72,10 @@ fn bad(path: &Path, message: impl Into<String>) -> MergeError {
     }
 }
 
+mod scan;
+
 /// A field of a result as it stands in the file; `None` at the rows' place.
-type Fields = Vec<(String, Option<Box<RawValue>>)>;
+type Fields = Vec<(String, Option<String>)>;
 
 /// The provenance a shard's result carries.
 #[derive(Debug, Deserialize)]
@@ -123,105 +124,36 @@ impl ShardDoc {
             .iter()
             .find(|(k, _)| k == key)
             .and_then(|(_, v)| v.as_deref())
-            .map(RawValue::get)
     }
 }
 
-/// Reads a result document as a stream: every field's text but the rows',
-/// which go one by one to `on_row`. The rows' field is the one the
-/// document's kind streams ([`crate::study::Sharding::Rows`]).
-fn read(
-    path: &Path,
-    on_row: &mut dyn FnMut(&RawValue) -> std::io::Result<()>,
-) -> Result<(Fields, usize), MergeError> {
+/// Reads a result document as a stream ([`scan`]): every field's text but
+/// the rows', which go one by one to `on_row` (or are only checked and
+/// counted). The
+/// rows' field is the one the document's kind streams
+/// ([`crate::study::Sharding::Rows`]).
+fn read(path: &Path, on_row: Option<OnRow>) -> Result<(Fields, usize), MergeError> {
     let file = std::fs::File::open(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
-    let mut de = serde_json::Deserializer::from_reader(BufReader::with_capacity(1 << 20, file));
-    let mut rows = 0;
-    let fields = DocSeed {
-        on_row,
-        rows: &mut rows,
-    }
-    .deserialize(&mut de)
-    .and_then(|f| de.end().map(|()| f))
-    .map_err(|e| bad(path, format!("not a result document: {e}")))?;
-    Ok((fields, rows))
+    let rows_key = |kind: &str| match sharding(kind) {
+        Sharding::Rows(field) => Some(field),
+        _ => None,
+    };
+    // The first pass checks every row and counts them; the second, over
+    // files already checked, copies them.
+    let mut count = |_: &[u8]| Ok(());
+    let (check, on_row): (bool, OnRow) = match on_row {
+        Some(f) => (false, f),
+        None => (true, &mut count),
+    };
+    scan::scan(file, rows_key, check, on_row).map_err(|e| bad(path, e))
 }
 
-struct DocSeed<'a> {
-    on_row: &'a mut dyn FnMut(&RawValue) -> std::io::Result<()>,
-    rows: &'a mut usize,
-}
-
-impl<'de> DeserializeSeed<'de> for DocSeed<'_> {
-    type Value = Fields;
-    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Fields, D::Error> {
-        d.deserialize_map(self)
-    }
-}
-
-impl<'de> Visitor<'de> for DocSeed<'_> {
-    type Value = Fields;
-    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str("a result document (a JSON object)")
-    }
-    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Fields, A::Error> {
-        let mut fields = Fields::new();
-        let mut rows_key: Option<&'static str> = None;
-        while let Some(key) = map.next_key::<String>()? {
-            if rows_key == Some(key.as_str()) {
-                map.next_value_seed(RowsSeed {
-                    on_row: &mut *self.on_row,
-                    rows: &mut *self.rows,
-                })?;
-                fields.push((key, None));
-                continue;
-            }
-            let raw: Box<RawValue> = map.next_value()?;
-            if key == "kind" {
-                let kind: String = serde_json::from_str(raw.get()).map_err(de::Error::custom)?;
-                rows_key = crate::study::KINDS
-                    .iter()
-                    .find(|k| k.name == kind)
-                    .and_then(|k| match k.sharding {
-                        crate::study::Sharding::Rows(field) => Some(field),
-                        _ => None,
-                    });
-            }
-            fields.push((key, Some(raw)));
-        }
-        Ok(fields)
-    }
-}
-
-struct RowsSeed<'a> {
-    on_row: &'a mut dyn FnMut(&RawValue) -> std::io::Result<()>,
-    rows: &'a mut usize,
-}
-
-impl<'de> DeserializeSeed<'de> for RowsSeed<'_> {
-    type Value = ();
-    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
-        d.deserialize_seq(self)
-    }
-}
-
-impl<'de> Visitor<'de> for RowsSeed<'_> {
-    type Value = ();
-    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-        f.write_str("a list of rows")
-    }
-    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<(), A::Error> {
-        while let Some(row) = seq.next_element::<Box<RawValue>>()? {
-            (self.on_row)(&row).map_err(de::Error::custom)?;
-            *self.rows += 1;
-        }
-        Ok(())
-    }
-}
+/// What is done with each row's text.
+type OnRow<'a> = &'a mut dyn FnMut(&[u8]) -> std::io::Result<()>;
 
 /// Reads and checks one shard's result on its own.
 fn check(path: &Path) -> Result<ShardDoc, MergeError> {
-    let (fields, rows) = read(path, &mut |_| Ok(()))?;
+    let (fields, rows) = read(path, None)?;
     let get = |key: &str| {
         fields
             .iter()
@@ -229,7 +161,7 @@ fn check(path: &Path) -> Result<ShardDoc, MergeError> {
             .and_then(|(_, v)| v.as_deref())
     };
     let provenance: ProvenanceIn = get("provenance")
-        .and_then(|p| serde_json::from_str(p.get()).ok())
+        .and_then(|p| serde_json::from_str(p).ok())
         .ok_or_else(|| bad(path, "not a result of optimize (no provenance)"))?;
     let Some(record) = provenance.shard.clone() else {
         return Err(bad(
@@ -256,11 +188,11 @@ fn check(path: &Path) -> Result<ShardDoc, MergeError> {
         ));
     }
     let complete: bool = get("complete")
-        .and_then(|c| serde_json::from_str(c.get()).ok())
+        .and_then(|c| serde_json::from_str(c).ok())
         .unwrap_or(false);
     if !complete {
         let reason: String = get("reason")
-            .and_then(|r| serde_json::from_str(r.get()).ok())
+            .and_then(|r| serde_json::from_str(r).ok())
             .unwrap_or_else(|| "no reason given".into());
         return Err(bad(
             path,
@@ -332,7 +264,7 @@ fn same_study(first: &ShardDoc, doc: &ShardDoc) -> Result<(), MergeError> {
             continue;
         }
         if let Some(raw) = raw
-            && doc.raw(key) != Some(raw.get())
+            && doc.raw(key) != Some(raw.as_str())
         {
             return Err(bad(
                 &doc.path,
@@ -489,7 +421,13 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
             None => {
                 json.begin_rows(key).map_err(io(out))?;
                 for d in &order {
-                    let (_, n) = read(&d.path, &mut |row| json.row_raw(row.get()))?;
+                    let (_, n) = read(
+                        &d.path,
+                        Some(&mut |row| {
+                            let text = std::str::from_utf8(row).map_err(std::io::Error::other)?;
+                            json.row_raw(text)
+                        }),
+                    )?;
                     if n != d.rows {
                         return Err(bad(&d.path, "changed while being merged"));
                     }
@@ -506,7 +444,7 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
             }
             Some(raw) => match sums.iter().find(|(k, _)| k == key) {
                 Some((_, total)) => json.field_raw(key, &total.to_string()).map_err(io(out))?,
-                None => json.field_raw(key, raw.get()).map_err(io(out))?,
+                None => json.field_raw(key, raw).map_err(io(out))?,
             },
         }
     }
@@ -657,7 +595,7 @@ fn write_front(
             "provenance" => depth1(provenance),
             k => match sums.iter().find(|(s, _)| *s == k) {
                 Some((_, total)) => total.to_string(),
-                None => raw.as_deref().map_or("null", RawValue::get).to_string(),
+                None => raw.as_deref().unwrap_or("null").to_string(),
             },
         };
         json.field_raw(key, &text).map_err(io)?;

@@ -606,6 +606,16 @@ impl StudyKind for Pareto {
                     .join(" and ")
             ),
         ];
+        // A shard's piece of the sample: say so on the figure.
+        let sampled = out.spacing.stopped == pareto::Stop::ExplorationOnly;
+        if sampled {
+            notes.push(
+                "exploration only: the feasible samples no other sample dominates, not refined \
+                 by subproblems, not simulated"
+                    .into(),
+            );
+        }
+        let front_words = if sampled { "sampled front" } else { "front" };
         for c in &self.space.constraints {
             notes.push(match c.relative_to {
                 Some(_) => format!(
@@ -636,7 +646,7 @@ impl StudyKind for Pareto {
                     list.push(Series::new(
                         Look::Front,
                         Mark::Circle,
-                        "front, holds physically",
+                        &format!("{front_words}, holds physically"),
                         holding,
                     ));
                 }
@@ -645,7 +655,7 @@ impl StudyKind for Pareto {
                     list.push(Series::new(
                         Look::FrontFails,
                         Mark::Ring,
-                        "front, fails physically",
+                        &format!("{front_words}, fails physically"),
                         failing,
                     ));
                 }
@@ -676,11 +686,18 @@ impl StudyKind for Pareto {
                     },
                     chart: Chart {
                         notes: notes.clone(),
-                        title: if k == 2 {
+                        title: if k == 2 && sampled {
+                            "Sampled Pareto front (a piece of the exploration sample)".into()
+                        } else if k == 2 {
                             "Pareto front".into()
                         } else {
                             format!(
-                                "Pareto front of {} objectives, projected on {} and {}",
+                                "{} of {} objectives, projected on {} and {}",
+                                if sampled {
+                                    "Sampled Pareto front"
+                                } else {
+                                    "Pareto front"
+                                },
                                 k,
                                 p.objectives[i].name(),
                                 p.objectives[j].name()

@@ -5,8 +5,9 @@
 //! The scanner follows JSON's structure (strings and their escapes, nested
 //! objects and lists, scalars) and hands each field's and each row's exact
 //! text to `serde_json` to check; it copies row text as it stands, so a
-//! merge writes the bytes the shards hold. About twenty times faster than
-//! `serde_json`'s reader-based deserializer on a 1.3 GB sweep.
+//! merge writes the bytes the shards hold. A merge of a 1.3 GB sweep in
+//! four shards took 16 s with it, 55 s with `serde_json`'s reader-based
+//! deserializer (`docs/scale.md`).
 
 use std::io::{BufReader, Read};
 

@@ -627,7 +627,7 @@ fn bad_simulate_studies_fail_cleanly() {
         ),
         (
             r#"{"kind": "simulate", "designs": [{"delta": 1.5, "chi": 20, "varsigma": 0.002, "u_h": 0.1, "xi": 0.6}]}"#.to_string(),
-            "integrator.dt_s: designs[0]: dt_s: too long for this design",
+            "integrator.dt_s: designs[0]: too long for this design: RK4 needs dt < ",
         ),
         (
             format!(r#"{{"kind": "simulate", "road": {{"band_hz": [10, 1]}}, "designs": [{design}]}}"#),
@@ -655,6 +655,10 @@ fn bad_simulate_studies_fail_cleanly() {
         assert_eq!(o.status.code(), Some(2), "{text}: {err}");
         assert_eq!(err.lines().count(), 1, "{err}");
         assert!(err.contains(expected), "expected {expected:?} in {err}");
+        assert!(
+            err.matches("(got ").count() <= 1,
+            "the value given twice: {err}"
+        );
         assert!(!out.exists());
     }
 }

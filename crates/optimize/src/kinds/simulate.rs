@@ -396,7 +396,19 @@ impl Simulate {
                         Integrator::Rk4 { dt } => serde_json::json!(dt),
                         _ => "-".into(),
                     };
-                    return Err(ctx.value("integrator.dt_s", &format!("designs[{i}]: {e}"), &got));
+                    // The study error adds the value given; the model's
+                    // message would repeat it.
+                    let why = match e {
+                        ModelError::StepTooLong { limit, .. } => {
+                            format!("too long for this design: RK4 needs dt < {limit:.3e} s")
+                        }
+                        e => e.to_string(),
+                    };
+                    return Err(ctx.value(
+                        "integrator.dt_s",
+                        &format!("designs[{i}]: {why}"),
+                        &got,
+                    ));
                 }
             }
         }

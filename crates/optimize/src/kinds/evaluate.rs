@@ -16,7 +16,6 @@ use crate::study::{Ctx, Env, Figure, Header, Sharding, StudyKind};
 use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
 use suspension::frequency::fast::Needs;
 use suspension::{Design, FrequencyModel, Metrics};
 
@@ -88,15 +87,6 @@ pub enum DesignResult {
         /// The model's reason.
         infeasible: String,
     },
-}
-
-/// The result's fields before its rows.
-#[derive(Serialize)]
-struct EvaluateHead<'a> {
-    /// The metrics reported, by name, in result order.
-    metrics: Vec<&'static str>,
-    /// The SI unit of each metric reported.
-    units: &'a BTreeMap<&'static str, &'static str>,
 }
 
 /// The result, after its rows (which the run writes as it goes, under
@@ -205,11 +195,7 @@ impl StudyKind for Evaluate {
         let range = env.range(self.designs.len());
         observer.stage("evaluate", range.len());
         let needs = self.metrics.needs();
-        let units = self.metrics.units();
-        env.doc.fields(&EvaluateHead {
-            metrics: self.metrics.names(),
-            units: &units,
-        })?;
+        env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("results")?;
         let mut first = Vec::new();
         let mut written = 0;

@@ -127,15 +127,6 @@ struct SweepPoint<'a> {
     linear: Option<Selected<'a>>,
 }
 
-/// The result's fields before its designs.
-#[derive(Serialize)]
-struct SweepHead<'a> {
-    /// The metrics reported, by name, in result order.
-    metrics: Vec<&'static str>,
-    /// The SI unit of each metric reported.
-    units: &'a std::collections::BTreeMap<&'static str, &'static str>,
-}
-
 /// Designs per chunk: computed in parallel, then written in sample order
 /// (an interruption stops between chunks; memory is bounded by a chunk).
 const CHUNK: usize = 4096;
@@ -276,11 +267,7 @@ impl StudyKind for Sweep {
             SweepMethod::Grid(k) => sample::grid_range(r, k, space.dim()),
         };
         let range = env.range(self.len());
-        let units = self.metrics.units();
-        env.doc.fields(&SweepHead {
-            metrics: self.metrics.names(),
-            units: &units,
-        })?;
+        env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("designs")?;
         env.doc.csv(&csv_header(&self.metrics, false))?;
         env.observer.stage("sweep", range.len());

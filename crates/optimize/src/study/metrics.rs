@@ -11,6 +11,16 @@ use std::collections::BTreeMap;
 use suspension::frequency::fast::Needs;
 use suspension::{Metric, Metrics};
 
+/// A result's `"metrics"` (names, in result order) and `"units"` (each
+/// one's SI unit, by name), from [`MetricSet::reported`].
+#[derive(Debug, Serialize)]
+pub struct Reported {
+    /// The metrics reported, by name, in result order.
+    pub metrics: Vec<&'static str>,
+    /// The SI unit of each metric reported.
+    pub units: BTreeMap<&'static str, &'static str>,
+}
+
 /// The chosen metrics, in the order of [`Metric::ALL`] (the order of the
 /// full result), whatever order the file lists them in.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -71,6 +81,15 @@ impl MetricSet {
     /// Each one's SI unit, by name (a result's `"units"`).
     pub fn units(&self) -> BTreeMap<&'static str, &'static str> {
         self.0.iter().map(|m| (m.name(), m.unit())).collect()
+    }
+
+    /// A result's `"metrics"` and `"units"` fields, as one object (the
+    /// fields a streaming kind writes before its rows).
+    pub fn reported(&self) -> Reported {
+        Reported {
+            metrics: self.names(),
+            units: self.units(),
+        }
     }
 
     /// What the evaluator must compute for these metrics.

@@ -510,3 +510,106 @@ fn tabulated_gas_spring_simulates_as_the_exact_law() {
         }
     }
 }
+
+/// A road that is not white (waviness 2.5, and one bent at n0: 3 below, 1.5
+/// above) has the spectrum it asks for: the periodogram of its own generated
+/// velocity, bin by bin, and the time-domain run of the linear models on it
+/// against the frequency domain on the same harmonics.
+#[test]
+fn non_white_road_profiles_follow_their_spectrum() {
+    for road in [
+        Road::paper().with_waviness(2.5).unwrap(),
+        Road::paper().with_two_slopes(3.0, 1.5).unwrap(),
+    ] {
+        let spec = ProfileSpec {
+            road,
+            duration_s: 20.0,
+            ..ProfileSpec::paper()
+        };
+        let samples = RoadSamples::generate(&spec, 5e-5).unwrap();
+        let fs = 1000.0;
+        let step = (1.0 / fs / samples.spacing()).round() as usize;
+        let v: Vec<f64> = samples.velocities().iter().step_by(step).copied().collect();
+        // One rectangular segment over one period: exact at each harmonic.
+        let (f, p) = welch_with(&v, fs, v.len(), Window::Rectangular);
+        let mut checked = 0;
+        for (f, p) in f.iter().zip(&p) {
+            if *f >= 0.1 - 1e-9 && *f <= 100.0 + 1e-9 {
+                let want = road.velocity_psd_at(*f);
+                assert!(
+                    (p / want - 1.0).abs() < 1e-8,
+                    "{road:?} at {f} Hz: {p} vs {want}"
+                );
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 1999, "{road:?}");
+        // Filtered noise: octave means of |V|² against Gv(f)·ω²/(ω² + ω_lo²),
+        // within 5/√(bins) (each bin an exponential variable).
+        let noise = RoadSamples::generate(
+            &ProfileSpec {
+                generator: Generator::FilteredNoise,
+                ..spec
+            },
+            5e-5,
+        )
+        .unwrap();
+        let mut lo: f64 = 1.6;
+        while lo < 100.0 {
+            let hi = (2.0 * lo).min(100.0);
+            let (mut got, mut want, mut bins) = (0.0, 0.0, 0.0);
+            for &(f, z) in noise
+                .harmonics()
+                .iter()
+                .filter(|(f, _)| *f >= lo && *f < hi)
+            {
+                let (w, wl) = (2.0 * PI * f, 2.0 * PI * 0.1);
+                got += (z.norm() * w).powi(2) / 2.0 * spec.duration_s;
+                want += road.velocity_psd_at(f) * w * w / (w * w + wl * wl);
+                bins += 1.0;
+            }
+            let off = (got / want - 1.0).abs();
+            assert!(
+                off < 5.0 / f64::sqrt(bins),
+                "{road:?} {lo}–{hi} Hz: off by {off}"
+            );
+            lo *= 2.0;
+        }
+        // The linear HVRS on this road against the harmonic sums.
+        let (_, hvrs) = networks();
+        let m = run(
+            &TimeModel::linear(&hvrs),
+            &samples,
+            &SimulationConfig::default(),
+        );
+        for (name, time, kind) in [
+            ("accel_rms", m.accel_rms, OutputKind::SprungAcceleration),
+            ("deflection_rms", m.deflection_rms, OutputKind::Deflection),
+            (
+                "hvrs_stroke_rms",
+                m.hvrs_stroke_rms,
+                OutputKind::HvrsDeformation,
+            ),
+        ] {
+            let freq = harmonic_mean_square(&hvrs, kind, &samples).sqrt();
+            assert!(
+                (time - freq).abs() <= 1e-5 * freq,
+                "{road:?} {name}: time {time} vs frequency {freq}"
+            );
+        }
+        // And the band model of the same road: the grid's trapezoid (0.1 Hz)
+        // against the profile's harmonics (0.05 Hz) integrate the same spectrum.
+        let model = FrequencyModel::paper().unwrap().with_road(road);
+        let band = model.evaluate(&Design::paper()).unwrap().hvrs_linear;
+        for (name, a, b) in [
+            ("accel_rms", band.accel_rms, m.accel_rms),
+            ("deflection_rms", band.deflection_rms, m.deflection_rms),
+        ] {
+            // Measured 4e-5 to 1.6e-4: the two quadratures' difference.
+            assert!(
+                (a / b - 1.0).abs() < 5e-4,
+                "{road:?} {name}: band {a} vs time {b}"
+            );
+        }
+    }
+}

@@ -33,6 +33,8 @@ pub enum Look {
     FrontFails,
     /// The paper's design (orange).
     Paper,
+    /// One scenario of a robust study: the i-th of a palette of muted colours.
+    Scenario(usize),
 }
 
 impl Look {
@@ -43,6 +45,14 @@ impl Look {
             Look::HvrsBlend | Look::FrontFails => RGBColor(214, 39, 40),
             Look::GasSpring => RGBColor(30, 150, 60),
             Look::Paper => RGBColor(240, 130, 0),
+            Look::Scenario(i) => [
+                RGBColor(148, 103, 189),
+                RGBColor(140, 86, 75),
+                RGBColor(23, 190, 207),
+                RGBColor(188, 189, 34),
+                RGBColor(227, 119, 194),
+                RGBColor(127, 127, 127),
+            ][i % 6],
         }
     }
 }

@@ -32,14 +32,18 @@ pub enum Configuration {
 }
 
 /// How the metrics are computed.
+// One per scenario, few per study: boxing the model would buy nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Evaluator {
     /// Band metrics on a grid (the paper's method, with its blend).
     Band(FrequencyModel),
     /// Exact infinite-band white-noise metrics (Lyapunov); averages undefined.
     Exact {
-        /// The vehicle.
+        /// The vehicle driven.
         vehicle: Vehicle,
+        /// The vehicle the hardware is designed on.
+        design_vehicle: Vehicle,
         /// The road (its white velocity PSD).
         road: Road,
     },
@@ -96,6 +100,52 @@ impl ModelKind {
     }
 }
 
+/// How an objective is taken over the scenarios.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Aggregate {
+    /// The largest value over the scenarios (every objective is minimised).
+    Worst,
+    /// The weighted mean Σ wᵢvᵢ / Σ wᵢ.
+    Mean,
+}
+
+/// One scenario of a robust problem: its model (the vehicle driven and the
+/// road; the hardware designed on the nominal vehicle) and its constraint
+/// limits (relative ones taken on the traditional car of this scenario).
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// The scenario's name.
+    pub name: String,
+    /// How its metrics are computed.
+    pub evaluator: Evaluator,
+    /// The constraints with this scenario's limits, in the problem's order.
+    pub constraints: Vec<Constraint>,
+    /// Weight in a mean (–).
+    pub weight: f64,
+}
+
+/// A scenario's metrics at one design.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseMetrics {
+    /// Every metric in the study's model.
+    pub metrics: Metrics,
+    /// The unblended linear model's (band evaluator only).
+    pub linear: Option<Metrics>,
+}
+
+/// One row of the constraint vector.
+#[derive(Debug, Clone, Copy)]
+pub struct Row<'a> {
+    /// The scenario (index into [`SuspensionProblem::scenarios`]), none
+    /// without scenarios.
+    pub case: Option<usize>,
+    /// The model it is held in.
+    pub model: ModelKind,
+    /// The constraint, with that scenario's limit.
+    pub constraint: &'a Constraint,
+}
+
 /// The suspension design problem.
 #[derive(Debug, Clone)]
 pub struct SuspensionProblem {
@@ -117,6 +167,11 @@ pub struct SuspensionProblem {
     /// when an objective or constraint is one (results re-evaluate their
     /// points with everything, [`SuspensionProblem::evaluated`]).
     pub needs: Needs,
+    /// The scenarios a design is judged in; empty: the study's own vehicle
+    /// and road alone (`evaluator`, `constraints`).
+    pub scenarios: Vec<Case>,
+    /// How each objective is taken over the scenarios.
+    pub aggregate: Vec<Aggregate>,
 }
 
 /// What an evaluation keeps besides objectives and constraints.
@@ -128,6 +183,9 @@ pub struct Evaluated {
     pub metrics: Metrics,
     /// The unblended linear model's metrics (band evaluator only).
     pub linear: Option<Metrics>,
+    /// With scenarios, each one's metrics (then `metrics` and `linear` hold
+    /// every metric's worst value over them, the objectives their aggregate).
+    pub scenarios: Vec<CaseMetrics>,
 }
 
 /// A point of the suspension problem.
@@ -181,14 +239,99 @@ impl SuspensionProblem {
         if self.needs == Needs::ALL {
             return e.clone();
         }
-        match self.metrics_with(&e.design, Needs::ALL) {
-            Ok((metrics, linear)) => Evaluated {
-                design: e.design,
+        self.evaluate_design(&e.design, Needs::ALL)
+            .map_or_else(|_| e.clone(), |(_, _, full)| full)
+    }
+
+    /// Objectives, constraint values and what to keep of a design, computing
+    /// what `needs` asks: the study's model alone, or every scenario's.
+    pub fn evaluate_design(
+        &self,
+        design: &Design,
+        needs: Needs,
+    ) -> Result<(Vec<f64>, Vec<f64>, Evaluated), ModelError> {
+        if self.scenarios.is_empty() {
+            let (metrics, linear) = self.metrics_with(design, needs)?;
+            return Ok((
+                self.objectives.iter().map(|m| m.get(&metrics)).collect(),
+                self.constraint_values(&metrics, linear.as_ref()),
+                Evaluated {
+                    design: *design,
+                    metrics,
+                    linear,
+                    scenarios: Vec::new(),
+                },
+            ));
+        }
+        let cases = self
+            .scenarios
+            .iter()
+            .map(|c| {
+                let (metrics, linear) = self.metrics_in(&c.evaluator, design, needs)?;
+                Ok(CaseMetrics { metrics, linear })
+            })
+            .collect::<Result<Vec<_>, ModelError>>()?;
+        let objectives = self
+            .objectives
+            .iter()
+            .zip(&self.aggregate)
+            .map(|(m, a)| self.aggregated(*a, |i| m.get(&cases[i].metrics)))
+            .collect();
+        let constraints = self
+            .constraint_rows()
+            .map(|r| {
+                let c = &cases[r.case.unwrap_or(0)];
+                let src = match r.model {
+                    ModelKind::Linear => c.linear.as_ref().unwrap_or(&c.metrics),
+                    _ => &c.metrics,
+                };
+                r.constraint.metric.get(src) / r.constraint.max - 1.0
+            })
+            .collect();
+        let worst = |get: &dyn Fn(&CaseMetrics) -> Option<Metrics>| -> Option<Metrics> {
+            let all: Vec<Metrics> = cases.iter().filter_map(get).collect();
+            (all.len() == cases.len()).then(|| worst_of(&all))
+        };
+        let metrics = worst(&|c| Some(c.metrics)).unwrap_or(cases[0].metrics);
+        let linear = worst(&|c| c.linear);
+        Ok((
+            objectives,
+            constraints,
+            Evaluated {
+                design: *design,
                 metrics,
                 linear,
+                scenarios: cases,
             },
-            Err(_) => e.clone(),
+        ))
+    }
+
+    /// An objective's aggregate over the scenarios from each one's value.
+    pub fn aggregated(&self, a: Aggregate, value: impl Fn(usize) -> f64) -> f64 {
+        let n = self.scenarios.len();
+        match a {
+            Aggregate::Worst => (0..n).map(&value).fold(f64::NEG_INFINITY, |m, v| {
+                // NaN wins: a scenario the model cannot judge is the worst.
+                if v.is_nan() || m.is_nan() {
+                    f64::NAN
+                } else {
+                    m.max(v)
+                }
+            }),
+            Aggregate::Mean => {
+                let total: f64 = self.scenarios.iter().map(|c| c.weight).sum();
+                (0..n)
+                    .map(|i| self.scenarios[i].weight * value(i))
+                    .sum::<f64>()
+                    / total
+            }
         }
+    }
+
+    /// The scenario that sets an aggregated objective: the one with the
+    /// largest value (for a mean, the one that raises it most).
+    pub fn binding(&self, value: impl Fn(usize) -> f64) -> Option<usize> {
+        (0..self.scenarios.len()).max_by(|&a, &b| value(a).total_cmp(&value(b)))
     }
 
     /// The needs of a search of `configuration` with these objectives and
@@ -218,7 +361,17 @@ impl SuspensionProblem {
         d: &Design,
         needs: Needs,
     ) -> Result<(Metrics, Option<Metrics>), ModelError> {
-        match &self.evaluator {
+        self.metrics_in(&self.evaluator, d, needs)
+    }
+
+    /// [`SuspensionProblem::metrics_with`] in one evaluator (a scenario's).
+    pub fn metrics_in(
+        &self,
+        evaluator: &Evaluator,
+        d: &Design,
+        needs: Needs,
+    ) -> Result<(Metrics, Option<Metrics>), ModelError> {
+        match evaluator {
             Evaluator::Band(model) => {
                 let m = model.evaluate_with(d, needs)?;
                 Ok(match self.configuration {
@@ -226,8 +379,12 @@ impl SuspensionProblem {
                     Configuration::Traditional => (m.traditional, Some(m.traditional)),
                 })
             }
-            Evaluator::Exact { vehicle, road } => {
-                let e = d.physical(vehicle);
+            Evaluator::Exact {
+                vehicle,
+                design_vehicle,
+                road,
+            } => {
+                let e = d.physical(design_vehicle);
                 let net = match self.configuration {
                     Configuration::Hvrs => Network::hvrs(vehicle, &e),
                     Configuration::Traditional => Network::traditional(vehicle, e.cs),
@@ -238,11 +395,27 @@ impl SuspensionProblem {
     }
 
     /// The rows of the constraint vector: each constraint in each model of
-    /// [`SuspensionProblem::feasible_in`], models outermost.
-    pub fn constraint_rows(&self) -> impl Iterator<Item = (ModelKind, &Constraint)> {
-        self.feasible_in
+    /// [`SuspensionProblem::feasible_in`], models outermost; with scenarios,
+    /// all that in every scenario, scenarios outermost.
+    pub fn constraint_rows(&self) -> impl Iterator<Item = Row<'_>> {
+        let plain = self
+            .scenarios
+            .is_empty()
+            .then_some((None, &self.constraints));
+        let cases = self
+            .scenarios
             .iter()
-            .flat_map(move |&k| self.constraints.iter().map(move |c| (k, c)))
+            .enumerate()
+            .map(|(i, c)| (Some(i), &c.constraints));
+        plain.into_iter().chain(cases).flat_map(move |(case, cs)| {
+            self.feasible_in.iter().flat_map(move |&model| {
+                cs.iter().map(move |constraint| Row {
+                    case,
+                    model,
+                    constraint,
+                })
+            })
+        })
     }
 
     /// The constraint values gᵢ = valueᵢ/maxᵢ − 1, row by row: the study
@@ -250,12 +423,12 @@ impl SuspensionProblem {
     /// when there is no separate linear model).
     pub fn constraint_values(&self, m: &Metrics, linear: Option<&Metrics>) -> Vec<f64> {
         self.constraint_rows()
-            .map(|(k, c)| {
-                let src = match k {
+            .map(|r| {
+                let src = match r.model {
                     ModelKind::Linear => linear.unwrap_or(m),
                     _ => m,
                 };
-                c.metric.get(src) / c.max - 1.0
+                r.constraint.metric.get(src) / r.constraint.max - 1.0
             })
             .collect()
     }
@@ -292,17 +465,32 @@ impl search::Problem for SuspensionProblem {
 
     fn evaluate(&self, x: &[f64]) -> Result<search::Evaluation<Evaluated>, ModelError> {
         let design = self.design(x)?;
-        let (metrics, linear) = self.metrics(&design)?;
+        let (objectives, constraints, payload) = self.evaluate_design(&design, self.needs)?;
         Ok(search::Evaluation {
-            objectives: self.objectives.iter().map(|m| m.get(&metrics)).collect(),
-            constraints: self.constraint_values(&metrics, linear.as_ref()),
-            payload: Evaluated {
-                design,
-                metrics,
-                linear,
-            },
+            objectives,
+            constraints,
+            payload,
         })
     }
+}
+
+/// Every metric's largest value over a set (NaN where any is NaN).
+fn worst_of(all: &[Metrics]) -> Metrics {
+    let mut out = all[0];
+    for m in &all[1..] {
+        for k in Metric::ALL {
+            let (a, b) = (k.get(&out), k.get(m));
+            k.set(
+                &mut out,
+                if a.is_nan() || b.is_nan() {
+                    f64::NAN
+                } else {
+                    a.max(b)
+                },
+            );
+        }
+    }
+    out
 }
 
 /// Infinite-band white-noise metrics of a network (Lyapunov). Outputs with a

@@ -28,7 +28,10 @@ pub struct RoadReport {
     pub gq_n0_m3: f64,
     /// "geometric_mean" or "upper_limit".
     pub class_value: &'static str,
-    /// One-sided road-velocity PSD Gv, (m/s)²/Hz.
+    /// ISO 8608 waviness w below and above n0 (equal for one slope; 2: white).
+    pub waviness: [f64; 2],
+    /// One-sided road-velocity PSD Gv, (m/s)²/Hz (its level at f = n0·v when
+    /// the spectrum is not white).
     pub velocity_psd: f64,
     /// How Gv is defined.
     pub velocity_psd_convention: &'static str,
@@ -45,8 +48,13 @@ impl RoadReport {
                 ClassValue::GeometricMean => "geometric_mean",
                 ClassValue::UpperLimit => "upper_limit",
             },
+            waviness: [road.waviness().0, road.waviness().1],
             velocity_psd: road.velocity_psd(),
-            velocity_psd_convention: "one-sided, white: Gv = 4 pi^2 Gq(n0) n0^2 v, (m/s)^2/Hz",
+            velocity_psd_convention: if road.is_white() {
+                "one-sided, white: Gv = 4 pi^2 Gq(n0) n0^2 v, (m/s)^2/Hz"
+            } else {
+                "one-sided: Gv(f) = velocity_psd (f/(n0 v))^(2-w), w = waviness[0] below f = n0 v, waviness[1] above, (m/s)^2/Hz"
+            },
         }
     }
 }

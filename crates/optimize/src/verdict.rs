@@ -16,6 +16,9 @@ use suspension::{Metric, Metrics, TimeMetric, TimeMetrics};
 pub struct Violation {
     /// Metric name.
     pub metric: &'static str,
+    /// The scenario it is broken in (studies with scenarios).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<String>,
     /// Its value in that model, SI.
     pub value: f64,
     /// The constraint's limit, SI.
@@ -83,9 +86,28 @@ fn judge(
     tolerance: f64,
     with_objectives: bool,
 ) -> ModelVerdict {
+    judge_in(
+        space,
+        &space.problem.constraints,
+        None,
+        get,
+        tolerance,
+        with_objectives,
+    )
+}
+
+/// Judges against `constraints` (a scenario's limits), naming `scenario`.
+fn judge_in(
+    space: &Space,
+    constraints: &[crate::problem::Constraint],
+    scenario: Option<&str>,
+    get: impl Fn(Metric) -> Option<f64>,
+    tolerance: f64,
+    with_objectives: bool,
+) -> ModelVerdict {
     let mut violations = Vec::new();
     let mut not_checked = Vec::new();
-    for c in &space.problem.constraints {
+    for c in constraints {
         match get(c.metric) {
             Some(value) => {
                 let ratio = value / c.max;
@@ -94,6 +116,7 @@ fn judge(
                 if !holds {
                     violations.push(Violation {
                         metric: c.metric.name(),
+                        scenario: scenario.map(str::to_string),
                         value,
                         limit: c.max,
                         ratio,
@@ -160,6 +183,127 @@ impl Verdict {
             linear: judge(space, |m| Some(m.get(linear)), FEASIBILITY_TOL, true),
             time_domain,
         }
+    }
+
+    /// Judges a result of a study with scenarios in each scenario (its own
+    /// limits, its simulation `times[i]` when there is one): each scenario's
+    /// verdict, and the result's, which holds where every scenario holds,
+    /// lists every scenario's violations and gives the objectives aggregated
+    /// over the scenarios in the linear model and the time domain.
+    pub fn over_scenarios(
+        space: &Space,
+        e: &Evaluated,
+        times: &[Option<TimeDomainCheck>],
+    ) -> (Self, Vec<Self>) {
+        let p = &space.problem;
+        let each: Vec<Verdict> = p
+            .scenarios
+            .iter()
+            .zip(&e.scenarios)
+            .enumerate()
+            .map(|(i, (case, m))| {
+                let name = Some(case.name.as_str());
+                let linear = m.linear.as_ref().unwrap_or(&m.metrics);
+                let time_domain = times.get(i).and_then(Option::as_ref).map(|t| match t {
+                    TimeDomainCheck::Simulated {
+                        traditional, hvrs, ..
+                    } => {
+                        let sim = match p.configuration {
+                            Configuration::Hvrs => hvrs,
+                            Configuration::Traditional => traditional,
+                        };
+                        ModelVerdict {
+                            tolerance: Some(TIME_DOMAIN_TOLERANCE),
+                            ..judge_in(
+                                space,
+                                &case.constraints,
+                                name,
+                                |k| time_metric(sim, k),
+                                TIME_DOMAIN_TOLERANCE,
+                                true,
+                            )
+                        }
+                    }
+                    TimeDomainCheck::Failed { error } => ModelVerdict {
+                        feasible: false,
+                        violations: Vec::new(),
+                        objectives: None,
+                        tolerance: Some(TIME_DOMAIN_TOLERANCE),
+                        not_checked: Vec::new(),
+                        error: Some(format!("{}: {error}", case.name)),
+                    },
+                });
+                Verdict {
+                    model: judge_in(
+                        space,
+                        &case.constraints,
+                        name,
+                        |k| Some(k.get(&m.metrics)),
+                        FEASIBILITY_TOL,
+                        true,
+                    ),
+                    linear: judge_in(
+                        space,
+                        &case.constraints,
+                        name,
+                        |k| Some(k.get(linear)),
+                        FEASIBILITY_TOL,
+                        true,
+                    ),
+                    time_domain,
+                }
+            })
+            .collect();
+        let combine = |get: &dyn Fn(&Verdict) -> Option<&ModelVerdict>, objectives: bool| {
+            let parts: Vec<&ModelVerdict> = each.iter().filter_map(get).collect();
+            (!parts.is_empty()).then(|| {
+                let errors: Vec<String> = parts.iter().filter_map(|v| v.error.clone()).collect();
+                let mut not_checked: Vec<&'static str> = Vec::new();
+                for v in &parts {
+                    for n in &v.not_checked {
+                        if !not_checked.contains(n) {
+                            not_checked.push(n);
+                        }
+                    }
+                }
+                ModelVerdict {
+                    feasible: parts.len() == each.len() && parts.iter().all(|v| v.feasible),
+                    violations: parts.iter().flat_map(|v| v.violations.clone()).collect(),
+                    objectives: objectives.then(|| {
+                        Named(
+                            p.objectives
+                                .iter()
+                                .zip(&p.aggregate)
+                                .enumerate()
+                                .map(|(j, (m, a))| {
+                                    let value = |i: usize| {
+                                        get(&each[i])
+                                            .and_then(|v| v.objectives.as_ref())
+                                            .map_or(f64::NAN, |o| o.0[j].1)
+                                    };
+                                    (m.name(), p.aggregated(*a, value))
+                                })
+                                .collect(),
+                        )
+                    }),
+                    tolerance: parts[0].tolerance,
+                    not_checked,
+                    error: (!errors.is_empty()).then(|| errors.join("; ")),
+                }
+            })
+        };
+        let model = combine(&|v| Some(&v.model), false);
+        let linear = combine(&|v| Some(&v.linear), true);
+        let time_domain = combine(&|v| v.time_domain.as_ref(), true);
+        let fallback = || judge(space, |k| Some(k.get(&e.metrics)), FEASIBILITY_TOL, false);
+        (
+            Verdict {
+                model: model.unwrap_or_else(fallback),
+                linear: linear.unwrap_or_else(fallback),
+                time_domain,
+            },
+            each,
+        )
     }
 
     /// The verdict in one model.

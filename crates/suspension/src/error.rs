@@ -24,6 +24,16 @@ pub enum ModelError {
         /// The value that was given.
         value: f64,
     },
+    /// A value outside the range the model accepts.
+    #[error("{name}: must be {range} (got {value})")]
+    OutOfRange {
+        /// Name of the value.
+        name: &'static str,
+        /// The value that was given.
+        value: f64,
+        /// What is allowed, in words.
+        range: &'static str,
+    },
     /// A road class letter outside A–H.
     #[error("road class: must be one of A, B, C, D, E, F, G, H (got {got:?})")]
     UnknownRoadClass {

@@ -44,6 +44,11 @@ macro_rules! define_metrics {
             pub fn get(self, m: &$Metrics) -> f64 {
                 match self { $( $Metric::$variant => m.$field, )+ }
             }
+
+            /// Writes this metric.
+            pub fn set(self, m: &mut $Metrics, value: f64) {
+                match self { $( $Metric::$variant => m.$field = value, )+ }
+            }
         }
     };
 }

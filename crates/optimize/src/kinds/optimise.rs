@@ -18,6 +18,7 @@ use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Header, StudyKind};
 use crate::verdict::Verdict;
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metrics};
 
@@ -50,6 +51,13 @@ pub struct OptimiseFile {
     /// (the study's, with its blend) and "linear" (unblended). Default both.
     #[serde(default = "default_feasible_in")]
     feasible_in: Vec<FeasibleInFile>,
+    /// Named cases (load, tyre, road) every design is judged in; the design
+    /// is hardware on the study's vehicle (docs/study-format.md).
+    #[serde(default)]
+    scenarios: Vec<crate::study::scenario::ScenarioFile>,
+    /// How each objective is taken over the scenarios: "worst" (default) or
+    /// "mean", or a list, one per objective.
+    aggregate: Option<super::search::AggregateFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -88,6 +96,9 @@ pub struct Optimise {
 pub struct ActiveConstraint {
     /// Metric name.
     pub metric: &'static str,
+    /// The scenario that binds it (studies with scenarios).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<String>,
     /// The model it is held in.
     pub model: ModelKind,
     /// Its value, SI.
@@ -138,8 +149,23 @@ pub struct Optimum {
     /// The time-domain simulation (when verification is on).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_domain: Option<TimeDomainCheck>,
-    /// Its constraints judged in each model, with the objective there.
+    /// Its constraints judged in each model, with the objective there
+    /// (with scenarios: in every scenario, the objective aggregated).
     pub verdict: Verdict,
+    /// With scenarios: each one's objective, metrics, simulation and verdict.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<super::search::ScenarioPoint>,
+    /// With scenarios: which one sets the objective and each constraint.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub binding_scenario: Option<super::search::Binding>,
+}
+
+/// A result judged: its verdict, simulation and scenarios.
+struct Judged {
+    verdict: Verdict,
+    time_domain: Option<TimeDomainCheck>,
+    scenarios: Vec<super::search::ScenarioPoint>,
+    binding_scenario: Option<super::search::Binding>,
 }
 
 /// The start design's own figures.
@@ -162,6 +188,9 @@ pub enum StartReport {
         metrics: Metrics,
         /// Its constraints judged in each model.
         verdict: Verdict,
+        /// With scenarios: each one's figures and verdict.
+        #[serde(skip_serializing_if = "Vec::is_empty")]
+        scenarios: Vec<super::search::ScenarioPoint>,
     },
     /// It could not be evaluated.
     Failed {
@@ -185,6 +214,12 @@ pub struct OptimiseOutput {
     pub feasible_in: Vec<ModelKind>,
     /// The traditional reference of relative constraints.
     pub reference: super::search::Reference,
+    /// The scenarios every design is judged in.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<super::search::ScenarioReport>,
+    /// How the objective is taken over the scenarios.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub aggregate: Option<Named<&'static str>>,
     /// Ranges that no objective or constraint depends on (fixed at their midpoints).
     pub inert_variables: Vec<&'static str>,
     /// Model evaluations.
@@ -213,6 +248,8 @@ impl StudyKind for Optimise {
             objectives: &f.objectives,
             constraints: &f.constraints,
             feasible_in: &f.feasible_in,
+            scenarios: &f.scenarios,
+            aggregate: f.aggregate.as_ref(),
         }
         .resolve(
             ObjectiveCount {
@@ -273,38 +310,70 @@ impl StudyKind for Optimise {
         if let Some(Ok(s)) = &mut m.start {
             s.payload = p.evaluated(&s.payload);
         }
-        // The time-domain check of a result, when verification is on.
-        let road = self
-            .verify
-            .map(|spec| (spec, crate::verify::road(&self.space.model, &spec, seed)));
-        let simulate = |e: &Evaluated| -> Option<TimeDomainCheck> {
-            let (spec, road) = road.as_ref()?;
-            Some(match road {
-                Ok(r) => crate::verify::time_domain(&self.space.model, spec, r, seed, &e.design),
-                Err(err) => TimeDomainCheck::Failed {
-                    error: err.to_string(),
-                },
+        // The time-domain checks of a result, when verification is on: in
+        // the study's model, or in each scenario's.
+        let models = self.space.verification_models();
+        let roads: Vec<_> = models
+            .iter()
+            .map(|m| {
+                self.verify
+                    .map(|spec| (spec, crate::verify::road(m, &spec, seed)))
             })
+            .collect();
+        let simulate_all = |e: &Evaluated| -> Vec<Option<TimeDomainCheck>> {
+            models
+                .par_iter()
+                .zip(&roads)
+                .map(|(m, road)| {
+                    let (spec, road) = road.as_ref()?;
+                    Some(match road {
+                        Ok(r) => crate::verify::time_domain(m, spec, r, seed, &e.design),
+                        Err(err) => TimeDomainCheck::Failed {
+                            error: err.to_string(),
+                        },
+                    })
+                })
+                .collect()
+        };
+        let judged = |e: &Evaluated| -> Judged {
+            let mut times = simulate_all(e);
+            if self.space.scenarios.is_empty() {
+                let time_domain = times.pop().flatten();
+                Judged {
+                    verdict: Verdict::of(&self.space, e, time_domain.as_ref()),
+                    time_domain,
+                    scenarios: Vec::new(),
+                    binding_scenario: None,
+                }
+            } else {
+                let (verdict, scenarios, binding) =
+                    super::search::scenario_results(&self.space, e, times);
+                Judged {
+                    verdict,
+                    time_domain: None,
+                    scenarios,
+                    binding_scenario: Some(binding),
+                }
+            }
         };
         let start = m.start.as_ref().map(|r| match r {
-            Ok(sp) => StartReport::Evaluated {
-                design: sp.payload.design,
-                objective: sp.objectives[0],
-                feasible: sp.feasible(),
-                constraints: ConstraintState::all(
-                    &self.space,
-                    &sp.payload.metrics,
-                    sp.payload.linear.as_ref(),
-                    &sp.constraints,
-                ),
-                metrics: sp.payload.metrics,
-                verdict: Verdict::of(&self.space, &sp.payload, simulate(&sp.payload).as_ref()),
-            },
+            Ok(sp) => {
+                let j = judged(&sp.payload);
+                StartReport::Evaluated {
+                    design: sp.payload.design,
+                    objective: sp.objectives[0],
+                    feasible: sp.feasible(),
+                    constraints: ConstraintState::all(&self.space, &sp.payload, &sp.constraints),
+                    metrics: sp.payload.metrics,
+                    verdict: j.verdict,
+                    scenarios: j.scenarios,
+                }
+            }
             Err(e) => StartReport::Failed { error: e.clone() },
         });
         let optimum = m.best.as_ref().map(|best| {
             let q: &Point = &best.point;
-            let time_domain = simulate(&q.payload);
+            let j = judged(&q.payload);
             let scale = m.scale;
             let sensitivities = Named(
                 p.free()
@@ -324,16 +393,12 @@ impl StudyKind for Optimise {
                 .zip(&q.constraints)
                 .zip(best.multipliers.iter().chain(std::iter::repeat(&0.0)))
                 .filter(|((_, g), _)| g.abs() < 1e-4)
-                .map(|(((k, c), g), l)| ActiveConstraint {
-                    metric: c.metric.name(),
-                    model: k,
-                    value: c.metric.get(match k {
-                        ModelKind::Linear => {
-                            q.payload.linear.as_ref().unwrap_or(&q.payload.metrics)
-                        }
-                        _ => &q.payload.metrics,
-                    }),
-                    max: c.max,
+                .map(|((r, g), l)| ActiveConstraint {
+                    metric: r.constraint.metric.name(),
+                    scenario: r.case.map(|i| p.scenarios[i].name.clone()),
+                    model: r.model,
+                    value: super::search::row_value(&q.payload, &r),
+                    max: r.constraint.max,
                     slack: -g,
                     multiplier: l * scale,
                 })
@@ -342,12 +407,7 @@ impl StudyKind for Optimise {
                 design: q.payload.design,
                 objective: Named::objectives(&self.space, &q.objectives),
                 feasible: q.feasible(),
-                constraints: ConstraintState::all(
-                    &self.space,
-                    &q.payload.metrics,
-                    q.payload.linear.as_ref(),
-                    &q.constraints,
-                ),
+                constraints: ConstraintState::all(&self.space, &q.payload, &q.constraints),
                 metrics: q.payload.metrics,
                 linear: q.payload.linear,
                 active_constraints: active,
@@ -358,8 +418,10 @@ impl StudyKind for Optimise {
                     status: best.status.clone(),
                     polished: best.polished,
                 },
-                verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
-                time_domain,
+                verdict: j.verdict,
+                time_domain: j.time_domain,
+                scenarios: j.scenarios,
+                binding_scenario: j.binding_scenario,
             }
         });
         Ok(OptimiseOutput {
@@ -369,6 +431,8 @@ impl StudyKind for Optimise {
             constraints: self.space.constraints.clone(),
             feasible_in: self.space.feasible_in.clone(),
             reference: self.space.reference.clone(),
+            scenarios: self.space.scenario_reports(),
+            aggregate: self.space.aggregate_report(),
             inert_variables: self.space.inert.clone(),
             evaluations: m.evaluations,
             failed_evaluations: m.failed,

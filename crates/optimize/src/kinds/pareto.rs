@@ -50,6 +50,13 @@ pub struct ParetoFile {
     /// (the study's, with its blend) and "linear" (unblended). Default both.
     #[serde(default = "default_feasible_in")]
     feasible_in: Vec<FeasibleInFile>,
+    /// Named cases (load, tyre, road) every design is judged in; the design
+    /// is hardware on the study's vehicle (docs/study-format.md).
+    #[serde(default)]
+    scenarios: Vec<crate::study::scenario::ScenarioFile>,
+    /// How each objective is taken over the scenarios: "worst" (default) or
+    /// "mean", or a list, one per objective.
+    aggregate: Option<super::search::AggregateFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -122,12 +129,22 @@ pub struct FrontPoint {
     pub design: Design,
     /// Its objectives by name.
     pub objectives: Named,
-    /// Every metric in the study's model.
+    /// Every metric in the study's model (with scenarios: each metric's
+    /// largest value over them).
     pub metrics: Metrics,
-    /// Its verification: the linear model's metrics and the simulation.
+    /// Its verification: the linear model's metrics and the simulation
+    /// (with scenarios: the linear metrics' largest values; the simulations
+    /// are each scenario's).
     pub verification: Verification,
-    /// Its constraints judged in each model, with the objectives there.
+    /// Its constraints judged in each model, with the objectives there
+    /// (with scenarios: in every scenario, objectives aggregated).
     pub verdict: Verdict,
+    /// With scenarios: each one's objectives, metrics, simulation and verdict.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<super::search::ScenarioPoint>,
+    /// With scenarios: which one sets each objective and each constraint.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub binding_scenario: Option<super::search::Binding>,
 }
 
 /// The hypervolume of a front.
@@ -160,6 +177,13 @@ pub struct ParetoOutput {
     pub verdicts: Verdicts,
     /// The traditional reference of relative constraints.
     pub reference: super::search::Reference,
+    /// The scenarios every point is judged in (none: the study's vehicle
+    /// and road alone).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<super::search::ScenarioReport>,
+    /// How each objective is taken over the scenarios.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub aggregate: Option<Named<&'static str>>,
     /// Ranges that no objective or constraint depends on (fixed at their midpoints).
     pub inert_variables: Vec<&'static str>,
     /// Model evaluations.
@@ -242,6 +266,8 @@ impl StudyKind for Pareto {
             objectives: &f.objectives,
             constraints: &f.constraints,
             feasible_in: &f.feasible_in,
+            scenarios: &f.scenarios,
+            aggregate: f.aggregate.as_ref(),
         }
         .resolve(
             ObjectiveCount {
@@ -337,27 +363,34 @@ impl StudyKind for Pareto {
                 reference_given: self.reference_point.is_some(),
             }
         });
-        let checks: Vec<Option<TimeDomainCheck>> = match verify {
-            None => vec![None; run.front.len()],
+        // The models a point is simulated in: the study's, or each scenario's.
+        let models = self.space.verification_models();
+        let checks: Vec<Vec<Option<TimeDomainCheck>>> = match verify {
+            None => vec![vec![None; models.len()]; run.front.len()],
             Some(spec) => {
-                let road = crate::verify::road(&self.space.model, spec, seed);
-                obs.stage("verification", run.front.len());
-                let checks = run
-                    .front
+                let roads: Vec<_> = models
+                    .iter()
+                    .map(|m| crate::verify::road(m, spec, seed))
+                    .collect();
+                obs.stage("verification", run.front.len() * models.len());
+                let jobs: Vec<(usize, usize)> = (0..run.front.len())
+                    .flat_map(|q| (0..models.len()).map(move |i| (q, i)))
+                    .collect();
+                let flat: Vec<TimeDomainCheck> = jobs
                     .par_iter()
-                    .map(|q| {
+                    .map(|&(q, i)| {
                         let check = if obs.interrupted() {
                             TimeDomainCheck::Failed {
                                 error: "interrupted".into(),
                             }
                         } else {
-                            match &road {
+                            match &roads[i] {
                                 Ok(r) => crate::verify::time_domain(
-                                    &self.space.model,
+                                    models[i],
                                     spec,
                                     r,
                                     seed,
-                                    &q.payload.design,
+                                    &run.front[q].payload.design,
                                 ),
                                 Err(e) => TimeDomainCheck::Failed {
                                     error: e.to_string(),
@@ -365,26 +398,49 @@ impl StudyKind for Pareto {
                             }
                         };
                         obs.advance(1);
-                        Some(check)
+                        check
                     })
                     .collect();
                 obs.finish();
-                checks
+                flat.chunks(models.len().max(1))
+                    .map(|c| c.iter().cloned().map(Some).collect())
+                    .collect()
             }
         };
         let front: Vec<FrontPoint> = run
             .front
             .iter()
             .zip(checks)
-            .map(|(q, time_domain)| FrontPoint {
-                design: q.payload.design,
-                objectives: Named::objectives(&self.space, &q.objectives),
-                metrics: q.payload.metrics,
-                verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
-                verification: Verification {
-                    linear: q.payload.linear,
-                    time_domain,
-                },
+            .map(|(q, mut times)| {
+                if self.space.scenarios.is_empty() {
+                    let time_domain = times.pop().flatten();
+                    return FrontPoint {
+                        design: q.payload.design,
+                        objectives: Named::objectives(&self.space, &q.objectives),
+                        metrics: q.payload.metrics,
+                        verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
+                        verification: Verification {
+                            linear: q.payload.linear,
+                            time_domain,
+                        },
+                        scenarios: Vec::new(),
+                        binding_scenario: None,
+                    };
+                }
+                let (verdict, scenarios, binding) =
+                    super::search::scenario_results(&self.space, &q.payload, times);
+                FrontPoint {
+                    design: q.payload.design,
+                    objectives: Named::objectives(&self.space, &q.objectives),
+                    metrics: q.payload.metrics,
+                    verdict,
+                    verification: Verification {
+                        linear: q.payload.linear,
+                        time_domain: None,
+                    },
+                    scenarios,
+                    binding_scenario: Some(binding),
+                }
             })
             .collect();
         let verdicts: Vec<Verdict> = front.iter().map(|p| p.verdict.clone()).collect();
@@ -397,6 +453,8 @@ impl StudyKind for Pareto {
             constraints: self.space.constraints.clone(),
             feasible_in: self.space.feasible_in.clone(),
             reference: self.space.reference.clone(),
+            scenarios: self.space.scenario_reports(),
+            aggregate: self.space.aggregate_report(),
             inert_variables: self.space.inert.clone(),
             evaluations: run.evaluations,
             failed_evaluations: run.failed,
@@ -568,6 +626,10 @@ impl StudyKind for Pareto {
             out.front.iter().map(|p| (&p.objectives, &p.verdict)),
         ));
         s.push_str(&out.verdicts.summary("points"));
+        s.push_str(&super::search::binding_summary(
+            &self.space,
+            out.front.iter().filter_map(|p| p.binding_scenario.as_ref()),
+        ));
         s.push_str(&format!("{} evaluations\n", out.evaluations));
         s
     }
@@ -591,7 +653,17 @@ impl StudyKind for Pareto {
             .evaluate(&space.scaled(&p.free_values(&Design::paper())))
             .ok();
         let r = &self.space.reference;
-        let reference: Vec<f64> = p.objectives.iter().map(|o| o.get(&r.metrics)).collect();
+        let scenarios = self.space.scenario_reports();
+        // The traditional car's objectives, aggregated as the front's are.
+        let reference: Vec<f64> = if scenarios.is_empty() {
+            p.objectives.iter().map(|o| o.get(&r.metrics)).collect()
+        } else {
+            p.objectives
+                .iter()
+                .zip(&p.aggregate)
+                .map(|(o, a)| p.aggregated(*a, |s| o.get(&scenarios[s].reference)))
+                .collect()
+        };
         let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
         let road = self.space.model.road();
         let mut notes = vec![
@@ -606,6 +678,23 @@ impl StudyKind for Pareto {
                     .join(" and ")
             ),
         ];
+        if !scenarios.is_empty() {
+            notes.push(format!(
+                "{} scenarios; objectives {} over them; one hardware, designed on the nominal car; thin lines: each scenario at the front's designs",
+                scenarios.len(),
+                match self.space.aggregate_report() {
+                    Some(a) if a.0.iter().all(|(_, x)| *x == "worst") => "the worst".to_string(),
+                    Some(a) if a.0.iter().all(|(_, x)| *x == "mean") => "the mean".to_string(),
+                    Some(a) => a
+                        .0
+                        .iter()
+                        .map(|(n, x)| format!("{n} {x}"))
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                    None => String::new(),
+                }
+            ));
+        }
         // A shard's piece of the sample: say so on the figure.
         let sampled = out.spacing.stopped == pareto::Stop::ExplorationOnly;
         if sampled {
@@ -618,6 +707,11 @@ impl StudyKind for Pareto {
         let front_words = if sampled { "sampled front" } else { "front" };
         for c in &self.space.constraints {
             notes.push(match c.relative_to {
+                Some(_) if !scenarios.is_empty() => format!(
+                    "{} ≤ {} × each scenario's traditional car",
+                    c.metric,
+                    tick_label(c.max)
+                ),
                 Some(_) => format!(
                     "{} ≤ {} × the traditional reference ({})",
                     c.metric,
@@ -659,6 +753,24 @@ impl StudyKind for Pareto {
                         failing,
                     ));
                 }
+                // Each scenario at the front's designs: the spread the
+                // aggregate hides.
+                for (s, sc) in scenarios.iter().enumerate() {
+                    let pts: Vec<(f64, f64)> = out
+                        .points
+                        .iter()
+                        .filter_map(|q| {
+                            let m = &q.payload.scenarios.get(s)?.metrics;
+                            Some((p.objectives[i].get(m), p.objectives[j].get(m)))
+                        })
+                        .collect();
+                    list.push(Series::new(
+                        Look::Scenario(s),
+                        Mark::Solid(1),
+                        &sc.name,
+                        pts,
+                    ));
+                }
                 if let Some(q) = &paper {
                     let name = if q.feasible() {
                         "paper's design"
@@ -675,7 +787,11 @@ impl StudyKind for Pareto {
                 list.push(Series::new(
                     Look::Traditional,
                     Mark::Square,
-                    "traditional reference (ξ 0.25)",
+                    if scenarios.is_empty() {
+                        "traditional reference (ξ 0.25)"
+                    } else {
+                        "traditional reference (ξ 0.25), aggregated"
+                    },
                     vec![(reference[i], reference[j])],
                 ));
                 Figure {
@@ -688,6 +804,8 @@ impl StudyKind for Pareto {
                         notes: notes.clone(),
                         title: if k == 2 && sampled {
                             "Sampled Pareto front (a piece of the exploration sample)".into()
+                        } else if k == 2 && !scenarios.is_empty() {
+                            format!("Robust Pareto front over {} scenarios", scenarios.len())
                         } else if k == 2 {
                             "Pareto front".into()
                         } else {

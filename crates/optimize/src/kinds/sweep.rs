@@ -50,6 +50,10 @@ pub struct SweepFile {
     /// (the study's, with its blend) and "linear" (unblended). Default both.
     #[serde(default = "default_feasible_in")]
     feasible_in: Vec<FeasibleInFile>,
+    /// Named cases (load, tyre, road) every design is evaluated in; the
+    /// design is hardware on the study's vehicle (docs/study-format.md).
+    #[serde(default)]
+    scenarios: Vec<crate::study::scenario::ScenarioFile>,
     /// Sobol scrambling (`--seed` overrides).
     #[serde(default = "default_seed")]
     seed: u64,
@@ -125,6 +129,20 @@ struct SweepPoint<'a> {
     feasible_linear: bool,
     metrics: Selected<'a>,
     linear: Option<Selected<'a>>,
+    /// With scenarios: each one's metrics and feasibility (`metrics` and
+    /// `linear` above are then each metric's largest value over them).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    scenarios: Vec<SweepScenario<'a>>,
+}
+
+/// One scenario of a sweep's design.
+#[derive(Debug, Serialize)]
+struct SweepScenario<'a> {
+    name: &'a str,
+    feasible_model: bool,
+    feasible_linear: bool,
+    metrics: Selected<'a>,
+    linear: Option<Selected<'a>>,
 }
 
 /// Designs per chunk: computed in parallel, then written in sample order
@@ -142,6 +160,9 @@ pub struct SweepOutput {
     pub failed_evaluations: usize,
     /// The constraints as written.
     pub constraints: Vec<ConstraintSpec>,
+    /// The scenarios every design is evaluated in.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<super::search::ScenarioReport>,
     /// The seed used.
     pub seed: u64,
     /// The conventions the numbers depend on.
@@ -184,6 +205,8 @@ impl StudyKind for Sweep {
             objectives: &f.objectives,
             constraints: &f.constraints,
             feasible_in: &f.feasible_in,
+            scenarios: &f.scenarios,
+            aggregate: None,
         }
         .resolve(
             ObjectiveCount {
@@ -286,7 +309,26 @@ impl StudyKind for Sweep {
             let rows = points
                 .par_iter()
                 .map(|q| {
-                    let v = Verdict::of(&self.space, &q.payload, None);
+                    let (v, each) = if self.space.scenarios.is_empty() {
+                        (Verdict::of(&self.space, &q.payload, None), Vec::new())
+                    } else {
+                        Verdict::over_scenarios(&self.space, &q.payload, &[])
+                    };
+                    let scenarios = self
+                        .space
+                        .problem
+                        .scenarios
+                        .iter()
+                        .zip(&q.payload.scenarios)
+                        .zip(&each)
+                        .map(|((c, m), v)| SweepScenario {
+                            name: &c.name,
+                            feasible_model: v.model.feasible,
+                            feasible_linear: v.linear.feasible,
+                            metrics: self.metrics.of(&m.metrics),
+                            linear: m.linear.as_ref().map(|l| self.metrics.of(l)),
+                        })
+                        .collect();
                     let row = SweepPoint {
                         design: &q.payload.design,
                         feasible: q.feasible(),
@@ -294,6 +336,7 @@ impl StudyKind for Sweep {
                         feasible_linear: v.linear.feasible,
                         metrics: self.metrics.of(&q.payload.metrics),
                         linear: q.payload.linear.as_ref().map(|l| self.metrics.of(l)),
+                        scenarios,
                     };
                     Ok((
                         row_text(&row)?,
@@ -318,6 +361,7 @@ impl StudyKind for Sweep {
             evaluations: written + failed,
             failed_evaluations: failed,
             constraints: self.space.constraints.clone(),
+            scenarios: self.space.scenario_reports(),
             seed,
             conventions: self.space.conventions(),
             written,

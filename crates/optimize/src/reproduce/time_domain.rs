@@ -46,7 +46,7 @@ pub(super) fn time_domain(model: &FrequencyModel) -> Result<TimeDomain, RunError
     let road = RoadSamples::generate(&ProfileSpec::paper(), 5e-5).map_err(err("road profile"))?;
     let cfg = SimulationConfig::default();
     let (trad, hvrs) = model.networks(&design).map_err(err("paper networks"))?;
-    let e = design.physical(model.vehicle());
+    let e = design.physical(model.design_vehicle());
     let gas = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).map_err(err("gas spring"))?;
     let gas_model = TimeModel::with_element(&hvrs, gas).map_err(err("gas-spring model"))?;
     let traditional = simulate(&TimeModel::linear(&trad), &road, &cfg)

@@ -9,12 +9,27 @@ use suspension::ModelError;
 #[derive(Debug, Clone, Copy)]
 pub struct Ctx<'a> {
     path: &'a Path,
+    /// Put before every field named (`scenarios[2].`), empty at the top.
+    prefix: &'a str,
 }
 
 impl<'a> Ctx<'a> {
     /// A context for the study at `path` (used in messages only).
     pub fn new(path: &'a Path) -> Self {
-        Self { path }
+        Self { path, prefix: "" }
+    }
+
+    /// The same file, with every field named under `prefix` (which ends in a
+    /// dot: `scenarios[2].`), for a block that reuses a top-level one's checks.
+    pub fn within(&self, prefix: &'a str) -> Self {
+        Self {
+            path: self.path,
+            prefix,
+        }
+    }
+
+    fn field(&self, field: &str) -> String {
+        format!("{}{field}", self.prefix)
     }
 
     /// The study file.
@@ -45,7 +60,11 @@ impl<'a> Ctx<'a> {
         let message = in_words(&message);
         StudyError::Syntax {
             path: self.file(),
-            field,
+            field: if field.is_empty() {
+                field
+            } else {
+                self.field(&field)
+            },
             message,
             line: e.line(),
             column: e.column(),
@@ -56,7 +75,7 @@ impl<'a> Ctx<'a> {
     pub fn value(&self, field: &str, message: &str, got: &serde_json::Value) -> StudyError {
         StudyError::Value {
             path: self.file(),
-            field: field.into(),
+            field: self.field(field),
             message: message.into(),
             got: got.to_string(),
         }
@@ -74,7 +93,7 @@ impl<'a> Ctx<'a> {
             _ => {
                 return StudyError::Value {
                     path: self.file(),
-                    field: prefix.into(),
+                    field: self.field(prefix),
                     message: e.to_string(),
                     got: "-".into(),
                 };
@@ -83,9 +102,9 @@ impl<'a> Ctx<'a> {
         StudyError::Value {
             path: self.file(),
             field: if prefix.is_empty() {
-                field.into()
+                self.field(field)
             } else {
-                format!("{prefix}.{field}")
+                self.field(&format!("{prefix}.{field}"))
             },
             message: message.into(),
             got: json_number(value),
@@ -185,6 +204,8 @@ fn keys_of(name: &str) -> Option<Vec<String>> {
 fn untagged_forms(name: &str) -> Option<&'static str> {
     Some(match name {
         "VariableFile" => "a number to fix the variable, or [min, max] to search it",
+        "WavinessFile" => "a number, or [below n0, above n0]",
+        "AggregateFile" => "\"worst\" or \"mean\", or a list of them, one per objective",
         _ => return None,
     })
 }

@@ -201,7 +201,7 @@ pub fn time_models(
     design: &Design,
 ) -> Result<(TimeModel, TimeModel), ModelError> {
     let (trad, hvrs) = model.networks(design)?;
-    let e = design.physical(model.vehicle());
+    let e = design.physical(model.design_vehicle());
     let base = match element {
         ElementChoice::Linear => HvrsElement::linear(e.kh, e.ch)?,
         ElementChoice::GasSpring { gas, return_ratio } => {

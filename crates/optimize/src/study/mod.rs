@@ -12,6 +12,7 @@ pub mod metrics;
 pub mod model;
 pub mod plausible;
 pub mod road;
+pub mod scenario;
 pub mod vehicle;
 
 pub use ctx::Ctx;

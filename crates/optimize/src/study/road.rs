@@ -17,6 +17,10 @@ pub struct RoadFile {
     speed_kmh: f64,
     /// Which value of the class range: the geometric mean (default) or the upper limit.
     class_value: ClassValueFile,
+    /// ISO 8608 waviness w of Gq(n) = Gq(n0)(n/n0)^(−w): a number (default 2,
+    /// a white road-velocity spectrum), or [below n0, above n0] for a road
+    /// whose spectrum bends at n0 = 0.1 cycles/m; each from 1 to 4.
+    waviness: WavinessFile,
 }
 
 impl Default for RoadFile {
@@ -25,11 +29,54 @@ impl Default for RoadFile {
             class: "D".into(),
             speed_kmh: 60.0,
             class_value: ClassValueFile::GeometricMean,
+            waviness: WavinessFile::default(),
         }
     }
 }
 
-#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+/// A scenario's changes to the road: any of its keys; the rest is the study's road.
+#[derive(Debug, Clone, Default, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RoadChanges {
+    /// ISO 8608 class "A" … "H".
+    class: Option<String>,
+    /// Speed, km/h (> 0).
+    speed_kmh: Option<f64>,
+    /// Which value of the class range.
+    class_value: Option<ClassValueFile>,
+    /// ISO 8608 waviness: a number or [below n0, above n0].
+    waviness: Option<WavinessFile>,
+}
+
+impl RoadFile {
+    /// This road with a scenario's changes.
+    pub fn changed(&self, c: &RoadChanges) -> Self {
+        Self {
+            class: c.class.clone().unwrap_or_else(|| self.class.clone()),
+            speed_kmh: c.speed_kmh.unwrap_or(self.speed_kmh),
+            class_value: c.class_value.unwrap_or(self.class_value),
+            waviness: c.waviness.unwrap_or(self.waviness),
+        }
+    }
+}
+
+/// The waviness as written: one slope or two.
+#[derive(Debug, Clone, Copy, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(untagged)]
+pub enum WavinessFile {
+    /// One waviness at every spatial frequency.
+    One(f64),
+    /// Below and above n0.
+    Two([f64; 2]),
+}
+
+impl Default for WavinessFile {
+    fn default() -> Self {
+        WavinessFile::One(suspension::road::STANDARD_WAVINESS)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, schemars::JsonSchema, Deserialize)]
 #[serde(rename_all = "snake_case")]
 enum ClassValueFile {
     GeometricMean,
@@ -39,11 +86,23 @@ enum ClassValueFile {
 impl RoadFile {
     /// The validated road (errors name `road.<key>`).
     pub fn resolve(&self, ctx: &Ctx) -> Result<Road, StudyError> {
-        road(&self.class, self.speed_kmh, self.class_value, ctx)
+        road(
+            &self.class,
+            self.speed_kmh,
+            self.class_value,
+            self.waviness,
+            ctx,
+        )
     }
 }
 
-fn road(class: &str, speed_kmh: f64, value: ClassValueFile, ctx: &Ctx) -> Result<Road, StudyError> {
+fn road(
+    class: &str,
+    speed_kmh: f64,
+    value: ClassValueFile,
+    waviness: WavinessFile,
+    ctx: &Ctx,
+) -> Result<Road, StudyError> {
     let class = RoadClass::from_letter(class).map_err(|_| {
         ctx.value(
             "road.class",
@@ -53,10 +112,25 @@ fn road(class: &str, speed_kmh: f64, value: ClassValueFile, ctx: &Ctx) -> Result
     })?;
     let road = Road::from_kmh(class, speed_kmh).map_err(|e| ctx.model("road", e))?;
     super::plausible::check(ctx, "road.speed_kmh", "speed_kmh", speed_kmh)?;
-    Ok(road.with_class_value(match value {
+    let road = road.with_class_value(match value {
         ClassValueFile::GeometricMean => ClassValue::GeometricMean,
         ClassValueFile::UpperLimit => ClassValue::UpperLimit,
-    }))
+    });
+    let (below, above, fields) = match waviness {
+        WavinessFile::One(w) => (w, w, ["road.waviness", "road.waviness"]),
+        WavinessFile::Two([a, b]) => (a, b, ["road.waviness[0]", "road.waviness[1]"]),
+    };
+    for (field, w) in fields.into_iter().zip([below, above]) {
+        road.with_waviness(w).map_err(|_| {
+            ctx.value(
+                field,
+                "must be from 1 to 4 (ISO 8608 roads measure about 1.5 to 3.5; 2, the default, is a white road-velocity spectrum)",
+                &serde_json::json!(w),
+            )
+        })?;
+    }
+    road.with_two_slopes(below, above)
+        .map_err(|e| ctx.model("road.waviness", e))
 }
 
 /// The road block of a simulation: the frequency-domain keys plus the profile's.
@@ -69,6 +143,8 @@ pub struct ProfileFile {
     speed_kmh: f64,
     /// Which value of the class range.
     class_value: ClassValueFile,
+    /// ISO 8608 waviness: a number (default 2) or [below n0, above n0].
+    waviness: WavinessFile,
     /// How the random harmonics are drawn.
     generator: GeneratorFile,
     /// Band of the profile's harmonics, Hz.
@@ -88,6 +164,7 @@ impl Default for ProfileFile {
             class: r.class,
             speed_kmh: r.speed_kmh,
             class_value: r.class_value,
+            waviness: r.waviness,
             generator: GeneratorFile::Harmonic,
             band_hz: [0.1, 100.0],
             duration_s: 100.0,
@@ -116,7 +193,13 @@ pub struct Profile {
 impl ProfileFile {
     /// The validated profile (errors name `road.<key>`).
     pub fn resolve(&self, ctx: &Ctx) -> Result<Profile, StudyError> {
-        let road = road(&self.class, self.speed_kmh, self.class_value, ctx)?;
+        let road = road(
+            &self.class,
+            self.speed_kmh,
+            self.class_value,
+            self.waviness,
+            ctx,
+        )?;
         let num = |field: &str, v: f64, msg: &str| ctx.value(field, msg, &serde_json::json!(v));
         let [lo, hi] = self.band_hz;
         ctx.positive("road.band_hz[0]", lo)?;

@@ -44,3 +44,34 @@ impl VehicleFile {
             .map_err(|e| ctx.model("vehicle", e))
     }
 }
+
+/// A scenario's changes to the vehicle: any of `ms`, `mu`, `ks`, `ku`, `cu`
+/// (SI, as in the vehicle block); the rest is the study's vehicle.
+#[derive(Debug, Clone, Default, PartialEq, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleChanges {
+    /// Sprung mass, kg (> 0).
+    ms: Option<f64>,
+    /// Unsprung mass, kg (> 0).
+    mu: Option<f64>,
+    /// Suspension stiffness, N/m (> 0).
+    ks: Option<f64>,
+    /// Tyre stiffness, N/m (> 0).
+    ku: Option<f64>,
+    /// Tyre damping, N·s/m (≥ 0).
+    cu: Option<f64>,
+}
+
+impl VehicleFile {
+    /// This vehicle with a scenario's changes.
+    pub fn changed(&self, c: &VehicleChanges) -> Self {
+        Self {
+            ms: c.ms.unwrap_or(self.ms),
+            mu: c.mu.unwrap_or(self.mu),
+            ks: c.ks.unwrap_or(self.ks),
+            ku: c.ku.unwrap_or(self.ku),
+            cu: c.cu.unwrap_or(self.cu),
+            g: self.g,
+        }
+    }
+}

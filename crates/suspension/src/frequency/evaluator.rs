@@ -27,11 +27,20 @@ pub struct PairMetrics {
 
 /// A frequency-domain model: vehicle, road, grid and blend, with the blend's
 /// reference peak M computed once.
+///
+/// A design's ratios become hardware (cs, kh, ch, mh) on the model's
+/// *design vehicle*, the vehicle itself unless the model is a scenario of
+/// another ([`FrequencyModel::scenario`]): a laden car keeps the springs,
+/// dampers and mass designed for the nominal one.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyModel {
     vehicle: Vehicle,
+    design_vehicle: Vehicle,
     road: Road,
     grid: FrequencyGrid,
+    /// The grid with the road spectrum's shape in its weights (the grid
+    /// itself for a white spectrum).
+    band: FrequencyGrid,
     blend: Blend,
     peak: Option<Peak>,
 }
@@ -44,13 +53,28 @@ impl FrequencyModel {
             Blend::None => None,
             reading => Some(reference_peak(&vehicle, reading)?),
         };
+        let band = shaped(&grid, &road);
         Ok(Self {
             vehicle,
+            design_vehicle: vehicle,
             road,
             grid,
+            band,
             blend,
             peak,
         })
+    }
+
+    /// The same designs in another scenario: `vehicle` driven on `road`, with
+    /// the hardware still designed on this model's design vehicle and the
+    /// blend's M of this model (the structure's threshold, hardware too).
+    pub fn scenario(&self, vehicle: Vehicle, road: Road) -> Self {
+        Self {
+            vehicle,
+            band: shaped(&self.grid, &road),
+            road,
+            ..self.clone()
+        }
     }
 
     /// The paper's model: Table 1 vehicle, class D at 60 km/h, 0.1–100 Hz grid,
@@ -67,14 +91,19 @@ impl FrequencyModel {
     /// The same model with another road (the blend's M does not depend on it).
     pub fn with_road(&self, road: Road) -> Self {
         Self {
+            band: shaped(&self.grid, &road),
             road,
             ..self.clone()
         }
     }
 
-    /// The vehicle.
+    /// The vehicle driven.
     pub fn vehicle(&self) -> &Vehicle {
         &self.vehicle
+    }
+    /// The vehicle on which designs become hardware.
+    pub fn design_vehicle(&self) -> &Vehicle {
+        &self.design_vehicle
     }
     /// The road.
     pub fn road(&self) -> &Road {
@@ -98,9 +127,10 @@ impl FrequencyModel {
         self.peak.map_or(0.0, |p| design.u_h() * p.amplitude)
     }
 
-    /// The traditional and the HVRS networks of a design.
+    /// The traditional and the HVRS networks of a design: its hardware (on
+    /// the design vehicle) on the vehicle driven.
     pub fn networks(&self, design: &Design) -> Result<(Network, Network)> {
-        let e = design.physical(&self.vehicle);
+        let e = design.physical(&self.design_vehicle);
         Ok((
             Network::traditional(&self.vehicle, e.cs)?,
             Network::hvrs(&self.vehicle, &e)?,
@@ -128,7 +158,7 @@ impl FrequencyModel {
         let sums = pair_sums_with(
             traditional,
             &th,
-            &self.grid,
+            &self.band,
             self.blend,
             self.mh(design),
             needs,
@@ -165,9 +195,9 @@ impl FrequencyModel {
         let gv = self.road.velocity_psd();
         let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
         finite(PairMetrics {
-            traditional: metrics(&mt, ct, &self.grid, gv),
-            hvrs: metrics(&mh.1, ch, &self.grid, gv),
-            hvrs_linear: metrics(&mh.0, ch, &self.grid, gv),
+            traditional: metrics(&mt, ct, &self.band, gv),
+            hvrs: metrics(&mh.1, ch, &self.band, gv),
+            hvrs_linear: metrics(&mh.0, ch, &self.band, gv),
         })
     }
 
@@ -183,6 +213,15 @@ impl FrequencyModel {
         let mh = Magnitudes::reference(hvrs, &self.grid)?;
         let blended = blend_magnitudes(&mh, &mt, &self.grid, self.blend, self.mh(design));
         Ok((mt, (mh, blended)))
+    }
+}
+
+/// The grid whose weights carry the road's spectrum shape: Gv(f) = Gv·shape(f).
+fn shaped(grid: &FrequencyGrid, road: &Road) -> FrequencyGrid {
+    if road.is_white() {
+        grid.clone()
+    } else {
+        grid.shaped(|f| road.velocity_shape(f))
     }
 }
 

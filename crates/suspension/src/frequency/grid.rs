@@ -102,6 +102,17 @@ impl FrequencyGrid {
             .expect("the paper grid is valid")
     }
 
+    /// The same grid with each trapezoid weight multiplied by `shape(f)`
+    /// (a spectrum's shape, so that Σ wᵢ·shape(fᵢ)·|H(fᵢ)|² integrates
+    /// |H|²·shape); the means and the padding are unchanged.
+    pub fn shaped(&self, shape: impl Fn(f64) -> f64) -> Self {
+        let mut out = self.clone();
+        for (w, &f) in out.trapezoid.iter_mut().zip(&self.hz) {
+            *w *= shape(f);
+        }
+        out
+    }
+
     /// The frequencies, Hz.
     pub fn hz(&self) -> &[f64] {
         &self.hz

@@ -6,15 +6,16 @@
 //!
 //! - **harmonic superposition**: zr(t) = Σ Aₖ cos(2π fₖ t + φₖ) over the
 //!   harmonics in the band, Aₖ = √(2 Gq,t(fₖ) Δf) with Δf = 1/T and
-//!   Gq,t(f) = Gv/(2πf)² the temporal displacement PSD (the ISO 8608 spatial
-//!   PSD Gq(n0)(n/n0)⁻² at n = f/v, divided by v); φₖ uniform, seeded.
-//! - **filtered white noise**: Gaussian white road velocity of one-sided PSD
-//!   Gv, band-limited to the upper band edge, through the first-order
+//!   Gq,t(f) = Gv(f)/(2πf)² the temporal displacement PSD (the ISO 8608 spatial
+//!   PSD Gq(n0)(n/n0)^(−w) at n = f/v, divided by v); φₖ uniform, seeded.
+//! - **filtered white noise**: Gaussian road velocity of one-sided PSD
+//!   Gv(f), band-limited to the upper band edge, through the first-order
 //!   high-pass zr' + 2π f_lo zr = w (f_lo the lower band edge): complex
 //!   Gaussian harmonic amplitudes, seeded.
 //!
-//! The velocity PSD of both is Gv = 4π² Gq(n0) n0² v inside the band. The same
-//! seed gives the same road on every machine (ChaCha8).
+//! The velocity PSD of both is the road's Gv(f) = 4π² Gq(n0) n0² v ·
+//! (f/(n0 v))^(2−w) inside the band ([`Road::velocity_psd_at`]; white for the
+//! standard's w = 2). The same seed gives the same road on every machine (ChaCha8).
 
 use crate::error::{ModelError, Result, positive};
 use crate::network::{Network, Output};
@@ -108,7 +109,6 @@ impl RoadSamples {
                 ),
             });
         }
-        let gv = spec.road.velocity_psd();
         let df = 1.0 / t;
         let k_lo = (lo / df - 1e-9).ceil().max(1.0) as usize;
         let k_hi = (hi / df + 1e-9).floor() as usize;
@@ -117,6 +117,7 @@ impl RoadSamples {
         for k in k_lo..=k_hi {
             let f = k as f64 * df;
             let w = 2.0 * PI * f;
+            let gv = spec.road.velocity_psd_at(f);
             let zk = match spec.generator {
                 Generator::Harmonic => {
                     let amp = (2.0 * gv * df).sqrt() / w;

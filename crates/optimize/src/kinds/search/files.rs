@@ -263,3 +263,65 @@ impl VariablesFile {
         Ok(variables)
     }
 }
+
+/// `"aggregate"`: how each objective is taken over the scenarios.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(untagged)]
+pub enum AggregateFile {
+    /// The same for every objective.
+    One(AggregateName),
+    /// One per objective, in their order.
+    Each(Vec<AggregateName>),
+}
+
+/// One aggregate by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, schemars::JsonSchema, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AggregateName {
+    /// The largest value over the scenarios.
+    Worst,
+    /// The mean over the scenarios, weighted by their `weight`.
+    Mean,
+}
+
+impl AggregateName {
+    fn resolve(self) -> Aggregate {
+        match self {
+            AggregateName::Worst => Aggregate::Worst,
+            AggregateName::Mean => Aggregate::Mean,
+        }
+    }
+}
+
+/// The aggregate of each of `objectives` objectives (default: worst).
+pub(super) fn aggregates(
+    file: Option<&AggregateFile>,
+    objectives: usize,
+    scenarios: usize,
+    ctx: &Ctx,
+) -> Result<Vec<Aggregate>, StudyError> {
+    let Some(file) = file else {
+        return Ok(vec![Aggregate::Worst; objectives]);
+    };
+    if scenarios == 0 {
+        return Err(ctx.value(
+            "aggregate",
+            "is taken over the scenarios, and this study lists none (add \"scenarios\" or remove \"aggregate\")",
+            &serde_json::json!(match file {
+                AggregateFile::One(_) => 1,
+                AggregateFile::Each(v) => v.len(),
+            }),
+        ));
+    }
+    match file {
+        AggregateFile::One(a) => Ok(vec![a.resolve(); objectives]),
+        AggregateFile::Each(v) if v.len() == objectives => {
+            Ok(v.iter().map(|a| a.resolve()).collect())
+        }
+        AggregateFile::Each(v) => Err(ctx.value(
+            "aggregate",
+            &format!("needs one entry per objective ({objectives}), or one string for all"),
+            &serde_json::json!(v.len()),
+        )),
+    }
+}

@@ -7,13 +7,14 @@
 
 use crate::error::StudyError;
 use crate::problem::{
-    Configuration, Constraint, Evaluator, ModelKind, SuspensionProblem, VARIABLES, Variable,
-    exact_metrics,
+    Aggregate, Case, Configuration, Constraint, Evaluator, ModelKind, SuspensionProblem, VARIABLES,
+    Variable, exact_metrics,
 };
 use crate::report::Conventions;
 use crate::study::Ctx;
 use crate::study::model::{BlendFile, GridFile, frequency_model};
 use crate::study::road::RoadFile;
+use crate::study::scenario::ScenarioFile;
 use crate::study::vehicle::VehicleFile;
 use serde::ser::SerializeMap;
 use serde::{Deserialize, Serialize};
@@ -21,8 +22,10 @@ use suspension::{Design, FrequencyModel, Metric, Metrics};
 
 mod files;
 mod results;
+mod robust;
 pub use files::*;
 pub use results::*;
+pub use robust::*;
 
 /// The design-space keys of a search file, borrowed from the kind's own file.
 pub struct SpaceFile<'a> {
@@ -42,6 +45,10 @@ pub struct SpaceFile<'a> {
     pub constraints: &'a [ConstraintFile],
     /// `feasible_in`.
     pub feasible_in: &'a [FeasibleInFile],
+    /// `scenarios`.
+    pub scenarios: &'a [ScenarioFile],
+    /// `aggregate`.
+    pub aggregate: Option<&'a AggregateFile>,
 }
 
 /// How many objectives a kind takes.
@@ -82,6 +89,24 @@ pub struct Reference {
     pub metrics: Metrics,
 }
 
+/// A scenario of a search, as its results report it.
+#[derive(Debug, Clone, Serialize)]
+pub struct ScenarioReport {
+    /// Its name.
+    pub name: String,
+    /// Its weight in a mean.
+    pub weight: f64,
+    /// The vehicle driven (the hardware is designed on the study's vehicle).
+    pub vehicle: crate::report::VehicleReport,
+    /// The road.
+    pub road: crate::report::RoadReport,
+    /// The traditional car in this scenario (the reference shock absorber
+    /// on this vehicle and road): the base of its `relative_to` limits.
+    pub reference: Metrics,
+    /// Each constraint's limit in this scenario, SI, in the constraints' order.
+    pub limits_si: Vec<f64>,
+}
+
 /// A validated design space.
 #[derive(Debug, Clone)]
 pub struct Space {
@@ -98,6 +123,9 @@ pub struct Space {
     /// Variables given as ranges that no objective or constraint depends on:
     /// fixed at the range's midpoint.
     pub inert: Vec<&'static str>,
+    /// The scenarios (empty: the study's vehicle and road alone), with
+    /// their frequency-domain models (the verification simulates in them).
+    pub scenarios: Vec<(ScenarioReport, FrequencyModel)>,
 }
 
 impl Space {
@@ -108,6 +136,42 @@ impl Space {
             configuration: Some(self.problem.configuration),
             ..Conventions::of(&self.model)
         }
+    }
+
+    /// The models a result is simulated in: the study's, or each scenario's.
+    pub fn verification_models(&self) -> Vec<&FrequencyModel> {
+        if self.scenarios.is_empty() {
+            vec![&self.model]
+        } else {
+            self.scenarios.iter().map(|(_, m)| m).collect()
+        }
+    }
+
+    /// The scenarios as results report them.
+    pub fn scenario_reports(&self) -> Vec<ScenarioReport> {
+        self.scenarios.iter().map(|(r, _)| r.clone()).collect()
+    }
+
+    /// Each objective's aggregate by name (none without scenarios).
+    pub fn aggregate_report(&self) -> Option<Named<&'static str>> {
+        (!self.scenarios.is_empty()).then(|| {
+            Named(
+                self.problem
+                    .objectives
+                    .iter()
+                    .zip(&self.problem.aggregate)
+                    .map(|(m, a)| {
+                        (
+                            m.name(),
+                            match a {
+                                Aggregate::Worst => "worst",
+                                Aggregate::Mean => "mean",
+                            },
+                        )
+                    })
+                    .collect(),
+            )
+        })
     }
 
     /// The objectives' names.
@@ -184,6 +248,27 @@ impl SpaceFile<'_> {
         };
         let vehicle = self.vehicle.resolve(ctx)?;
         let road = self.road.resolve(ctx)?;
+        let scenarios =
+            crate::study::scenario::resolve(self.scenarios, self.vehicle, self.road, ctx)?;
+        let aggregate = aggregates(self.aggregate, self.objectives.len(), scenarios.len(), ctx)?;
+        let roads = std::iter::once(("".to_string(), road)).chain(
+            scenarios
+                .iter()
+                .enumerate()
+                .map(|(i, s)| (format!("scenarios[{i}]."), s.road)),
+        );
+        if let Some((prefix, road)) = roads.into_iter().find(|(_, r)| exact && !r.is_white()) {
+            let (a, b) = road.waviness();
+            return Err(ctx.within(&prefix).value(
+                "road.waviness",
+                "must be 2 with the exact spectrum (its closed form is for white road velocity); use \"spectrum\": \"band\"",
+                &if a == b {
+                    serde_json::json!(a)
+                } else {
+                    serde_json::json!([a, b])
+                },
+            ));
+        }
         let grid = self.model.grid.resolve(ctx)?;
         let model = frequency_model(vehicle, road, grid, blend.blend(), ctx)?;
         let mut variables = self.variables.resolve(ctx)?;
@@ -199,14 +284,22 @@ impl SpaceFile<'_> {
                 inert.push(VARIABLES[i]);
             }
         }
-        let evaluator = if exact {
-            Evaluator::Exact {
-                vehicle: *model.vehicle(),
-                road: *model.road(),
+        let evaluator_of = |m: &FrequencyModel| {
+            if exact {
+                Evaluator::Exact {
+                    vehicle: *m.vehicle(),
+                    design_vehicle: *m.design_vehicle(),
+                    road: *m.road(),
+                }
+            } else {
+                Evaluator::Band(m.clone())
             }
-        } else {
-            Evaluator::Band(model.clone())
         };
+        let evaluator = evaluator_of(&model);
+        let tyre_damping = scenarios
+            .iter()
+            .map(|s| s.vehicle.cu())
+            .fold(vehicle.cu(), f64::max);
         let metric = |name: &str, field: &str| -> Result<Metric, StudyError> {
             let m = crate::study::metrics::named(name, field, ctx)?;
             if exact && m.is_average() {
@@ -220,12 +313,12 @@ impl SpaceFile<'_> {
                 m,
                 Metric::PowerTyre | Metric::PowerTotal | Metric::DynLoadRms
             );
-            if exact && feed_through && vehicle.cu() > 0.0 {
+            if exact && feed_through && tyre_damping > 0.0 {
                 return Err(ctx.value(
                     field,
                     &format!(
                         "is infinite with the exact spectrum: the tyre damping (cu = {} N·s/m) passes white road velocity straight through; use \"spectrum\": \"band\" or a tyre with cu = 0",
-                        vehicle.cu()
+                        tyre_damping
                     ),
                     &serde_json::Value::String(name.into()),
                 ));
@@ -255,17 +348,27 @@ impl SpaceFile<'_> {
         // the study's evaluator (one definition for the band and the exact one).
         let xi = suspension::frequency::blend::REFERENCE_XI;
         let cs = vehicle.shock_absorber_for(xi);
-        let reference = if exact {
-            let net = suspension::Network::traditional(&vehicle, cs)
-                .map_err(|e| ctx.model("vehicle", e))?;
-            exact_metrics(&net, model.road().velocity_psd()).map_err(|e| ctx.model("model", e))?
-        } else {
-            let d = Design::new(1.0, 1.0, 0.01, 0.1, xi).map_err(|e| ctx.model("model", e))?;
-            model
-                .evaluate(&d)
-                .map_err(|e| ctx.model("model", e))?
-                .traditional
+        // In a scenario: the same shock absorber on that vehicle and road.
+        let reference_in = |m: &FrequencyModel, ctx: &Ctx| -> Result<Metrics, StudyError> {
+            if exact {
+                let net = suspension::Network::traditional(m.vehicle(), cs)
+                    .map_err(|e| ctx.model("vehicle", e))?;
+                exact_metrics(&net, m.road().velocity_psd()).map_err(|e| ctx.model("model", e))
+            } else {
+                let d = Design::new(1.0, 1.0, 0.01, 0.1, xi).map_err(|e| ctx.model("model", e))?;
+                Ok(m.evaluate(&d)
+                    .map_err(|e| ctx.model("model", e))?
+                    .traditional)
+            }
         };
+        let reference = reference_in(&model, ctx)?;
+        let mut cases = Vec::with_capacity(scenarios.len());
+        for (i, s) in scenarios.iter().enumerate() {
+            let prefix = format!("scenarios[{i}].");
+            let m = model.scenario(s.vehicle, s.road);
+            let r = reference_in(&m, &ctx.within(&prefix))?;
+            cases.push((s, m, r));
+        }
         let mut constraints = Vec::new();
         let mut specs = Vec::new();
         for (i, c) in self.constraints.iter().enumerate() {
@@ -287,6 +390,20 @@ impl SpaceFile<'_> {
                     ),
                     &serde_json::Value::String("traditional_reference".into()),
                 ));
+            }
+            for (j, (_, _, r)) in cases.iter().enumerate() {
+                let limit = if relative { c.max * m.get(r) } else { c.max };
+                if !(limit.is_finite() && limit > 0.0) {
+                    return Err(ctx.within(&format!("scenarios[{j}].")).value(
+                        "name",
+                        &format!(
+                            "its traditional car's {} is {}, so the limit of constraints[{i}] is not positive",
+                            c.metric,
+                            m.get(r)
+                        ),
+                        &serde_json::Value::String(scenarios[j].name.clone()),
+                    ));
+                }
             }
             constraints.push(Constraint { metric: m, max });
             specs.push(ConstraintSpec {
@@ -319,6 +436,45 @@ impl SpaceFile<'_> {
             ));
         }
         let needs = SuspensionProblem::needs_for(configuration, &objectives, &constraints);
+        let limits = |r: &Metrics| -> Vec<Constraint> {
+            constraints
+                .iter()
+                .zip(&specs)
+                .map(|(c, spec)| Constraint {
+                    metric: c.metric,
+                    max: if spec.relative_to.is_some() {
+                        spec.max * c.metric.get(r)
+                    } else {
+                        spec.max
+                    },
+                })
+                .collect()
+        };
+        let problem_cases: Vec<Case> = cases
+            .iter()
+            .map(|(s, m, r)| Case {
+                name: s.name.clone(),
+                evaluator: evaluator_of(m),
+                constraints: limits(r),
+                weight: s.weight,
+            })
+            .collect();
+        let reports: Vec<(ScenarioReport, FrequencyModel)> = cases
+            .iter()
+            .map(|(s, m, r)| {
+                (
+                    ScenarioReport {
+                        name: s.name.clone(),
+                        weight: s.weight,
+                        vehicle: crate::report::VehicleReport::of(&s.vehicle),
+                        road: crate::report::RoadReport::of(&s.road),
+                        reference: *r,
+                        limits_si: limits(r).iter().map(|c| c.max).collect(),
+                    },
+                    m.clone(),
+                )
+            })
+            .collect();
         let mut problem = SuspensionProblem {
             variables,
             objectives,
@@ -327,6 +483,8 @@ impl SpaceFile<'_> {
             configuration,
             evaluator,
             needs,
+            scenarios: problem_cases,
+            aggregate,
         };
         // The linear model is a separate row only where it differs.
         problem.feasible_in = if problem.has_separate_linear_model() {
@@ -346,6 +504,7 @@ impl SpaceFile<'_> {
             },
             feasible_in: asked,
             inert,
+            scenarios: reports,
         })
     }
 }

@@ -6,9 +6,9 @@ use super::*;
 /// Named values serialised as a JSON object in their order
 /// (`{"power_total": 3057.2, "accel_rms": 2.86}`).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Named(pub Vec<(&'static str, f64)>);
+pub struct Named<T = f64>(pub Vec<(&'static str, T)>);
 
-impl Serialize for Named {
+impl<T: Serialize> Serialize for Named<T> {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         let mut m = s.serialize_map(Some(self.0.len()))?;
         for (k, v) in &self.0 {
@@ -38,6 +38,9 @@ impl Named {
 pub struct ConstraintState {
     /// Metric name.
     pub metric: &'static str,
+    /// The scenario it is evaluated in (studies with scenarios).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scenario: Option<String>,
     /// The model it is evaluated in.
     pub model: ModelKind,
     /// Its value, SI.
@@ -49,24 +52,35 @@ pub struct ConstraintState {
 }
 
 impl ConstraintState {
-    /// Every constraint of `space` at a point with constraint values `g`.
-    pub fn all(space: &Space, metrics: &Metrics, linear: Option<&Metrics>, g: &[f64]) -> Vec<Self> {
+    /// Every constraint of `space` at a point `e` with constraint values `g`
+    /// (every scenario's, with scenarios).
+    pub fn all(space: &Space, e: &crate::problem::Evaluated, g: &[f64]) -> Vec<Self> {
         space
             .problem
             .constraint_rows()
             .zip(g)
-            .map(|((k, c), g)| Self {
-                metric: c.metric.name(),
-                model: k,
-                value: c.metric.get(match k {
-                    ModelKind::Linear => linear.unwrap_or(metrics),
-                    _ => metrics,
-                }),
-                max: c.max,
+            .map(|(r, g)| Self {
+                metric: r.constraint.metric.name(),
+                scenario: r.case.map(|i| space.problem.scenarios[i].name.clone()),
+                model: r.model,
+                value: row_value(e, &r),
+                max: r.constraint.max,
                 satisfied: *g <= crate::search::FEASIBILITY_TOL,
             })
             .collect()
     }
+}
+
+/// The value of a constraint row's metric at a point, SI.
+pub fn row_value(e: &crate::problem::Evaluated, r: &crate::problem::Row) -> f64 {
+    let (metrics, linear) = match r.case.and_then(|i| e.scenarios.get(i)) {
+        Some(c) => (&c.metrics, c.linear.as_ref()),
+        None => (&e.metrics, e.linear.as_ref()),
+    };
+    r.constraint.metric.get(match r.model {
+        ModelKind::Linear => linear.unwrap_or(metrics),
+        _ => metrics,
+    })
 }
 
 /// A column name with its unit: `power_total_W`, `accel_rms_m_s2`,

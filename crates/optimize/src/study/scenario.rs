@@ -1,0 +1,91 @@
+//! The `scenarios` block: named cases — load, tyre state, road — that a
+//! design is judged in. A scenario changes the vehicle driven and the road,
+//! never the hardware: a design's ratios become springs, dampers and a mass
+//! once, on the study's own (nominal) vehicle.
+
+use super::Ctx;
+use super::road::{RoadChanges, RoadFile};
+use super::vehicle::{VehicleChanges, VehicleFile};
+use crate::error::StudyError;
+use serde::Deserialize;
+use suspension::{Road, Vehicle};
+
+/// The most scenarios a study may list.
+pub const MAX_SCENARIOS: usize = 64;
+
+/// One scenario as written.
+#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Its name, unique in the study (1 to 40 characters).
+    name: String,
+    /// Changes to the study's vehicle (`ms`, `mu`, `ks`, `ku`, `cu`).
+    #[serde(default)]
+    vehicle: VehicleChanges,
+    /// Changes to the study's road (`class`, `speed_kmh`, `class_value`, `waviness`).
+    #[serde(default)]
+    road: RoadChanges,
+    /// Its weight in a `"mean"` aggregate (> 0, default 1).
+    weight: Option<f64>,
+}
+
+/// A validated scenario.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scenario {
+    /// Its name.
+    pub name: String,
+    /// The vehicle driven.
+    pub vehicle: Vehicle,
+    /// The road.
+    pub road: Road,
+    /// Its weight in a mean (–).
+    pub weight: f64,
+}
+
+/// The validated scenarios (errors name `scenarios[i].<key>`); an empty list
+/// is the study's own vehicle and road alone.
+pub fn resolve(
+    files: &[ScenarioFile],
+    vehicle: &VehicleFile,
+    road: &RoadFile,
+    ctx: &Ctx,
+) -> Result<Vec<Scenario>, StudyError> {
+    if files.len() > MAX_SCENARIOS {
+        return Err(ctx.value(
+            "scenarios",
+            &format!("may list at most {MAX_SCENARIOS} scenarios"),
+            &serde_json::json!(files.len()),
+        ));
+    }
+    let mut out: Vec<Scenario> = Vec::with_capacity(files.len());
+    for (i, f) in files.iter().enumerate() {
+        let prefix = format!("scenarios[{i}].");
+        let at = ctx.within(&prefix);
+        let name = f.name.trim();
+        if name.is_empty() || name.chars().count() > 40 {
+            return Err(at.value(
+                "name",
+                "must be 1 to 40 characters",
+                &serde_json::Value::String(f.name.clone()),
+            ));
+        }
+        if out.iter().any(|s| s.name == name) {
+            return Err(at.value(
+                "name",
+                "is given to another scenario already; names must be unique",
+                &serde_json::Value::String(f.name.clone()),
+            ));
+        }
+        let weight = match f.weight {
+            None => 1.0,
+            Some(w) => at.positive("weight", w)?,
+        };
+        out.push(Scenario {
+            name: name.to_string(),
+            vehicle: vehicle.changed(&f.vehicle).resolve(&at)?,
+            road: road.changed(&f.road).resolve(&at)?,
+            weight,
+        });
+    }
+    Ok(out)
+}

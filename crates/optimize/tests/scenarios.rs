@@ -1,0 +1,260 @@
+//! Scenarios: a study judged over load cases, tyre states and roads. The
+//! nominal scenario alone is the single study; the worst case over two
+//! scenarios against metrics computed by hand (complex solves, the hardware
+//! built on the nominal car); sweeps and errors.
+
+use optimize::kinds::pareto::Pareto;
+use optimize::problem::Evaluated;
+use optimize::search::Problem;
+use optimize::{RunOptions, run};
+use serde_json::Value;
+use std::path::Path;
+use suspension::frequency::spectral::{DamperCoefficients, Magnitudes, metrics};
+use suspension::{Design, FrequencyGrid, Metrics, Network, Road, Vehicle};
+
+fn run_text(text: &str) -> Value {
+    let path = Path::new("scenario-test.json");
+    let study = optimize::study::parse(text, path).unwrap();
+    run(
+        study.as_ref(),
+        text,
+        path,
+        RunOptions {
+            quiet: true,
+            ..RunOptions::default()
+        },
+    )
+    .unwrap()
+    .json()
+}
+
+/// The physical problem of `studies/shock-absorber.json`, small enough to
+/// run in a test, with `extra` keys added.
+fn study(kind: &str, extra: &str) -> String {
+    format!(
+        r#"{{
+  "kind": "{kind}",
+  "model": {{"blend": "none"}},
+  "variables": {{"delta": [0.3, 5], "chi": [0.5, 20], "varsigma": [0.002, 0.05], "u_h": 0.1, "xi": [0.1, 0.6]}},
+  "objectives": ["power_damper", "accel_rms"],
+  "constraints": [
+    {{"metric": "dyn_load_rms", "max": 1.05, "relative_to": "traditional_reference"}},
+    {{"metric": "hvrs_stroke_rms", "max": 0.00629}}
+  ],
+  "exploration": {{"samples": 1024}},
+  "front": {{"points": 12}},
+  "verify": {{"duration_s": 20}}{extra}
+}}"#
+    )
+}
+
+#[test]
+fn the_nominal_scenario_alone_is_the_single_study() {
+    let single = run_text(&study("pareto", ""));
+    let nominal = run_text(&study(
+        "pareto",
+        r#", "scenarios": [{"name": "nominal"}], "aggregate": "worst""#,
+    ));
+    let front = |v: &Value| v["front"].as_array().unwrap().clone();
+    let (a, b) = (front(&single), front(&nominal));
+    assert!(a.len() >= 10, "{} points", a.len());
+    assert_eq!(a.len(), b.len());
+    for (p, q) in a.iter().zip(&b) {
+        // Bit for bit: the same designs, objectives and metrics.
+        assert_eq!(p["design"], q["design"]);
+        assert_eq!(p["objectives"], q["objectives"]);
+        assert_eq!(p["metrics"], q["metrics"]);
+        let s = &q["scenarios"][0];
+        assert_eq!(s["metrics"], p["metrics"]);
+        assert_eq!(s["objectives"], p["objectives"]);
+        // The one scenario's simulation is the single study's.
+        assert_eq!(s["time_domain"], p["verification"]["time_domain"]);
+        assert_eq!(
+            q["verdict"]["time_domain"]["feasible"],
+            p["verdict"]["time_domain"]["feasible"]
+        );
+        assert_eq!(
+            q["binding_scenario"]["objectives"][0]["scenario"],
+            "nominal"
+        );
+    }
+    assert_eq!(single["hypervolume"], nominal["hypervolume"]);
+    assert_eq!(single["evaluations"], nominal["evaluations"]);
+    assert_eq!(
+        nominal["scenarios"][0]["reference"],
+        single["reference"]["metrics"]
+    );
+    // The mean of one scenario (weight 1) is that scenario too.
+    let mean = run_text(&study(
+        "pareto",
+        r#", "scenarios": [{"name": "nominal"}], "aggregate": "mean""#,
+    ));
+    assert_eq!(front(&mean).len(), a.len());
+    for (p, q) in a.iter().zip(&front(&mean)) {
+        assert_eq!(p["objectives"], q["objectives"]);
+    }
+}
+
+/// Metrics of the HVRS whose hardware is `design` on `nominal`, driven as
+/// `vehicle` on `road`, by complex solves on the 0.1–100 Hz grid.
+fn by_hand(
+    design: &Design,
+    nominal: &Vehicle,
+    vehicle: &Vehicle,
+    road: &Road,
+) -> (Metrics, Metrics) {
+    let grid = FrequencyGrid::paper();
+    let e = design.physical(nominal);
+    let hvrs = Network::hvrs(vehicle, &e).unwrap();
+    let reference_cs = nominal.shock_absorber_for(0.25);
+    let trad = Network::traditional(vehicle, reference_cs).unwrap();
+    let gv = road.velocity_psd();
+    let of = |n: &Network| {
+        metrics(
+            &Magnitudes::reference(n, &grid).unwrap(),
+            DamperCoefficients::of(n),
+            &grid,
+            gv,
+        )
+    };
+    (of(&hvrs), of(&trad))
+}
+
+#[test]
+fn worst_case_over_two_scenarios_is_the_hand_computed_one() {
+    let text = study(
+        "pareto",
+        r#", "scenarios": [
+            {"name": "unladen", "vehicle": {"ms": 1800}},
+            {"name": "laden, soft tyres", "vehicle": {"ms": 3000, "ku": 1650000}}
+        ]"#,
+    );
+    let pareto = Pareto::from_text(&text, Path::new("t.json")).unwrap();
+    let p = &pareto.space.problem;
+    let nominal = Vehicle::paper();
+    let cases = [
+        Vehicle::new(1800.0, 125.0, 154_000.0, 1_940_000.0, 786.0, 9.8).unwrap(),
+        Vehicle::new(3000.0, 125.0, 154_000.0, 1_650_000.0, 786.0, 9.8).unwrap(),
+    ];
+    for design in [
+        Design::new(1.5, 5.0, 0.01, 0.1, 0.25).unwrap(),
+        Design::new(3.7, 12.0, 0.03, 0.1, 0.45).unwrap(),
+    ] {
+        let x = p.free_values(&design);
+        let e = p.evaluate(&x).unwrap();
+        let hand: Vec<(Metrics, Metrics)> = cases
+            .iter()
+            .map(|v| by_hand(&design, &nominal, v, &Road::paper()))
+            .collect();
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-9;
+        // Objectives: the larger of the two scenarios' values.
+        let want = [
+            hand[0].0.power_damper.max(hand[1].0.power_damper),
+            hand[0].0.accel_rms.max(hand[1].0.accel_rms),
+        ];
+        for (got, want) in e.objectives.iter().zip(want) {
+            assert!(close(*got, want), "{design:?}: {got} vs {want}");
+        }
+        // The two scenarios differ, so the worst case picks between them.
+        for (a, b) in [
+            (hand[0].0.accel_rms, hand[1].0.accel_rms),
+            (hand[0].0.power_damper, hand[1].0.power_damper),
+        ] {
+            assert!((a / b - 1.0).abs() > 1e-2, "{design:?}: {a} vs {b}");
+        }
+        // Constraints: each in each scenario, against that scenario's
+        // traditional car (the reference shock absorber on that vehicle).
+        let want_g: Vec<f64> = hand
+            .iter()
+            .flat_map(|(h, t)| {
+                [
+                    h.dyn_load_rms / (1.05 * t.dyn_load_rms) - 1.0,
+                    h.hvrs_stroke_rms / 0.00629 - 1.0,
+                ]
+            })
+            .collect();
+        assert_eq!(e.constraints.len(), want_g.len());
+        for (got, want) in e.constraints.iter().zip(&want_g) {
+            assert!((got - want).abs() < 1e-9, "{design:?}: g {got} vs {want}");
+        }
+        let Evaluated { scenarios, .. } = &e.payload;
+        assert!(close(
+            scenarios[1].metrics.deflection_rms,
+            hand[1].0.deflection_rms
+        ));
+    }
+}
+
+#[test]
+fn a_sweep_reports_every_scenario() {
+    let text = r#"{"kind": "sweep", "variables": {"delta": [0.3, 5], "xi": [0.1, 0.6]},
+        "sweep": {"samples": 8}, "metrics": ["power_damper", "dyn_load_rms"],
+        "constraints": [{"metric": "dyn_load_rms", "max": 1.05, "relative_to": "traditional_reference"}],
+        "scenarios": [{"name": "unladen", "vehicle": {"ms": 1800}},
+                      {"name": "rough, wavy", "road": {"class": "E", "waviness": 2.5}}]}"#;
+    let out = run_text(text);
+    let designs = out["designs"].as_array().unwrap();
+    assert_eq!(designs.len(), 8);
+    for d in designs {
+        let s = d["scenarios"].as_array().unwrap();
+        assert_eq!(s.len(), 2);
+        for m in ["power_damper", "dyn_load_rms"] {
+            let worst = s
+                .iter()
+                .map(|c| c["metrics"][m].as_f64().unwrap())
+                .fold(f64::MIN, f64::max);
+            assert_eq!(d["metrics"][m].as_f64().unwrap(), worst);
+        }
+        let all = s.iter().all(|c| c["feasible_model"].as_bool().unwrap());
+        assert_eq!(d["feasible_model"].as_bool().unwrap(), all);
+    }
+    assert_eq!(
+        out["scenarios"][1]["road"]["waviness"],
+        serde_json::json!([2.5, 2.5])
+    );
+}
+
+#[test]
+fn bad_scenarios_name_the_field() {
+    let err = |extra: &str| {
+        let text = study("pareto", extra);
+        optimize::study::parse(&text, Path::new("t.json"))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    };
+    let cases = [
+        (
+            r#", "scenarios": [{"name": "a"}, {"name": "b", "vehicle": {"ms": -5}}]"#,
+            "scenarios[1].vehicle.ms: must be finite and positive (got -5",
+        ),
+        (
+            r#", "scenarios": [{"name": "a"}, {"name": "a"}]"#,
+            "scenarios[1].name: is given to another scenario already",
+        ),
+        (
+            r#", "scenarios": [{"name": "a", "road": {"waviness": 7}}]"#,
+            "scenarios[0].road.waviness: must be from 1 to 4",
+        ),
+        (
+            r#", "scenarios": [{"name": "a", "vehicle": {"g": 9}}]"#,
+            "scenarios[0].vehicle.g: unknown field",
+        ),
+        (
+            r#", "aggregate": "worst""#,
+            "aggregate: is taken over the scenarios, and this study lists none",
+        ),
+        (
+            r#", "scenarios": [{"name": "a"}], "aggregate": ["worst"]"#,
+            "aggregate: needs one entry per objective (2)",
+        ),
+        (
+            r#", "scenarios": [{"name": "a", "weight": 0}]"#,
+            "scenarios[0].weight: must be finite and positive (got 0",
+        ),
+    ];
+    for (extra, want) in cases {
+        let got = err(extra);
+        assert!(got.contains(want), "{extra}: {got}");
+    }
+}

@@ -258,3 +258,41 @@ fn bad_scenarios_name_the_field() {
         assert!(got.contains(want), "{extra}: {got}");
     }
 }
+
+#[test]
+fn evaluate_writes_a_row_per_design_and_scenario() {
+    let designs = r#""designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25},
+                               {"delta": 3, "chi": 8, "varsigma": 0.02, "u_h": 0.2, "xi": 0.4}]"#;
+    let plain = run_text(&format!(r#"{{"kind": "evaluate", {designs}}}"#));
+    let with = run_text(&format!(
+        r#"{{"kind": "evaluate", {designs}, "scenarios": [{{"name": "nominal"}},
+            {{"name": "laden", "vehicle": {{"ms": 3000}}}}]}}"#
+    ));
+    let rows = with["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    let plain_rows = plain["results"].as_array().unwrap();
+    for (i, r) in rows.iter().enumerate() {
+        assert_eq!(r["scenario"], if i % 2 == 0 { "nominal" } else { "laden" });
+        assert_eq!(r["design"], plain_rows[i / 2]["design"]);
+        if i % 2 == 0 {
+            // The nominal scenario is the study itself, bit for bit.
+            for k in ["traditional", "hvrs", "hvrs_linear"] {
+                assert_eq!(r[k], plain_rows[i / 2][k]);
+            }
+        }
+    }
+    // The laden car keeps the nominal hardware: by hand, as above.
+    let laden = Vehicle::new(3000.0, 125.0, 154_000.0, 1_940_000.0, 786.0, 9.8).unwrap();
+    let d = Design::new(3.0, 8.0, 0.02, 0.2, 0.4).unwrap();
+    let grid = FrequencyGrid::paper();
+    let hvrs = Network::hvrs(&laden, &d.physical(&Vehicle::paper())).unwrap();
+    let m = metrics(
+        &Magnitudes::reference(&hvrs, &grid).unwrap(),
+        DamperCoefficients::of(&hvrs),
+        &grid,
+        Road::paper().velocity_psd(),
+    );
+    let got = rows[3]["hvrs_linear"]["power_damper"].as_f64().unwrap();
+    assert!((got / m.power_damper - 1.0).abs() < 1e-9, "{got} vs {}", m.power_damper);
+    assert_eq!(with["scenarios"][1]["vehicle"]["ms"], 3000.0);
+}

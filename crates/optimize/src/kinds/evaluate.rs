@@ -43,6 +43,10 @@ pub struct EvaluateFile {
     /// The metrics to report, by name (default: every metric). Leaving out
     /// the average amplitudes (`*_avg`) saves a square root per frequency.
     metrics: Option<Vec<String>>,
+    /// Named cases (load, tyre, road) every design is evaluated in: one row
+    /// per design and scenario; the design is hardware on the study's vehicle.
+    #[serde(default)]
+    scenarios: Vec<crate::study::scenario::ScenarioFile>,
 }
 
 /// The study.
@@ -55,6 +59,10 @@ pub struct Evaluate {
     pub designs: Vec<Design>,
     /// The metrics reported.
     pub metrics: MetricSet,
+    /// The scenarios (empty: the study's vehicle and road alone).
+    pub scenarios: Vec<crate::study::scenario::Scenario>,
+    /// The model of each row of a design: the study's, or each scenario's.
+    models: Vec<(Option<String>, FrequencyModel)>,
 }
 
 /// Rows of the summary table at most (the result file has every design).
@@ -71,6 +79,9 @@ const CHUNK: usize = 4096;
 pub enum DesignResult {
     /// Every metric of the three models.
     Evaluated {
+        /// The scenario (studies with scenarios).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: Option<String>,
         /// The design.
         design: Design,
         /// The traditional suspension at the same ξ.
@@ -82,6 +93,9 @@ pub enum DesignResult {
     },
     /// The model refused the design (never NaN).
     Infeasible {
+        /// The scenario (studies with scenarios).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: Option<String>,
         /// The design.
         design: Design,
         /// The model's reason.
@@ -94,6 +108,10 @@ pub enum DesignResult {
 /// metrics of the three models or why the model refused it).
 #[derive(Debug, Serialize)]
 pub struct EvaluateOutput {
+    /// The scenarios each design is evaluated in (rows: every design in
+    /// each, design by design).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<crate::study::scenario::ScenarioInfo>,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
     /// Designs evaluated.
@@ -114,12 +132,16 @@ pub struct EvaluateOutput {
 #[serde(untagged)]
 enum Row<'a> {
     Evaluated {
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: &'a Option<String>,
         design: &'a Design,
         traditional: crate::study::metrics::Selected<'a>,
         hvrs: crate::study::metrics::Selected<'a>,
         hvrs_linear: crate::study::metrics::Selected<'a>,
     },
     Infeasible {
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: &'a Option<String>,
         design: &'a Design,
         infeasible: &'a str,
     },
@@ -129,33 +151,48 @@ impl<'a> Row<'a> {
     fn of(r: &'a DesignResult, set: &'a MetricSet) -> Self {
         match r {
             DesignResult::Evaluated {
+                scenario,
                 design,
                 traditional,
                 hvrs,
                 hvrs_linear,
             } => Row::Evaluated {
+                scenario,
                 design,
                 traditional: set.of(traditional),
                 hvrs: set.of(hvrs),
                 hvrs_linear: set.of(hvrs_linear),
             },
-            DesignResult::Infeasible { design, infeasible } => {
-                Row::Infeasible { design, infeasible }
-            }
+            DesignResult::Infeasible {
+                scenario,
+                design,
+                infeasible,
+            } => Row::Infeasible {
+                scenario,
+                design,
+                infeasible,
+            },
         }
     }
 }
 
 impl Evaluate {
-    fn one(&self, design: Design, needs: Needs) -> DesignResult {
-        match self.model.evaluate_with(&design, needs) {
+    /// Row `i` of the work list: design i / k in scenario i % k (k models).
+    fn one(&self, i: usize, needs: Needs) -> DesignResult {
+        let k = self.models.len();
+        let design = self.designs[i / k];
+        let (scenario, model) = &self.models[i % k];
+        let scenario = scenario.clone();
+        match model.evaluate_with(&design, needs) {
             Ok(m) => DesignResult::Evaluated {
+                scenario,
                 design,
                 traditional: m.traditional,
                 hvrs: m.hvrs,
                 hvrs_linear: m.hvrs_linear,
             },
             Err(e) => DesignResult::Infeasible {
+                scenario,
                 design,
                 infeasible: e.to_string(),
             },
@@ -174,9 +211,12 @@ impl StudyKind for Evaluate {
         let road = f.road.resolve(ctx)?;
         let grid = f.model.grid.resolve(ctx)?;
         let model = frequency_model(vehicle, road, grid, f.model.blend.blend(), ctx)?;
+        let scenarios = crate::study::scenario::resolve(&f.scenarios, &f.vehicle, &f.road, ctx)?;
         Ok(Self {
             designs: resolve_list(&f.designs, ctx)?,
             metrics: MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx)?,
+            models: crate::study::scenario::models(&model, &scenarios),
+            scenarios,
             model,
             header: Header::new(f.description, f.plots),
         })
@@ -187,26 +227,27 @@ impl StudyKind for Evaluate {
     }
 
     fn work_len(&self) -> usize {
-        self.designs.len()
+        self.designs.len() * self.models.len()
     }
 
     fn run(&self, env: &Env) -> anyhow::Result<EvaluateOutput> {
         let observer = env.observer;
-        let range = env.range(self.designs.len());
+        let range = env.range(self.work_len());
         observer.stage("evaluate", range.len());
         let needs = self.metrics.needs();
         env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("results")?;
         let mut first = Vec::new();
         let mut written = 0;
-        for chunk in self.designs[range.clone()].chunks(CHUNK) {
+        for start in range.clone().step_by(CHUNK) {
             if observer.interrupted() {
                 break;
             }
+            let chunk: Vec<usize> = (start..(start + CHUNK).min(range.end)).collect();
             let rows = chunk
                 .par_iter()
-                .map(|&d| {
-                    let r = self.one(d, needs);
+                .map(|&i| {
+                    let r = self.one(i, needs);
                     let text = row_text(&Row::of(&r, &self.metrics));
                     observer.advance(1);
                     text.map(|t| (t, r))
@@ -224,6 +265,7 @@ impl StudyKind for Evaluate {
         env.doc.end_rows()?;
         observer.finish();
         Ok(EvaluateOutput {
+            scenarios: self.scenarios.iter().map(|s| s.info()).collect(),
             evaluations: written,
             conventions: Conventions::of(&self.model),
             first,
@@ -237,10 +279,14 @@ impl StudyKind for Evaluate {
     }
 
     fn done(&self, out: &EvaluateOutput) -> Option<String> {
-        Some(format!(
-            "{} of {} designs written",
-            out.evaluations, out.asked
-        ))
+        Some(if self.scenarios.is_empty() {
+            format!("{} of {} designs written", out.evaluations, out.asked)
+        } else {
+            format!(
+                "{} of {} design-scenario rows written",
+                out.evaluations, out.asked
+            )
+        })
     }
 
     fn summary(&self, out: &EvaluateOutput) -> String {
@@ -268,8 +314,16 @@ impl StudyKind for Evaluate {
         }
         s.push('\n');
         for (i, r) in out.first.iter().enumerate() {
-            let (DesignResult::Evaluated { design: d, .. }
-            | DesignResult::Infeasible { design: d, .. }) = r;
+            let (DesignResult::Evaluated {
+                design: d,
+                scenario,
+                ..
+            }
+            | DesignResult::Infeasible {
+                design: d,
+                scenario,
+                ..
+            }) = r;
             s.push_str(&format!(
                 "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
                 out.start + i,
@@ -297,18 +351,32 @@ impl StudyKind for Evaluate {
                     s.push_str(&format!(" | infeasible: {infeasible}"))
                 }
             }
+            if let Some(name) = scenario {
+                s.push_str(&format!(" | {name}"));
+            }
             s.push('\n');
         }
+        let rows = if self.scenarios.is_empty() {
+            "designs"
+        } else {
+            "design-scenario rows"
+        };
         if out.evaluations > out.first.len() {
             s.push_str(&format!(
-                "  ... {} more designs in the result file\n",
+                "  ... {} more {rows} in the result file\n",
                 out.evaluations - out.first.len()
             ));
         }
         if out.evaluations < out.asked {
             s.push_str(&format!(
-                "  interrupted after {} of {} designs\n",
+                "  interrupted after {} of {} {rows}\n",
                 out.evaluations, out.asked
+            ));
+        }
+        if !self.scenarios.is_empty() {
+            s.push_str(&format!(
+                "  {} scenarios, one hardware per design (designed on the study's vehicle)\n",
+                self.scenarios.len()
             ));
         }
         s
@@ -320,9 +388,12 @@ impl StudyKind for Evaluate {
     /// index).
     fn charts(&self, out: &EvaluateOutput) -> anyhow::Result<Vec<Figure>> {
         let mut figures = Vec::new();
-        let run = &self.designs[out.start..out.start + out.asked];
-        for (k, d) in run.iter().enumerate().take(MAX_DESIGN_FIGURES) {
-            let i = out.start + k;
+        // Figures are the study's own model (the nominal vehicle and road).
+        let k = self.models.len();
+        let (first, last) = (out.start / k, (out.start + out.asked).div_ceil(k));
+        let run = &self.designs[first..last];
+        for (j, d) in run.iter().enumerate().take(MAX_DESIGN_FIGURES) {
+            let i = first + j;
             let suffix = if i == 0 {
                 String::new()
             } else {

@@ -118,6 +118,8 @@ pub struct Simulate {
     pub model: FrequencyModel,
     /// The road profile to generate.
     pub profile: ProfileSpec,
+    /// A measured profile instead (the file as written, its points).
+    pub measured: Option<(String, suspension::time::MeasuredProfile)>,
     /// The HVRS element.
     pub element: ElementChoice,
     /// The end-stop, if any.
@@ -132,7 +134,7 @@ pub struct Simulate {
 
 fn integrator(
     f: &IntegratorFile,
-    duration_s: f64,
+    duration_s: Option<f64>,
     hi: f64,
     ctx: &Ctx,
 ) -> Result<Integrator, StudyError> {
@@ -150,8 +152,10 @@ fn integrator(
                     ),
                 ));
             }
-            let steps = duration_s / dt_s;
-            if (steps - steps.round()).abs() > 1e-6 * steps {
+            let steps = duration_s.map_or(1.0, |d| d / dt_s);
+            if let Some(duration_s) = duration_s
+                && (steps - steps.round()).abs() > 1e-6 * steps
+            {
                 return Err(num(
                     "integrator.dt_s",
                     dt_s,
@@ -303,6 +307,72 @@ pub struct ProfileReport {
     duration_s: f64,
     periodic: bool,
     seed: u64,
+    /// A measured profile: its file, size and spectrum against ISO 8608.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    measured: Option<MeasuredReport>,
+}
+
+/// A measured profile as a result reports it.
+#[derive(Debug, Serialize)]
+pub struct MeasuredReport {
+    /// The file as the study names it.
+    file: String,
+    /// Points read.
+    points: usize,
+    /// First to last point, m.
+    length_m: f64,
+    /// Mean spacing, m.
+    spacing_m: f64,
+    /// Per octave of spatial frequency (centred on n0·2^k): the mean
+    /// displacement PSD, the Gd(n0) of a standard road at that level and the
+    /// ISO 8608 class it falls in.
+    octaves: Vec<OctaveReport>,
+    /// The least-squares ISO 8608 form over those octaves.
+    fit: Option<FitReport>,
+}
+
+/// One octave of a measured profile.
+#[derive(Debug, Serialize)]
+pub struct OctaveReport {
+    centre_cycles_per_m: f64,
+    psd_m3: f64,
+    bins: usize,
+    gd_n0_m3: f64,
+    class: &'static str,
+}
+
+/// The ISO 8608 fit of a measured profile.
+#[derive(Debug, Serialize)]
+pub struct FitReport {
+    gd_n0_m3: f64,
+    waviness: f64,
+    class: &'static str,
+}
+
+fn measured_report(file: &str, m: &suspension::time::MeasuredProfile) -> MeasuredReport {
+    let iso = m.iso_classes();
+    MeasuredReport {
+        file: file.to_string(),
+        points: m.len(),
+        length_m: m.length(),
+        spacing_m: m.spacing(),
+        octaves: iso
+            .octaves
+            .iter()
+            .map(|o| OctaveReport {
+                centre_cycles_per_m: o.centre_cycles_per_m,
+                psd_m3: o.psd_m3,
+                bins: o.bins,
+                gd_n0_m3: o.gd_n0_m3,
+                class: o.class,
+            })
+            .collect(),
+        fit: iso.fit.map(|f| FitReport {
+            gd_n0_m3: f.gd_n0_m3,
+            waviness: f.waviness,
+            class: f.class,
+        }),
+    }
 }
 
 /// The integrator of a result.
@@ -415,6 +485,23 @@ impl Simulate {
         Ok(())
     }
 
+    /// The road a run drives: the measured profile at the road's speed, or
+    /// the generated one.
+    pub fn road(&self, profile: &ProfileSpec) -> Result<RoadSamples, crate::error::RunError> {
+        match &self.measured {
+            Some((_, m)) => m.samples(
+                profile.road.speed(),
+                self.road_spacing(),
+                self.config.warmup_s,
+            ),
+            None => RoadSamples::generate(profile, self.road_spacing()),
+        }
+        .map_err(|source| crate::error::RunError::Model {
+            context: "sampling the road profile".into(),
+            source,
+        })
+    }
+
     /// The road profile a run uses: the study's, with `--seed` over its seed.
     fn profile_for(&self, env: &Env) -> ProfileSpec {
         ProfileSpec {
@@ -452,15 +539,31 @@ impl Simulate {
     fn conventions(&self, p: &ProfileSpec) -> SimulateConventions {
         SimulateConventions {
             base: Conventions::time_domain(&self.model),
-            profile: ProfileReport {
-                generator: match p.generator {
-                    Generator::Harmonic => "harmonic",
-                    Generator::FilteredNoise => "filtered_noise",
+            profile: match &self.measured {
+                None => ProfileReport {
+                    generator: match p.generator {
+                        Generator::Harmonic => "harmonic",
+                        Generator::FilteredNoise => "filtered_noise",
+                    },
+                    band_hz: [p.band_hz.0, p.band_hz.1],
+                    duration_s: p.duration_s,
+                    periodic: true,
+                    seed: p.seed,
+                    measured: None,
                 },
-                band_hz: [p.band_hz.0, p.band_hz.1],
-                duration_s: p.duration_s,
-                periodic: true,
-                seed: p.seed,
+                Some((file, m)) => {
+                    let v = p.road.speed();
+                    ProfileReport {
+                        generator: "measured",
+                        // What the record resolves at this speed: its
+                        // length, and twice its mean spacing.
+                        band_hz: [v / m.length(), v / (2.0 * m.spacing())],
+                        duration_s: m.length() / v - self.config.warmup_s,
+                        periodic: false,
+                        seed: p.seed,
+                        measured: Some(measured_report(file, m)),
+                    }
+                }
             },
             integrator: match self.config.integrator {
                 Integrator::Rk4 { dt } => IntegratorReport::Rk4 {
@@ -504,7 +607,10 @@ impl StudyKind for Simulate {
         let endstop = f.endstop.map(|e| e.resolve(ctx)).transpose()?;
         let hi = profile.spec.band_hz.1;
         let duration = profile.spec.duration_s;
-        let integrator = integrator(&f.integrator, duration, hi, ctx)?;
+        // A measured profile is not periodic: its window need not hold
+        // whole steps.
+        let periodic = profile.measured.is_none().then_some(duration);
+        let integrator = integrator(&f.integrator, periodic, hi, ctx)?;
         let (record_dt, welch_segment_s, export_series) = match &f.record {
             None => (None, 10.0, false),
             Some(rec) => {
@@ -533,6 +639,7 @@ impl StudyKind for Simulate {
             designs: resolve_list(&f.designs, ctx)?,
             model,
             profile: profile.spec,
+            measured: profile.measured,
             element,
             endstop,
             config: SimulationConfig {
@@ -562,12 +669,7 @@ impl StudyKind for Simulate {
 
     fn run(&self, env: &Env) -> anyhow::Result<SimulateOutput> {
         let profile = self.profile_for(env);
-        let road = RoadSamples::generate(&profile, self.road_spacing()).map_err(|source| {
-            crate::error::RunError::Model {
-                context: "generating the road profile".into(),
-                source,
-            }
-        })?;
+        let road = self.road(&profile)?;
         // Validation errors here are the study's (exit 2), found before any work.
         self.check(&road, &Ctx::new(env.path))?;
         let obs = env.observer;
@@ -698,11 +800,18 @@ impl StudyKind for Simulate {
         };
         let notes = vec![
             design_note("first design", &self.designs[out.start]),
-            format!(
-                "{}, {} s periodic profile (Welch PSD)",
-                road_note(self.model.road()),
-                tick_label(self.profile.duration_s)
-            ),
+            match &self.measured {
+                None => format!(
+                    "{}, {} s periodic profile (Welch PSD)",
+                    road_note(self.model.road()),
+                    tick_label(self.profile.duration_s)
+                ),
+                Some((file, m)) => format!(
+                    "measured profile {file} ({} m) at {} km/h (Welch PSD)",
+                    tick_label(m.length()),
+                    tick_label(self.model.road().speed() * 3.6)
+                ),
+            },
         ];
         type Pick = fn(&Psd) -> &[f64];
         let picks: [(&str, &str, &str, Pick); 3] = [

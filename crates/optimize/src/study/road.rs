@@ -4,7 +4,8 @@
 use super::Ctx;
 use crate::error::StudyError;
 use serde::Deserialize;
-use suspension::time::{Generator, ProfileSpec};
+use std::path::Path;
+use suspension::time::{Generator, MeasuredProfile, ProfileSpec};
 use suspension::{ClassValue, Road, RoadClass};
 
 /// The road block: ISO 8608 class and speed.
@@ -155,6 +156,9 @@ pub struct ProfileFile {
     warmup_s: f64,
     /// Seed of the phases or amplitudes (ChaCha8).
     seed: u64,
+    /// A measured profile instead of a generated one: a CSV file of
+    /// distance (m) and elevation (m), relative to the study file.
+    profile: Option<String>,
 }
 
 impl Default for ProfileFile {
@@ -170,6 +174,7 @@ impl Default for ProfileFile {
             duration_s: 100.0,
             warmup_s: 10.0,
             seed: 1,
+            profile: None,
         }
     }
 }
@@ -182,12 +187,71 @@ enum GeneratorFile {
 }
 
 /// A validated simulation road: the profile and the warm-up.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Profile {
-    /// What to generate.
+    /// What to generate (its road also drives a measured profile).
     pub spec: ProfileSpec,
     /// Warm-up before measuring, s.
     pub warmup_s: f64,
+    /// A measured profile, if the study gives one: the file as written and its points.
+    pub measured: Option<(String, MeasuredProfile)>,
+}
+
+/// Reads a measured profile: one point per line, distance (m) and
+/// elevation (m) separated by a comma, semicolon, tab or spaces; a first
+/// line that is not two numbers is a header; `#` starts a comment.
+pub fn read_profile(file: &str, ctx: &Ctx) -> Result<MeasuredProfile, StudyError> {
+    let path = ctx
+        .file()
+        .parent()
+        .map_or_else(|| Path::new(file).to_path_buf(), |d| d.join(file));
+    let bad = |msg: String| {
+        ctx.value(
+            "road.profile",
+            &msg,
+            &serde_json::Value::String(file.into()),
+        )
+    };
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
+    let (mut x, mut z, mut lines) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let cells: Vec<&str> = line
+            .split([',', ';', '\t', ' '])
+            .filter(|c| !c.is_empty())
+            .collect();
+        let numbers: Option<Vec<f64>> = cells.iter().map(|c| c.parse::<f64>().ok()).collect();
+        match numbers {
+            Some(v) if v.len() == 2 => {
+                x.push(v[0]);
+                z.push(v[1]);
+                lines.push(i + 1);
+            }
+            // A first line that is not two numbers is a header.
+            _ if x.is_empty() && i == first_content_line(&text) => {}
+            _ => {
+                return Err(bad(format!(
+                    "line {}: expected two numbers, distance (m) and elevation (m), got {line:?}",
+                    i + 1
+                )));
+            }
+        }
+    }
+    MeasuredProfile::new(x, z).map_err(|p| match p.point {
+        Some(k) => bad(format!("line {}: {}", lines[k], p.reason)),
+        None => bad(format!("{}: {}", path.display(), p.reason)),
+    })
+}
+
+/// The 0-based index of the first line with content.
+fn first_content_line(text: &str) -> usize {
+    text.lines()
+        .position(|l| !l.split('#').next().unwrap_or("").trim().is_empty())
+        .unwrap_or(0)
 }
 
 impl ProfileFile {
@@ -218,6 +282,21 @@ impl ProfileFile {
                 "must be finite and non-negative",
             ));
         }
+        let measured = match &self.profile {
+            None => None,
+            Some(file) => {
+                let p = read_profile(file, ctx)?;
+                // Long enough for the warm-up and 1 s measured at this speed?
+                p.samples(road.speed(), 0.05, self.warmup_s).map_err(|e| {
+                    ctx.value(
+                        "road.profile",
+                        e.to_string().trim_start_matches("frequency grid: "),
+                        &serde_json::Value::String(file.clone()),
+                    )
+                })?;
+                Some((file.clone(), p))
+            }
+        };
         if self.duration_s * lo < 1.0 {
             return Err(num(
                 "road.duration_s",
@@ -240,6 +319,7 @@ impl ProfileFile {
                 seed: self.seed,
             },
             warmup_s: self.warmup_s,
+            measured,
         })
     }
 }

@@ -89,3 +89,44 @@ pub fn resolve(
     }
     Ok(out)
 }
+
+/// A scenario as `evaluate` and `simulate` results report it.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct ScenarioInfo {
+    /// Its name.
+    pub name: String,
+    /// Its weight.
+    pub weight: f64,
+    /// The vehicle driven (the hardware is designed on the study's vehicle).
+    pub vehicle: crate::report::VehicleReport,
+    /// The road.
+    pub road: crate::report::RoadReport,
+}
+
+impl Scenario {
+    /// What a result says of it.
+    pub fn info(&self) -> ScenarioInfo {
+        ScenarioInfo {
+            name: self.name.clone(),
+            weight: self.weight,
+            vehicle: crate::report::VehicleReport::of(&self.vehicle),
+            road: crate::report::RoadReport::of(&self.road),
+        }
+    }
+}
+
+/// The models of a study's work: the study's own (no name) when it lists no
+/// scenario, else each scenario's (the hardware on `model`'s design vehicle).
+pub fn models(
+    model: &suspension::FrequencyModel,
+    scenarios: &[Scenario],
+) -> Vec<(Option<String>, suspension::FrequencyModel)> {
+    if scenarios.is_empty() {
+        vec![(None, model.clone())]
+    } else {
+        scenarios
+            .iter()
+            .map(|s| (Some(s.name.clone()), model.scenario(s.vehicle, s.road)))
+            .collect()
+    }
+}

@@ -9,10 +9,11 @@
 //! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
 //! - [`measure`]: warm-up, the measured period, observers, energy;
 //! - [`simulate`](mod@simulate): configuration, entry point, results;
-//! - [`road`], [`welch`]: road profiles and spectra.
+//! - [`road`], [`measured`], [`welch`]: generated and measured road profiles, spectra.
 
 pub mod element;
 pub mod measure;
+pub mod measured;
 pub mod model;
 pub mod road;
 pub mod simulate;
@@ -23,6 +24,7 @@ pub use element::{
     ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
     LinearSpring, Linearised, OneWayDamper,
 };
+pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};
 pub use simulate::{Integrator, Series, Simulation, SimulationConfig, Spectra, simulate};

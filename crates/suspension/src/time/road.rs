@@ -70,6 +70,9 @@ impl ProfileSpec {
 #[derive(Debug, Clone, PartialEq)]
 pub struct RoadSamples {
     h: f64,
+    /// Samples of the measured window (one period for a generated road;
+    /// a measured one keeps its warm-up after it, read at negative times).
+    period_samples: usize,
     z: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
@@ -152,6 +155,7 @@ impl RoadSamples {
         };
         Ok(Self {
             h,
+            period_samples: n,
             z: synth(0)?,
             v: synth(1)?,
             a: synth(2)?,
@@ -163,7 +167,8 @@ impl RoadSamples {
     pub fn spacing(&self) -> f64 {
         self.h
     }
-    /// Samples per period.
+    /// Samples held (one period for a generated road; a measured one's
+    /// window and warm-up).
     pub fn len(&self) -> usize {
         self.z.len()
     }
@@ -171,11 +176,36 @@ impl RoadSamples {
     pub fn is_empty(&self) -> bool {
         self.z.is_empty()
     }
-    /// Period, s.
+    /// Period, s: the measured window (for a measured road, its record
+    /// after the warm-up).
     pub fn period(&self) -> f64 {
-        self.h * self.z.len() as f64
+        self.h * self.period_samples as f64
     }
-    /// The harmonics: (frequency Hz, complex displacement amplitude).
+
+    /// A road from samples at spacing `h`: the measured window's samples
+    /// (`window`, its first at t = 0, its last at the window's end) followed
+    /// by the warm-up's (read at negative times, as the steppers wrap them).
+    pub(crate) fn from_parts(
+        h: f64,
+        window: (Vec<f64>, Vec<f64>, Vec<f64>),
+        warmup: (Vec<f64>, Vec<f64>, Vec<f64>),
+    ) -> Self {
+        let period_samples = window.0.len() - 1;
+        let join = |mut a: Vec<f64>, b: Vec<f64>| {
+            a.extend(b);
+            a
+        };
+        Self {
+            h,
+            period_samples,
+            z: join(window.0, warmup.0),
+            v: join(window.1, warmup.1),
+            a: join(window.2, warmup.2),
+            harmonics: Vec::new(),
+        }
+    }
+    /// The harmonics: (frequency Hz, complex displacement amplitude); none
+    /// for a measured road.
     pub fn harmonics(&self) -> &[(f64, Complex64)] {
         &self.harmonics
     }

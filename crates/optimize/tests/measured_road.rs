@@ -74,6 +74,7 @@ fn a_generated_profile_round_trips_through_a_csv() {
     // The file's points come back bit for bit.
     let read = optimize::study::road::read_profile(
         "road.csv",
+        "road.profile",
         &optimize::study::Ctx::new(&d.join("study.json")),
     )
     .unwrap();

@@ -249,6 +249,10 @@ fn bad_scenarios_name_the_field() {
             "aggregate: needs one entry per objective (2)",
         ),
         (
+            r#", "scenarios": [{"name": "a", "profile": "road.csv"}]"#,
+            "scenarios[0].profile: a measured profile is driven by simulate studies only",
+        ),
+        (
             r#", "scenarios": [{"name": "a", "weight": 0}]"#,
             "scenarios[0].weight: must be finite and positive (got 0",
         ),
@@ -293,6 +297,77 @@ fn evaluate_writes_a_row_per_design_and_scenario() {
         Road::paper().velocity_psd(),
     );
     let got = rows[3]["hvrs_linear"]["power_damper"].as_f64().unwrap();
-    assert!((got / m.power_damper - 1.0).abs() < 1e-9, "{got} vs {}", m.power_damper);
+    assert!(
+        (got / m.power_damper - 1.0).abs() < 1e-9,
+        "{got} vs {}",
+        m.power_damper
+    );
     assert_eq!(with["scenarios"][1]["vehicle"]["ms"], 3000.0);
+}
+
+fn run_shard(text: &str, shard: Option<&str>) -> Value {
+    let path = Path::new("scenario-test.json");
+    let study = optimize::study::parse(text, path).unwrap();
+    run(
+        study.as_ref(),
+        text,
+        path,
+        RunOptions {
+            quiet: true,
+            shard: shard.map(|s| s.parse().unwrap()),
+            ..RunOptions::default()
+        },
+    )
+    .unwrap()
+    .json()
+}
+
+#[test]
+fn simulate_runs_every_scenario_and_shards_over_them() {
+    let designs = r#""designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25},
+                               {"delta": 3, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.4},
+                               {"delta": 2, "chi": 9, "varsigma": 0.02, "u_h": 0.1, "xi": 0.3}]"#;
+    let road = r#""road": {"duration_s": 10, "warmup_s": 2}"#;
+    let plain = run_shard(
+        &format!(r#"{{"kind": "simulate", {road}, {designs}}}"#),
+        None,
+    );
+    let text = format!(
+        r#"{{"kind": "simulate", {road}, {designs}, "scenarios": [{{"name": "nominal"}},
+            {{"name": "laden", "vehicle": {{"ms": 3000}}, "road": {{"speed_kmh": 80}}}},
+            {{"name": "gas spring", "hvrs_element": {{"type": "gas_spring"}}}}]}}"#
+    );
+    let whole = run_shard(&text, None);
+    let rows = whole["results"].as_array().unwrap();
+    assert_eq!(rows.len(), 9);
+    let plain_rows = plain["results"].as_array().unwrap();
+    for (i, r) in rows.iter().enumerate() {
+        // Scenario by scenario, every design in each.
+        assert_eq!(r["scenario"], ["nominal", "laden", "gas spring"][i / 3]);
+        assert_eq!(r["design"], plain_rows[i % 3]["design"]);
+    }
+    for i in 0..3 {
+        // The nominal scenario is the study itself, bit for bit.
+        assert_eq!(rows[i]["hvrs"], plain_rows[i]["hvrs"]);
+        assert_eq!(rows[i]["traditional"], plain_rows[i]["traditional"]);
+        // Another car, road and element give other figures.
+        for j in [i + 3, i + 6] {
+            assert_ne!(
+                rows[j]["hvrs"]["power_damper"],
+                rows[i]["hvrs"]["power_damper"]
+            );
+        }
+        // The gas spring scenario keeps the car: its traditional car is the nominal one.
+        assert_eq!(rows[i + 6]["traditional"], rows[i]["traditional"]);
+    }
+    assert_eq!(whole["scenarios"][2]["hvrs_element"]["type"], "gas_spring");
+    assert_eq!(whole["scenarios"][1]["profile"]["generator"], "harmonic");
+    // Four shards split the scenario × design list, across scenarios, and
+    // their rows in order are the whole run's.
+    let mut joined = Vec::new();
+    for i in 0..4 {
+        let part = run_shard(&text, Some(&format!("{i}/4")));
+        joined.extend(part["results"].as_array().unwrap().iter().cloned());
+    }
+    assert_eq!(&joined, rows);
 }

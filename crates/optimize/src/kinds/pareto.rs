@@ -854,11 +854,32 @@ impl StudyKind for Pareto {
                         _ => None,
                     })
                     .collect();
-                csv_of(
+                let robust = !self.space.scenarios.is_empty();
+                let csv = csv_of(
                     &out.points,
                     &v,
                     &crate::study::metrics::MetricSet::all(),
-                    self.verify.is_some().then_some(time.as_slice()),
+                    // With scenarios each is simulated: their columns follow.
+                    (self.verify.is_some() && !robust).then_some(time.as_slice()),
+                );
+                if !robust {
+                    return csv;
+                }
+                let timed = self.verify.is_some();
+                let rows: Vec<String> = out
+                    .points
+                    .iter()
+                    .zip(&out.front)
+                    .map(|(q, f)| {
+                        let each: Vec<Verdict> =
+                            f.scenarios.iter().map(|s| s.verdict.clone()).collect();
+                        super::search::scenario_csv_cells(&self.space, &q.payload, &each, timed)
+                    })
+                    .collect();
+                super::search::csv_append(
+                    &csv,
+                    &super::search::scenario_csv_header(&self.space, timed),
+                    &rows,
                 )
             }),
             markdown: None,

@@ -53,6 +53,10 @@ pub struct SimulateFile {
     record: Option<RecordFile>,
     /// The designs (at least one).
     designs: Vec<DesignFile>,
+    /// Named cases (load, tyre, road, profile, element) every design is
+    /// simulated in: one row per scenario and design, scenario by scenario.
+    #[serde(default)]
+    scenarios: Vec<crate::study::scenario::ScenarioFile>,
 }
 
 #[derive(schemars::JsonSchema, Deserialize)]
@@ -130,6 +134,30 @@ pub struct Simulate {
     pub export_series: bool,
     /// The designs.
     pub designs: Vec<Design>,
+    /// The scenarios (empty: the study's vehicle, road and element alone).
+    pub scenarios: Vec<crate::study::scenario::Scenario>,
+    /// What each scenario simulates: the study's alone without scenarios.
+    cases: Vec<Case>,
+}
+
+/// What one scenario simulates: its model (vehicle and road; the hardware
+/// on the study's vehicle), its profile and its element.
+#[derive(Debug, Clone)]
+struct Case {
+    name: Option<String>,
+    model: FrequencyModel,
+    profile: ProfileSpec,
+    measured: Option<(String, suspension::time::MeasuredProfile)>,
+    element: ElementChoice,
+}
+
+/// A scenario as a simulation's result reports it.
+#[derive(Debug, Serialize)]
+pub struct SimulateScenario {
+    #[serde(flatten)]
+    info: crate::study::scenario::ScenarioInfo,
+    profile: ProfileReport,
+    hvrs_element: ElementReport,
 }
 
 fn integrator(
@@ -194,6 +222,9 @@ fn integrator(
 pub enum DesignRun {
     /// Both simulations.
     Simulated {
+        /// The scenario (studies with scenarios).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: Option<String>,
         /// The design.
         design: Design,
         /// The traditional suspension at the same ξ.
@@ -206,6 +237,9 @@ pub enum DesignRun {
     },
     /// The model refused the design.
     Infeasible {
+        /// The scenario (studies with scenarios).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        scenario: Option<String>,
         /// The design.
         design: Design,
         /// Why.
@@ -218,11 +252,13 @@ impl DesignRun {
     fn without_spectra(self) -> Self {
         match self {
             DesignRun::Simulated {
+                scenario,
                 design,
                 traditional,
                 hvrs,
                 ..
             } => DesignRun::Simulated {
+                scenario,
                 design,
                 traditional,
                 hvrs,
@@ -426,6 +462,10 @@ struct SimulateHead {
 /// none).
 #[derive(Debug, Serialize)]
 pub struct SimulateOutput {
+    /// The scenarios every design is simulated in (rows: scenario by
+    /// scenario, every design in each).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub scenarios: Vec<SimulateScenario>,
     /// The conventions the numbers depend on.
     pub conventions: SimulateConventions,
     /// Simulations run (two per design).
@@ -457,9 +497,18 @@ impl Simulate {
     /// Checks every design's models against the integrator before any work
     /// (a step too long for a design's fastest mode is a study error).
     fn check(&self, road: &RoadSamples, ctx: &Ctx) -> Result<(), StudyError> {
-        for (i, d) in self.designs.iter().enumerate() {
-            let (t, h) = time_models(&self.model, self.element, self.endstop, d)
-                .map_err(|e| ctx.value(&format!("designs[{i}]"), &e.to_string(), &"-".into()))?;
+        // Every scenario's models: the road only lends its sample spacing.
+        let pairs = self
+            .cases
+            .iter()
+            .flat_map(|c| self.designs.iter().enumerate().map(move |(i, d)| (c, i, d)));
+        for (case, i, d) in pairs {
+            let at = |i: usize| match &case.name {
+                Some(n) => format!("designs[{i}] in scenario {n:?}"),
+                None => format!("designs[{i}]"),
+            };
+            let (t, h) = time_models(&case.model, case.element, self.endstop, d)
+                .map_err(|e| ctx.value(&at(i), &e.to_string(), &"-".into()))?;
             for m in [&t, &h] {
                 if let Err(e) = validate(m, road, &self.config) {
                     let got = match self.config.integrator {
@@ -474,21 +523,35 @@ impl Simulate {
                         }
                         e => e.to_string(),
                     };
-                    return Err(ctx.value(
-                        "integrator.dt_s",
-                        &format!("designs[{i}]: {why}"),
-                        &got,
-                    ));
+                    return Err(ctx.value("integrator.dt_s", &format!("{}: {why}", at(i)), &got));
                 }
             }
         }
         Ok(())
     }
 
+    /// The road a run drives in a scenario: its measured profile at its
+    /// road's speed, or its generated one (`--seed` over the seed).
+    fn road_of(&self, case: &Case, env: &Env) -> Result<RoadSamples, crate::error::RunError> {
+        let profile = ProfileSpec {
+            seed: env.seed.unwrap_or(case.profile.seed),
+            ..case.profile
+        };
+        self.road_for(&case.measured, &profile)
+    }
+
     /// The road a run drives: the measured profile at the road's speed, or
     /// the generated one.
     pub fn road(&self, profile: &ProfileSpec) -> Result<RoadSamples, crate::error::RunError> {
-        match &self.measured {
+        self.road_for(&self.measured, profile)
+    }
+
+    fn road_for(
+        &self,
+        measured: &Option<(String, suspension::time::MeasuredProfile)>,
+        profile: &ProfileSpec,
+    ) -> Result<RoadSamples, crate::error::RunError> {
+        match measured {
             Some((_, m)) => m.samples(
                 profile.road.speed(),
                 self.road_spacing(),
@@ -510,10 +573,11 @@ impl Simulate {
         }
     }
 
-    /// Both simulations of one design on the road.
-    fn one(&self, design: Design, road: &RoadSamples) -> DesignRun {
+    /// Both simulations of one design on the road of a scenario.
+    fn one(&self, case: &Case, design: Design, road: &RoadSamples) -> DesignRun {
+        let scenario = case.name.clone();
         let run = || -> Result<(Simulation, Simulation), ModelError> {
-            let (t, h) = time_models(&self.model, self.element, self.endstop, &design)?;
+            let (t, h) = time_models(&case.model, case.element, self.endstop, &design)?;
             Ok((
                 simulate(&t, road, &self.config)?,
                 simulate(&h, road, &self.config)?,
@@ -521,6 +585,7 @@ impl Simulate {
         };
         match run() {
             Ok((t, h)) => DesignRun::Simulated {
+                scenario,
                 design,
                 traditional: t.metrics,
                 hvrs: h.metrics,
@@ -530,6 +595,7 @@ impl Simulate {
                 }),
             },
             Err(e) => DesignRun::Infeasible {
+                scenario,
                 design,
                 infeasible: e.to_string(),
             },
@@ -539,32 +605,7 @@ impl Simulate {
     fn conventions(&self, p: &ProfileSpec) -> SimulateConventions {
         SimulateConventions {
             base: Conventions::time_domain(&self.model),
-            profile: match &self.measured {
-                None => ProfileReport {
-                    generator: match p.generator {
-                        Generator::Harmonic => "harmonic",
-                        Generator::FilteredNoise => "filtered_noise",
-                    },
-                    band_hz: [p.band_hz.0, p.band_hz.1],
-                    duration_s: p.duration_s,
-                    periodic: true,
-                    seed: p.seed,
-                    measured: None,
-                },
-                Some((file, m)) => {
-                    let v = p.road.speed();
-                    ProfileReport {
-                        generator: "measured",
-                        // What the record resolves at this speed: its
-                        // length, and twice its mean spacing.
-                        band_hz: [v / m.length(), v / (2.0 * m.spacing())],
-                        duration_s: m.length() / v - self.config.warmup_s,
-                        periodic: false,
-                        seed: p.seed,
-                        measured: Some(measured_report(file, m)),
-                    }
-                }
-            },
+            profile: self.profile_report(p, &self.measured),
             integrator: match self.config.integrator {
                 Integrator::Rk4 { dt } => IntegratorReport::Rk4 {
                     dt_s: dt,
@@ -581,6 +622,39 @@ impl Simulate {
             warmup_s: self.config.warmup_s,
             hvrs_element: self.element.report(),
             endstop: self.endstop,
+        }
+    }
+
+    fn profile_report(
+        &self,
+        p: &ProfileSpec,
+        measured: &Option<(String, suspension::time::MeasuredProfile)>,
+    ) -> ProfileReport {
+        match measured {
+            None => ProfileReport {
+                generator: match p.generator {
+                    Generator::Harmonic => "harmonic",
+                    Generator::FilteredNoise => "filtered_noise",
+                },
+                band_hz: [p.band_hz.0, p.band_hz.1],
+                duration_s: p.duration_s,
+                periodic: true,
+                seed: p.seed,
+                measured: None,
+            },
+            Some((file, m)) => {
+                let v = p.road.speed();
+                ProfileReport {
+                    generator: "measured",
+                    // What the record resolves at this speed: its length,
+                    // and twice its mean spacing.
+                    band_hz: [v / m.length(), v / (2.0 * m.spacing())],
+                    duration_s: m.length() / v - self.config.warmup_s,
+                    periodic: false,
+                    seed: p.seed,
+                    measured: Some(measured_report(file, m)),
+                }
+            }
         }
     }
 }
@@ -634,9 +708,66 @@ impl StudyKind for Simulate {
                 (Some(rec.dt_s), rec.welch_segment_s, rec.series)
             }
         };
+        let scenarios = crate::study::scenario::resolve_with_simulation(
+            &f.scenarios,
+            &f.vehicle,
+            &f.road.road_file(),
+            ctx,
+        )?;
+        let mut cases = Vec::new();
+        for (i, sc) in scenarios.iter().enumerate() {
+            let prefix = format!("scenarios[{i}].");
+            let at = ctx.within(&prefix);
+            let measured = match &sc.profile {
+                Some(file) => {
+                    let m = crate::study::road::read_profile(file, "profile", &at)?;
+                    m.samples(sc.road.speed(), 0.05, profile.warmup_s)
+                        .map_err(|e| {
+                            at.value(
+                                "profile",
+                                e.to_string().trim_start_matches("frequency grid: "),
+                                &serde_json::Value::String(file.clone()),
+                            )
+                        })?;
+                    Some((file.clone(), m))
+                }
+                None => profile.measured.clone(),
+            };
+            if measured.is_some() != profile.measured.is_some() {
+                return Err(at.value(
+                    "profile",
+                    "every scenario drives a measured profile when one does (the integrator's checks differ for periodic and measured roads)",
+                    &serde_json::Value::String(sc.profile.clone().unwrap_or_default()),
+                ));
+            }
+            cases.push(Case {
+                name: Some(sc.name.clone()),
+                model: model.scenario(sc.vehicle, sc.road),
+                profile: ProfileSpec {
+                    road: sc.road,
+                    ..profile.spec
+                },
+                measured,
+                element: match &sc.hvrs_element {
+                    Some(e) => e.resolve(&format!("{prefix}hvrs_element"), ctx)?,
+                    None => element,
+                },
+            });
+        }
+        if cases.is_empty() {
+            cases.push(Case {
+                name: None,
+                model: model.clone(),
+                profile: profile.spec,
+                measured: profile.measured.clone(),
+                element,
+            });
+        }
         Ok(Self {
             header: Header::new(f.description, f.plots),
             designs: resolve_list(&f.designs, ctx)?,
+            scenarios,
+            cases,
             model,
             profile: profile.spec,
             measured: profile.measured,
@@ -664,16 +795,21 @@ impl StudyKind for Simulate {
     }
 
     fn work_len(&self) -> usize {
-        self.designs.len()
+        self.designs.len() * self.cases.len()
     }
 
     fn run(&self, env: &Env) -> anyhow::Result<SimulateOutput> {
         let profile = self.profile_for(env);
-        let road = self.road(&profile)?;
-        // Validation errors here are the study's (exit 2), found before any work.
-        self.check(&road, &Ctx::new(env.path))?;
+        let n = self.designs.len();
+        let range = env.range(self.work_len());
+        // One scenario's road at a time (rows go scenario by scenario).
+        let first_case = (range.start / n.max(1)).min(self.cases.len() - 1);
+        let probe = self.road_of(&self.cases[first_case], env)?;
+        // Validation errors here are the study's (exit 2), found before any
+        // work: every scenario's models against the integrator.
+        self.check(&probe, &Ctx::new(env.path))?;
+        let mut road = Some((first_case, probe));
         let obs = env.observer;
-        let range = env.range(self.designs.len());
         obs.stage("simulate", range.len());
         env.doc.fields(&SimulateHead {
             units: crate::report::time_units(),
@@ -684,14 +820,27 @@ impl StudyKind for Simulate {
         let chunk_len = 4 * rayon::current_num_threads();
         let mut first = Vec::new();
         let mut written = 0;
-        'chunks: for chunk in self.designs[range.clone()].chunks(chunk_len) {
+        let mut start = range.start;
+        'chunks: while start < range.end {
+            // A chunk stays within one scenario.
+            let c = start / n;
+            let end = (start + chunk_len).min(range.end).min((c + 1) * n);
+            if road.as_ref().is_none_or(|(k, _)| *k != c) {
+                // The old road goes before the new one is sampled.
+                drop(road.take());
+                road = Some((c, self.road_of(&self.cases[c], env)?));
+            }
+            let (case, samples) = (&self.cases[c], &road.as_ref().map(|r| &r.1));
+            let Some(samples) = samples else { break };
+            let chunk: Vec<Design> = (start..end).map(|i| self.designs[i % n]).collect();
+            start = end;
             let rows: Vec<Option<(String, DesignRun)>> = chunk
                 .par_iter()
                 .map(|&design| {
                     if obs.interrupted() {
                         return Ok(None);
                     }
-                    let r = self.one(design, &road);
+                    let r = self.one(case, design, samples);
                     obs.advance(1);
                     row_text(&r).map(|t| Some((t, r)))
                 })
@@ -717,6 +866,22 @@ impl StudyKind for Simulate {
         env.doc.end_rows()?;
         obs.finish();
         Ok(SimulateOutput {
+            scenarios: self
+                .scenarios
+                .iter()
+                .zip(&self.cases)
+                .map(|(sc, c)| SimulateScenario {
+                    info: sc.info(),
+                    profile: self.profile_report(
+                        &ProfileSpec {
+                            seed: env.seed.unwrap_or(c.profile.seed),
+                            ..c.profile
+                        },
+                        &c.measured,
+                    ),
+                    hvrs_element: c.element.report(),
+                })
+                .collect(),
             conventions: self.conventions(&profile),
             evaluations: 2 * written,
             first,
@@ -727,8 +892,14 @@ impl StudyKind for Simulate {
 
     fn done(&self, out: &SimulateOutput) -> Option<String> {
         Some(format!(
-            "{} of {} designs written",
-            out.written.0, out.written.1
+            "{} of {} {} written",
+            out.written.0,
+            out.written.1,
+            if self.scenarios.is_empty() {
+                "designs"
+            } else {
+                "scenario-design rows"
+            }
         ))
     }
 
@@ -770,11 +941,28 @@ impl StudyKind for Simulate {
                     s.push_str(&format!("{i:>5} | infeasible: {infeasible}\n"))
                 }
             }
+            let (DesignRun::Simulated { scenario, .. } | DesignRun::Infeasible { scenario, .. }) =
+                r;
+            if let Some(name) = scenario {
+                s.pop();
+                s.push_str(&format!(" | {name}\n"));
+            }
         }
+        let rows = if self.scenarios.is_empty() {
+            "designs"
+        } else {
+            "scenario-design rows"
+        };
         if out.written.0 > out.first.len() {
             s.push_str(&format!(
-                "  ... {} more designs in the result file\n",
+                "  ... {} more {rows} in the result file\n",
                 out.written.0 - out.first.len()
+            ));
+        }
+        if !self.scenarios.is_empty() {
+            s.push_str(&format!(
+                "  {} scenarios, rows scenario by scenario; one hardware per design (designed on the study's vehicle)\n",
+                self.scenarios.len()
             ));
         }
         s

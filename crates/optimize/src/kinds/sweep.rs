@@ -292,7 +292,12 @@ impl StudyKind for Sweep {
         let range = env.range(self.len());
         env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("designs")?;
-        env.doc.csv(&csv_header(&self.metrics, false))?;
+        let header = csv_header(&self.metrics, false);
+        env.doc.csv(&super::search::csv_append(
+            &header,
+            &super::search::scenario_csv_header(&self.space, false),
+            &[],
+        ))?;
         env.observer.stage("sweep", range.len());
         let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
         for start in range.clone().step_by(CHUNK) {
@@ -340,7 +345,20 @@ impl StudyKind for Sweep {
                     };
                     Ok((
                         row_text(&row)?,
-                        csv_row(q, &v, &self.metrics, None),
+                        {
+                            let mut line = csv_row(q, &v, &self.metrics, None);
+                            if !each.is_empty() {
+                                line.pop();
+                                line.push_str(&super::search::scenario_csv_cells(
+                                    &self.space,
+                                    &q.payload,
+                                    &each,
+                                    false,
+                                ));
+                                line.push('\n');
+                            }
+                            line
+                        },
                         q.feasible(),
                     ))
                 })

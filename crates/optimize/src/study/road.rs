@@ -200,18 +200,12 @@ pub struct Profile {
 /// Reads a measured profile: one point per line, distance (m) and
 /// elevation (m) separated by a comma, semicolon, tab or spaces; a first
 /// line that is not two numbers is a header; `#` starts a comment.
-pub fn read_profile(file: &str, ctx: &Ctx) -> Result<MeasuredProfile, StudyError> {
+pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfile, StudyError> {
     let path = ctx
         .file()
         .parent()
         .map_or_else(|| Path::new(file).to_path_buf(), |d| d.join(file));
-    let bad = |msg: String| {
-        ctx.value(
-            "road.profile",
-            &msg,
-            &serde_json::Value::String(file.into()),
-        )
-    };
+    let bad = |msg: String| ctx.value(field, &msg, &serde_json::Value::String(file.into()));
     let text = std::fs::read_to_string(&path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
     let (mut x, mut z, mut lines) = (Vec::new(), Vec::new(), Vec::new());
@@ -255,6 +249,16 @@ fn first_content_line(text: &str) -> usize {
 }
 
 impl ProfileFile {
+    /// The frequency-domain keys of this road block (for scenarios' changes).
+    pub fn road_file(&self) -> RoadFile {
+        RoadFile {
+            class: self.class.clone(),
+            speed_kmh: self.speed_kmh,
+            class_value: self.class_value,
+            waviness: self.waviness,
+        }
+    }
+
     /// The validated profile (errors name `road.<key>`).
     pub fn resolve(&self, ctx: &Ctx) -> Result<Profile, StudyError> {
         let road = road(
@@ -285,7 +289,7 @@ impl ProfileFile {
         let measured = match &self.profile {
             None => None,
             Some(file) => {
-                let p = read_profile(file, ctx)?;
+                let p = read_profile(file, "road.profile", ctx)?;
                 // Long enough for the warm-up and 1 s measured at this speed?
                 p.samples(road.speed(), 0.05, self.warmup_s).map_err(|e| {
                     ctx.value(

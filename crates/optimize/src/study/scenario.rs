@@ -27,10 +27,15 @@ pub struct ScenarioFile {
     road: RoadChanges,
     /// Its weight in a `"mean"` aggregate (> 0, default 1).
     weight: Option<f64>,
+    /// `simulate` only: a measured profile for this scenario (a CSV of
+    /// distance and elevation, relative to the study file).
+    profile: Option<String>,
+    /// `simulate` only: the HVRS element's settings in this scenario.
+    hvrs_element: Option<super::element::ElementFile>,
 }
 
 /// A validated scenario.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Scenario {
     /// Its name.
     pub name: String,
@@ -40,11 +45,45 @@ pub struct Scenario {
     pub road: Road,
     /// Its weight in a mean (–).
     pub weight: f64,
+    /// `simulate`: a measured profile's file, if the scenario gives one.
+    pub profile: Option<String>,
+    /// `simulate`: the element's settings, if the scenario changes them.
+    pub hvrs_element: Option<super::element::ElementFile>,
 }
 
 /// The validated scenarios (errors name `scenarios[i].<key>`); an empty list
-/// is the study's own vehicle and road alone.
+/// is the study's own vehicle and road alone. `profile` and `hvrs_element`
+/// are `simulate`'s: refused here.
 pub fn resolve(
+    files: &[ScenarioFile],
+    vehicle: &VehicleFile,
+    road: &RoadFile,
+    ctx: &Ctx,
+) -> Result<Vec<Scenario>, StudyError> {
+    for (i, f) in files.iter().enumerate() {
+        let prefix = format!("scenarios[{i}].");
+        let at = ctx.within(&prefix);
+        if let Some(p) = &f.profile {
+            return Err(at.value(
+                "profile",
+                "a measured profile is driven by simulate studies only",
+                &serde_json::Value::String(p.clone()),
+            ));
+        }
+        if f.hvrs_element.is_some() {
+            return Err(at.value(
+                "hvrs_element",
+                "the element's settings are simulate's only",
+                &serde_json::Value::String("{…}".into()),
+            ));
+        }
+    }
+    resolve_with_simulation(files, vehicle, road, ctx)
+}
+
+/// [`resolve`] for `simulate`, which also takes each scenario's `profile`
+/// and `hvrs_element` (resolved by the kind).
+pub fn resolve_with_simulation(
     files: &[ScenarioFile],
     vehicle: &VehicleFile,
     road: &RoadFile,
@@ -85,6 +124,8 @@ pub fn resolve(
             vehicle: vehicle.changed(&f.vehicle).resolve(&at)?,
             road: road.changed(&f.road).resolve(&at)?,
             weight,
+            profile: f.profile.clone(),
+            hvrs_element: f.hvrs_element.clone(),
         });
     }
     Ok(out)

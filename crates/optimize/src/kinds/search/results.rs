@@ -120,6 +120,83 @@ pub fn csv_of(
     out
 }
 
+/// A CSV cell: quoted when it holds a comma, a quote or a line break.
+pub fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// The columns a study with scenarios adds to its CSV (after the others),
+/// per scenario in order: `<name>: feasible_model`, `<name>: feasible_linear`,
+/// `<name>: feasible_time_domain` (with `time`) and each objective there.
+pub fn scenario_csv_header(space: &Space, time: bool) -> String {
+    let mut out = String::new();
+    for (r, _) in &space.scenarios {
+        let mut cols = vec!["feasible_model".to_string(), "feasible_linear".to_string()];
+        if time {
+            cols.push("feasible_time_domain".into());
+        }
+        cols.extend(
+            space
+                .problem
+                .objectives
+                .iter()
+                .map(|m| csv_column(m.name(), m.unit())),
+        );
+        for c in cols {
+            out.push(',');
+            out.push_str(&csv_cell(&format!("{}: {c}", r.name)));
+        }
+    }
+    out
+}
+
+/// One point's cells of [`scenario_csv_header`] (each with its leading comma).
+pub fn scenario_csv_cells(
+    space: &Space,
+    e: &crate::problem::Evaluated,
+    verdicts: &[crate::verdict::Verdict],
+    time: bool,
+) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    for (m, v) in e.scenarios.iter().zip(verdicts) {
+        let _ = write!(out, ",{},{}", v.model.feasible, v.linear.feasible);
+        if time {
+            match &v.time_domain {
+                Some(t) => {
+                    let _ = write!(out, ",{}", t.feasible);
+                }
+                None => out.push(','),
+            }
+        }
+        for o in &space.problem.objectives {
+            let _ = write!(out, ",{}", o.get(&m.metrics));
+        }
+    }
+    out
+}
+
+/// `csv` with `header` appended to its first line and `rows[i]` to line i + 1.
+pub fn csv_append(csv: &str, header: &str, rows: &[String]) -> String {
+    let mut out = String::with_capacity(
+        csv.len() + header.len() + rows.iter().map(String::len).sum::<usize>(),
+    );
+    for (i, line) in csv.lines().enumerate() {
+        out.push_str(line);
+        out.push_str(if i == 0 {
+            header
+        } else {
+            rows.get(i - 1).map_or("", String::as_str)
+        });
+        out.push('\n');
+    }
+    out
+}
+
 /// The header line of [`csv_of`] (with its newline).
 pub fn csv_header(set: &crate::study::metrics::MetricSet, time: bool) -> String {
     let mut out = String::from(

@@ -329,7 +329,10 @@ impl Verdict {
                 let broken: Vec<String> = v
                     .violations
                     .iter()
-                    .map(|x| format!("{} {:.3} × its limit", x.metric, x.ratio))
+                    .map(|x| match &x.scenario {
+                        Some(n) => format!("{} {:.3} × its limit ({n})", x.metric, x.ratio),
+                        None => format!("{} {:.3} × its limit", x.metric, x.ratio),
+                    })
                     .collect();
                 s.push_str(&format!("breaks {}", broken.join(", ")));
             }

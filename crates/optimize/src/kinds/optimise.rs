@@ -480,14 +480,30 @@ impl StudyKind for Optimise {
                 u => format!(" {u}"),
             };
             s.push_str(&format!(
-                "  active: {} = {}{unit} at its limit {}{unit} in the {} model; relaxing the limit by 1 % changes {name} by {} {}\n",
+                "  active: {} = {}{unit} at its limit {}{unit} in the {} model{}; relaxing the limit by 1 % changes {name} by {} {}\n",
                 a.metric,
                 sig(a.value),
                 sig(a.max),
                 a.model.name(),
+                a.scenario
+                    .as_ref()
+                    .map_or(String::new(), |n| format!(", scenario {n}")),
                 sig(-0.01 * a.multiplier),
                 metric.unit()
             ));
+        }
+        if let Some(b) = &o.binding_scenario {
+            for x in &b.objectives {
+                s.push_str(&format!(
+                    "  {} ({}) is set by scenario {}\n",
+                    x.objective,
+                    match x.aggregate {
+                        crate::problem::Aggregate::Worst => "worst",
+                        crate::problem::Aggregate::Mean => "mean; largest",
+                    },
+                    x.scenario
+                ));
+            }
         }
         s.push_str(&o.verdict.lines("  optimum"));
         if let Some(StartReport::Evaluated {

@@ -182,6 +182,29 @@ fn worst_case_over_two_scenarios_is_the_hand_computed_one() {
             scenarios[1].metrics.deflection_rms,
             hand[1].0.deflection_rms
         ));
+        // A weighted mean of the same two: (1·v₀ + 3·v₁)/4, per objective.
+        let mean = Pareto::from_text(
+            &study(
+                "pareto",
+                r#", "aggregate": ["mean", "worst"], "scenarios": [
+                    {"name": "unladen", "vehicle": {"ms": 1800}},
+                    {"name": "laden, soft tyres", "vehicle": {"ms": 3000, "ku": 1650000}, "weight": 3}
+                ]"#,
+            ),
+            Path::new("t.json"),
+        )
+        .unwrap();
+        let m = mean.space.problem.evaluate(&x).unwrap();
+        let want = (hand[0].0.power_damper + 3.0 * hand[1].0.power_damper) / 4.0;
+        assert!(
+            close(m.objectives[0], want),
+            "{} vs {want}",
+            m.objectives[0]
+        );
+        assert!(close(
+            m.objectives[1],
+            hand[0].0.accel_rms.max(hand[1].0.accel_rms)
+        ));
     }
 }
 

@@ -680,7 +680,7 @@ impl StudyKind for Pareto {
         ];
         if !scenarios.is_empty() {
             notes.push(format!(
-                "{} scenarios; objectives {} over them; one hardware, designed on the nominal car; thin lines: each scenario at the front's designs",
+                "{} scenarios; objectives {} over them; one hardware, designed on the nominal car; {}: each scenario at the front's designs",
                 scenarios.len(),
                 match self.space.aggregate_report() {
                     Some(a) if a.0.iter().all(|(_, x)| *x == "worst") => "the worst".to_string(),
@@ -692,7 +692,8 @@ impl StudyKind for Pareto {
                         .collect::<Vec<_>>()
                         .join(", "),
                     None => String::new(),
-                }
+                },
+                if k == 2 { "thin lines" } else { "rings" }
             ));
         }
         // A shard's piece of the sample: say so on the figure.
@@ -764,9 +765,11 @@ impl StudyKind for Pareto {
                             Some((p.objectives[i].get(m), p.objectives[j].get(m)))
                         })
                         .collect();
+                    // Two objectives: a line along the front (sorted by the
+                    // first); a projection of three would zigzag, so rings.
                     list.push(Series::new(
                         Look::Scenario(s),
-                        Mark::Solid(1),
+                        if k == 2 { Mark::Solid(1) } else { Mark::Ring },
                         &sc.name,
                         pts,
                     ));
@@ -813,6 +816,8 @@ impl StudyKind for Pareto {
                                 "{} of {} objectives, projected on {} and {}",
                                 if sampled {
                                     "Sampled Pareto front"
+                                } else if !scenarios.is_empty() {
+                                    "Robust Pareto front"
                                 } else {
                                     "Pareto front"
                                 },

@@ -680,7 +680,11 @@ impl StudyKind for Simulate {
         let element = f.hvrs_element.resolve("hvrs_element", ctx)?;
         let endstop = f.endstop.map(|e| e.resolve(ctx)).transpose()?;
         let hi = profile.spec.band_hz.1;
-        let duration = profile.spec.duration_s;
+        // What is measured: the period, or a measured record after its warm-up.
+        let duration = match &profile.measured {
+            Some((_, m)) => m.length() / profile.spec.road.speed() - profile.warmup_s,
+            None => profile.spec.duration_s,
+        };
         // A measured profile is not periodic: its window need not hold
         // whole steps.
         let periodic = profile.measured.is_none().then_some(duration);
@@ -701,7 +705,7 @@ impl StudyKind for Simulate {
                 {
                     return Err(ctx.value(
                         "record.welch_segment_s",
-                        "must be positive and at most road.duration_s",
+                        &format!("must be positive and at most the measured time, {duration} s"),
                         &serde_json::json!(rec.welch_segment_s),
                     ));
                 }

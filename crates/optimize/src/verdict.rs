@@ -146,6 +146,46 @@ fn judge_in(
     }
 }
 
+/// The time-domain judgement of a simulation against `constraints` (a
+/// scenario's, named `scenario`): the searched configuration's metrics
+/// within the time domain's tolerance, or why it could not be simulated.
+fn time_verdict(
+    space: &Space,
+    constraints: &[crate::problem::Constraint],
+    scenario: Option<&str>,
+    t: &TimeDomainCheck,
+) -> ModelVerdict {
+    match t {
+        TimeDomainCheck::Simulated {
+            traditional, hvrs, ..
+        } => {
+            let sim = match space.problem.configuration {
+                Configuration::Hvrs => hvrs,
+                Configuration::Traditional => traditional,
+            };
+            ModelVerdict {
+                tolerance: Some(TIME_DOMAIN_TOLERANCE),
+                ..judge_in(
+                    space,
+                    constraints,
+                    scenario,
+                    |m| time_metric(sim, m),
+                    TIME_DOMAIN_TOLERANCE,
+                    true,
+                )
+            }
+        }
+        TimeDomainCheck::Failed { error } => ModelVerdict {
+            feasible: false,
+            violations: Vec::new(),
+            objectives: None,
+            tolerance: Some(TIME_DOMAIN_TOLERANCE),
+            not_checked: Vec::new(),
+            error: Some(scenario.map_or_else(|| error.clone(), |n| format!("{n}: {error}"))),
+        },
+    }
+}
+
 /// The time-domain metric of the same name, if the time domain has it.
 fn time_metric(m: &TimeMetrics, metric: Metric) -> Option<f64> {
     TimeMetric::from_name(metric.name()).map(|t| t.get(m))
@@ -156,28 +196,7 @@ impl Verdict {
     /// model, and its simulation when there is one.
     pub fn of(space: &Space, e: &Evaluated, time: Option<&TimeDomainCheck>) -> Self {
         let linear: &Metrics = e.linear.as_ref().unwrap_or(&e.metrics);
-        let time_domain = time.map(|t| match t {
-            TimeDomainCheck::Simulated {
-                traditional, hvrs, ..
-            } => {
-                let sim = match space.problem.configuration {
-                    Configuration::Hvrs => hvrs,
-                    Configuration::Traditional => traditional,
-                };
-                ModelVerdict {
-                    tolerance: Some(TIME_DOMAIN_TOLERANCE),
-                    ..judge(space, |m| time_metric(sim, m), TIME_DOMAIN_TOLERANCE, true)
-                }
-            }
-            TimeDomainCheck::Failed { error } => ModelVerdict {
-                feasible: false,
-                violations: Vec::new(),
-                objectives: None,
-                tolerance: Some(TIME_DOMAIN_TOLERANCE),
-                not_checked: Vec::new(),
-                error: Some(error.clone()),
-            },
-        });
+        let time_domain = time.map(|t| time_verdict(space, &space.problem.constraints, None, t));
         Self {
             model: judge(space, |m| Some(m.get(&e.metrics)), FEASIBILITY_TOL, false),
             linear: judge(space, |m| Some(m.get(linear)), FEASIBILITY_TOL, true),
@@ -204,35 +223,10 @@ impl Verdict {
             .map(|(i, (case, m))| {
                 let name = Some(case.name.as_str());
                 let linear = m.linear.as_ref().unwrap_or(&m.metrics);
-                let time_domain = times.get(i).and_then(Option::as_ref).map(|t| match t {
-                    TimeDomainCheck::Simulated {
-                        traditional, hvrs, ..
-                    } => {
-                        let sim = match p.configuration {
-                            Configuration::Hvrs => hvrs,
-                            Configuration::Traditional => traditional,
-                        };
-                        ModelVerdict {
-                            tolerance: Some(TIME_DOMAIN_TOLERANCE),
-                            ..judge_in(
-                                space,
-                                &case.constraints,
-                                name,
-                                |k| time_metric(sim, k),
-                                TIME_DOMAIN_TOLERANCE,
-                                true,
-                            )
-                        }
-                    }
-                    TimeDomainCheck::Failed { error } => ModelVerdict {
-                        feasible: false,
-                        violations: Vec::new(),
-                        objectives: None,
-                        tolerance: Some(TIME_DOMAIN_TOLERANCE),
-                        not_checked: Vec::new(),
-                        error: Some(format!("{}: {error}", case.name)),
-                    },
-                });
+                let time_domain = times
+                    .get(i)
+                    .and_then(Option::as_ref)
+                    .map(|t| time_verdict(space, &case.constraints, name, t));
                 Verdict {
                     model: judge_in(
                         space,

@@ -200,5 +200,17 @@ fn bad_profiles_are_one_line_errors() {
         assert_eq!(err.lines().count(), 1, "{err}");
     }
     assert!(run_study(&d, r#"{"profile": "good.csv", "warmup_s": 2}"#).is_ok());
+    // Too short is a study error, found when the study is read (exit 2),
+    // with the integrator's own sampling.
+    let text = r#"{"kind": "simulate", "road": {"profile": "good.csv", "warmup_s": 12},
+        "designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}]}"#;
+    let err = optimize::study::parse(text, &d.join("study.json"))
+        .err()
+        .map(|e| e.to_string());
+    assert!(
+        err.as_deref()
+            .is_some_and(|e| e.contains("road.profile: the measured profile is 199.9000 m long")),
+        "{err:?}"
+    );
     std::fs::remove_dir_all(&d).ok();
 }

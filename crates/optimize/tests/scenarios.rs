@@ -13,6 +13,11 @@ use suspension::frequency::spectral::{DamperCoefficients, Magnitudes, metrics};
 use suspension::{Design, FrequencyGrid, Metrics, Network, Road, Vehicle};
 
 fn run_text(text: &str) -> Value {
+    run_shard(text, None)
+}
+
+/// A study's JSON result, run whole or as one shard ("I/N").
+fn run_shard(text: &str, shard: Option<&str>) -> Value {
     let path = Path::new("scenario-test.json");
     let study = optimize::study::parse(text, path).unwrap();
     run(
@@ -21,6 +26,7 @@ fn run_text(text: &str) -> Value {
         path,
         RunOptions {
             quiet: true,
+            shard: shard.map(|s| s.parse().unwrap()),
             ..RunOptions::default()
         },
     )
@@ -326,23 +332,6 @@ fn evaluate_writes_a_row_per_design_and_scenario() {
         m.power_damper
     );
     assert_eq!(with["scenarios"][1]["vehicle"]["ms"], 3000.0);
-}
-
-fn run_shard(text: &str, shard: Option<&str>) -> Value {
-    let path = Path::new("scenario-test.json");
-    let study = optimize::study::parse(text, path).unwrap();
-    run(
-        study.as_ref(),
-        text,
-        path,
-        RunOptions {
-            quiet: true,
-            shard: shard.map(|s| s.parse().unwrap()),
-            ..RunOptions::default()
-        },
-    )
-    .unwrap()
-    .json()
 }
 
 #[test]

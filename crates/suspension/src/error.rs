@@ -34,6 +34,20 @@ pub enum ModelError {
         /// What is allowed, in words.
         range: &'static str,
     },
+    /// A measured road profile too short for the warm-up and 1 s measured.
+    #[error(
+        "the measured profile is {length_m:.4} m long, {duration_s:.4} s at {speed_kmh:.4} km/h: it must cover warmup_s = {warmup_s} s and at least 1 s measured"
+    )]
+    ProfileTooShort {
+        /// Its length, m.
+        length_m: f64,
+        /// Its duration at the speed, s.
+        duration_s: f64,
+        /// The speed, km/h.
+        speed_kmh: f64,
+        /// The warm-up asked for, s.
+        warmup_s: f64,
+    },
     /// A road class letter outside A–H.
     #[error("road class: must be one of A, B, C, D, E, F, G, H (got {got:?})")]
     UnknownRoadClass {

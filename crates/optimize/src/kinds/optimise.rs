@@ -160,14 +160,6 @@ pub struct Optimum {
     pub binding_scenario: Option<super::search::Binding>,
 }
 
-/// A result judged: its verdict, simulation and scenarios.
-struct Judged {
-    verdict: Verdict,
-    time_domain: Option<TimeDomainCheck>,
-    scenarios: Vec<super::search::ScenarioPoint>,
-    binding_scenario: Option<super::search::Binding>,
-}
-
 /// The start design's own figures.
 // One per study: its size does not matter.
 #[allow(clippy::large_enum_variant)]
@@ -335,27 +327,7 @@ impl StudyKind for Optimise {
                 })
                 .collect()
         };
-        let judged = |e: &Evaluated| -> Judged {
-            let mut times = simulate_all(e);
-            if self.space.scenarios.is_empty() {
-                let time_domain = times.pop().flatten();
-                Judged {
-                    verdict: Verdict::of(&self.space, e, time_domain.as_ref()),
-                    time_domain,
-                    scenarios: Vec::new(),
-                    binding_scenario: None,
-                }
-            } else {
-                let (verdict, scenarios, binding) =
-                    super::search::scenario_results(&self.space, e, times);
-                Judged {
-                    verdict,
-                    time_domain: None,
-                    scenarios,
-                    binding_scenario: Some(binding),
-                }
-            }
-        };
+        let judged = |e: &Evaluated| super::search::judge(&self.space, e, simulate_all(e));
         let start = m.start.as_ref().map(|r| match r {
             Ok(sp) => {
                 let j = judged(&sp.payload);

@@ -411,35 +411,19 @@ impl StudyKind for Pareto {
             .front
             .iter()
             .zip(checks)
-            .map(|(q, mut times)| {
-                if self.space.scenarios.is_empty() {
-                    let time_domain = times.pop().flatten();
-                    return FrontPoint {
-                        design: q.payload.design,
-                        objectives: Named::objectives(&self.space, &q.objectives),
-                        metrics: q.payload.metrics,
-                        verdict: Verdict::of(&self.space, &q.payload, time_domain.as_ref()),
-                        verification: Verification {
-                            linear: q.payload.linear,
-                            time_domain,
-                        },
-                        scenarios: Vec::new(),
-                        binding_scenario: None,
-                    };
-                }
-                let (verdict, scenarios, binding) =
-                    super::search::scenario_results(&self.space, &q.payload, times);
+            .map(|(q, times)| {
+                let j = super::search::judge(&self.space, &q.payload, times);
                 FrontPoint {
                     design: q.payload.design,
                     objectives: Named::objectives(&self.space, &q.objectives),
                     metrics: q.payload.metrics,
-                    verdict,
+                    verdict: j.verdict,
                     verification: Verification {
                         linear: q.payload.linear,
-                        time_domain: None,
+                        time_domain: j.time_domain,
                     },
-                    scenarios,
-                    binding_scenario: Some(binding),
+                    scenarios: j.scenarios,
+                    binding_scenario: j.binding_scenario,
                 }
             })
             .collect();

@@ -160,6 +160,37 @@ pub struct SimulateScenario {
     hvrs_element: ElementReport,
 }
 
+/// Sampling of the road for an integrator, s: dt/2 for RK4 (every stage
+/// reads a sample), [`ADAPTIVE_ROAD_SPACING`] for the adaptive one.
+fn road_spacing(integrator: Integrator) -> f64 {
+    match integrator {
+        Integrator::Rk4 { dt } => dt / 2.0,
+        Integrator::Adaptive { .. } => ADAPTIVE_ROAD_SPACING,
+    }
+}
+
+/// Checks that a measured profile covers the warm-up and 1 s measured
+/// when driven at `speed_ms` and sampled at `spacing` (errors name `field`).
+fn check_covers(
+    measured: &Option<(String, suspension::time::MeasuredProfile)>,
+    speed_ms: f64,
+    spacing: f64,
+    warmup_s: f64,
+    field: &str,
+    ctx: &Ctx,
+) -> Result<(), StudyError> {
+    if let Some((file, m)) = measured {
+        m.window(speed_ms, spacing, warmup_s).map_err(|e| {
+            ctx.value(
+                field,
+                &e.to_string(),
+                &serde_json::Value::String(file.clone()),
+            )
+        })?;
+    }
+    Ok(())
+}
+
 fn integrator(
     f: &IntegratorFile,
     duration_s: Option<f64>,
@@ -488,10 +519,7 @@ const SUMMARY_ROWS: usize = 20;
 impl Simulate {
     /// Sampling of the road for the study's integrator, s.
     pub fn road_spacing(&self) -> f64 {
-        match self.config.integrator {
-            Integrator::Rk4 { dt } => dt / 2.0,
-            Integrator::Adaptive { .. } => ADAPTIVE_ROAD_SPACING,
-        }
+        road_spacing(self.config.integrator)
     }
 
     /// Checks every design's models against the integrator before any work
@@ -537,27 +565,13 @@ impl Simulate {
             seed: env.seed.unwrap_or(case.profile.seed),
             ..case.profile
         };
-        self.road_for(&case.measured, &profile)
-    }
-
-    /// The road a run drives: the measured profile at the road's speed, or
-    /// the generated one.
-    pub fn road(&self, profile: &ProfileSpec) -> Result<RoadSamples, crate::error::RunError> {
-        self.road_for(&self.measured, profile)
-    }
-
-    fn road_for(
-        &self,
-        measured: &Option<(String, suspension::time::MeasuredProfile)>,
-        profile: &ProfileSpec,
-    ) -> Result<RoadSamples, crate::error::RunError> {
-        match measured {
+        match &case.measured {
             Some((_, m)) => m.samples(
                 profile.road.speed(),
                 self.road_spacing(),
                 self.config.warmup_s,
             ),
-            None => RoadSamples::generate(profile, self.road_spacing()),
+            None => RoadSamples::generate(&profile, self.road_spacing()),
         }
         .map_err(|source| crate::error::RunError::Model {
             context: "sampling the road profile".into(),
@@ -689,6 +703,14 @@ impl StudyKind for Simulate {
         // whole steps.
         let periodic = profile.measured.is_none().then_some(duration);
         let integrator = integrator(&f.integrator, periodic, hi, ctx)?;
+        check_covers(
+            &profile.measured,
+            profile.spec.road.speed(),
+            road_spacing(integrator),
+            profile.warmup_s,
+            "road.profile",
+            ctx,
+        )?;
         let (record_dt, welch_segment_s, export_series) = match &f.record {
             None => (None, 10.0, false),
             Some(rec) => {
@@ -723,20 +745,20 @@ impl StudyKind for Simulate {
             let prefix = format!("scenarios[{i}].");
             let at = ctx.within(&prefix);
             let measured = match &sc.profile {
-                Some(file) => {
-                    let m = crate::study::road::read_profile(file, "profile", &at)?;
-                    m.samples(sc.road.speed(), 0.05, profile.warmup_s)
-                        .map_err(|e| {
-                            at.value(
-                                "profile",
-                                e.to_string().trim_start_matches("frequency grid: "),
-                                &serde_json::Value::String(file.clone()),
-                            )
-                        })?;
-                    Some((file.clone(), m))
-                }
+                Some(file) => Some((
+                    file.clone(),
+                    crate::study::road::read_profile(file, "profile", &at)?,
+                )),
                 None => profile.measured.clone(),
             };
+            check_covers(
+                &measured,
+                sc.road.speed(),
+                road_spacing(integrator),
+                profile.warmup_s,
+                "profile",
+                &at,
+            )?;
             if measured.is_some() != profile.measured.is_some() {
                 return Err(at.value(
                     "profile",

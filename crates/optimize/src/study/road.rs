@@ -209,11 +209,13 @@ pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfil
     let text = std::fs::read_to_string(&path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;
     let (mut x, mut z, mut lines) = (Vec::new(), Vec::new(), Vec::new());
+    let mut first = true;
     for (i, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
         if line.is_empty() {
             continue;
         }
+        let header_allowed = std::mem::replace(&mut first, false);
         let cells: Vec<&str> = line
             .split([',', ';', '\t', ' '])
             .filter(|c| !c.is_empty())
@@ -226,7 +228,7 @@ pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfil
                 lines.push(i + 1);
             }
             // A first line that is not two numbers is a header.
-            _ if x.is_empty() && i == first_content_line(&text) => {}
+            _ if header_allowed => {}
             _ => {
                 return Err(bad(format!(
                     "line {}: expected two numbers, distance (m) and elevation (m), got {line:?}",
@@ -239,13 +241,6 @@ pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfil
         Some(k) => bad(format!("line {}: {}", lines[k], p.reason)),
         None => bad(format!("{}: {}", path.display(), p.reason)),
     })
-}
-
-/// The 0-based index of the first line with content.
-fn first_content_line(text: &str) -> usize {
-    text.lines()
-        .position(|l| !l.split('#').next().unwrap_or("").trim().is_empty())
-        .unwrap_or(0)
 }
 
 impl ProfileFile {
@@ -288,18 +283,9 @@ impl ProfileFile {
         }
         let measured = match &self.profile {
             None => None,
-            Some(file) => {
-                let p = read_profile(file, "road.profile", ctx)?;
-                // Long enough for the warm-up and 1 s measured at this speed?
-                p.samples(road.speed(), 0.05, self.warmup_s).map_err(|e| {
-                    ctx.value(
-                        "road.profile",
-                        e.to_string().trim_start_matches("frequency grid: "),
-                        &serde_json::Value::String(file.clone()),
-                    )
-                })?;
-                Some((file.clone(), p))
-            }
+            // Whether it covers the warm-up at the road's speed is checked
+            // with the integrator's sampling (`simulate`).
+            Some(file) => Some((file.clone(), read_profile(file, "road.profile", ctx)?)),
         };
         if self.duration_s * lo < 1.0 {
             return Err(num(

@@ -128,9 +128,11 @@ impl MeasuredProfile {
         (z, dz, ddz)
     }
 
-    /// The road driven at `speed_ms` (m/s), sampled every `h` s: the first
-    /// `warmup_s` s warm the model up, the rest (at least 1 s) is measured.
-    pub fn samples(&self, speed_ms: f64, h: f64, warmup_s: f64) -> Result<RoadSamples> {
+    /// The samples of the warm-up and of the measured window (after which
+    /// one more sample ends it) when driven at `speed_ms` (m/s), sampled
+    /// every `h` s: an error unless the record covers `warmup_s` and at
+    /// least 1 s measured.
+    pub fn window(&self, speed_ms: f64, h: f64, warmup_s: f64) -> Result<(usize, usize)> {
         positive("speed", speed_ms)?;
         positive("sample spacing", h)?;
         crate::error::non_negative("warmup_s", warmup_s)?;
@@ -138,15 +140,21 @@ impl MeasuredProfile {
         let w = (warmup_s / h).round() as usize;
         let m = ((total - w as f64 * h) / h).floor() as usize;
         if (m as f64) * h < 1.0 {
-            return Err(ModelError::InvalidGrid {
-                reason: format!(
-                    "the measured profile is {:.4} m long, {:.4} s at {:.4} km/h: it must cover warmup_s = {warmup_s} s and at least 1 s measured",
-                    self.length(),
-                    total,
-                    speed_ms * 3.6
-                ),
+            return Err(ModelError::ProfileTooShort {
+                length_m: self.length(),
+                duration_s: total,
+                speed_kmh: speed_ms * 3.6,
+                warmup_s,
             });
         }
+        Ok((w, m))
+    }
+
+    /// The road driven at `speed_ms` (m/s), sampled every `h` s: the first
+    /// `warmup_s` s warm the model up, the rest (at least 1 s) is measured
+    /// ([`MeasuredProfile::window`]).
+    pub fn samples(&self, speed_ms: f64, h: f64, warmup_s: f64) -> Result<RoadSamples> {
+        let (w, m) = self.window(speed_ms, h, warmup_s)?;
         let sample = |k: usize| {
             let (z, dz, ddz) = self.at(speed_ms * h * k as f64);
             (z, speed_ms * dz, speed_ms * speed_ms * ddz)
@@ -178,11 +186,14 @@ impl MeasuredProfile {
     /// its least-squares fit Gd(n) = Gd(n0)(n/n0)^(−w) over the octaves held.
     pub fn iso_classes(&self) -> IsoFit {
         let (f, p) = self.spatial_psd();
-        // Octaves centred on n0·2^k, from the second Welch bin to half the
+        // Octaves centred on n0·2^k, from the third Welch bin to half the
         // Nyquist frequency (where the resampling is faithful).
         let lowest = f.get(2).copied().unwrap_or(f64::INFINITY);
         let highest = 0.25 / self.spacing();
         let mut octaves = Vec::new();
+        // The fit's points, log(n/n0) and log G: every positive bin the
+        // octaves hold, in order of frequency.
+        let mut pts: Vec<(f64, f64)> = Vec::new();
         for k in -10..=10 {
             let centre = N0 * 2f64.powi(k);
             let (lo, hi) = (centre / 2f64.sqrt(), centre * 2f64.sqrt());
@@ -198,6 +209,11 @@ impl MeasuredProfile {
             if band.is_empty() {
                 continue;
             }
+            pts.extend(
+                band.iter()
+                    .filter(|(_, g)| *g > 0.0)
+                    .map(|(n, g)| ((n / N0).log10(), g.log10())),
+            );
             let psd = band.iter().map(|b| b.1).sum::<f64>() / band.len() as f64;
             // The class's Gd(n0) a standard (w = 2) road would need here.
             let gd_n0 =
@@ -210,18 +226,7 @@ impl MeasuredProfile {
                 class: class_of(gd_n0),
             });
         }
-        // Fit log G = log Gd(n0) − w log(n/n0) over every bin the octaves hold.
-        let pts: Vec<(f64, f64)> = f
-            .iter()
-            .zip(&p)
-            .filter(|(n, g)| {
-                octaves.iter().any(|o| {
-                    let c = o.centre_cycles_per_m;
-                    **n >= c / 2f64.sqrt() && **n < c * 2f64.sqrt()
-                }) && **g > 0.0
-            })
-            .map(|(n, g)| ((n / N0).log10(), g.log10()))
-            .collect();
+        // Fit log G = log Gd(n0) − w log(n/n0) over those bins.
         let fit = (pts.len() >= 2).then(|| {
             let k = pts.len() as f64;
             let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));

@@ -370,6 +370,8 @@ impl SpaceFile<'_> {
             cases.push((s, m, r));
         }
         let mut constraints = Vec::new();
+        // Each scenario's limits, in the constraints' order.
+        let mut case_limits: Vec<Vec<Constraint>> = vec![Vec::new(); cases.len()];
         let mut specs = Vec::new();
         for (i, c) in self.constraints.iter().enumerate() {
             let m = metric(&c.metric, &format!("constraints[{i}].metric"))?;
@@ -404,6 +406,10 @@ impl SpaceFile<'_> {
                         &serde_json::Value::String(scenarios[j].name.clone()),
                     ));
                 }
+                case_limits[j].push(Constraint {
+                    metric: m,
+                    max: limit,
+                });
             }
             constraints.push(Constraint { metric: m, max });
             specs.push(ConstraintSpec {
@@ -436,45 +442,27 @@ impl SpaceFile<'_> {
             ));
         }
         let needs = SuspensionProblem::needs_for(configuration, &objectives, &constraints);
-        let limits = |r: &Metrics| -> Vec<Constraint> {
-            constraints
-                .iter()
-                .zip(&specs)
-                .map(|(c, spec)| Constraint {
-                    metric: c.metric,
-                    max: if spec.relative_to.is_some() {
-                        spec.max * c.metric.get(r)
-                    } else {
-                        spec.max
-                    },
-                })
-                .collect()
-        };
-        let problem_cases: Vec<Case> = cases
-            .iter()
-            .map(|(s, m, r)| Case {
-                name: s.name.clone(),
-                evaluator: evaluator_of(m),
-                constraints: limits(r),
-                weight: s.weight,
+        let (problem_cases, reports): (Vec<Case>, Vec<(ScenarioReport, FrequencyModel)>) = cases
+            .into_iter()
+            .zip(case_limits)
+            .map(|((s, m, r), limits)| {
+                let report = ScenarioReport {
+                    name: s.name.clone(),
+                    weight: s.weight,
+                    vehicle: crate::report::VehicleReport::of(&s.vehicle),
+                    road: crate::report::RoadReport::of(&s.road),
+                    reference: r,
+                    limits_si: limits.iter().map(|c| c.max).collect(),
+                };
+                let case = Case {
+                    name: s.name.clone(),
+                    evaluator: evaluator_of(&m),
+                    constraints: limits,
+                    weight: s.weight,
+                };
+                (case, (report, m))
             })
-            .collect();
-        let reports: Vec<(ScenarioReport, FrequencyModel)> = cases
-            .iter()
-            .map(|(s, m, r)| {
-                (
-                    ScenarioReport {
-                        name: s.name.clone(),
-                        weight: s.weight,
-                        vehicle: crate::report::VehicleReport::of(&s.vehicle),
-                        road: crate::report::RoadReport::of(&s.road),
-                        reference: *r,
-                        limits_si: limits(r).iter().map(|c| c.max).collect(),
-                    },
-                    m.clone(),
-                )
-            })
-            .collect();
+            .unzip();
         let mut problem = SuspensionProblem {
             variables,
             objectives,

@@ -62,6 +62,41 @@ pub struct Binding {
     pub constraints: Vec<BindingConstraint>,
 }
 
+/// A result judged: its verdict, its simulation (without scenarios), and
+/// with scenarios each one's figures and the binding ones.
+#[derive(Debug, Clone)]
+pub struct Judged {
+    /// The verdict (over every scenario, with scenarios).
+    pub verdict: Verdict,
+    /// The simulation in the study's model (none with scenarios).
+    pub time_domain: Option<TimeDomainCheck>,
+    /// Each scenario's figures, simulation and verdict.
+    pub scenarios: Vec<ScenarioPoint>,
+    /// Which scenario binds what (with scenarios).
+    pub binding_scenario: Option<Binding>,
+}
+
+/// Judges a result from its simulations `times`, one per model of
+/// [`Space::verification_models`] (each `None` without verification).
+pub fn judge(space: &Space, e: &Evaluated, mut times: Vec<Option<TimeDomainCheck>>) -> Judged {
+    if space.scenarios.is_empty() {
+        let time_domain = times.pop().flatten();
+        return Judged {
+            verdict: Verdict::of(space, e, time_domain.as_ref()),
+            time_domain,
+            scenarios: Vec::new(),
+            binding_scenario: None,
+        };
+    }
+    let (verdict, scenarios, binding) = scenario_results(space, e, times);
+    Judged {
+        verdict,
+        time_domain: None,
+        scenarios,
+        binding_scenario: Some(binding),
+    }
+}
+
 /// A result's scenarios, binding scenarios and verdict (over every
 /// scenario), with `times[i]` the simulation in scenario i, if any.
 pub fn scenario_results(

@@ -22,9 +22,12 @@ pub mod welch;
 
 pub use element::{
     ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
-    LinearSpring, Linearised, OneWayDamper,
+    LinearSpring, Linearised, MAX_PIECE, OneWayDamper,
 };
 pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};
-pub use simulate::{Integrator, Series, Simulation, SimulationConfig, Spectra, simulate};
+pub use simulate::{
+    ENERGY_TOLERANCE, Integrator, Series, Simulation, SimulationConfig, Spectra, energy_warning,
+    simulate,
+};

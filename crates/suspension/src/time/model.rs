@@ -7,6 +7,7 @@
 
 use super::element::{
     ElementState, ForceElement, HvrsElement, Law, Laws, LinearDamper, LinearSpring, Linearised,
+    MAX_OTHER_LAWS,
 };
 use crate::error::{ModelError, Result};
 use crate::network::{Mass, MassRole, Network, Node, Role};
@@ -235,6 +236,13 @@ pub(crate) struct System<const N: usize> {
     pub(crate) weight: f64,
 }
 
+/// The pieces every nonlinear group's laws are in ([`Laws::pieces`]), 16
+/// bits a group, so at most [`MAX_GROUPS`] groups.
+pub(crate) type Pieces = u64;
+
+/// Pairs of nodes with nonlinear elements a system may hold.
+pub(crate) const MAX_GROUPS: usize = 4;
+
 /// What the nonlinear elements did at one instant, summed by role.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct NonlinearState {
@@ -349,6 +357,26 @@ impl<const N: usize> System<N> {
                 None => s.tyre.push((i, 0.0, c)),
             }
         }
+        if s.groups.len() > MAX_GROUPS {
+            return Err(ModelError::InvalidNetwork {
+                reason: format!(
+                    "nonlinear elements between at most {MAX_GROUPS} pairs of nodes (got {})",
+                    s.groups.len()
+                ),
+            });
+        }
+        if let Some(g) = s
+            .groups
+            .iter()
+            .find(|g| g.elements.others() > MAX_OTHER_LAWS)
+        {
+            return Err(ModelError::InvalidNetwork {
+                reason: format!(
+                    "at most {MAX_OTHER_LAWS} elements of your own between one pair of nodes (got {})",
+                    g.elements.others()
+                ),
+            });
+        }
         Ok(s)
     }
 
@@ -358,23 +386,63 @@ impl<const N: usize> System<N> {
         self.groups.is_empty()
     }
 
+    /// The pieces the nonlinear laws are in at state (q, v) under road
+    /// (zr, vr) (0 for a linear system).
+    #[inline(always)]
+    pub(crate) fn pieces(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Pieces {
+        let mut code = 0;
+        for (k, g) in self.groups.iter().enumerate() {
+            let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
+            code |= (g.elements.pieces(zb - q[g.a], vb - v[g.a]) as Pieces) << (16 * k);
+        }
+        code
+    }
+
     /// Accelerations and the nonlinear elements' state at state (q, v)
-    /// under road (zr, vr).
+    /// under road (zr, vr), each law in the piece the state puts it in.
     #[inline(always)]
     pub(crate) fn rates(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Rates<N> {
-        let (a, nonlinear) = self.evaluate::<true>(q, v, zr, vr);
+        self.rates_on(self.pieces(q, v, zr, vr), q, v, zr, vr)
+    }
+
+    /// [`System::rates`] with the laws' pieces `held`.
+    #[inline(always)]
+    pub(crate) fn rates_on(
+        &self,
+        held: Pieces,
+        q: &[f64; N],
+        v: &[f64; N],
+        zr: f64,
+        vr: f64,
+    ) -> Rates<N> {
+        let (a, nonlinear) = self.evaluate::<true>(held, q, v, zr, vr);
         Rates { a, nonlinear }
     }
 
-    /// The accelerations alone (an integrator's inner stages).
+    /// The accelerations alone (an integrator's inner stages), each law in
+    /// the piece the state puts it in.
     #[inline(always)]
     pub(crate) fn accelerations(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> [f64; N] {
-        self.evaluate::<false>(q, v, zr, vr).0
+        self.accelerations_on(self.pieces(q, v, zr, vr), q, v, zr, vr)
+    }
+
+    /// [`System::accelerations`] with the laws' pieces `held`.
+    #[inline(always)]
+    pub(crate) fn accelerations_on(
+        &self,
+        held: Pieces,
+        q: &[f64; N],
+        v: &[f64; N],
+        zr: f64,
+        vr: f64,
+    ) -> [f64; N] {
+        self.evaluate::<false>(held, q, v, zr, vr).0
     }
 
     #[inline(always)]
     fn evaluate<const TRACK: bool>(
         &self,
+        held: Pieces,
         q: &[f64; N],
         v: &[f64; N],
         zr: f64,
@@ -389,9 +457,10 @@ impl<const N: usize> System<N> {
             f[i] = acc;
         }
         let mut nonlinear = NonlinearState::default();
-        for g in &self.groups {
+        for (k, g) in self.groups.iter().enumerate() {
             let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
-            let st: ElementState = g.elements.state(zb - q[g.a], vb - v[g.a]);
+            let code = (held >> (16 * k)) as u16;
+            let st: ElementState = g.elements.state_on(code, zb - q[g.a], vb - v[g.a]);
             f[g.a] += st.force;
             if let Some(b) = g.b {
                 f[b] -= st.force;

@@ -27,17 +27,34 @@ impl ForceElement for EndStop {
         "end-stop"
     }
     #[inline]
-    fn state(&self, s: f64, _sd: f64) -> ElementState {
-        let over = s.abs() - self.limit;
-        if over > 0.0 {
-            ElementState {
-                force: (self.stiffness * over).copysign(s),
-                power: 0.0,
-                energy: 0.5 * self.stiffness * over * over,
-                engaged: true,
-            }
+    fn state(&self, s: f64, sd: f64) -> ElementState {
+        self.state_on(self.piece(s, sd), s, sd)
+    }
+    /// 0 within the limit (the stop engages strictly beyond |s| = limit),
+    /// 1 beyond +limit, 2 beyond −limit: the force's slope jumps by k_stop
+    /// at each.
+    #[inline]
+    fn piece(&self, s: f64, _sd: f64) -> u8 {
+        if s > self.limit {
+            1
+        } else if s < -self.limit {
+            2
         } else {
-            ElementState::default()
+            0
+        }
+    }
+    #[inline]
+    fn state_on(&self, piece: u8, s: f64, _sd: f64) -> ElementState {
+        let (over, sign) = match piece {
+            1 => (s - self.limit, 1.0),
+            2 => (-s - self.limit, -1.0),
+            _ => return ElementState::default(),
+        };
+        ElementState {
+            force: sign * self.stiffness * over,
+            power: 0.0,
+            energy: 0.5 * self.stiffness * over * over,
+            engaged: true,
         }
     }
     /// Engaged: the stiffest case for the step limit.

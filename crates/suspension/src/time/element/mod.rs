@@ -61,6 +61,26 @@ pub trait ForceElement: Debug + Send + Sync {
     /// the stiffest and most damped state the element may take).
     fn linearised(&self) -> Linearised;
 
+    /// Which smooth piece of the law holds at stroke `s` (m) and rate `sd`
+    /// (m/s), numbered 0 to [`MAX_PIECE`]; 0 everywhere (the default) for a
+    /// law whose force is smooth. A law whose force or its slope jumps
+    /// between regions (a valve that switches, a stop that engages) numbers
+    /// them, so that the integrators hold one piece through each step and
+    /// locate where it changes: RK4 and Dormand–Prince keep their order only
+    /// on a smooth right-hand side.
+    fn piece(&self, _s: f64, _sd: f64) -> u8 {
+        0
+    }
+
+    /// The state with piece `piece` held: that piece's formula, continued
+    /// smoothly beyond its region (an integrator's stage may step slightly
+    /// past a switch before it is located). [`ForceElement::state`] must
+    /// equal `state_on(piece(s, sd), s, sd)`; the default, for a smooth
+    /// law, ignores the piece.
+    fn state_on(&self, _piece: u8, s: f64, sd: f64) -> ElementState {
+        self.state(s, sd)
+    }
+
     /// `Some` when the element is exactly linear: the model then stamps it
     /// into the constant stiffness and damping matrices instead of evaluating
     /// it at every stage.
@@ -76,6 +96,14 @@ pub trait ForceElement: Debug + Send + Sync {
         None
     }
 }
+
+/// The highest piece number a law may use ([`ForceElement::piece`]): each
+/// law's piece is held in two bits.
+pub const MAX_PIECE: u8 = 3;
+
+/// The laws of a custom kind that one pair of nodes may hold beside the
+/// shipped ones (their pieces fill the rest of a 16-bit code).
+pub(crate) const MAX_OTHER_LAWS: usize = 5;
 
 /// The force laws this crate ships, called directly in the inner loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,12 +134,22 @@ impl Law {
     }
 
     #[inline(always)]
-    pub(crate) fn state(&self, s: f64, sd: f64) -> ElementState {
+    pub(crate) fn piece(&self, s: f64, sd: f64) -> u8 {
+        match self {
+            Law::Builtin(Builtin::Gas(_)) => 0,
+            Law::Builtin(Builtin::Valve(v)) => v.piece(s, sd),
+            Law::Builtin(Builtin::EndStop(e)) => e.piece(s, sd),
+            Law::Other(e) => e.piece(s, sd).min(MAX_PIECE),
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn state_on(&self, piece: u8, s: f64, sd: f64) -> ElementState {
         match self {
             Law::Builtin(Builtin::Gas(g)) => g.state(s, sd),
-            Law::Builtin(Builtin::Valve(v)) => v.state(s, sd),
-            Law::Builtin(Builtin::EndStop(e)) => e.state(s, sd),
-            Law::Other(e) => e.state(s, sd),
+            Law::Builtin(Builtin::Valve(v)) => v.state_on(piece, s, sd),
+            Law::Builtin(Builtin::EndStop(e)) => e.state_on(piece, s, sd),
+            Law::Other(e) => e.state_on(piece, s, sd),
         }
     }
 }
@@ -142,9 +180,32 @@ impl Laws {
         }
     }
 
-    /// The summed state at stroke `s` (m) and stroke rate `sd` (m/s).
+    /// Laws of a custom kind beyond the shipped slots.
+    pub(crate) fn others(&self) -> usize {
+        self.rest.len()
+    }
+
+    /// The pieces the laws are in at stroke `s` (m) and rate `sd` (m/s), as
+    /// one code: two bits a law, valve in bits 0–1, end-stop 2–3, the other
+    /// laws from bit 4 on (the gas spring is smooth).
     #[inline(always)]
-    pub(crate) fn state(&self, s: f64, sd: f64) -> ElementState {
+    pub(crate) fn pieces(&self, s: f64, sd: f64) -> u16 {
+        let mut code = 0u16;
+        if let Some(v) = &self.valve {
+            code |= v.piece(s, sd) as u16;
+        }
+        if let Some(e) = &self.endstop {
+            code |= (e.piece(s, sd) as u16) << 2;
+        }
+        for (k, l) in self.rest.iter().enumerate().take(MAX_OTHER_LAWS) {
+            code |= (l.piece(s, sd) as u16) << (4 + 2 * k);
+        }
+        code
+    }
+
+    /// The summed state with the pieces of `code` ([`Laws::pieces`]) held.
+    #[inline(always)]
+    pub(crate) fn state_on(&self, code: u16, s: f64, sd: f64) -> ElementState {
         let mut out = ElementState::default();
         let mut add = |st: ElementState| {
             out.force += st.force;
@@ -162,13 +223,18 @@ impl Laws {
             });
         }
         if let Some(v) = &self.valve {
-            add(v.state(s, sd));
+            add(v.state_on((code & 3) as u8, s, sd));
         }
         if let Some(e) = &self.endstop {
-            add(e.state(s, sd));
+            add(e.state_on(((code >> 2) & 3) as u8, s, sd));
         }
-        for l in &self.rest {
-            add(l.state(s, sd));
+        for (k, l) in self.rest.iter().enumerate() {
+            let piece = if k < MAX_OTHER_LAWS {
+                ((code >> (4 + 2 * k)) & 3) as u8
+            } else {
+                0
+            };
+            add(l.state_on(piece, s, sd));
         }
         out
     }
@@ -249,4 +315,57 @@ pub(crate) fn combine(elements: &[Arc<dyn ForceElement>], s: f64, sd: f64) -> El
         out.engaged |= st.engaged;
     }
     out
+}
+
+#[cfg(test)]
+mod piece_tests {
+    use super::*;
+
+    /// Every shipped law: its state is its piece's state, and each piece's
+    /// formula is smooth across the switch (continued, not clipped).
+    #[test]
+    fn state_is_the_state_of_its_piece() {
+        let laws: [&dyn ForceElement; 4] = [
+            &OneWayDamper::new(900.0, 0.1).unwrap(),
+            &OneWayDamper::new(900.0, 1.0).unwrap(),
+            &EndStop::new(0.006, 2e6).unwrap(),
+            &GasSpring::paper(),
+        ];
+        let grid = [-0.01, -0.006, -0.003, 0.0, 0.002, 0.006, 0.0061, 0.012];
+        for law in laws {
+            for s in grid {
+                for sd in [-0.4, -1e-9, 0.0, 1e-9, 0.3] {
+                    let p = law.piece(s, sd);
+                    assert!(p <= MAX_PIECE);
+                    assert_eq!(
+                        law.state(s, sd),
+                        law.state_on(p, s, sd),
+                        "{} {s} {sd}",
+                        law.name()
+                    );
+                }
+            }
+        }
+        // The valve: full damping while |s| grows, r·c otherwise (also at
+        // s·ṡ = 0); symmetric, one piece.
+        let v = OneWayDamper::new(900.0, 0.1).unwrap();
+        assert_eq!(
+            (v.piece(0.01, 0.2), v.piece(0.01, -0.2), v.piece(0.0, 0.2)),
+            (1, 0, 0)
+        );
+        assert_eq!(v.state_on(0, 0.01, 0.2).force, 0.1 * 900.0 * 0.2);
+        assert_eq!(OneWayDamper::new(900.0, 1.0).unwrap().piece(0.01, 0.2), 0);
+        // The stop: free at the limit, its pieces continued linearly past it.
+        let e = EndStop::new(0.006, 2e6).unwrap();
+        assert_eq!(
+            (
+                e.piece(0.006, 0.0),
+                e.piece(0.0061, 0.0),
+                e.piece(-0.0061, 0.0)
+            ),
+            (0, 1, 2)
+        );
+        assert!((e.state_on(1, 0.005, 0.0).force + 2e6 * 0.001).abs() < 1e-9);
+        assert!((e.state_on(2, -0.005, 0.0).force - 2e6 * 0.001).abs() < 1e-9);
+    }
 }

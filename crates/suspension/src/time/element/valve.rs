@@ -30,7 +30,19 @@ impl ForceElement for OneWayDamper {
     }
     #[inline]
     fn state(&self, s: f64, sd: f64) -> ElementState {
-        let c = if s * sd > 0.0 {
+        self.state_on(self.piece(s, sd), s, sd)
+    }
+    /// 1 while the stroke grows (s·ṡ > 0: damping c), 0 otherwise (r·c,
+    /// also at s·ṡ = 0, as from rest). Across s = 0 the force jumps by
+    /// (1 − r)·c·ṡ; at ṡ = 0 its slope does. A symmetric valve (r = 1) is
+    /// smooth: one piece.
+    #[inline]
+    fn piece(&self, s: f64, sd: f64) -> u8 {
+        u8::from(self.return_ratio != 1.0 && s * sd > 0.0)
+    }
+    #[inline]
+    fn state_on(&self, piece: u8, _s: f64, sd: f64) -> ElementState {
+        let c = if piece == 1 {
             self.damping
         } else {
             self.damping * self.return_ratio

@@ -1,9 +1,16 @@
 //! Dormand–Prince 5(4) with error control and FSAL, the road interpolated
 //! between its samples (cubic Hermite, [`RoadSamples::at_time`]).
+//!
+//! A law that switches between pieces is held in its piece through every
+//! stage of a step; an accepted step that ends in another piece is cut at
+//! the switch (located by bisection on the step's cubic Hermite
+//! interpolant) and taken again to it, after which the new piece is held:
+//! the switch is a point of the trajectory, given twice (the left and the
+//! right rates), and no step straddles a jump of the right-hand side.
 
 use super::{Point, State, Step, Stepper};
 use crate::error::{ModelError, Result};
-use crate::time::model::System;
+use crate::time::model::{Pieces, System};
 use crate::time::road::RoadSamples;
 
 // The Dormand–Prince 5(4) tableau.
@@ -61,6 +68,15 @@ pub(crate) struct Dopri5<const N: usize> {
     current: Point<N>,
     accepted: usize,
     rejected: usize,
+    /// The pieces the nonlinear laws are held in.
+    held: Pieces,
+    /// A step cut at a switch being taken: its length (s) and the pieces after it.
+    to_switch: Option<(f64, Pieces)>,
+    /// The switch just reached: the pieces to hold from it on.
+    at_switch: Option<Pieces>,
+    /// The time of the last switch taken at a step's start.
+    switched_at: Option<f64>,
+    switches: usize,
 }
 
 impl<const N: usize> Dopri5<N> {
@@ -73,24 +89,67 @@ impl<const N: usize> Dopri5<N> {
             current: Point::zero(),
             accepted: 0,
             rejected: 0,
+            held: 0,
+            to_switch: None,
+            at_switch: None,
+            switched_at: None,
+            switches: 0,
         }
     }
 }
 
-fn point<const N: usize>(sys: &System<N>, road: &RoadSamples, t: f64, x: State<N>) -> Point<N> {
+/// The point at time `t` and state `x`, the laws held in `held`.
+fn point<const N: usize>(
+    sys: &System<N>,
+    road: &RoadSamples,
+    held: Pieces,
+    t: f64,
+    x: State<N>,
+) -> Point<N> {
     let (zr, vr) = road.at_time(t);
     Point {
         t,
         x,
-        rates: sys.rates(&x.q, &x.v, zr, vr),
+        rates: sys.rates_on(held, &x.q, &x.v, zr, vr),
         zr,
         vr,
+        pieces: held,
     }
+}
+
+/// Where in the step from `p0` to `p1` (rates in the pieces `held`) the
+/// pieces first change: the fraction of the step just past the switch, and
+/// the pieces there.
+fn locate<const N: usize>(
+    sys: &System<N>,
+    road: &RoadSamples,
+    held: Pieces,
+    p0: &Point<N>,
+    p1: &Point<N>,
+    code: Pieces,
+) -> (f64, Pieces) {
+    let h = p1.t - p0.t;
+    let (mut lo, mut hi, mut after) = (0.0, 1.0, code);
+    while hi - lo > super::rk4::LOCATE_TOLERANCE {
+        let mid = 0.5 * (lo + hi);
+        let t = p0.t + mid * h;
+        let x = super::interpolate(p0, p1, h, t);
+        let (z, v) = road.at_time(t);
+        let c = sys.pieces(&x.q, &x.v, z, v);
+        if c == held {
+            lo = mid;
+        } else {
+            (hi, after) = (mid, c);
+        }
+    }
+    (hi, after)
 }
 
 impl<const N: usize> Stepper<N> for Dopri5<N> {
     fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) {
-        self.current = point(sys, road, t0, x0);
+        let (zr, vr) = road.at_time(t0);
+        self.held = sys.pieces(&x0.q, &x0.v, zr, vr);
+        self.current = point(sys, road, self.held, t0, x0);
     }
 
     fn current(&self) -> &Point<N> {
@@ -98,10 +157,28 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
     }
 
     fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
+        // At a switch: the same point again, with the new pieces' rates.
+        if let Some(after) = self.at_switch.take() {
+            self.held = after;
+            self.switches += 1;
+            let p = self.current;
+            self.current = Point {
+                rates: sys.rates_on(after, &p.x.q, &p.x.v, p.zr, p.vr),
+                pieces: after,
+                ..p
+            };
+            return Ok(Step {
+                h: 0.0,
+                reached: p.t >= stop,
+            });
+        }
         let p = self.current;
         let (t, x) = (p.t, p.x);
         loop {
-            let h = self.dt.min(stop - t).min(self.dt_max);
+            let h = match self.to_switch {
+                Some((h, _)) => h,
+                None => self.dt.min(stop - t).min(self.dt_max),
+            };
             let mut kq = [[0.0; N]; 7];
             let mut kv = [[0.0; N]; 7];
             kq[0] = x.v;
@@ -115,7 +192,7 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
                         xs = xs.axpy(h * a, &kq[j], &kv[j]);
                     }
                 }
-                let ps = point(sys, road, t + C[s] * h, xs);
+                let ps = point(sys, road, self.held, t + C[s] * h, xs);
                 kq[s] = xs.v;
                 kv[s] = ps.rates.a;
                 if s == 6 {
@@ -135,12 +212,40 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
                 err = err.max((h * eq / sq).abs()).max((h * ev / sv).abs());
             }
             let accepted = err <= 1.0;
+            let mut switching = None;
+            if accepted && self.to_switch.is_none() {
+                let code = sys.pieces(&xs.q, &xs.v, last.zr, last.vr);
+                if code != self.held {
+                    // Cut the step at the switch and take it again to there.
+                    let (u, after) = locate(sys, road, self.held, &p, &last, code);
+                    if u * h > 1e-10 * (1.0 + t.abs()) {
+                        self.to_switch = Some((u * h, after));
+                        continue;
+                    }
+                    if self.switched_at != Some(t) {
+                        // At the step's start: switch there.
+                        self.switched_at = Some(t);
+                        self.at_switch = Some(after);
+                        return Ok(Step {
+                            h: 0.0,
+                            reached: false,
+                        });
+                    }
+                    // Switching back and forth at one instant: take the
+                    // step as it is, and its end's pieces after it.
+                    switching = Some((h, code));
+                }
+            }
+            let switching = self.to_switch.take().or(switching);
             let factor = if err == 0.0 {
                 5.0
             } else {
                 (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
             };
-            self.dt = (h * factor).min(self.dt_max);
+            if !(accepted && switching.is_some()) {
+                // (A step cut at a switch leaves the next step's length be.)
+                self.dt = (h * factor).min(self.dt_max);
+            }
             let t_new = if accepted { t + h } else { t };
             if self.dt < 1e-12 * (1.0 + t_new.abs()) {
                 return Err(ModelError::StepTooSmall { time: t_new });
@@ -148,6 +253,7 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
             if accepted {
                 self.accepted += 1;
                 self.current = Point { t: t_new, ..last };
+                self.at_switch = switching.map(|(_, after)| after);
                 return Ok(Step {
                     h,
                     reached: t_new >= stop,
@@ -163,5 +269,9 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
 
     fn counts(&self) -> (usize, usize) {
         (self.accepted, self.rejected)
+    }
+
+    fn switches(&self) -> usize {
+        self.switches
     }
 }

@@ -15,7 +15,7 @@ pub(crate) use dopri::Dopri5;
 pub(crate) use rk4::Rk4;
 pub(crate) use rk4_linear::Rk4Linear;
 
-use super::model::{Rates, System};
+use super::model::{Pieces, Rates, System};
 use super::road::RoadSamples;
 use crate::error::Result;
 
@@ -60,6 +60,8 @@ pub(crate) struct Point<const N: usize> {
     pub(crate) zr: f64,
     /// Road velocity, m/s.
     pub(crate) vr: f64,
+    /// The pieces the laws are held in at this point (its rates are theirs).
+    pub(crate) pieces: Pieces,
 }
 
 impl<const N: usize> Point<N> {
@@ -74,6 +76,7 @@ impl<const N: usize> Point<N> {
             },
             zr: 0.0,
             vr: 0.0,
+            pieces: 0,
         }
     }
 }
@@ -94,24 +97,28 @@ pub(crate) trait Stepper<const N: usize> {
     /// [`Stepper::current`]).
     fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>);
 
-    /// One accepted step towards `stop` (s), never beyond it.
+    /// One accepted step towards `stop` (s), never beyond it. A step may
+    /// end at a switch of a law's piece ([`System::pieces`]); the point
+    /// there is then given twice, the second time with the new piece's
+    /// rates and a step of zero.
     fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step>;
 
     /// The current point.
     fn current(&self) -> &Point<N>;
 
-    /// Steps until `stop` (s) is reached, handing each new point and the
-    /// step that led to it to `visit`.
+    /// Steps until `stop` (s) is reached, handing each new point, the point
+    /// before it and the step between them to `visit(before, now, h)`.
     fn advance(
         &mut self,
         sys: &System<N>,
         road: &RoadSamples,
         stop: f64,
-        mut visit: impl FnMut(&Point<N>, f64),
+        mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
         loop {
+            let before = *self.current();
             let s = self.step(sys, road, stop)?;
-            visit(self.current(), s.h);
+            visit(&before, self.current(), s.h);
             if s.reached {
                 return Ok(());
             }
@@ -124,6 +131,12 @@ pub(crate) trait Stepper<const N: usize> {
 
     /// Accepted and rejected steps so far.
     fn counts(&self) -> (usize, usize);
+
+    /// Switches of a law's piece located so far (none for a method that
+    /// does not locate them, or a model without such laws).
+    fn switches(&self) -> usize {
+        0
+    }
 }
 
 /// Cubic Hermite interpolation of a state inside a step from `p0` to `p1`

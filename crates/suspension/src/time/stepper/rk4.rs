@@ -1,10 +1,31 @@
 //! Classical Runge–Kutta at a fixed step, the road read at its samples
 //! (spaced dt/2: the step's start, middle and end).
+//!
+//! A nonlinear law that switches between pieces (the one-way valve, the
+//! end-stop: [`ForceElement::piece`](crate::time::ForceElement::piece)) is
+//! held in the piece it was in at the step's start through all four
+//! stages; when the step ends in another piece, the switch is located on
+//! the step's cubic Hermite interpolant (bisection to 1e-10 of the step),
+//! and the step is taken again in two parts, to the switch in the old
+//! piece and on from it in the new one (the road there interpolated,
+//! [`RoadSamples::at_time`]). Each part is smooth, so the method keeps its
+//! order; the measuring loop sees the switch as a point of its own, once
+//! with each piece's rates (the left and right limits of the powers),
+//! so the trapezoid rule does not straddle the jump either.
 
 use super::{Point, State, Step, Stepper};
 use crate::error::Result;
-use crate::time::model::System;
+use crate::time::model::{Pieces, System};
 use crate::time::road::RoadSamples;
+
+/// Switches located within one step at most; past them the step ends in
+/// the piece its end state is in.
+const MAX_SWITCHES_PER_STEP: usize = 4;
+
+/// A step's switch is located to this fraction of the step (1e-14 s at
+/// 1e-4 s: the jump's error over that time is below the rounding of a
+/// step; 33 halvings).
+pub(crate) const LOCATE_TOLERANCE: f64 = 1e-10;
 
 /// RK4 at step `dt`; time is kept as a whole number of steps, so the stop
 /// times 0 and one road period are met exactly.
@@ -19,6 +40,62 @@ pub(crate) struct Rk4<const N: usize> {
     steps: usize,
     /// The last stop time asked for, and it in steps.
     stop: (f64, i64),
+    /// The pieces the nonlinear laws are held in.
+    held: Pieces,
+    /// Switches located so far.
+    switches: usize,
+}
+
+/// One RK4 step of length `h` from `x` (whose accelerations are `a0`), the
+/// laws held in `held`, the road `u` at the step's start, middle and end.
+#[inline(always)]
+fn rk4_on<const N: usize>(
+    sys: &System<N>,
+    held: Pieces,
+    x: &State<N>,
+    a0: &[f64; N],
+    u: [(f64, f64); 3],
+    h: f64,
+) -> State<N> {
+    let half = 0.5 * h;
+    let x2 = x.axpy(half, &x.v, a0);
+    let r2 = sys.accelerations_on(held, &x2.q, &x2.v, u[1].0, u[1].1);
+    let x3 = x.axpy(half, &x2.v, &r2);
+    let r3 = sys.accelerations_on(held, &x3.q, &x3.v, u[1].0, u[1].1);
+    let x4 = x.axpy(h, &x3.v, &r3);
+    let r4 = sys.accelerations_on(held, &x4.q, &x4.v, u[2].0, u[2].1);
+    let mut next = *x;
+    for j in 0..N {
+        next.q[j] += h / 6.0 * (x.v[j] + 2.0 * x2.v[j] + 2.0 * x3.v[j] + x4.v[j]);
+        next.v[j] += h / 6.0 * (a0[j] + 2.0 * r2[j] + 2.0 * r3[j] + r4[j]);
+    }
+    next
+}
+
+/// Cubic Hermite interpolation between (x0, a0) and (x1, a1), a step `h`
+/// apart, at the fraction `u` of the step.
+#[inline]
+fn hermite<const N: usize>(
+    x0: &State<N>,
+    a0: &[f64; N],
+    x1: &State<N>,
+    a1: &[f64; N],
+    h: f64,
+    u: f64,
+) -> State<N> {
+    let (u2, u3) = (u * u, u * u * u);
+    let (h00, h10, h01, h11) = (
+        2.0 * u3 - 3.0 * u2 + 1.0,
+        u3 - 2.0 * u2 + u,
+        -2.0 * u3 + 3.0 * u2,
+        u3 - u2,
+    );
+    let mut out = *x0;
+    for i in 0..N {
+        out.q[i] = h00 * x0.q[i] + h10 * h * x0.v[i] + h01 * x1.q[i] + h11 * h * x1.v[i];
+        out.v[i] = h00 * x0.v[i] + h10 * h * a0[i] + h01 * x1.v[i] + h11 * h * a1[i];
+    }
+    out
 }
 
 impl<const N: usize> Rk4<N> {
@@ -30,45 +107,120 @@ impl<const N: usize> Rk4<N> {
             current: Point::zero(),
             steps: 0,
             stop: (f64::NAN, 0),
+            held: 0,
+            switches: 0,
         }
     }
 
-    /// One RK4 step from point `p`.
+    /// One RK4 step from point `p`, handing any switch's two points to
+    /// `visit` (with the point before and the time since it).
     #[inline(always)]
-    fn next(&mut self, sys: &System<N>, road: &RoadSamples, p: &Point<N>) -> Point<N> {
+    fn next(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        p: &Point<N>,
+        visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
+    ) -> Point<N> {
         let n = road.len();
         let wrap = |i: usize| if i >= n { i - n } else { i };
-        let (dt, h) = (self.dt, 0.5 * self.dt);
-        let (x, r1) = (p.x, p.rates);
-        let (zh, vh) = road.at(wrap(self.i + 1));
+        let half = road.at(wrap(self.i + 1));
         self.i = wrap(wrap(self.i + 1) + 1);
-        let (z1, v1) = road.at(self.i);
-        let x2 = x.axpy(h, &x.v, &r1.a);
-        let r2 = sys.accelerations(&x2.q, &x2.v, zh, vh);
-        let x3 = x.axpy(h, &x2.v, &r2);
-        let r3 = sys.accelerations(&x3.q, &x3.v, zh, vh);
-        let x4 = x.axpy(dt, &x3.v, &r3);
-        let r4 = sys.accelerations(&x4.q, &x4.v, z1, v1);
-        let mut next = x;
-        for j in 0..N {
-            next.q[j] += dt / 6.0 * (x.v[j] + 2.0 * x2.v[j] + 2.0 * x3.v[j] + x4.v[j]);
-            next.v[j] += dt / 6.0 * (r1.a[j] + 2.0 * r2[j] + 2.0 * r3[j] + r4[j]);
-        }
+        let end = road.at(self.i);
+        let x1 = rk4_on(
+            sys,
+            self.held,
+            &p.x,
+            &p.rates.a,
+            [(p.zr, p.vr), half, end],
+            self.dt,
+        );
         self.k += 1;
         self.steps += 1;
-        self.point(sys, road, next)
+        let t1 = self.k as f64 * self.dt;
+        let code = sys.pieces(&x1.q, &x1.v, end.0, end.1);
+        let x1 = if code == self.held {
+            x1
+        } else {
+            self.split(sys, road, *p, x1, code, (t1, end), visit)
+        };
+        Point {
+            t: t1,
+            x: x1,
+            rates: sys.rates_on(self.held, &x1.q, &x1.v, end.0, end.1),
+            zr: end.0,
+            vr: end.1,
+            pieces: self.held,
+        }
     }
 
-    #[inline(always)]
-    fn point(&self, sys: &System<N>, road: &RoadSamples, x: State<N>) -> Point<N> {
-        let (zr, vr) = road.at(self.i);
-        Point {
-            t: self.k as f64 * self.dt,
-            x,
-            rates: sys.rates(&x.q, &x.v, zr, vr),
-            zr,
-            vr,
+    /// The step from `start` ended at `x_end` (time and road `end`) in the
+    /// pieces `code`, not the ones held: locates each switch, steps to it
+    /// and on from it, and returns the step's end state (the new pieces held).
+    #[allow(clippy::too_many_arguments)]
+    #[cold]
+    fn split(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        mut start: Point<N>,
+        mut x_end: State<N>,
+        mut code: Pieces,
+        end: (f64, (f64, f64)),
+        visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
+    ) -> State<N> {
+        let (t1, u1) = end;
+        for _ in 0..MAX_SWITCHES_PER_STEP {
+            if code == self.held {
+                return x_end;
+            }
+            let h = t1 - start.t;
+            let a_end = sys.accelerations_on(self.held, &x_end.q, &x_end.v, u1.0, u1.1);
+            let (mut lo, mut hi, mut after) = (0.0, 1.0, code);
+            while hi - lo > LOCATE_TOLERANCE {
+                let mid = 0.5 * (lo + hi);
+                let x = hermite(&start.x, &start.rates.a, &x_end, &a_end, h, mid);
+                let (z, v) = road.at_time(start.t + mid * h);
+                let c = sys.pieces(&x.q, &x.v, z, v);
+                if c == self.held {
+                    lo = mid;
+                } else {
+                    (hi, after) = (mid, c);
+                }
+            }
+            // To the switch in the old pieces.
+            let hs = hi * h;
+            let ts = start.t + hs;
+            let us = road.at_time(ts);
+            let u = [(start.zr, start.vr), road.at_time(start.t + 0.5 * hs), us];
+            let xs = rk4_on(sys, self.held, &start.x, &start.rates.a, u, hs);
+            let left = Point {
+                t: ts,
+                x: xs,
+                rates: sys.rates_on(self.held, &xs.q, &xs.v, us.0, us.1),
+                zr: us.0,
+                vr: us.1,
+                pieces: self.held,
+            };
+            visit(&start, &left, hs);
+            // On from it in the new ones.
+            self.held = after;
+            self.switches += 1;
+            let right = Point {
+                rates: sys.rates_on(after, &xs.q, &xs.v, us.0, us.1),
+                pieces: after,
+                ..left
+            };
+            visit(&left, &right, 0.0);
+            let h2 = t1 - ts;
+            let u = [us, road.at_time(ts + 0.5 * h2), u1];
+            x_end = rk4_on(sys, after, &right.x, &right.rates.a, u, h2);
+            code = sys.pieces(&x_end.q, &x_end.v, u1.0, u1.1);
+            start = right;
         }
+        // More switches than located: the step ends in its end state's pieces.
+        self.held = code;
+        x_end
     }
 }
 
@@ -77,7 +229,16 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
         self.k = (t0 / self.dt).round() as i64;
         // Two road samples per step (periodic road).
         self.i = (2 * self.k).rem_euclid(road.len() as i64) as usize;
-        self.current = self.point(sys, road, x0);
+        let (zr, vr) = road.at(self.i);
+        self.held = sys.pieces(&x0.q, &x0.v, zr, vr);
+        self.current = Point {
+            t: self.k as f64 * self.dt,
+            x: x0,
+            rates: sys.rates_on(self.held, &x0.q, &x0.v, zr, vr),
+            zr,
+            vr,
+            pieces: self.held,
+        };
     }
 
     #[inline(always)]
@@ -91,7 +252,7 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
             self.stop = (stop, (stop / self.dt).round() as i64);
         }
         let p = self.current;
-        self.current = self.next(sys, road, &p);
+        self.current = self.next(sys, road, &p, &mut |_, _, _| {});
         Ok(Step {
             h: self.dt,
             reached: self.k >= self.stop.1,
@@ -99,20 +260,31 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
     }
 
     /// The same steps as [`Stepper::step`], in one loop that keeps the
-    /// state in registers between the visits.
+    /// state in registers between the visits; a switch inside a step is
+    /// visited as two points at its time (the step's end then follows with
+    /// the time since the switch).
     #[inline(always)]
     fn advance(
         &mut self,
         sys: &System<N>,
         road: &RoadSamples,
         stop: f64,
-        mut visit: impl FnMut(&Point<N>, f64),
+        mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
         let k_stop = (stop / self.dt).round() as i64;
         let mut p = self.current;
         while self.k < k_stop {
-            p = self.next(sys, road, &p);
-            visit(&p, self.dt);
+            let mut last = None;
+            let end = self.next(sys, road, &p, &mut |a: &Point<N>, b: &Point<N>, h| {
+                last = Some(*b);
+                visit(a, b, h)
+            });
+            match last {
+                // The step's end after its last switch.
+                Some(after) => visit(&after, &end, end.t - after.t),
+                None => visit(&p, &end, self.dt),
+            }
+            p = end;
         }
         self.current = p;
         self.stop = (stop, k_stop);
@@ -125,5 +297,9 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
 
     fn counts(&self) -> (usize, usize) {
         (self.steps, 0)
+    }
+
+    fn switches(&self) -> usize {
+        self.switches
     }
 }

@@ -157,6 +157,7 @@ impl<const N: usize> Rk4Linear<N> {
             rates: sys.rates(&x.q, &x.v, zr, vr),
             zr,
             vr,
+            pieces: 0,
         }
     }
 
@@ -216,13 +217,14 @@ impl<const N: usize> Stepper<N> for Rk4Linear<N> {
         sys: &System<N>,
         road: &RoadSamples,
         stop: f64,
-        mut visit: impl FnMut(&Point<N>, f64),
+        mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
         let k_stop = (stop / self.dt).round() as i64;
         let mut p = self.current;
         while self.k < k_stop {
-            p = self.next(sys, road, &p);
-            visit(&p, self.dt);
+            let before = p;
+            p = self.next(sys, road, &before);
+            visit(&before, &p, self.dt);
         }
         self.current = p;
         Ok(())

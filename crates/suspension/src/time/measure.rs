@@ -1,6 +1,24 @@
 //! The measuring loop, written once for every stepper: warm up to t = 0,
 //! then measure one road period, handing each point to the observers with
 //! its trapezoid weight, and keep the energy balance.
+//!
+//! The means divide by the time integrated (the last point's time: a whole
+//! number of steps for RK4), not by the weights summed step by step, which
+//! drift by rounding (1.5e-11 over 6.2e5 steps). A switch of a law's piece
+//! is a point with a step of zero after it ([`super::stepper::Stepper::step`]):
+//! its left rates close the trapezoid before it, its right rates open the
+//! one after.
+//!
+//! The rule is the trapezoid with its end corrections (the two-point
+//! Hermite rule, h/2·(f₀ + f₁) + h²/12·(f₀′ − f₁′) on each step): where
+//! steps are equal the slopes cancel, so only the points where the step
+//! changes carry one, (h_after² − h_before²)/12·f′: the window's ends, the
+//! points around a switch, every point of an adaptive run. Without them
+//! the rule errs by h²/12·[f′] at each of those points (9.5e-8 of the
+//! energy balance on a measured record at 1e-4 s, and second order through
+//! a valve); with them by O(h⁴). The slopes f′ are central differences
+//! along the trajectory's tangent (the state moved by ±ε·(v, a), the road
+//! by ±ε·(zr′, zr″), the point's pieces held).
 
 use super::model::{System, role_index};
 use super::road::RoadSamples;
@@ -83,7 +101,6 @@ fn instant<const N: usize>(sys: &System<N>, p: &Point<N>) -> Instant {
 /// Weighted sums over the measured period (the trapezoid rule on the points).
 #[derive(Debug, Clone, Copy, Default)]
 struct Sums {
-    time: f64,
     accel: f64,
     dyn_load: f64,
     deflection: f64,
@@ -94,6 +111,53 @@ struct Sums {
     road: f64,
     peak_stroke: f64,
     engaged_time: f64,
+    /// The end corrections of the integrands ([`integrands`]), summed.
+    corrections: [f64; INTEGRANDS],
+}
+
+/// The quantities the rule integrates, in order: squared acceleration,
+/// dynamic load, deflection and HVRS stroke, then the powers of the shock
+/// absorber, the tyre, the HVRS and the road.
+const INTEGRANDS: usize = 8;
+
+#[inline]
+fn integrands(s: &Instant) -> [f64; INTEGRANDS] {
+    let (o, p) = (&s.outputs, &s.powers);
+    [
+        o.accel * o.accel,
+        o.dyn_load * o.dyn_load,
+        o.deflection * o.deflection,
+        o.hvrs_stroke * o.hvrs_stroke,
+        p.shock_absorber,
+        p.tyre,
+        p.hvrs,
+        p.road,
+    ]
+}
+
+/// The time step of the central differences behind the slopes, s (their
+/// error, ε²·f‴/6, is below 1e-6 of f′ up to 150 Hz).
+const SLOPE_STEP: f64 = 1e-6;
+
+/// The integrands' time derivatives at `p` ([`integrands`]).
+#[cold]
+fn slopes<const N: usize>(sys: &System<N>, road: &RoadSamples, p: &Point<N>) -> [f64; INTEGRANDS] {
+    let ar = road.acceleration_at_time(p.t);
+    let at = |e: f64| {
+        let x = p.x.axpy(e, &p.x.v, &p.rates.a);
+        let (zr, vr) = (p.zr + e * p.vr, p.vr + e * ar);
+        let q = Point {
+            t: p.t + e,
+            x,
+            rates: sys.rates_on(p.pieces, &x.q, &x.v, zr, vr),
+            zr,
+            vr,
+            pieces: p.pieces,
+        };
+        integrands(&instant(sys, &q))
+    };
+    let (plus, minus) = (at(SLOPE_STEP), at(-SLOPE_STEP));
+    std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * SLOPE_STEP))
 }
 
 impl Sums {
@@ -113,17 +177,38 @@ impl Sums {
         if s.engaged {
             self.engaged_time += w;
         }
-        self.time += w;
     }
 
-    fn finish(&self, stored_change: f64) -> TimeMetrics {
-        let t = self.time;
-        let mean = |x: f64| x / t;
+    /// The end correction of a point where the step changes from
+    /// `before` to `after` (s).
+    #[inline(always)]
+    fn correct<const N: usize>(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        p: &Point<N>,
+        before: f64,
+        after: f64,
+    ) {
+        if before != after {
+            let c = (after * after - before * before) / 12.0;
+            let f = slopes(sys, road, p);
+            for (acc, f) in self.corrections.iter_mut().zip(f) {
+                *acc += c * f;
+            }
+        }
+    }
+
+    /// The metrics over `t` seconds integrated, with the stored energy
+    /// changed by `stored_change` J.
+    fn finish(&self, t: f64, stored_change: f64) -> TimeMetrics {
+        let c = &self.corrections;
+        let mean = |x: f64, i: usize| (x + c[i]) / t;
         let (shock, tyre, hvrs, road) = (
-            mean(self.shock_absorber),
-            mean(self.tyre),
-            mean(self.hvrs),
-            mean(self.road),
+            mean(self.shock_absorber, 4),
+            mean(self.tyre, 5),
+            mean(self.hvrs, 6),
+            mean(self.road, 7),
         );
         let dissipated = shock + tyre + hvrs;
         TimeMetrics {
@@ -131,13 +216,13 @@ impl Sums {
             power_damper: shock,
             power_tyre: tyre,
             power_hvrs: hvrs,
-            accel_rms: mean(self.accel).sqrt(),
-            dyn_load_rms: mean(self.dyn_load).sqrt(),
-            deflection_rms: mean(self.deflection).sqrt(),
+            accel_rms: mean(self.accel, 0).sqrt(),
+            dyn_load_rms: mean(self.dyn_load, 1).sqrt(),
+            deflection_rms: mean(self.deflection, 2).sqrt(),
             power_road: road,
             energy_residual: (road - dissipated - stored_change / t) / road,
             hvrs_stroke_peak: self.peak_stroke,
-            hvrs_stroke_rms: mean(self.hvrs_stroke).sqrt(),
+            hvrs_stroke_rms: mean(self.hvrs_stroke, 3).sqrt(),
             endstop_fraction: self.engaged_time / t,
         }
     }
@@ -149,6 +234,9 @@ pub(crate) struct Measured {
     pub(crate) series: Option<Series>,
     pub(crate) steps: usize,
     pub(crate) rejected: usize,
+    pub(crate) switches: usize,
+    /// Time integrated after the warm-up, s.
+    pub(crate) duration: f64,
 }
 
 /// Runs `stepper` from rest at t = −`warmup` to 0, then over one road
@@ -167,13 +255,15 @@ pub(crate) fn measure<const N: usize>(
         reached = stepper.step(sys, road, 0.0)?.reached;
     }
     // Records: a fixed-step method records its own points when the spacing
-    // is a whole number of steps; otherwise states are interpolated.
+    // is a whole number of steps (the first point at or after each record
+    // time: a step's end, not a switch inside it); otherwise states are
+    // interpolated.
     let every = match (record_dt, stepper.fixed_step()) {
-        (Some(r), Some(dt)) => Some(((r / dt).round() as usize).max(1)),
+        (Some(r), Some(dt)) => Some((((r / dt).round() as usize).max(1), dt)),
         _ => None,
     };
     let mut series = record_dt.map(|r| Series {
-        dt: every.map_or(r, |e| e as f64 * stepper.fixed_step().unwrap_or(r)),
+        dt: every.map_or(r, |(e, dt)| e as f64 * dt),
         ..Series::default()
     });
     let record = |series: &mut Option<Series>, s: &Instant| {
@@ -188,45 +278,59 @@ pub(crate) fn measure<const N: usize>(
     let p = stepper.current();
     let e_start = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
     let mut current = instant(sys, p);
+    let t_start = p.t;
     let mut pending = 0.0;
-    let mut k = 0usize;
     let mut next_record = 0.0;
-    let mut previous = *p;
-    stepper.advance(sys, road, t_end, |now: &Point<N>, h: f64| {
-        let half = 0.5 * h;
-        sums.add(pending + half, &current);
-        pending = half;
-        match (every, record_dt) {
-            (Some(e), _) if k % e == 0 => record(&mut series, &current),
-            (None, Some(rd)) => {
-                while next_record < now.t && next_record < t_end - 0.5 * rd {
-                    let x = interpolate(&previous, now, h, next_record);
-                    let (zr, vr) = road.at_time(next_record);
-                    let at = Point {
-                        t: next_record,
-                        x,
-                        rates: sys.rates(&x.q, &x.v, zr, vr),
-                        zr,
-                        vr,
-                    };
-                    record(&mut series, &instant(sys, &at));
-                    next_record += rd;
+    let mut k_record = 0usize;
+    stepper.advance(
+        sys,
+        road,
+        t_end,
+        |before: &Point<N>, now: &Point<N>, h: f64| {
+            let half = 0.5 * h;
+            sums.add(pending + half, &current);
+            sums.correct(sys, road, before, 2.0 * pending, h);
+            pending = half;
+            match (every, record_dt) {
+                (Some((e, dt)), _) if current.t >= next_record - 1e-6 * dt => {
+                    record(&mut series, &current);
+                    k_record += e;
+                    next_record = k_record as f64 * dt;
                 }
-                previous = *now;
+                (None, Some(rd)) => {
+                    while next_record < now.t && next_record < t_end - 0.5 * rd {
+                        let x = interpolate(before, now, h, next_record);
+                        let (zr, vr) = road.at_time(next_record);
+                        let pieces = sys.pieces(&x.q, &x.v, zr, vr);
+                        let at = Point {
+                            t: next_record,
+                            x,
+                            rates: sys.rates_on(pieces, &x.q, &x.v, zr, vr),
+                            zr,
+                            vr,
+                            pieces,
+                        };
+                        record(&mut series, &instant(sys, &at));
+                        next_record += rd;
+                    }
+                }
+                _ => {}
             }
-            _ => {}
-        }
-        k += 1;
-        current = instant(sys, now);
-    })?;
+            current = instant(sys, now);
+        },
+    )?;
     sums.add(pending, &current);
     let p = stepper.current();
+    sums.correct(sys, road, p, 2.0 * pending, 0.0);
     let e_end = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
     let (steps, rejected) = stepper.counts();
+    let duration = p.t - t_start;
     Ok(Measured {
-        metrics: sums.finish(e_end - e_start),
+        metrics: sums.finish(duration, e_end - e_start),
         series,
         steps,
         rejected,
+        switches: stepper.switches(),
+        duration,
     })
 }

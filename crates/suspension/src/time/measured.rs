@@ -14,6 +14,10 @@ use super::welch::{Window, welch_with};
 use crate::error::{ModelError, Result, positive};
 use crate::road::{N0, RoadClass};
 
+/// The fewest Welch bins an octave of a measured profile's spectrum must
+/// hold to be reported and fitted.
+pub const MIN_OCTAVE_BINS: usize = 8;
+
 /// The fewest points a measured profile may have.
 pub const MIN_POINTS: usize = 8;
 
@@ -131,14 +135,18 @@ impl MeasuredProfile {
     /// The samples of the warm-up and of the measured window (after which
     /// one more sample ends it) when driven at `speed_ms` (m/s), sampled
     /// every `h` s: an error unless the record covers `warmup_s` and at
-    /// least 1 s measured.
+    /// least 1 s measured. Both counts are even, so that an integrator that
+    /// reads two samples a step (RK4 at dt = 2h) takes whole steps, none
+    /// reading past the record: the warm-up is `warmup_s` rounded to whole
+    /// steps, the window the whole steps the rest of the record holds (the
+    /// part of a step left at its end is not driven).
     pub fn window(&self, speed_ms: f64, h: f64, warmup_s: f64) -> Result<(usize, usize)> {
         positive("speed", speed_ms)?;
         positive("sample spacing", h)?;
         crate::error::non_negative("warmup_s", warmup_s)?;
         let total = self.length() / speed_ms;
-        let w = (warmup_s / h).round() as usize;
-        let m = ((total - w as f64 * h) / h).floor() as usize;
+        let w = 2 * (warmup_s / (2.0 * h)).round() as usize;
+        let m = 2 * ((total - w as f64 * h) / (2.0 * h)).floor().max(0.0) as usize;
         if (m as f64) * h < 1.0 {
             return Err(ModelError::ProfileTooShort {
                 length_m: self.length(),
@@ -148,6 +156,13 @@ impl MeasuredProfile {
             });
         }
         Ok((w, m))
+    }
+
+    /// The time measured (s) when driven at `speed_ms` (m/s) and sampled
+    /// every `h` s after `warmup_s` s: the window of [`MeasuredProfile::window`].
+    pub fn measured_s(&self, speed_ms: f64, h: f64, warmup_s: f64) -> Result<f64> {
+        let (_, m) = self.window(speed_ms, h, warmup_s)?;
+        Ok(m as f64 * h)
     }
 
     /// The road driven at `speed_ms` (m/s), sampled every `h` s: the first
@@ -183,17 +198,22 @@ impl MeasuredProfile {
     }
 
     /// The profile's spectrum per octave against the ISO 8608 classes, and
-    /// its least-squares fit Gd(n) = Gd(n0)(n/n0)^(−w) over the octaves held.
+    /// its least-squares fit Gd(n) = Gd(n0)(n/n0)^(−w) over the octaves held:
+    /// one point per octave (its centre and mean PSD), not one per Welch
+    /// bin, so that a record made of discrete lines, whose bins between the
+    /// lines hold only the window's leakage, is fitted by the power each
+    /// octave holds (the mean over an octave of a w = 2 spectrum is its
+    /// value at the centre).
     pub fn iso_classes(&self) -> IsoFit {
         let (f, p) = self.spatial_psd();
         // Octaves centred on n0·2^k, from the third Welch bin to half the
-        // Nyquist frequency (where the resampling is faithful).
+        // Nyquist frequency (where the resampling is faithful), holding at
+        // least MIN_OCTAVE_BINS bins (fewer, and the window's leakage from
+        // the octave below, four times as strong on a w = 2 road, moves the
+        // mean by tens of per cent).
         let lowest = f.get(2).copied().unwrap_or(f64::INFINITY);
         let highest = 0.25 / self.spacing();
         let mut octaves = Vec::new();
-        // The fit's points, log(n/n0) and log G: every positive bin the
-        // octaves hold, in order of frequency.
-        let mut pts: Vec<(f64, f64)> = Vec::new();
         for k in -10..=10 {
             let centre = N0 * 2f64.powi(k);
             let (lo, hi) = (centre / 2f64.sqrt(), centre * 2f64.sqrt());
@@ -206,14 +226,9 @@ impl MeasuredProfile {
                 .filter(|(n, _)| **n >= lo && **n < hi)
                 .map(|(n, g)| (*n, *g))
                 .collect();
-            if band.is_empty() {
+            if band.len() < MIN_OCTAVE_BINS {
                 continue;
             }
-            pts.extend(
-                band.iter()
-                    .filter(|(_, g)| *g > 0.0)
-                    .map(|(n, g)| ((n / N0).log10(), g.log10())),
-            );
             let psd = band.iter().map(|b| b.1).sum::<f64>() / band.len() as f64;
             // The class's Gd(n0) a standard (w = 2) road would need here.
             let gd_n0 =
@@ -226,7 +241,12 @@ impl MeasuredProfile {
                 class: class_of(gd_n0),
             });
         }
-        // Fit log G = log Gd(n0) − w log(n/n0) over those bins.
+        // Fit log G = log Gd(n0) − w log(n/n0) over the octaves' points.
+        let pts: Vec<(f64, f64)> = octaves
+            .iter()
+            .filter(|o| o.psd_m3 > 0.0)
+            .map(|o| ((o.centre_cycles_per_m / N0).log10(), o.psd_m3.log10()))
+            .collect();
         let fit = (pts.len() >= 2).then(|| {
             let k = pts.len() as f64;
             let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
@@ -276,7 +296,7 @@ pub struct Fit {
 pub struct IsoFit {
     /// The octaves the record resolves.
     pub octaves: Vec<Octave>,
-    /// The fit over them (none with fewer than two spectrum bins).
+    /// The fit over them (none with fewer than two octaves).
     pub fit: Option<Fit>,
 }
 
@@ -360,6 +380,81 @@ mod tests {
         let p = MeasuredProfile::new(x, z).unwrap();
         // 9 m at 36 km/h is 0.9 s: too short for any warm-up and 1 s measured.
         assert!(p.samples(10.0, 5e-5, 0.0).is_err());
+    }
+
+    /// A class-D record made of `per_octave` lines in each octave from
+    /// n0/8 to 6.4 cycles/m, each octave holding the class's power
+    /// (Gd(n0)·n0²·(√2 − 1/√2)/centre), 1200 m at `spacing` m.
+    fn lines(per_octave: usize, spacing: f64) -> MeasuredProfile {
+        let n = (1200.0 / spacing) as usize;
+        let x: Vec<f64> = (0..=n).map(|k| k as f64 * spacing).collect();
+        let mut lines = Vec::new();
+        for k in -3..=6 {
+            let centre = N0 * 2f64.powi(k);
+            let power = 1024e-6 * N0 * N0 * (2f64.sqrt() - 0.5f64.sqrt()) / centre;
+            for j in 0..per_octave {
+                let u = (j as f64 + 0.5) / per_octave as f64 - 0.5;
+                let phase =
+                    2.0 * std::f64::consts::PI * ((k * 7 + j as i32 * 3) as f64 * 0.137).fract();
+                lines.push((
+                    centre * 2f64.powf(0.9 * u),
+                    (2.0 * power / per_octave as f64).sqrt(),
+                    phase,
+                ));
+            }
+        }
+        let z = x
+            .iter()
+            .map(|x| {
+                lines
+                    .iter()
+                    .map(|(n, a, p)| a * (2.0 * std::f64::consts::PI * n * x + p).cos())
+                    .sum()
+            })
+            .collect();
+        MeasuredProfile::new(x, z).unwrap()
+    }
+
+    #[test]
+    fn a_line_spectrum_of_class_d_is_fitted_as_class_d() {
+        // Three lines an octave: most Welch bins hold only the window's
+        // leakage between them, so a fit over bins found w = 4.8, class F;
+        // over the octaves' power it finds the standard's w = 2, class D.
+        let iso = lines(3, 0.02).iso_classes();
+        assert!(iso.octaves.len() >= 8, "{:?}", iso.octaves);
+        for o in &iso.octaves {
+            assert_eq!(o.class, "D", "{o:?}");
+        }
+        let fit = iso.fit.unwrap();
+        assert_eq!(fit.class, "D", "{fit:?}");
+        assert!((fit.waviness - 2.0).abs() < 0.1, "{fit:?}");
+        assert!((fit.gd_n0_m3 / 1024e-6 - 1.0).abs() < 0.2, "{fit:?}");
+    }
+
+    #[test]
+    fn broadband_noise_of_class_d_is_fitted_as_class_d() {
+        // Forty lines an octave, spread as a broadband record's.
+        let iso = lines(40, 0.02).iso_classes();
+        let fit = iso.fit.unwrap();
+        assert_eq!(fit.class, "D", "{fit:?}");
+        assert!((fit.waviness - 2.0).abs() < 0.1, "{fit:?}");
+        assert!((fit.gd_n0_m3 / 1024e-6 - 1.0).abs() < 0.2, "{fit:?}");
+    }
+
+    #[test]
+    fn windows_are_whole_steps() {
+        let x: Vec<f64> = (0..=1000).map(|i| i as f64).collect();
+        let p = MeasuredProfile::new(x, vec![0.0; 1001]).unwrap();
+        // 1000 m at 20 m/s is 50 s: 10 s of warm-up and 40 s of window;
+        // at 19.99999 m/s 50.0000025 s, the window still 40 s (800000
+        // samples of 5e-5 s, not 800000.05 rounded either way).
+        for v in [20.0, 19.99999, 19.9999, 20.00001] {
+            let (w, m) = p.window(v, 5e-5, 10.0).unwrap();
+            assert_eq!(w, 200_000);
+            assert_eq!(m % 2, 0, "{v}");
+            assert!(((w + m) as f64) * 5e-5 <= 1000.0 / v + 1e-9, "{v}");
+            assert!(((w + m + 2) as f64) * 5e-5 > 1000.0 / v, "{v}");
+        }
     }
 
     #[test]

@@ -242,6 +242,22 @@ impl RoadSamples {
         (z, v)
     }
 
+    /// Acceleration (m/s²) at any time t (s): the slope of the velocity's
+    /// cubic Hermite interpolant ([`RoadSamples::at_time`]), the sample's own
+    /// acceleration at a sample.
+    pub fn acceleration_at_time(&self, t: f64) -> f64 {
+        let n = self.z.len();
+        let u = (t / self.h).rem_euclid(n as f64);
+        let i = (u.floor() as usize).min(n - 1);
+        let s = u - i as f64;
+        let j = (i + 1) % n;
+        let (p0, m0, p1, m1) = (self.v[i], self.a[i], self.v[j], self.a[j]);
+        let s2 = s * s;
+        ((6.0 * s2 - 6.0 * s) * p0 + (-6.0 * s2 + 6.0 * s) * p1) / self.h
+            + (3.0 * s2 - 4.0 * s + 1.0) * m0
+            + (3.0 * s2 - 2.0 * s) * m1
+    }
+
     /// The velocity samples over one period, m/s.
     pub fn velocities(&self) -> &[f64] {
         &self.v

@@ -11,6 +11,26 @@ use super::welch::welch;
 use crate::error::{ModelError, Result, positive};
 use crate::metrics::TimeMetrics;
 
+/// The energy residual (–) within which a simulation's balance is taken to
+/// close: the shipped models give about 1e-9 (linear, periodic road),
+/// 1e-12 (linear, measured record) and 3e-7 (gas spring and one-way valve,
+/// RK4 at 1e-4 s), falling as dt⁴; beyond it something is wrong with the run
+/// (a step too long for the design, a road read past its record), and
+/// [`energy_warning`] says so.
+pub const ENERGY_TOLERANCE: f64 = 1e-5;
+
+/// A warning when `metrics`' energy residual exceeds [`ENERGY_TOLERANCE`]
+/// (or is not finite); `what` names the simulation ("the HVRS car").
+pub fn energy_warning(metrics: &TimeMetrics, what: &str) -> Option<String> {
+    let r = metrics.energy_residual;
+    (r.is_nan() || r.abs() > ENERGY_TOLERANCE).then(|| {
+        format!(
+            "{what}: the energy balance does not close (residual {r:.2e}, tolerance {ENERGY_TOLERANCE:.0e}): \
+             its metrics hold to no better than that (a shorter dt_s, or tighter tolerances, closes it)"
+        )
+    })
+}
+
 /// RK4's stability limit on the negative real axis, |λ|·dt (2.785…), with margin.
 pub const RK4_STABILITY: f64 = 2.5;
 
@@ -115,6 +135,12 @@ pub struct Simulation {
     /// RK4 substeps per step of a linear model's step map (1 unless
     /// [`SimulationConfig::linear_substeps`] needed more).
     pub rk4_substeps: usize,
+    /// Switches of a law's piece located and stepped to (the one-way
+    /// valve's, the end-stop's; warm-up included).
+    pub switches: usize,
+    /// Time measured after the warm-up, s: the window integrated (for RK4
+    /// a whole number of steps).
+    pub measured_s: f64,
 }
 
 /// Simulates `model` on `road` (one period measured after the warm-up).
@@ -238,5 +264,7 @@ fn run<const N: usize>(
         steps: measured.steps,
         rejected: measured.rejected,
         rk4_substeps: substeps,
+        switches: measured.switches,
+        measured_s: measured.duration,
     })
 }

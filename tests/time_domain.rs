@@ -10,7 +10,7 @@ use suspension::time::{
     EndStop, GasSpring, Generator, HvrsElement, Integrator, ProfileSpec, RoadSamples,
     SimulationConfig, TimeModel, simulate,
 };
-use suspension::{Design, FrequencyModel, Network, OutputKind, Road, TimeMetrics};
+use suspension::{Design, FrequencyModel, Network, OutputKind, Road, TimeMetric, TimeMetrics};
 
 fn paper_road() -> &'static RoadSamples {
     static ROAD: OnceLock<RoadSamples> = OnceLock::new();
@@ -612,4 +612,207 @@ fn non_white_road_profiles_follow_their_spectrum() {
             );
         }
     }
+}
+
+#[test]
+fn rk4_keeps_its_order_through_the_one_way_valve() {
+    // The shipped valve (r = 0.1) switches about 80 times a second: each
+    // switch located and stepped to, RK4 stays fourth order and the energy
+    // residual falls with dt.
+    let spec = ProfileSpec {
+        duration_s: 20.0,
+        ..ProfileSpec::paper()
+    };
+    let (_, hvrs) = networks();
+    let e = Design::paper().physical(&suspension::Vehicle::paper());
+    let model = TimeModel::with_element(
+        &hvrs,
+        HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap(),
+    )
+    .unwrap();
+    let at = |dt: f64| {
+        let road = RoadSamples::generate(&spec, dt / 2.0).unwrap();
+        let cfg = SimulationConfig {
+            integrator: Integrator::Rk4 { dt },
+            warmup_s: 2.0,
+            ..SimulationConfig::default()
+        };
+        simulate(&model, &road, &cfg).unwrap()
+    };
+    let runs: Vec<_> = [1e-4, 5e-5, 2.5e-5, 1.25e-5].map(at).into();
+    for r in &runs {
+        eprintln!(
+            "switches {} residual {:.3e} hvrs {:.12} damper {:.12} accel {:.12}",
+            r.switches,
+            r.metrics.energy_residual,
+            r.metrics.power_hvrs,
+            r.metrics.power_damper,
+            r.metrics.accel_rms
+        );
+        // About 80 switches a second (22 s with the warm-up), every one located.
+        assert!((1500..2100).contains(&r.switches), "{}", r.switches);
+    }
+    // Successive differences fall by 2⁴ (measured 4.0–4.6; first order
+    // without locating the switches).
+    for m in [
+        TimeMetric::PowerHvrs,
+        TimeMetric::PowerDamper,
+        TimeMetric::AccelRms,
+        TimeMetric::DynLoadRms,
+    ] {
+        let p: Vec<f64> = runs.iter().map(|r| m.get(&r.metrics)).collect();
+        for w in p.windows(3) {
+            let order = ((w[0] - w[1]) / (w[1] - w[2])).abs().log2();
+            assert!(
+                order >= 3.5,
+                "{}: observed order {order:.2} ({p:?})",
+                m.name()
+            );
+        }
+    }
+    // The residual falls with dt (by 3.6, 8.6, 12 here) and is 3.3e-7 at 1e-4 s.
+    let residuals: Vec<f64> = runs
+        .iter()
+        .map(|r| r.metrics.energy_residual.abs())
+        .collect();
+    assert!(residuals[0] < 1e-6, "{residuals:?}");
+    assert!(
+        residuals.windows(2).all(|w| w[1] < w[0] / 3.0),
+        "{residuals:?}"
+    );
+    // Dormand–Prince locates them too: at rtol 1e-10 it agrees with the
+    // finest RK4 (itself 1.2e-7 from the limit its differences point to).
+    let road = RoadSamples::generate(&spec, 5e-5).unwrap();
+    let cfg = SimulationConfig {
+        integrator: Integrator::Adaptive {
+            rtol: 1e-10,
+            atol: 1e-13,
+            dt_max: 1e-3,
+        },
+        warmup_s: 2.0,
+        ..SimulationConfig::default()
+    };
+    let adaptive = simulate(&model, &road, &cfg).unwrap();
+    let fine = &runs[3].metrics;
+    eprintln!(
+        "adaptive: switches {} residual {:.3e} hvrs {:.12} ({} steps, {} rejected)",
+        adaptive.switches,
+        adaptive.metrics.energy_residual,
+        adaptive.metrics.power_hvrs,
+        adaptive.steps,
+        adaptive.rejected
+    );
+    for m in [
+        TimeMetric::PowerHvrs,
+        TimeMetric::PowerDamper,
+        TimeMetric::AccelRms,
+    ] {
+        let rel = (m.get(&adaptive.metrics) / m.get(fine) - 1.0).abs();
+        assert!(rel < 1e-6, "{}: adaptive vs RK4 {rel:.2e}", m.name());
+    }
+    assert!(adaptive.metrics.energy_residual.abs() < 1e-7);
+}
+
+#[test]
+fn means_divide_by_the_time_integrated() {
+    // 1e6 steps (the paper's 100 s road at 1e-4 s), every step recorded:
+    // the trapezoid mean square of the recorded acceleration, summed
+    // compensated and divided by steps·dt, is the reported one. Dividing by
+    // the weights summed step by step drifted by 2.4e-11 here (1.5e-11 over
+    // a 62 s window), growing with the steps.
+    let road = paper_road();
+    let (trad, _) = networks();
+    let dt = 1e-4;
+    let cfg = SimulationConfig {
+        record_dt: Some(dt),
+        ..SimulationConfig::default()
+    };
+    let sim = simulate(&TimeModel::linear(&trad), road, &cfg).unwrap();
+    let steps = (road.period() / dt).round();
+    assert_eq!(sim.measured_s, steps * dt);
+    let a = &sim.series.as_ref().unwrap().accel;
+    assert_eq!(a.len(), steps as usize);
+    // The last point (t = T) is not recorded: on a periodic road in steady
+    // state it is the first one again (to e^(−2·10 s) of the transient).
+    let (mut sum, mut comp) = (0.0f64, 0.0f64);
+    for x in a.iter().map(|x| x * x * dt) {
+        let t = sum + x;
+        comp += if sum.abs() >= x.abs() {
+            (sum - t) + x
+        } else {
+            (x - t) + sum
+        };
+        sum = t;
+    }
+    let exact = ((sum + comp) / (steps * dt)).sqrt();
+    let rel = (sim.metrics.accel_rms / exact - 1.0).abs();
+    eprintln!(
+        "accel_rms {} against {exact}: {rel:.2e}",
+        sim.metrics.accel_rms
+    );
+    // Within the naive running sums' own rounding (observed 4e-15; their
+    // random walk over 1e6 terms is ~1e-13 at worst), a thousandth of the
+    // old divisor's drift.
+    assert!(rel < 2e-14, "{rel:.2e}");
+}
+
+/// The paper's road (class D, 60 km/h) generated over `duration_s` as a
+/// measured record would give it: elevation every `spacing_m` m.
+fn record(duration_s: f64, spacing_m: f64) -> suspension::time::MeasuredProfile {
+    let spec = ProfileSpec {
+        duration_s,
+        ..ProfileSpec::paper()
+    };
+    let road = RoadSamples::generate(&spec, 5e-5).unwrap();
+    let v = spec.road.speed();
+    let n = (v * duration_s / spacing_m).floor() as usize;
+    let x: Vec<f64> = (0..=n).map(|k| k as f64 * spacing_m).collect();
+    let z = x.iter().map(|x| road.at_time(x / v).0).collect();
+    suspension::time::MeasuredProfile::new(x, z).unwrap()
+}
+
+#[test]
+fn a_measured_window_is_whole_steps_at_every_speed() {
+    // 1200 m of record: at 59.9999375 km/h the 62.000075 s after a 10 s
+    // warm-up hold 1240001.5 half steps of 5e-5 s. The last step used to
+    // read its end sample from the record's start (the road jumping back:
+    // an energy residual of −8.6e-3); now the window is the whole steps it
+    // holds, 62 s, and the balance closes as on any record.
+    let profile = record(72.0, 0.02);
+    assert!((profile.length() - 1200.0).abs() < 1e-9);
+    let (_, hvrs) = networks();
+    let model = TimeModel::linear(&hvrs);
+    let cfg = SimulationConfig::default();
+    let speeds = [59.9999375]
+        .into_iter()
+        .chain((0..20).map(|i| 40.0 + 2.0 * i as f64 + 0.37 * ((i * 7) % 5) as f64));
+    let mut odd = 0;
+    for kmh in speeds {
+        let v = kmh / 3.6;
+        let h = 5e-5;
+        let whole = (1200.0 / v - 10.0) / h;
+        odd += usize::from(whole.floor() as usize % 2 == 1);
+        let sim = simulate(&model, &profile.samples(v, h, 10.0).unwrap(), &cfg).unwrap();
+        let steps = ((1200.0 / v - 10.0) / 1e-4).floor();
+        assert_eq!(sim.measured_s, steps * 1e-4, "{kmh} km/h");
+        assert_eq!(
+            profile.measured_s(v, h, 10.0).unwrap(),
+            steps * 1e-4,
+            "{kmh} km/h"
+        );
+        // The linear model's balance on a record (not periodic): 1e-9 where
+        // the record's knots fall on steps' ends (60 km/h on this 2 cm
+        // record), up to 8.3e-8 where they fall inside steps (the spline's
+        // third derivative jumps at a knot: RK4 third order there, the
+        // residual falling as dt³: 8.2e-9 at 5e-5 s).
+        assert!(
+            sim.metrics.energy_residual.abs() < 2e-7,
+            "{kmh} km/h: residual {:.2e}",
+            sim.metrics.energy_residual
+        );
+    }
+    assert!(
+        odd >= 5,
+        "the speeds must include windows of odd half steps ({odd})"
+    );
 }

@@ -5,6 +5,7 @@ use crate::error::StudyError;
 use crate::study::Ctx;
 use crate::study::element::{ElementChoice, ElementFile, time_models};
 use serde::{Deserialize, Serialize};
+use suspension::time::energy_warning;
 use suspension::time::simulate::rk4_substeps;
 use suspension::time::{Integrator, ProfileSpec, RoadSamples, SimulationConfig, simulate};
 use suspension::{Design, FrequencyModel, TimeMetrics};
@@ -91,6 +92,9 @@ impl VerifyFile {
 /// A design simulated for verification, or why it could not be.
 #[derive(Debug, Clone, Serialize)]
 #[serde(untagged)]
+// One per verified point, never held in bulk: boxing the simulated variant
+// would only add an allocation.
+#[allow(clippy::large_enum_variant)]
 pub enum TimeDomainCheck {
     /// Both configurations simulated.
     Simulated {
@@ -106,6 +110,10 @@ pub enum TimeDomainCheck {
         rk4_substeps: usize,
         /// The road's length, s.
         duration_s: f64,
+        /// Simulations whose energy balance does not close
+        /// ([`suspension::time::energy_warning`]).
+        #[serde(skip_serializing_if = "Vec::is_empty")]
+        warnings: Vec<String>,
     },
     /// It could not be simulated.
     Failed {
@@ -157,12 +165,21 @@ pub fn time_domain(
             ..SimulationConfig::default()
         };
         let hvrs = simulate(&h, road, &cfg)?;
+        let traditional = simulate(&t, road, &cfg)?.metrics;
+        let warnings = [
+            energy_warning(&traditional, "the traditional car"),
+            energy_warning(&hvrs.metrics, "the HVRS car"),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
         Ok(TimeDomainCheck::Simulated {
-            traditional: simulate(&t, road, &cfg)?.metrics,
+            traditional,
             hvrs: hvrs.metrics,
             dt_s: dt,
             rk4_substeps: hvrs.rk4_substeps,
             duration_s: spec.duration_s,
+            warnings,
         })
     };
     run().unwrap_or_else(|e| TimeDomainCheck::Failed {

@@ -148,7 +148,7 @@ fn a_generated_profile_round_trips_through_a_csv() {
         .iter()
         .filter(|o| {
             let n = o["centre_cycles_per_m"].as_f64().unwrap();
-            (0.05..=3.0).contains(&n)
+            (0.05..=3.5).contains(&n)
         })
         .collect();
     assert!(held.len() >= 5, "{octaves:?}");

@@ -17,8 +17,8 @@ use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::time::{
-    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, simulate,
-    simulate::validate,
+    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, energy_warning,
+    simulate, simulate::validate,
 };
 use suspension::{Design, FrequencyModel, ModelError, TimeMetrics};
 
@@ -265,6 +265,10 @@ pub enum DesignRun {
         /// PSDs (and series) when recorded.
         #[serde(skip_serializing_if = "Option::is_none")]
         spectra: Option<SpectraPair>,
+        /// Simulations whose energy balance does not close
+        /// ([`suspension::time::energy_warning`]).
+        #[serde(skip_serializing_if = "Vec::is_empty")]
+        warnings: Vec<String>,
     },
     /// The model refused the design.
     Infeasible {
@@ -287,6 +291,7 @@ impl DesignRun {
                 design,
                 traditional,
                 hvrs,
+                warnings,
                 ..
             } => DesignRun::Simulated {
                 scenario,
@@ -294,6 +299,7 @@ impl DesignRun {
                 traditional,
                 hvrs,
                 spectra: None,
+                warnings,
             },
             r => r,
         }
@@ -511,6 +517,10 @@ pub struct SimulateOutput {
     /// Designs written, and asked for.
     #[serde(skip)]
     pub written: (usize, usize),
+    /// Rows whose energy balance does not close (each row says so in its
+    /// `warnings`), and the first few of those warnings with their row.
+    #[serde(skip)]
+    pub energy_warnings: (usize, Vec<(usize, String)>),
 }
 
 /// Rows of the summary table at most (the result file has every design).
@@ -599,6 +609,13 @@ impl Simulate {
         };
         match run() {
             Ok((t, h)) => DesignRun::Simulated {
+                warnings: [
+                    energy_warning(&t.metrics, "the traditional car"),
+                    energy_warning(&h.metrics, "the HVRS car"),
+                ]
+                .into_iter()
+                .flatten()
+                .collect(),
                 scenario,
                 design,
                 traditional: t.metrics,
@@ -663,7 +680,11 @@ impl Simulate {
                     // What the record resolves at this speed: its length,
                     // and twice its mean spacing.
                     band_hz: [v / m.length(), v / (2.0 * m.spacing())],
-                    duration_s: m.length() / v - self.config.warmup_s,
+                    // The window integrated: whole steps of the record
+                    // after the warm-up (validated to be at least 1 s).
+                    duration_s: m
+                        .measured_s(v, self.road_spacing(), self.config.warmup_s)
+                        .unwrap_or(0.0),
                     periodic: false,
                     seed: p.seed,
                     measured: Some(measured_report(file, m)),
@@ -846,6 +867,7 @@ impl StudyKind for Simulate {
         let chunk_len = 4 * rayon::current_num_threads();
         let mut first = Vec::new();
         let mut written = 0;
+        let mut energy_warnings = (0, Vec::new());
         let mut start = range.start;
         'chunks: while start < range.end {
             // A chunk stays within one scenario.
@@ -878,6 +900,17 @@ impl StudyKind for Simulate {
                     break 'chunks;
                 };
                 env.doc.row_raw(&text)?;
+                if let DesignRun::Simulated { warnings, .. } = &r
+                    && !warnings.is_empty()
+                {
+                    energy_warnings.0 += 1;
+                    if energy_warnings.1.len() < 5 {
+                        let row = range.start + written;
+                        energy_warnings
+                            .1
+                            .extend(warnings.iter().map(|w| (row, w.clone())));
+                    }
+                }
                 if first.len() < SUMMARY_ROWS {
                     // The figures need the first design's spectra only.
                     first.push(if first.is_empty() {
@@ -913,6 +946,7 @@ impl StudyKind for Simulate {
             first,
             start: range.start,
             written: (written, range.len()),
+            energy_warnings,
         })
     }
 
@@ -989,6 +1023,20 @@ impl StudyKind for Simulate {
             s.push_str(&format!(
                 "  {} scenarios, rows scenario by scenario; one hardware per design (designed on the study's vehicle)\n",
                 self.scenarios.len()
+            ));
+        }
+        let (warned, shown) = &out.energy_warnings;
+        for (row, w) in shown {
+            s.push_str(&format!("warning: row {row}: {w}\n"));
+        }
+        if *warned > 0 {
+            let which = if *warned == out.written.0 {
+                format!("all {warned}")
+            } else {
+                format!("{warned} of {}", out.written.0)
+            };
+            s.push_str(&format!(
+                "warning: the energy balance does not close in {which} rows written (each row's `warnings` says so)\n"
             ));
         }
         s

@@ -778,7 +778,8 @@ fn format_csv_writes_the_front_beside_the_json() {
     let mut lines = csv.lines();
     let header = lines.next().unwrap();
     assert!(header.starts_with(
-        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,power_total"
+        "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain,\
+         objective_power_damper_W,objective_accel_rms_m_s2,power_total"
     ));
     assert!(header.contains("linear_accel_rms_m_s2") && header.contains("power_damper_W"));
     // The time-domain columns of the verification, filled for every point.

@@ -844,10 +844,15 @@ impl StudyKind for Pareto {
                     })
                     .collect();
                 let robust = !self.space.scenarios.is_empty();
+                let all = crate::study::metrics::MetricSet::all();
                 let csv = csv_of(
                     &out.points,
                     &v,
-                    &crate::study::metrics::MetricSet::all(),
+                    super::search::CsvColumns {
+                        set: &all,
+                        objectives: &self.space.problem.objectives,
+                        worst: robust,
+                    },
                     // With scenarios each is simulated: their columns follow.
                     (self.verify.is_some() && !robust).then_some(time.as_slice()),
                 );

@@ -2,7 +2,7 @@
 //! grid of the design space, as JSON and CSV.
 
 use super::search::{
-    ConfigurationFile, ConstraintFile, ConstraintSpec, FeasibleInFile, ObjectiveCount,
+    ConfigurationFile, ConstraintFile, ConstraintSpec, CsvColumns, FeasibleInFile, ObjectiveCount,
     SearchModelFile, Space, SpaceFile, VariablesFile, csv_header, csv_row, default_feasible_in,
     default_seed,
 };
@@ -292,7 +292,13 @@ impl StudyKind for Sweep {
         let range = env.range(self.len());
         env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("designs")?;
-        let header = csv_header(&self.metrics, false);
+        // With scenarios the metric columns hold the worst over them.
+        let cols = CsvColumns {
+            set: &self.metrics,
+            objectives: &[],
+            worst: !self.space.scenarios.is_empty(),
+        };
+        let header = csv_header(cols, false);
         env.doc.csv(&super::search::csv_append(
             &header,
             &super::search::scenario_csv_header(&self.space, false),
@@ -346,7 +352,7 @@ impl StudyKind for Sweep {
                     Ok((
                         row_text(&row)?,
                         {
-                            let mut line = csv_row(q, &v, &self.metrics, None);
+                            let mut line = csv_row(q, &v, cols, None);
                             if !each.is_empty() {
                                 line.pop();
                                 line.push_str(&super::search::scenario_csv_cells(

@@ -100,22 +100,48 @@ pub fn csv_column(name: &str, unit: &str) -> String {
     }
 }
 
+/// What the columns of a search's CSV hold.
+#[derive(Debug, Clone, Copy)]
+pub struct CsvColumns<'a> {
+    /// The metrics reported.
+    pub set: &'a crate::study::metrics::MetricSet,
+    /// The objectives written as `objective_<name>_<unit>` columns (a
+    /// front's; a sweep has none): the result's objectives, aggregated over
+    /// the scenarios as the study says.
+    pub objectives: &'a [suspension::Metric],
+    /// With scenarios: the metric columns hold each metric's largest value
+    /// over them, and are named so (`worst_power_damper_W`).
+    pub worst: bool,
+}
+
+impl CsvColumns<'_> {
+    /// A metric column's name, `prefix` first (`linear_worst_accel_rms_m_s2`).
+    fn metric(&self, prefix: &str, m: &suspension::Metric) -> String {
+        format!(
+            "{prefix}{}{}",
+            if self.worst { "worst_" } else { "" },
+            csv_column(m.name(), m.unit())
+        )
+    }
+}
+
 /// The CSV of evaluated points: the five variables, whether every
 /// constraint holds in the study's model, the linear model and the time
-/// domain (empty when not simulated), the chosen metrics, the same of the
-/// unblended model prefixed `linear_`, and with `time` the time-domain
-/// metrics prefixed `time_domain_` (empty where a point was not simulated);
-/// every metric column carries its unit (`power_total_W`).
+/// domain (empty when not simulated), the objectives (a front's), the chosen
+/// metrics, the same of the unblended model prefixed `linear_`, and with
+/// `time` the time-domain metrics prefixed `time_domain_` (empty where a
+/// point was not simulated); every metric column carries its unit
+/// (`power_total_W`).
 pub fn csv_of(
     points: &[crate::problem::Point],
     verdicts: &[&crate::verdict::Verdict],
-    set: &crate::study::metrics::MetricSet,
+    cols: CsvColumns,
     time: Option<&[Option<&suspension::TimeMetrics>]>,
 ) -> String {
-    let mut out = csv_header(set, time.is_some());
+    let mut out = csv_header(cols, time.is_some());
     for (i, (p, v)) in points.iter().zip(verdicts).enumerate() {
         let t = time.map(|t| t.get(i).copied().flatten());
-        out.push_str(&csv_row(p, v, set, t));
+        out.push_str(&csv_row(p, v, cols, t));
     }
     out
 }
@@ -198,17 +224,21 @@ pub fn csv_append(csv: &str, header: &str, rows: &[String]) -> String {
 }
 
 /// The header line of [`csv_of`] (with its newline).
-pub fn csv_header(set: &crate::study::metrics::MetricSet, time: bool) -> String {
+pub fn csv_header(cols: CsvColumns, time: bool) -> String {
     let mut out = String::from(
         "delta,chi,varsigma,u_h,xi,feasible_model,feasible_linear,feasible_time_domain",
     );
-    for m in set.metrics() {
-        out.push(',');
+    for m in cols.objectives {
+        out.push_str(",objective_");
         out.push_str(&csv_column(m.name(), m.unit()));
     }
-    for m in set.metrics() {
-        out.push_str(",linear_");
-        out.push_str(&csv_column(m.name(), m.unit()));
+    for m in cols.set.metrics() {
+        out.push(',');
+        out.push_str(&cols.metric("", m));
+    }
+    for m in cols.set.metrics() {
+        out.push(',');
+        out.push_str(&cols.metric("linear_", m));
     }
     if time {
         for m in suspension::TimeMetric::ALL {
@@ -225,7 +255,7 @@ pub fn csv_header(set: &crate::study::metrics::MetricSet, time: bool) -> String 
 pub fn csv_row(
     p: &crate::problem::Point,
     v: &crate::verdict::Verdict,
-    set: &crate::study::metrics::MetricSet,
+    cols: CsvColumns,
     time: Option<Option<&suspension::TimeMetrics>>,
 ) -> String {
     use std::fmt::Write;
@@ -243,10 +273,18 @@ pub fn csv_row(
             .as_ref()
             .map_or(String::new(), |t| t.feasible.to_string())
     );
-    for m in set.metrics() {
+    for j in 0..cols.objectives.len() {
+        match p.objectives.get(j) {
+            Some(o) => {
+                let _ = write!(out, ",{o}");
+            }
+            None => out.push(','),
+        }
+    }
+    for m in cols.set.metrics() {
         let _ = write!(out, ",{}", m.get(&p.payload.metrics));
     }
-    for m in set.metrics() {
+    for m in cols.set.metrics() {
         match &p.payload.linear {
             Some(l) => {
                 let _ = write!(out, ",{}", m.get(l));

@@ -16,6 +16,28 @@ fn run_text(text: &str) -> Value {
     run_shard(text, None)
 }
 
+/// A study's JSON result, CSV table and summary, run whole with `--format csv`.
+fn run_csv(text: &str) -> (Value, String, String) {
+    let path = Path::new("scenario-test.json");
+    let study = optimize::study::parse(text, path).unwrap();
+    let out = run(
+        study.as_ref(),
+        text,
+        path,
+        RunOptions {
+            quiet: true,
+            csv: true,
+            ..RunOptions::default()
+        },
+    )
+    .unwrap();
+    (
+        out.json(),
+        out.csv().expect("a CSV").to_string(),
+        out.summary(),
+    )
+}
+
 /// A study's JSON result, run whole or as one shard ("I/N").
 fn run_shard(text: &str, shard: Option<&str>) -> Value {
     let path = Path::new("scenario-test.json");
@@ -382,4 +404,110 @@ fn simulate_runs_every_scenario_and_shards_over_them() {
         joined.extend(part["results"].as_array().unwrap().iter().cloned());
     }
     assert_eq!(&joined, rows);
+}
+
+/// The CSV of a robust front: `objective_*` columns equal the JSON's
+/// objectives (the worst or the weighted mean), the metric columns are
+/// named for what they hold (each metric's worst over the scenarios); the
+/// summary's reference row is aggregated like the front and a mean names
+/// the scenario contributing most.
+#[test]
+fn a_robust_front_csv_holds_its_objectives_and_names_its_worst_values() {
+    for aggregate in ["worst", "mean"] {
+        let text = study(
+            "pareto",
+            &format!(
+                r#", "aggregate": "{aggregate}", "scenarios": [
+                {{"name": "unladen", "vehicle": {{"ms": 1800}}}},
+                {{"name": "laden", "vehicle": {{"ms": 3000, "ku": 1650000}}, "weight": 3}}]"#
+            ),
+        );
+        let (v, csv, summary) = run_csv(&text);
+        let mut lines = csv.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let col = |name: &str| {
+            header
+                .iter()
+                .position(|c| *c == name)
+                .unwrap_or_else(|| panic!("no column {name} in {header:?}"))
+        };
+        assert!(!header.contains(&"power_damper_W"), "{header:?}");
+        let front = v["front"].as_array().unwrap();
+        let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+        assert_eq!(rows.len(), front.len());
+        assert!(front.len() >= 5, "{} points", front.len());
+        let weights: Vec<f64> = v["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["weight"].as_f64().unwrap())
+            .collect();
+        let mut differ = false;
+        for (row, p) in rows.iter().zip(front) {
+            let cell = |name: &str| row[col(name)].parse::<f64>().unwrap();
+            for (m, c) in [
+                ("power_damper", "objective_power_damper_W"),
+                ("accel_rms", "objective_accel_rms_m_s2"),
+            ] {
+                assert_eq!(cell(c), p["objectives"][m].as_f64().unwrap(), "{c}");
+            }
+            let each: Vec<f64> = p["scenarios"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|s| s["metrics"]["power_damper"].as_f64().unwrap())
+                .collect();
+            let worst = each.iter().copied().fold(f64::MIN, f64::max);
+            assert_eq!(cell("worst_power_damper_W"), worst);
+            assert_eq!(
+                cell("linear_worst_dyn_load_rms"),
+                p["verification"]["linear"]["dyn_load_rms"]
+                    .as_f64()
+                    .unwrap()
+            );
+            differ |= cell("objective_power_damper_W") != worst;
+            // The scenario setting the objective: for a mean, the largest
+            // part weight × value, and its share.
+            let b = &p["binding_scenario"]["objectives"][0];
+            if aggregate == "mean" {
+                let parts: Vec<f64> = each.iter().zip(&weights).map(|(x, w)| x * w).collect();
+                let i = if parts[0] > parts[1] { 0 } else { 1 };
+                assert_eq!(b["scenario"], ["unladen", "laden"][i]);
+                let share = b["share"].as_f64().unwrap();
+                assert!((share - parts[i] / (parts[0] + parts[1])).abs() < 1e-12);
+            } else {
+                assert!(b.get("share").is_none(), "{b}");
+            }
+        }
+        assert_eq!(differ, aggregate == "mean", "{aggregate}");
+        // The reference row: the traditional car of each scenario, aggregated.
+        let refs: Vec<f64> = v["scenarios"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["reference"]["power_damper"].as_f64().unwrap())
+            .collect();
+        let want = if aggregate == "worst" {
+            refs[0].max(refs[1])
+        } else {
+            (weights[0] * refs[0] + weights[1] * refs[1]) / (weights[0] + weights[1])
+        };
+        let line = summary
+            .lines()
+            .find(|l| l.trim_start().starts_with("ref "))
+            .unwrap();
+        let sig5 = optimize::report::sig5;
+        assert!(line.contains(&format!(" {} ", sig5(want))), "{line}");
+        assert!(
+            line.ends_with(&format!("{aggregate} over the scenarios")),
+            "{line}"
+        );
+        let words = if aggregate == "mean" {
+            "power_damper (weighted mean): the scenario contributing most is "
+        } else {
+            "power_damper (worst) is set by "
+        };
+        assert!(summary.contains(words), "{words:?} missing in\n{summary}");
+        assert!(!summary.contains("mean; largest"), "{summary}");
+    }
 }

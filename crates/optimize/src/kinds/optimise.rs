@@ -461,20 +461,23 @@ impl StudyKind for Optimise {
                     .as_ref()
                     .map_or(String::new(), |n| format!(", scenario {n}")),
                 sig(-0.01 * a.multiplier),
-                metric.unit()
+                unit
             ));
         }
         if let Some(b) = &o.binding_scenario {
             for x in &b.objectives {
-                s.push_str(&format!(
-                    "  {} ({}) is set by scenario {}\n",
-                    x.objective,
-                    match x.aggregate {
-                        crate::problem::Aggregate::Worst => "worst",
-                        crate::problem::Aggregate::Mean => "mean; largest",
-                    },
-                    x.scenario
-                ));
+                s.push_str(&match x.share {
+                    Some(share) => format!(
+                        "  {} (weighted mean): scenario {} contributes most, {:.1} % of it\n",
+                        x.objective,
+                        x.scenario,
+                        100.0 * share
+                    ),
+                    None => format!(
+                        "  {} (worst) is set by scenario {}\n",
+                        x.objective, x.scenario
+                    ),
+                });
             }
         }
         s.push_str(&o.verdict.lines("  optimum"));

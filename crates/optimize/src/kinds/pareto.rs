@@ -553,19 +553,24 @@ impl StudyKind for Pareto {
             "{:>8} {:>8} {:>8} {:>8} {:>8}  {:<22} {}\n",
             "delta", "chi", "varsigma", "u_h", "xi", "linear model", "time domain"
         ));
+        // The traditional car's objectives, aggregated over the scenarios
+        // as the front's are.
         let r = &self.space.reference;
         s.push_str(&format!("{:>5} ", "ref"));
-        for m in &metrics {
-            s.push_str(&format!("{:>width$} ", sig(m.get(&r.metrics))));
+        for v in self.space.reference_objectives() {
+            s.push_str(&format!("{:>width$} ", sig(v)));
         }
         s.push_str(&format!(
-            "{:>8} {:>8} {:>8} {:>8} {:>8}  traditional car at ξ = {}\n",
+            "{:>8} {:>8} {:>8} {:>8} {:>8}  traditional car at ξ = {}{}\n",
             "–",
             "–",
             "–",
             "–",
             var(r.xi),
-            var(r.xi)
+            var(r.xi),
+            self.space
+                .aggregate_words()
+                .map_or(String::new(), |a| format!(", {a} over the scenarios"))
         ));
         // At most 40 rows, evenly spread over the front with both ends.
         let n = out.front.len();

@@ -32,10 +32,15 @@ pub struct BindingObjective {
     pub objective: &'static str,
     /// How it is aggregated.
     pub aggregate: Aggregate,
-    /// The scenario with its largest value (for a mean, the one that raises it most).
+    /// The scenario with its largest value (for a mean, the one that
+    /// contributes most: the largest weight × value).
     pub scenario: String,
     /// Its value there, SI.
     pub value: f64,
+    /// For a mean: that scenario's part of it, weight × value over the sum
+    /// of weight × value (0 to 1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub share: Option<f64>,
 }
 
 /// The scenario and model closest to (or furthest over) a constraint's limit.
@@ -74,6 +79,44 @@ pub struct Judged {
     pub scenarios: Vec<ScenarioPoint>,
     /// Which scenario binds what (with scenarios).
     pub binding_scenario: Option<Binding>,
+}
+
+impl Space {
+    /// The traditional reference's objectives: in the study's model, or
+    /// with scenarios each scenario's traditional car aggregated as the
+    /// objectives are (what a front's values are compared with).
+    pub fn reference_objectives(&self) -> Vec<f64> {
+        let p = &self.problem;
+        if self.scenarios.is_empty() {
+            return p
+                .objectives
+                .iter()
+                .map(|o| o.get(&self.reference.metrics))
+                .collect();
+        }
+        p.objectives
+            .iter()
+            .zip(&p.aggregate)
+            .map(|(o, a)| p.aggregated(*a, |i| o.get(&self.scenarios[i].0.reference)))
+            .collect()
+    }
+
+    /// How the objectives are taken over the scenarios, in words: `worst`,
+    /// `mean`, or each objective's (`power_damper mean, accel_rms worst`);
+    /// none without scenarios.
+    pub fn aggregate_words(&self) -> Option<String> {
+        let a = self.aggregate_report()?;
+        Some(if a.0.iter().all(|(_, x)| *x == "worst") {
+            "worst".into()
+        } else if a.0.iter().all(|(_, x)| *x == "mean") {
+            "mean".into()
+        } else {
+            a.0.iter()
+                .map(|(n, x)| format!("{n} {x}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        })
+    }
 }
 
 /// Judges a result from its simulations `times`, one per model of
@@ -135,12 +178,21 @@ pub fn scenario_results(
         .zip(&p.aggregate)
         .enumerate()
         .filter_map(|(j, (o, a))| {
-            let i = p.binding(|i| objective(j, i))?;
+            let part = |i: usize| p.scenarios[i].weight * objective(j, i);
+            let (i, share) = match a {
+                Aggregate::Worst => (p.binding(|i| objective(j, i))?, None),
+                Aggregate::Mean => {
+                    let i = p.binding(part)?;
+                    let total: f64 = (0..p.scenarios.len()).map(part).sum();
+                    (i, Some(part(i) / total))
+                }
+            };
             Some(BindingObjective {
                 objective: o.name(),
                 aggregate: *a,
                 scenario: p.scenarios[i].name.clone(),
                 value: objective(j, i),
+                share,
             })
         })
         .collect();
@@ -217,15 +269,14 @@ pub fn binding_summary<'a>(space: &Space, bindings: impl Iterator<Item = &'a Bin
             .join(", ")
     };
     for (j, m) in objectives.iter().enumerate() {
-        let a = match space.problem.aggregate[j] {
-            Aggregate::Worst => "worst",
-            Aggregate::Mean => "mean; largest",
-        };
-        s.push_str(&format!(
-            "{} ({a}) is set by {} of {n} points\n",
-            space.problem.objectives[j].name(),
-            counted(m)
-        ));
+        let name = space.problem.objectives[j].name();
+        s.push_str(&match space.problem.aggregate[j] {
+            Aggregate::Worst => format!("{name} (worst) is set by {} of {n} points\n", counted(m)),
+            Aggregate::Mean => format!(
+                "{name} (weighted mean): the scenario contributing most is {} of {n} points\n",
+                counted(m)
+            ),
+        });
     }
     if active.is_empty() {
         s.push_str("no constraint is active in any scenario\n");

@@ -112,6 +112,11 @@ impl Outcome<'_> {
     pub fn figures(&self) -> anyhow::Result<Vec<Figure>> {
         self.finished.charts()
     }
+
+    /// Why there are no figures, when [`Outcome::figures`] is empty.
+    pub fn no_figures(&self) -> String {
+        self.finished.no_figures()
+    }
 }
 
 /// Runs a parsed study into memory (tests and tools): the result document

@@ -141,13 +141,24 @@ fn run(args: &Args) -> anyhow::Result<()> {
     }
     if let Some(dir) = args.plots.as_deref().or(study.header().plots()) {
         let figures = outcome.figures()?;
-        let files = optimize::plot::write_plots(&figures, dir)?;
-        if !args.quiet {
-            say(&format!(
-                "wrote {} figures to {}\n",
-                files.len(),
-                dir.display()
-            ))?;
+        if figures.is_empty() {
+            // No directory is made for nothing.
+            if !args.quiet {
+                say(&format!(
+                    "no figures: {}; nothing written to {}\n",
+                    outcome.no_figures(),
+                    dir.display()
+                ))?;
+            }
+        } else {
+            let files = optimize::plot::write_plots(&figures, dir)?;
+            if !args.quiet {
+                say(&format!(
+                    "wrote {} to {}\n",
+                    optimize::report::count(files.len(), "figure", "figures"),
+                    dir.display()
+                ))?;
+            }
         }
     }
     if optimize::interrupt::interrupted() {

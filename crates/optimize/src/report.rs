@@ -181,6 +181,28 @@ pub fn content_hash(text: &str) -> String {
     format!("{h:016x}")
 }
 
+/// A unit as a summary shows it: "–" for a dimensionless one (the results'
+/// `units` say "1").
+pub fn unit_words(unit: &str) -> &str {
+    if unit == "1" { "–" } else { unit }
+}
+
+/// The unit of a product of metrics (a hypervolume): the units joined by
+/// "·", dimensionless factors left out, "–" when nothing is left.
+pub fn unit_product<'a>(units: impl IntoIterator<Item = &'a str>) -> String {
+    let kept: Vec<&str> = units.into_iter().filter(|u| *u != "1").collect();
+    if kept.is_empty() {
+        "–".into()
+    } else {
+        kept.join("·")
+    }
+}
+
+/// `n` and the noun, singular for one: `1 figure`, `3 figures`.
+pub fn count(n: usize, one: &str, many: &str) -> String {
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 /// `v` with five significant digits for a terminal table: fixed-point from
 /// 1e-3 to below 1e6, scientific outside (`1.2346e-5`), `NaN`/`inf` as such.
 pub fn sig5(v: f64) -> String {
@@ -229,5 +251,15 @@ mod tests {
         assert_eq!(super::sig(0.005, 4), "0.005000");
         assert_eq!(super::sig(1000.0, 4), "1000");
         assert_eq!(super::sig(9.9996, 4), "10.00");
+    }
+
+    #[test]
+    fn units_and_counts_in_words() {
+        assert_eq!(super::unit_words("1"), "–");
+        assert_eq!(super::unit_words("m/s^2"), "m/s^2");
+        assert_eq!(super::unit_product(["W", "m/s^2", "1"]), "W·m/s^2");
+        assert_eq!(super::unit_product(["1", "1"]), "–");
+        assert_eq!(super::count(1, "figure", "figures"), "1 figure");
+        assert_eq!(super::count(0, "figure", "figures"), "0 figures");
     }
 }

@@ -386,6 +386,10 @@ pub struct Verdicts {
     /// The time domain (when verification is on).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub time_domain: Option<ModelCount>,
+    /// Results that break a constraint in the linear model or the time
+    /// domain ([`Verdict::holds_physically`] false).
+    #[serde(skip)]
+    pub fails_physically: usize,
 }
 
 fn count<'a>(verdicts: impl Iterator<Item = &'a ModelVerdict>) -> ModelCount {
@@ -420,11 +424,14 @@ impl Verdicts {
             linear: count(verdicts.iter().map(|v| &v.linear)),
             time_domain: simulated
                 .then(|| count(verdicts.iter().filter_map(|v| v.time_domain.as_ref()))),
+            fails_physically: verdicts.iter().filter(|v| !v.holds_physically()).count(),
         }
     }
 
-    /// One line per model, and a plain warning when results fail physically.
-    pub fn summary(&self, what: &str) -> String {
+    /// One line per model, and a plain warning when results fail physically
+    /// (`blended`: the study's model is the paper's P(H) blend, not the
+    /// linear model).
+    pub fn summary(&self, what: &str, blended: bool) -> String {
         let mut s = String::new();
         let mut line = |kind: ModelKind, c: &ModelCount| {
             s.push_str(&format!(
@@ -446,19 +453,24 @@ impl Verdicts {
         if let Some(t) = &self.time_domain {
             line(ModelKind::TimeDomain, t);
         }
-        let physical_failures = self.linear.points - self.linear.feasible
-            + self
-                .time_domain
-                .as_ref()
-                .map_or(0, |t| t.points - t.feasible);
-        if physical_failures > 0 {
+        let (failing, of) = (self.fails_physically, self.linear.points);
+        if failing > 0 {
+            let (who, verb, they) = match (failing, of) {
+                (1, 1) => ("the only one of the".to_string(), "breaks", "it holds"),
+                (f, n) if f == n => (format!("all {n}"), "break", "they hold"),
+                (1, n) => (format!("1 of {n}"), "breaks", "it holds"),
+                (f, n) => (format!("{f} of {n}"), "break", "they hold"),
+            };
+            // Where they hold, when every one holds in the study's model.
+            let held = if self.model.feasible < self.model.points {
+                String::new()
+            } else if blended {
+                format!(": {they} only in the study's model (the paper's P(H) blend)")
+            } else {
+                format!(": {they} in the linear model, not in the time domain")
+            };
             s.push_str(&format!(
-                "warning: some {what} break the constraints physically: they hold only in the study's model{}\n",
-                if self.model.feasible == self.model.points {
-                    " (the paper's P(H) blend)"
-                } else {
-                    ""
-                }
+                "warning: {who} {what} {verb} the constraints physically{held}\n"
             ));
         }
         s
@@ -509,7 +521,7 @@ pub fn objective_ranges<'a>(
         s.push_str(&format!(
             "{} ({}): study model {}",
             m.name(),
-            m.unit(),
+            crate::report::unit_words(m.unit()),
             model.unwrap_or_default()
         ));
         if space.problem.has_separate_linear_model()

@@ -382,6 +382,10 @@ impl StudyKind for Evaluate {
         s
     }
 
+    fn no_figures(&self, _out: &EvaluateOutput) -> String {
+        "this run evaluated no design".into()
+    }
+
     /// Each design's frequency responses and powers against speed, for the
     /// first [`MAX_DESIGN_FIGURES`] designs run (`response_accel.svg` for the
     /// first, `response_accel_<i>.svg` for design i after it, i the study's

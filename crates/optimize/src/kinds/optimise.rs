@@ -428,7 +428,7 @@ impl StudyKind for Optimise {
             return "no optimum: every start failed\n".into();
         };
         let metric = self.space.problem.objectives[0];
-        let (name, unit) = (metric.name(), metric.unit());
+        let (name, unit) = (metric.name(), crate::report::unit_words(metric.unit()));
         let (sig, var) = (crate::report::sig5, |v: f64| crate::report::sig(v, 4));
         let d = &o.design;
         let mut s = format!(

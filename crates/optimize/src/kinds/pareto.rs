@@ -499,7 +499,14 @@ impl StudyKind for Pareto {
                 if sp.discontinuities.is_empty() {
                     String::new()
                 } else {
-                    format!(", {} discontinuities", sp.discontinuities.len())
+                    format!(
+                        ", {}",
+                        crate::report::count(
+                            sp.discontinuities.len(),
+                            "discontinuity",
+                            "discontinuities"
+                        )
+                    )
                 },
             ));
         } else {
@@ -518,15 +525,14 @@ impl StudyKind for Pareto {
         s.push_str(&format!(
             "hypervolume {} {} against the reference point ({}){}\n",
             sig(hv.value),
-            metrics
-                .iter()
-                .map(|m| m.unit())
-                .collect::<Vec<_>>()
-                .join("·"),
+            crate::report::unit_product(metrics.iter().map(|m| m.unit())),
             metrics
                 .iter()
                 .zip(&hv.reference_point)
-                .map(|(m, v)| format!("{} {} {}", m.name(), sig(*v), m.unit()))
+                .map(|(m, v)| {
+                    let u = crate::report::unit_words(m.unit());
+                    format!("{} {} {u}", m.name(), sig(*v))
+                })
                 .collect::<Vec<_>>()
                 .join(", "),
             if hv.reference_given {
@@ -546,7 +552,7 @@ impl StudyKind for Pareto {
         for m in &metrics {
             s.push_str(&format!(
                 "{:>width$} ",
-                format!("{} ({})", m.name(), m.unit())
+                format!("{} ({})", m.name(), crate::report::unit_words(m.unit()))
             ));
         }
         s.push_str(&format!(
@@ -614,7 +620,10 @@ impl StudyKind for Pareto {
             &self.space,
             out.front.iter().map(|p| (&p.objectives, &p.verdict)),
         ));
-        s.push_str(&out.verdicts.summary("points"));
+        s.push_str(
+            &out.verdicts
+                .summary("points", self.space.problem.has_separate_linear_model()),
+        );
         s.push_str(&super::search::binding_summary(
             &self.space,
             out.front.iter().filter_map(|p| p.binding_scenario.as_ref()),
@@ -825,6 +834,10 @@ impl StudyKind for Pareto {
             })
             .collect();
         Ok(figures)
+    }
+
+    fn no_figures(&self, _out: &ParetoOutput) -> String {
+        "the front is empty".into()
     }
 
     fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {

@@ -994,6 +994,16 @@ impl StudyKind for Simulate {
         s
     }
 
+    fn no_figures(&self, out: &SimulateOutput) -> String {
+        if self.config.record_dt.is_none() {
+            "simulate draws its PSD figures only when it records spectra (\"record\")".into()
+        } else if out.first.is_empty() {
+            "this run simulated no design".into()
+        } else {
+            "the first design run has no recorded spectra (it could not be simulated)".into()
+        }
+    }
+
     /// PSDs of the first design (the paper's Fig. 9), when recorded.
     fn charts(&self, out: &SimulateOutput) -> anyhow::Result<Vec<Figure>> {
         let Some(DesignRun::Simulated {

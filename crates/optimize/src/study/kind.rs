@@ -149,6 +149,11 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     fn extras(&self, _out: &Self::Output, _env: &Env) -> Extras {
         Extras::default()
     }
+    /// Why a finished run has no figures, in words (said instead of
+    /// writing none).
+    fn no_figures(&self, _out: &Self::Output) -> String {
+        format!("{} studies have no figures", Self::NAME)
+    }
 }
 
 /// A validated study of any kind.
@@ -185,6 +190,8 @@ pub trait Finished: Send + Sync {
     fn charts(&self) -> anyhow::Result<Vec<Figure>>;
     /// Files beside the JSON.
     fn extras(&self) -> &Extras;
+    /// Why there are no figures ([`StudyKind::no_figures`]).
+    fn no_figures(&self) -> String;
     /// Writes the kind's output (the fields after any it streamed).
     fn write_output(&self, doc: &Doc) -> Result<(), RunError>;
 }
@@ -313,6 +320,9 @@ impl<K: StudyKind> Finished for Ran<'_, K> {
     }
     fn extras(&self) -> &Extras {
         &self.extras
+    }
+    fn no_figures(&self) -> String {
+        self.study.no_figures(&self.output)
     }
     fn write_output(&self, doc: &Doc) -> Result<(), RunError> {
         doc.fields(&self.output)

@@ -249,6 +249,47 @@ impl Pareto {
     }
 }
 
+/// The warning of an interrupted run: a front cut short (when the search
+/// was), and how many of its points were not simulated (`checks`: each
+/// point's simulations, one per model; `verify`: verification was asked).
+fn interrupted_warning(
+    searched: bool,
+    verify: bool,
+    checks: &[Vec<Option<TimeDomainCheck>>],
+) -> String {
+    let mut s = String::from("interrupted: ");
+    if searched {
+        s.push_str("the search stopped before the front's spacing target");
+    } else {
+        s.push_str("the search had finished");
+    }
+    let n = checks.len();
+    let unverified = checks
+        .iter()
+        .filter(|c| {
+            c.iter().any(
+                |t| matches!(t, Some(TimeDomainCheck::Failed { error }) if error == "interrupted"),
+            )
+        })
+        .count();
+    if !verify {
+        s.push_str("; its points were not verified in the time domain (this run verifies none)");
+    } else if unverified == n {
+        s.push_str(
+            "; its points were not verified: none was simulated in the time domain \
+             (each time-domain verdict says \"interrupted\")",
+        );
+    } else if unverified > 0 {
+        s.push_str(&format!(
+            "; {unverified} of its {n} points were not verified: not simulated in the time \
+             domain (their time-domain verdicts say \"interrupted\")"
+        ));
+    } else {
+        s.push_str("; every point was verified in the time domain");
+    }
+    s
+}
+
 impl StudyKind for Pareto {
     const NAME: &'static str = "pareto";
     const SHARDING: Sharding = Sharding::Front;
@@ -407,6 +448,14 @@ impl StudyKind for Pareto {
                     .collect()
             }
         };
+        let mut warnings = run.warnings.clone();
+        if obs.interrupted() {
+            warnings.push(interrupted_warning(
+                run.termination == crate::search::Termination::Interrupted,
+                verify.is_some(),
+                &checks,
+            ));
+        }
         let front: Vec<FrontPoint> = run
             .front
             .iter()
@@ -444,7 +493,7 @@ impl StudyKind for Pareto {
             failed_evaluations: run.failed,
             refinement: run.refinement,
             spacing: run.spacing.clone(),
-            warnings: run.warnings.clone(),
+            warnings,
             seed,
             conventions: self.space.conventions(),
             points: run.front,

@@ -3,6 +3,7 @@
 //! unblended HVRS; only the metrics the study's `"metrics"` names (default:
 //! all), computed in parallel and written in study order.
 
+use super::search::{csv_cell, csv_column};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{MAX_DESIGN_FIGURES, design_charts};
@@ -177,6 +178,75 @@ impl<'a> Row<'a> {
 }
 
 impl Evaluate {
+    /// The CSV's header line (with its newline): the scenario (studies
+    /// with scenarios), the five variables, why the model refused the
+    /// design (empty when it did not), then each reported metric of the
+    /// traditional car, the HVRS in the study's model and the unblended
+    /// HVRS, named as the JSON's keys with the unit (`hvrs_power_total_W`).
+    fn csv_header(&self) -> String {
+        let mut out = String::new();
+        if !self.scenarios.is_empty() {
+            out.push_str("scenario,");
+        }
+        out.push_str("delta,chi,varsigma,u_h,xi,infeasible");
+        for model in ["traditional", "hvrs", "hvrs_linear"] {
+            for m in self.metrics.metrics() {
+                out.push_str(&format!(",{model}_{}", csv_column(m.name(), m.unit())));
+            }
+        }
+        out.push('\n');
+        out
+    }
+
+    /// One row's CSV line (with its newline), as [`Evaluate::csv_header`].
+    fn csv_row(&self, r: &DesignResult) -> String {
+        use std::fmt::Write;
+        let (DesignResult::Evaluated {
+            design: d,
+            scenario,
+            ..
+        }
+        | DesignResult::Infeasible {
+            design: d,
+            scenario,
+            ..
+        }) = r;
+        let mut out = String::new();
+        if !self.scenarios.is_empty() {
+            out.push_str(&csv_cell(scenario.as_deref().unwrap_or("")));
+            out.push(',');
+        }
+        let _ = write!(
+            out,
+            "{},{},{},{},{},",
+            d.delta(),
+            d.chi(),
+            d.varsigma(),
+            d.u_h(),
+            d.xi()
+        );
+        match r {
+            DesignResult::Evaluated {
+                traditional,
+                hvrs,
+                hvrs_linear,
+                ..
+            } => {
+                for v in [traditional, hvrs, hvrs_linear] {
+                    for m in self.metrics.metrics() {
+                        let _ = write!(out, ",{}", m.get(v));
+                    }
+                }
+            }
+            DesignResult::Infeasible { infeasible, .. } => {
+                out.push_str(&csv_cell(infeasible));
+                out.push_str(&",".repeat(3 * self.metrics.metrics().len()));
+            }
+        }
+        out.push('\n');
+        out
+    }
+
     /// Row `i` of the work list: design i / k in scenario i % k (k models).
     fn one(&self, i: usize, needs: Needs) -> DesignResult {
         let k = self.models.len();
@@ -237,6 +307,11 @@ impl StudyKind for Evaluate {
         let needs = self.metrics.needs();
         env.doc.fields(&self.metrics.reported())?;
         env.doc.begin_rows("results")?;
+        // With --format csv, a table beside it, row for row (every shard
+        // writes the header, so shards' tables merge).
+        if env.csv {
+            env.doc.csv(&self.csv_header())?;
+        }
         let mut first = Vec::new();
         let mut written = 0;
         for start in range.clone().step_by(CHUNK) {
@@ -249,13 +324,17 @@ impl StudyKind for Evaluate {
                 .map(|&i| {
                     let r = self.one(i, needs);
                     let text = row_text(&Row::of(&r, &self.metrics));
+                    let csv = env.csv.then(|| self.csv_row(&r));
                     observer.advance(1);
-                    text.map(|t| (t, r))
+                    text.map(|t| (t, csv, r))
                 })
                 .collect::<std::io::Result<Vec<_>>>()
                 .context("writing a design's result")?;
-            for (text, r) in rows {
+            for (text, csv, r) in rows {
                 env.doc.row_raw(&text)?;
+                if let Some(line) = csv {
+                    env.doc.csv(&line)?;
+                }
                 if first.len() < SUMMARY_ROWS {
                     first.push(r);
                 }
@@ -290,29 +369,29 @@ impl StudyKind for Evaluate {
     }
 
     fn summary(&self, out: &EvaluateOutput) -> String {
-        // Up to three of the reported metrics, each in the three models.
-        let shown: Vec<_> = self.metrics.metrics().iter().take(3).copied().collect();
+        // Up to three of the reported metrics, each in the three models, a
+        // line per metric: at most 100 characters wide.
+        let reported = self.metrics.metrics();
+        let shown = &reported[..reported.len().min(3)];
         let sig = crate::report::sig5;
         let var = |v: f64| crate::report::sig(v, 4);
-        let mut s = format!(
-            "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
-            "#", "delta", "chi", "varsigma", "u_h", "xi"
-        );
-        for m in &shown {
-            s.push_str(&format!(
-                " | {:<32}",
-                format!("{} ({})", m.name(), m.unit())
-            ));
-        }
-        s.push('\n');
-        s.push_str(&format!("{:>50}", ""));
-        for _ in &shown {
-            s.push_str(&format!(
-                " | {:>10} {:>10} {:>10}",
-                "trad", "hvrs", "linear"
-            ));
-        }
-        s.push('\n');
+        let mut s =
+            String::from("models: trad   = the traditional car at the design's ξ (no HVRS)\n");
+        s.push_str(&format!(
+            "        hvrs   = the HVRS in the study's model: {}{}\n",
+            crate::report::blend_words(self.model.blend()),
+            if self.model.blend() == suspension::Blend::None {
+                " (so hvrs = linear)"
+            } else {
+                ""
+            }
+        ));
+        s.push_str("        linear = the same HVRS in the physical linear model (no blend)\n");
+        s.push_str(&format!(
+            "{:>3} {:>8} {:>8} {:>8} {:>8} {:>8} | {:<19} {:>9} {:>9} {:>9}\n",
+            "#", "delta", "chi", "varsigma", "u_h", "xi", "metric (unit)", "trad", "hvrs", "linear"
+        ));
+        let left = 48;
         for (i, r) in out.first.iter().enumerate() {
             let (DesignResult::Evaluated {
                 design: d,
@@ -324,15 +403,22 @@ impl StudyKind for Evaluate {
                 scenario,
                 ..
             }) = r;
-            s.push_str(&format!(
-                "{:>5} {:>8} {:>8} {:>8} {:>8} {:>8}",
+            let mut lines = vec![format!(
+                "{:>3} {:>8} {:>8} {:>8} {:>8} {:>8}",
                 out.start + i,
                 var(d.delta()),
                 var(d.chi()),
                 var(d.varsigma()),
                 var(d.u_h()),
                 var(d.xi())
-            ));
+            )];
+            if let Some(name) = scenario {
+                let mut label = format!("    in scenario {name}");
+                if label.chars().count() > left {
+                    label = label.chars().take(left - 1).collect::<String>() + "…";
+                }
+                lines.push(label);
+            }
             match r {
                 DesignResult::Evaluated {
                     traditional,
@@ -340,27 +426,43 @@ impl StudyKind for Evaluate {
                     hvrs_linear,
                     ..
                 } => {
-                    for m in &shown {
-                        s.push_str(" |");
-                        for v in [traditional, hvrs, hvrs_linear] {
-                            s.push_str(&format!(" {:>10}", sig(m.get(v))));
+                    lines.resize(lines.len().max(shown.len()), String::new());
+                    for (k, line) in lines.iter_mut().enumerate() {
+                        let pad = left.saturating_sub(line.chars().count());
+                        line.push_str(&" ".repeat(pad));
+                        line.push_str(" |");
+                        if let Some(m) = shown.get(k) {
+                            line.push_str(&format!(
+                                " {:<19} {:>9} {:>9} {:>9}",
+                                format!("{} ({})", m.name(), crate::report::unit_words(m.unit())),
+                                sig(m.get(traditional)),
+                                sig(m.get(hvrs)),
+                                sig(m.get(hvrs_linear))
+                            ));
                         }
                     }
                 }
                 DesignResult::Infeasible { infeasible, .. } => {
-                    s.push_str(&format!(" | infeasible: {infeasible}"))
+                    lines[0].push_str(&format!(" | infeasible: {infeasible}"));
                 }
             }
-            if let Some(name) = scenario {
-                s.push_str(&format!(" | {name}"));
+            for line in lines {
+                s.push_str(line.trim_end());
+                s.push('\n');
             }
-            s.push('\n');
         }
         let rows = if self.scenarios.is_empty() {
             "designs"
         } else {
             "design-scenario rows"
         };
+        if reported.len() > shown.len() {
+            s.push_str(&format!(
+                "  {} of the {} metrics reported shown; the result file has every one\n",
+                shown.len(),
+                reported.len()
+            ));
+        }
         if out.evaluations > out.first.len() {
             s.push_str(&format!(
                 "  ... {} more {rows} in the result file\n",

@@ -1,6 +1,7 @@
 //! `"kind": "simulate"`: the traditional suspension and the HVRS of each
 //! design on one random road in the time domain.
 
+use super::search::{csv_cell, csv_column};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{Chart, Look, Mark, Series, design_note, road_note, tick_label};
@@ -517,6 +518,100 @@ pub struct SimulateOutput {
 const SUMMARY_ROWS: usize = 20;
 
 impl Simulate {
+    /// The CSV's header line (with its newline): the scenario (studies
+    /// with scenarios), the five variables, why the design could not be
+    /// simulated (empty when it was), then every time-domain metric of the
+    /// traditional car and of the HVRS, named as the JSON's keys with the
+    /// unit (`hvrs_power_damper_W`); no spectra or series.
+    fn csv_header(&self) -> String {
+        let mut out = String::new();
+        if !self.scenarios.is_empty() {
+            out.push_str("scenario,");
+        }
+        out.push_str("delta,chi,varsigma,u_h,xi,infeasible");
+        for model in ["traditional", "hvrs"] {
+            for m in suspension::TimeMetric::ALL {
+                out.push_str(&format!(",{model}_{}", csv_column(m.name(), m.unit())));
+            }
+        }
+        out.push('\n');
+        out
+    }
+
+    /// One row's CSV line (with its newline), as [`Simulate::csv_header`].
+    fn csv_row(&self, r: &DesignRun) -> String {
+        use std::fmt::Write;
+        let (DesignRun::Simulated {
+            design: d,
+            scenario,
+            ..
+        }
+        | DesignRun::Infeasible {
+            design: d,
+            scenario,
+            ..
+        }) = r;
+        let mut out = String::new();
+        if !self.scenarios.is_empty() {
+            out.push_str(&csv_cell(scenario.as_deref().unwrap_or("")));
+            out.push(',');
+        }
+        let _ = write!(
+            out,
+            "{},{},{},{},{},",
+            d.delta(),
+            d.chi(),
+            d.varsigma(),
+            d.u_h(),
+            d.xi()
+        );
+        match r {
+            DesignRun::Simulated {
+                traditional, hvrs, ..
+            } => {
+                for v in [traditional, hvrs] {
+                    for m in suspension::TimeMetric::ALL {
+                        let _ = write!(out, ",{}", m.get(v));
+                    }
+                }
+            }
+            DesignRun::Infeasible { infeasible, .. } => {
+                out.push_str(&csv_cell(infeasible));
+                out.push_str(&",".repeat(2 * suspension::TimeMetric::ALL.len()));
+            }
+        }
+        out.push('\n');
+        out
+    }
+
+    /// What the summary says is measured: one road period after the
+    /// warm-up, or a measured record's window after it.
+    fn measured_words(&self) -> String {
+        let warmup = tick_label(self.config.warmup_s);
+        let windows: Vec<f64> = self
+            .cases
+            .iter()
+            .filter_map(|c| {
+                let (_, m) = c.measured.as_ref()?;
+                Some(m.length() / c.profile.road.speed() - self.config.warmup_s)
+            })
+            .collect();
+        match windows.first() {
+            None => format!(
+                "one road period ({} s) after the {warmup} s warm-up",
+                tick_label(self.profile.duration_s)
+            ),
+            Some(w) if windows.iter().all(|x| (x - w).abs() <= 1e-9 * w.abs()) => format!(
+                "the measured profile driven once: {} s measured after the {warmup} s warm-up",
+                crate::report::sig(*w, 4)
+            ),
+            Some(_) => format!(
+                "each scenario's measured profile driven once: the time after the {warmup} s \
+                 warm-up measured (its profile.duration_s)"
+            ),
+        }
+    }
+
     /// Sampling of the road for the study's integrator, s.
     pub fn road_spacing(&self) -> f64 {
         road_spacing(self.config.integrator)
@@ -841,6 +936,11 @@ impl StudyKind for Simulate {
             units: crate::report::time_units(),
         })?;
         env.doc.begin_rows("results")?;
+        // With --format csv, a table beside it, row for row (every shard
+        // writes the header, so shards' tables merge).
+        if env.csv {
+            env.doc.csv(&self.csv_header())?;
+        }
         // A few designs per worker at a time (each is a long simulation),
         // written in study order; memory holds one chunk's rows.
         let chunk_len = 4 * rayon::current_num_threads();
@@ -860,24 +960,29 @@ impl StudyKind for Simulate {
             let Some(samples) = samples else { break };
             let chunk: Vec<Design> = (start..end).map(|i| self.designs[i % n]).collect();
             start = end;
-            let rows: Vec<Option<(String, DesignRun)>> = chunk
+            type Done = Option<(String, Option<String>, DesignRun)>;
+            let rows: Vec<Done> = chunk
                 .par_iter()
                 .map(|&design| {
                     if obs.interrupted() {
                         return Ok(None);
                     }
                     let r = self.one(case, design, samples);
+                    let csv = env.csv.then(|| self.csv_row(&r));
                     obs.advance(1);
-                    row_text(&r).map(|t| Some((t, r)))
+                    row_text(&r).map(|t| Some((t, csv, r)))
                 })
                 .collect::<std::io::Result<_>>()
                 .context("writing a design's simulation")?;
             // The rows before the first one skipped: the result ends there.
             for row in rows {
-                let Some((text, r)) = row else {
+                let Some((text, csv, r)) = row else {
                     break 'chunks;
                 };
                 env.doc.row_raw(&text)?;
+                if let Some(line) = csv {
+                    env.doc.csv(&line)?;
+                }
                 if first.len() < SUMMARY_ROWS {
                     // The figures need the first design's spectra only.
                     first.push(if first.is_empty() {
@@ -937,42 +1042,75 @@ impl StudyKind for Simulate {
         let sig = crate::report::sig5;
         let hvrs = format!("HVRS, {}", self.element.label());
         let mut s = format!(
-            "time domain, one road period after the warm-up; the traditional car beside the {hvrs}\n{:>5} | {:>21} | {:>21} | {:>32} | {:>10}\n",
-            "#", "total power (W)", "accel_rms (m/s^2)", "HVRS powers (W)", "energy"
+            "time domain, {}; the traditional car beside the {hvrs}\n{:>5} | {:>21} | {:>21} | {:>32} | {:>10}\n",
+            self.measured_words(),
+            "#",
+            "total power (W)",
+            "accel_rms (m/s^2)",
+            "HVRS powers (W)",
+            "energy"
         );
         s.push_str(&format!(
             "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}\n",
             "", "trad", "hvrs", "trad", "hvrs", "shock abs.", "tyre", "HVRS damp.", "residual"
         ));
+        // The ride beside it: road holding, rattle space, the HVRS's travel.
+        let mut ride = format!(
+            "{:>5} | {:>21} | {:>21} | {:>20}\n{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>20}\n",
+            "#",
+            "dyn_load_rms (–)",
+            "deflection_rms (m)",
+            "HVRS stroke peak (m)",
+            "",
+            "trad",
+            "hvrs",
+            "trad",
+            "hvrs",
+            "hvrs"
+        );
         for (k, r) in out.first.iter().enumerate() {
             let i = out.start + k;
+            let (DesignRun::Simulated { scenario, .. } | DesignRun::Infeasible { scenario, .. }) =
+                r;
+            let tail = scenario
+                .as_ref()
+                .map_or(String::new(), |name| format!(" | {name}"));
             match r {
                 DesignRun::Simulated {
                     traditional: t,
                     hvrs: h,
                     ..
-                } => s.push_str(&format!(
-                    "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}\n",
-                    i,
-                    sig(t.power_total),
-                    sig(h.power_total),
-                    sig(t.accel_rms),
-                    sig(h.accel_rms),
-                    sig(h.power_damper),
-                    sig(h.power_tyre),
-                    sig(h.power_hvrs),
-                    crate::report::sig(h.energy_residual, 2)
-                )),
+                } => {
+                    s.push_str(&format!(
+                        "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} {:>10} | {:>10}{tail}\n",
+                        i,
+                        sig(t.power_total),
+                        sig(h.power_total),
+                        sig(t.accel_rms),
+                        sig(h.accel_rms),
+                        sig(h.power_damper),
+                        sig(h.power_tyre),
+                        sig(h.power_hvrs),
+                        crate::report::sig(h.energy_residual, 2)
+                    ));
+                    ride.push_str(&format!(
+                        "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>20}{tail}\n",
+                        i,
+                        sig(t.dyn_load_rms),
+                        sig(h.dyn_load_rms),
+                        sig(t.deflection_rms),
+                        sig(h.deflection_rms),
+                        sig(h.hvrs_stroke_peak)
+                    ));
+                }
                 DesignRun::Infeasible { infeasible, .. } => {
-                    s.push_str(&format!("{i:>5} | infeasible: {infeasible}\n"))
+                    s.push_str(&format!("{i:>5} | infeasible: {infeasible}{tail}\n"));
+                    ride.push_str(&format!("{i:>5} | infeasible{tail}\n"));
                 }
             }
-            let (DesignRun::Simulated { scenario, .. } | DesignRun::Infeasible { scenario, .. }) =
-                r;
-            if let Some(name) = scenario {
-                s.pop();
-                s.push_str(&format!(" | {name}\n"));
-            }
+        }
+        if !out.first.is_empty() {
+            s.push_str(&ride);
         }
         let rows = if self.scenarios.is_empty() {
             "designs"

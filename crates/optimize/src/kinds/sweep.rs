@@ -18,7 +18,7 @@ use crate::verdict::Verdict;
 use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use suspension::Design;
+use suspension::{Design, Metric};
 
 /// The file.
 #[derive(schemars::JsonSchema, Deserialize)]
@@ -145,6 +145,73 @@ struct SweepScenario<'a> {
     linear: Option<Selected<'a>>,
 }
 
+/// The metrics a user minimises, for which the summary names the best
+/// feasible design (the powers that only say where dissipation goes, the
+/// HVRS's stroke, a limit rather than a goal, and the paper's average
+/// amplitudes are left out).
+const MINIMISED: [Metric; 5] = [
+    Metric::PowerTotal,
+    Metric::PowerDamper,
+    Metric::AccelRms,
+    Metric::DynLoadRms,
+    Metric::DeflectionRms,
+];
+
+/// What the summary tells of the designs written: each reported metric's
+/// range in the study's model and the linear model, and the best feasible
+/// design for each minimised one.
+#[derive(Debug, Default)]
+pub struct Tally {
+    /// Per reported metric: its smallest and largest finite value in the
+    /// study's model, and in the linear model.
+    ranges: Vec<[Option<(f64, f64)>; 2]>,
+    /// Per reported metric of [`MINIMISED`]: the feasible design with its
+    /// smallest value in the study's model, if any.
+    best: Vec<(Metric, Option<Best>)>,
+}
+
+/// The best feasible design for one metric: the design, its value in the
+/// study's model and in the linear model.
+#[derive(Debug, Clone, Copy)]
+struct Best(Design, f64, Option<f64>);
+
+impl Tally {
+    fn new(set: &MetricSet) -> Self {
+        Self {
+            ranges: vec![[None, None]; set.metrics().len()],
+            best: set
+                .metrics()
+                .iter()
+                .filter(|m| MINIMISED.contains(m))
+                .map(|m| (*m, None))
+                .collect(),
+        }
+    }
+
+    fn add(&mut self, set: &MetricSet, q: &crate::problem::Point) {
+        let widen = |r: &mut Option<(f64, f64)>, v: f64| {
+            if v.is_finite() {
+                *r = Some(r.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))));
+            }
+        };
+        let e = &q.payload;
+        for (r, m) in self.ranges.iter_mut().zip(set.metrics()) {
+            widen(&mut r[0], m.get(&e.metrics));
+            if let Some(l) = &e.linear {
+                widen(&mut r[1], m.get(l));
+            }
+        }
+        if q.feasible() {
+            for (m, best) in &mut self.best {
+                let v = m.get(&e.metrics);
+                if v.is_finite() && best.as_ref().is_none_or(|b| v < b.1) {
+                    *best = Some(Best(e.design, v, e.linear.as_ref().map(|l| m.get(l))));
+                }
+            }
+        }
+    }
+}
+
 /// Designs per chunk: computed in parallel, then written in sample order
 /// (an interruption stops between chunks; memory is bounded by a chunk).
 const CHUNK: usize = 4096;
@@ -176,6 +243,9 @@ pub struct SweepOutput {
     /// Sample points run (written or refused) and asked for.
     #[serde(skip)]
     pub run: (usize, usize),
+    /// Ranges and best designs, for the summary.
+    #[serde(skip)]
+    pub tally: Tally,
 }
 
 impl Sweep {
@@ -306,6 +376,7 @@ impl StudyKind for Sweep {
         ))?;
         env.observer.stage("sweep", range.len());
         let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
+        let mut tally = Tally::new(&self.metrics);
         for start in range.clone().step_by(CHUNK) {
             if env.observer.interrupted() {
                 break;
@@ -370,10 +441,11 @@ impl StudyKind for Sweep {
                 })
                 .collect::<std::io::Result<Vec<_>>>()
                 .context("writing a design of the sweep")?;
-            for (json, csv, ok) in &rows {
+            for ((json, csv, ok), q) in rows.iter().zip(&points) {
                 env.doc.row_raw(json)?;
                 env.doc.csv(csv)?;
                 feasible += usize::from(*ok);
+                tally.add(&self.metrics, q);
             }
             written += rows.len();
             failed += refused;
@@ -391,6 +463,7 @@ impl StudyKind for Sweep {
             written,
             feasible,
             run: (run, range.len()),
+            tally,
         })
     }
 
@@ -406,9 +479,99 @@ impl StudyKind for Sweep {
     }
 
     fn summary(&self, out: &SweepOutput) -> String {
-        format!(
+        let (sig, var) = (crate::report::sig5, |v: f64| crate::report::sig(v, 4));
+        let space = &self.space;
+        let linear = space.problem.has_separate_linear_model();
+        let mut s = format!(
             "{} designs evaluated, {} feasible, {} failed\n",
             out.written, out.feasible, out.failed_evaluations
-        )
+        );
+        s.push_str(&format!(
+            "models: study model = {}{}\n",
+            crate::report::blend_words(space.model.blend()),
+            if linear {
+                "; linear model = the physical linear model (no blend)"
+            } else {
+                " (the linear model itself)"
+            }
+        ));
+        s.push_str(&if space.constraints.is_empty() {
+            "feasible: no constraints, so every design\n".to_string()
+        } else {
+            format!(
+                "feasible: every constraint holds in the {}\n",
+                space
+                    .feasible_in
+                    .iter()
+                    .map(|m| m.words())
+                    .collect::<Vec<_>>()
+                    .join(" and the ")
+            )
+        });
+        if !space.scenarios.is_empty() {
+            s.push_str(&format!(
+                "metrics: each one's largest value over the {} scenarios (feasible in every one)\n",
+                space.scenarios.len()
+            ));
+        }
+        if out.written == 0 {
+            return s;
+        }
+        let range = |r: Option<(f64, f64)>| {
+            r.map_or("–".to_string(), |(lo, hi)| {
+                format!("{} to {}", sig(lo), sig(hi))
+            })
+        };
+        let label = |m: &Metric| format!("{} ({})", m.name(), crate::report::unit_words(m.unit()));
+        s.push_str(&format!(
+            "{:<22} {:>24}{}\n",
+            "range over the designs",
+            "study model",
+            if linear {
+                format!(" {:>24}", "linear model")
+            } else {
+                String::new()
+            }
+        ));
+        for (m, r) in self.metrics.metrics().iter().zip(&out.tally.ranges) {
+            s.push_str(&format!("{:<22} {:>24}", label(m), range(r[0])));
+            if linear {
+                s.push_str(&format!(" {:>24}", range(r[1])));
+            }
+            s.push('\n');
+        }
+        if out.tally.best.is_empty() {
+            return s;
+        }
+        if out.feasible == 0 {
+            s.push_str("no design is feasible: no best feasible design to name\n");
+            return s;
+        }
+        s.push_str(&format!(
+            "best feasible design for each metric one minimises (smallest in the study model{}):\n",
+            if linear {
+                "; the linear model's value beside it"
+            } else {
+                ""
+            }
+        ));
+        for (m, best) in &out.tally.best {
+            let Some(Best(d, v, l)) = best else { continue };
+            s.push_str(&format!(
+                "  {:<20} {}{} at delta {}, chi {}, varsigma {}, u_h {}, xi {}\n",
+                label(m),
+                sig(*v),
+                match l {
+                    Some(l) if linear => format!(" (linear {})", sig(*l)),
+                    _ => String::new(),
+                },
+                var(d.delta()),
+                var(d.chi()),
+                var(d.varsigma()),
+                var(d.u_h()),
+                var(d.xi())
+            ));
+        }
+        s
     }
 }

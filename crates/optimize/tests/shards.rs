@@ -75,29 +75,29 @@ const SIMULATE: &str = r#"{
 }"#;
 
 /// Runs `study` whole and in `n` shards (merged in reverse order), and
-/// compares the documents and CSV tables.
+/// compares the documents and CSV tables (`csv`: the runs ask for one with
+/// `--format csv`, and the kind writes it).
 fn shards_merge_to_the_whole_run(name: &str, study: &str, n: usize, csv: bool) {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
     std::fs::write(d.join(format!("{name}.json")), study).unwrap();
     let file = format!("{name}.json");
+    let format: &[&str] = if csv { &["--format", "csv"] } else { &[] };
     ok(&optimize(
-        &[&file, "--out", "whole.json", "--quiet"],
+        &[&[file.as_str(), "--out", "whole.json", "--quiet"], format].concat(),
         d,
         &[],
     ));
     let mut shards = Vec::new();
     for i in 0..n {
         let out = format!("part{i}.json");
+        let shard = format!("{i}/{n}");
         ok(&optimize(
             &[
-                &file,
-                "--out",
-                &out,
-                "--quiet",
-                "--shard",
-                &format!("{i}/{n}"),
-            ],
+                &[file.as_str(), "--out", &out, "--quiet", "--shard", &shard],
+                format,
+            ]
+            .concat(),
             d,
             &[],
         ));
@@ -148,16 +148,31 @@ fn a_sweep_in_shards_merges_to_the_whole_sweep() {
     shards_merge_to_the_whole_run("sweep", SWEEP, 1, true);
 }
 
+/// `study` with two scenarios (one named with a comma, quoted in a CSV).
+fn with_scenarios(study: &str) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(study).unwrap();
+    v["scenarios"] = serde_json::json!([
+        {"name": "nominal"},
+        {"name": "laden, soft tyres", "vehicle": {"ms": 3000, "ku": 1650000}}
+    ]);
+    v.to_string()
+}
+
 #[test]
 fn evaluations_in_shards_merge_to_the_whole_evaluation() {
     // More pieces than some shards have designs: a shard may be empty.
     shards_merge_to_the_whole_run("evaluate", EVALUATE, 4, false);
     shards_merge_to_the_whole_run("evaluate", EVALUATE, 7, false);
+    // With --format csv, the CSV too; an empty shard's table is its header.
+    shards_merge_to_the_whole_run("evaluate", EVALUATE, 7, true);
+    shards_merge_to_the_whole_run("evaluate", &with_scenarios(EVALUATE), 3, true);
 }
 
 #[test]
 fn simulations_in_shards_merge_to_the_whole_simulation() {
     shards_merge_to_the_whole_run("simulate", SIMULATE, 2, false);
+    shards_merge_to_the_whole_run("simulate", SIMULATE, 2, true);
+    shards_merge_to_the_whole_run("simulate", &with_scenarios(SIMULATE), 4, true);
 }
 
 #[test]

@@ -249,6 +249,47 @@ impl Pareto {
     }
 }
 
+/// The warning of an interrupted run: a front cut short (when the search
+/// was), and how many of its points were not simulated (`checks`: each
+/// point's simulations, one per model; `verify`: verification was asked).
+fn interrupted_warning(
+    searched: bool,
+    verify: bool,
+    checks: &[Vec<Option<TimeDomainCheck>>],
+) -> String {
+    let mut s = String::from("interrupted: ");
+    if searched {
+        s.push_str("the search stopped before the front's spacing target");
+    } else {
+        s.push_str("the search had finished");
+    }
+    let n = checks.len();
+    let unverified = checks
+        .iter()
+        .filter(|c| {
+            c.iter().any(
+                |t| matches!(t, Some(TimeDomainCheck::Failed { error }) if error == "interrupted"),
+            )
+        })
+        .count();
+    if !verify {
+        s.push_str("; its points were not verified in the time domain (this run verifies none)");
+    } else if unverified == n {
+        s.push_str(
+            "; its points were not verified: none was simulated in the time domain \
+             (each time-domain verdict says \"interrupted\")",
+        );
+    } else if unverified > 0 {
+        s.push_str(&format!(
+            "; {unverified} of its {n} points were not verified: not simulated in the time \
+             domain (their time-domain verdicts say \"interrupted\")"
+        ));
+    } else {
+        s.push_str("; every point was verified in the time domain");
+    }
+    s
+}
+
 impl StudyKind for Pareto {
     const NAME: &'static str = "pareto";
     const SHARDING: Sharding = Sharding::Front;
@@ -407,6 +448,14 @@ impl StudyKind for Pareto {
                     .collect()
             }
         };
+        let mut warnings = run.warnings.clone();
+        if obs.interrupted() {
+            warnings.push(interrupted_warning(
+                run.termination == crate::search::Termination::Interrupted,
+                verify.is_some(),
+                &checks,
+            ));
+        }
         let front: Vec<FrontPoint> = run
             .front
             .iter()
@@ -444,7 +493,7 @@ impl StudyKind for Pareto {
             failed_evaluations: run.failed,
             refinement: run.refinement,
             spacing: run.spacing.clone(),
-            warnings: run.warnings.clone(),
+            warnings,
             seed,
             conventions: self.space.conventions(),
             points: run.front,
@@ -499,7 +548,14 @@ impl StudyKind for Pareto {
                 if sp.discontinuities.is_empty() {
                     String::new()
                 } else {
-                    format!(", {} discontinuities", sp.discontinuities.len())
+                    format!(
+                        ", {}",
+                        crate::report::count(
+                            sp.discontinuities.len(),
+                            "discontinuity",
+                            "discontinuities"
+                        )
+                    )
                 },
             ));
         } else {
@@ -518,15 +574,14 @@ impl StudyKind for Pareto {
         s.push_str(&format!(
             "hypervolume {} {} against the reference point ({}){}\n",
             sig(hv.value),
-            metrics
-                .iter()
-                .map(|m| m.unit())
-                .collect::<Vec<_>>()
-                .join("·"),
+            crate::report::unit_product(metrics.iter().map(|m| m.unit())),
             metrics
                 .iter()
                 .zip(&hv.reference_point)
-                .map(|(m, v)| format!("{} {} {}", m.name(), sig(*v), m.unit()))
+                .map(|(m, v)| {
+                    let u = crate::report::unit_words(m.unit());
+                    format!("{} {} {u}", m.name(), sig(*v))
+                })
                 .collect::<Vec<_>>()
                 .join(", "),
             if hv.reference_given {
@@ -546,26 +601,31 @@ impl StudyKind for Pareto {
         for m in &metrics {
             s.push_str(&format!(
                 "{:>width$} ",
-                format!("{} ({})", m.name(), m.unit())
+                format!("{} ({})", m.name(), crate::report::unit_words(m.unit()))
             ));
         }
         s.push_str(&format!(
             "{:>8} {:>8} {:>8} {:>8} {:>8}  {:<22} {}\n",
             "delta", "chi", "varsigma", "u_h", "xi", "linear model", "time domain"
         ));
+        // The traditional car's objectives, aggregated over the scenarios
+        // as the front's are.
         let r = &self.space.reference;
         s.push_str(&format!("{:>5} ", "ref"));
-        for m in &metrics {
-            s.push_str(&format!("{:>width$} ", sig(m.get(&r.metrics))));
+        for v in self.space.reference_objectives() {
+            s.push_str(&format!("{:>width$} ", sig(v)));
         }
         s.push_str(&format!(
-            "{:>8} {:>8} {:>8} {:>8} {:>8}  traditional car at ξ = {}\n",
+            "{:>8} {:>8} {:>8} {:>8} {:>8}  traditional car at ξ = {}{}\n",
             "–",
             "–",
             "–",
             "–",
             var(r.xi),
-            var(r.xi)
+            var(r.xi),
+            self.space
+                .aggregate_words()
+                .map_or(String::new(), |a| format!(", {a} over the scenarios"))
         ));
         // At most 40 rows, evenly spread over the front with both ends.
         let n = out.front.len();
@@ -609,7 +669,10 @@ impl StudyKind for Pareto {
             &self.space,
             out.front.iter().map(|p| (&p.objectives, &p.verdict)),
         ));
-        s.push_str(&out.verdicts.summary("points"));
+        s.push_str(
+            &out.verdicts
+                .summary("points", self.space.problem.has_separate_linear_model()),
+        );
         s.push_str(&super::search::binding_summary(
             &self.space,
             out.front.iter().filter_map(|p| p.binding_scenario.as_ref()),
@@ -822,6 +885,10 @@ impl StudyKind for Pareto {
         Ok(figures)
     }
 
+    fn no_figures(&self, _out: &ParetoOutput) -> String {
+        "the front is empty".into()
+    }
+
     fn extras(&self, out: &ParetoOutput, env: &Env) -> Extras {
         Extras {
             // A shard's piece of a front has no table: the merged front is
@@ -844,10 +911,15 @@ impl StudyKind for Pareto {
                     })
                     .collect();
                 let robust = !self.space.scenarios.is_empty();
+                let all = crate::study::metrics::MetricSet::all();
                 let csv = csv_of(
                     &out.points,
                     &v,
-                    &crate::study::metrics::MetricSet::all(),
+                    super::search::CsvColumns {
+                        set: &all,
+                        objectives: &self.space.problem.objectives,
+                        worst: robust,
+                    },
                     // With scenarios each is simulated: their columns follow.
                     (self.verify.is_some() && !robust).then_some(time.as_slice()),
                 );

@@ -130,7 +130,17 @@ fn shipped_fronts_are_judged_as_the_reference_path_judges_them() {
         )),
         "{summary}"
     );
-    assert!(summary.contains("warning: some points break the constraints physically"));
+    let who = if holding == 0 {
+        format!("all {m}")
+    } else {
+        format!("{} of {m}", m - holding)
+    };
+    assert!(
+        summary.contains(&format!(
+            "warning: {who} points break the constraints physically"
+        )),
+        "{summary}"
+    );
 }
 
 fn pareto_with_limit(metric: &str, max: f64) -> Pareto {

@@ -3,7 +3,7 @@
 //! unblended HVRS; only the metrics the study's `"metrics"` names (default:
 //! all), computed in parallel and written in study order.
 
-use super::search::{csv_cell, csv_column};
+use super::search::{csv_cell, csv_column, design_cells};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{MAX_DESIGN_FIGURES, design_charts};
@@ -211,19 +211,9 @@ impl Evaluate {
             scenario,
             ..
         }) = r;
-        let mut out = String::new();
-        if !self.scenarios.is_empty() {
-            out.push_str(&csv_cell(scenario.as_deref().unwrap_or("")));
-            out.push(',');
-        }
-        let _ = write!(
-            out,
-            "{},{},{},{},{},",
-            d.delta(),
-            d.chi(),
-            d.varsigma(),
-            d.u_h(),
-            d.xi()
+        let mut out = design_cells(
+            (!self.scenarios.is_empty()).then_some(scenario.as_deref()),
+            d,
         );
         match r {
             DesignResult::Evaluated {

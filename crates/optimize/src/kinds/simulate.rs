@@ -1,7 +1,7 @@
 //! `"kind": "simulate"`: the traditional suspension and the HVRS of each
 //! design on one random road in the time domain.
 
-use super::search::{csv_cell, csv_column};
+use super::search::{csv_cell, csv_column, design_cells};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{Chart, Look, Mark, Series, design_note, road_note, tick_label};
@@ -561,19 +561,9 @@ impl Simulate {
             scenario,
             ..
         }) = r;
-        let mut out = String::new();
-        if !self.scenarios.is_empty() {
-            out.push_str(&csv_cell(scenario.as_deref().unwrap_or("")));
-            out.push(',');
-        }
-        let _ = write!(
-            out,
-            "{},{},{},{},{},",
-            d.delta(),
-            d.chi(),
-            d.varsigma(),
-            d.u_h(),
-            d.xi()
+        let mut out = design_cells(
+            (!self.scenarios.is_empty()).then_some(scenario.as_deref()),
+            d,
         );
         match r {
             DesignRun::Simulated {

@@ -155,6 +155,26 @@ pub fn csv_cell(s: &str) -> String {
     }
 }
 
+/// The first cells of a design's row in `evaluate`'s and `simulate`'s CSV:
+/// its scenario (when the study has scenarios: `scenario` is `Some`) and
+/// the five variables, each followed by a comma.
+pub fn design_cells(scenario: Option<Option<&str>>, d: &suspension::Design) -> String {
+    let mut out = String::new();
+    if let Some(name) = scenario {
+        out.push_str(&csv_cell(name.unwrap_or("")));
+        out.push(',');
+    }
+    out.push_str(&format!(
+        "{},{},{},{},{},",
+        d.delta(),
+        d.chi(),
+        d.varsigma(),
+        d.u_h(),
+        d.xi()
+    ));
+    out
+}
+
 /// The columns a study with scenarios adds to its CSV (after the others),
 /// per scenario in order: `<name>: feasible_model`, `<name>: feasible_linear`,
 /// `<name>: feasible_time_domain` (with `time`) and each objective there.

@@ -147,7 +147,20 @@ pub(crate) fn interpolate<const N: usize>(
     h: f64,
     t: f64,
 ) -> State<N> {
-    let u = (t - p0.t) / h;
+    hermite(&p0.x, &p0.rates.a, &p1.x, &p1.rates.a, h, (t - p0.t) / h)
+}
+
+/// Cubic Hermite interpolation between states `x0` and `x1` (accelerations
+/// `a0`, `a1`), a step `h` apart, at the fraction `u` of the step.
+#[inline]
+pub(crate) fn hermite<const N: usize>(
+    x0: &State<N>,
+    a0: &[f64; N],
+    x1: &State<N>,
+    a1: &[f64; N],
+    h: f64,
+    u: f64,
+) -> State<N> {
     let (u2, u3) = (u * u, u * u * u);
     let (h00, h10, h01, h11) = (
         2.0 * u3 - 3.0 * u2 + 1.0,
@@ -155,8 +168,6 @@ pub(crate) fn interpolate<const N: usize>(
         -2.0 * u3 + 3.0 * u2,
         u3 - u2,
     );
-    let (x0, x1) = (&p0.x, &p1.x);
-    let (a0, a1) = (&p0.rates.a, &p1.rates.a);
     let mut out = *x0;
     for i in 0..N {
         out.q[i] = h00 * x0.q[i] + h10 * h * x0.v[i] + h01 * x1.q[i] + h11 * h * x1.v[i];

@@ -13,7 +13,7 @@
 //! with each piece's rates (the left and right limits of the powers),
 //! so the trapezoid rule does not straddle the jump either.
 
-use super::{Point, State, Step, Stepper};
+use super::{Point, State, Step, Stepper, hermite};
 use crate::error::Result;
 use crate::time::model::{Pieces, System};
 use crate::time::road::RoadSamples;
@@ -70,32 +70,6 @@ fn rk4_on<const N: usize>(
         next.v[j] += h / 6.0 * (a0[j] + 2.0 * r2[j] + 2.0 * r3[j] + r4[j]);
     }
     next
-}
-
-/// Cubic Hermite interpolation between (x0, a0) and (x1, a1), a step `h`
-/// apart, at the fraction `u` of the step.
-#[inline]
-fn hermite<const N: usize>(
-    x0: &State<N>,
-    a0: &[f64; N],
-    x1: &State<N>,
-    a1: &[f64; N],
-    h: f64,
-    u: f64,
-) -> State<N> {
-    let (u2, u3) = (u * u, u * u * u);
-    let (h00, h10, h01, h11) = (
-        2.0 * u3 - 3.0 * u2 + 1.0,
-        u3 - 2.0 * u2 + u,
-        -2.0 * u3 + 3.0 * u2,
-        u3 - u2,
-    );
-    let mut out = *x0;
-    for i in 0..N {
-        out.q[i] = h00 * x0.q[i] + h10 * h * x0.v[i] + h01 * x1.q[i] + h11 * h * x1.v[i];
-        out.v[i] = h00 * x0.v[i] + h10 * h * a0[i] + h01 * x1.v[i] + h11 * h * a1[i];
-    }
-    out
 }
 
 impl<const N: usize> Rk4<N> {

@@ -23,80 +23,264 @@ fn plots(study: &str, dir: &Path) {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
 }
 
-/// The canvas (px) and the left edge of the legend panel.
-const WIDTH: f64 = 980.0;
-const HEIGHT: f64 = 500.0;
-const PANEL_LEFT: f64 = 710.0;
+/// The Okabe–Ito palette every line and plain marker is drawn in.
+const OKABE_ITO: [&str; 8] = [
+    "#000000", "#E69F00", "#56B4E9", "#009E73", "#F0E442", "#0072B2", "#D55E00", "#CC79A7",
+];
+/// The axes' colour (axis lines and tick marks, 1 px).
+const AXIS: &str = "#3C3C3C";
+/// Every metric identifier: none may appear in a figure (words instead).
+const METRIC_NAMES: [&str; 11] = [
+    "power_total",
+    "power_damper",
+    "power_tyre",
+    "power_hvrs",
+    "accel_rms",
+    "dyn_load_rms",
+    "deflection_rms",
+    "accel_avg",
+    "dyn_load_avg",
+    "deflection_avg",
+    "hvrs_stroke_rms",
+];
 
-/// The layout every figure keeps: tick labels are numbers of at most 4
-/// significant digits, inside the canvas and left of the legend panel;
-/// every plotted line and marker lies left of the panel, every legend entry
-/// in it (so no legend covers data).
-fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
-    let num = |n: roxmltree::Node, a: &str| n.attribute(a).and_then(|v| v.parse::<f64>().ok());
-    for n in doc.descendants().filter(|n| n.has_tag_name("text")) {
+fn num(n: roxmltree::Node, a: &str) -> Option<f64> {
+    n.attribute(a).and_then(|v| v.parse::<f64>().ok())
+}
+
+fn points(n: roxmltree::Node) -> Vec<(f64, f64)> {
+    n.attribute("points")
+        .unwrap_or("")
+        .split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',').unwrap();
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect()
+}
+
+/// Report scale and style, in every figure: the canvas is at most 1000 px
+/// wide and every text at least 1.8 % of its width (8 pt when the figure
+/// is 16 cm wide); no metric identifier anywhere; axis titles end with a
+/// unit; each axis's tick labels in one format; every line in the
+/// Okabe–Ito palette and at least 1.5 px wide (the axes aside); plain
+/// markers in the palette too (a colour bar's markers aside).
+fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
+    let root = doc.root_element();
+    let width = num(root, "width").unwrap();
+    assert!(width <= 1000.0, "{}: {width} px wide", path.display());
+    let texts: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .collect();
+    for n in &texts {
         let t = n.text().unwrap_or("").trim();
-        let (x, y) = (num(n, "x").unwrap(), num(n, "y").unwrap());
-        let size = num(n, "font-size").unwrap_or(12.0);
-        let width = 0.6 * size * t.chars().count() as f64;
-        if n.attribute("transform").is_some() {
-            // The y axis title, turned upright: its length runs along y.
+        let size = num(*n, "font-size").unwrap();
+        assert!(
+            size >= 0.018 * width,
+            "{}: {t:?} at {size} px, under 1.8 % of {width} px",
+            path.display()
+        );
+        for m in METRIC_NAMES {
             assert!(
-                y - width / 2.0 >= 0.0 && y + width / 2.0 <= HEIGHT && x >= 0.0,
+                !t.contains(m),
+                "{}: identifier {m} in {t:?}",
+                path.display()
+            );
+        }
+    }
+    // The y axis titles (turned upright; wrapped ones end with the unit).
+    let upright: Vec<&str> = texts
+        .iter()
+        .filter(|n| n.attribute("transform").is_some())
+        .map(|n| n.text().unwrap_or("").trim())
+        .collect();
+    assert!(!upright.is_empty(), "{}: no y axis title", path.display());
+    assert!(
+        upright.last().unwrap().ends_with(')'),
+        "{}: y axis title {upright:?} without a unit",
+        path.display()
+    );
+    // Tick labels: numbers on one row (x) or one column (y, colour bar).
+    let mut axes: std::collections::BTreeMap<String, Vec<&str>> = Default::default();
+    for n in &texts {
+        let t = n.text().unwrap_or("").trim();
+        if t.parse::<f64>().is_err() || n.attribute("transform").is_some() {
+            continue;
+        }
+        let key = match n.attribute("text-anchor") {
+            Some("middle") => format!("x {}", n.attribute("y").unwrap()),
+            a => format!("{a:?} {}", n.attribute("x").unwrap()),
+        };
+        axes.entry(key).or_default().push(t);
+    }
+    for (axis, labels) in &axes {
+        let nonzero: Vec<&&str> = labels.iter().filter(|t| **t != "0").collect();
+        let sci = nonzero.iter().filter(|t| t.contains('e')).count();
+        assert!(
+            sci == 0 || sci == nonzero.len(),
+            "{}: axis {axis} mixes formats: {labels:?}",
+            path.display()
+        );
+        // Evenly spaced (a linear axis): the same number of decimals.
+        let v: Vec<f64> = labels.iter().map(|t| t.parse().unwrap()).collect();
+        let even = v.len() >= 3
+            && v.windows(3)
+                .all(|w| ((w[2] - w[1]) - (w[1] - w[0])).abs() <= 1e-9 * (w[1] - w[0]).abs());
+        if even && sci == 0 {
+            let decimals = |t: &str| t.split_once('.').map_or(0, |(_, d)| d.len());
+            assert!(
+                labels.iter().all(|t| decimals(t) == decimals(labels[0])),
+                "{}: linear axis {axis} with unequal decimals: {labels:?}",
+                path.display()
+            );
+        }
+    }
+    // A colour bar (a gradient of rectangles) colours its markers.
+    let coloured = doc.descendants().filter(|n| n.has_tag_name("rect")).count() > 20;
+    for n in doc.descendants().filter(|n| n.has_tag_name("polyline")) {
+        let stroke = n.attribute("stroke").unwrap_or("");
+        if stroke == AXIS {
+            continue;
+        }
+        assert!(
+            OKABE_ITO.contains(&stroke),
+            "{}: line colour {stroke} outside the palette",
+            path.display()
+        );
+        let w = num(n, "stroke-width").unwrap_or(1.0);
+        assert!(w >= 1.5, "{}: a {w} px line", path.display());
+    }
+    if !coloured {
+        for n in doc.descendants().filter(|n| n.has_tag_name("circle")) {
+            let c = match n.attribute("fill") {
+                Some("none") | None => n.attribute("stroke").unwrap_or(""),
+                Some(f) => f,
+            };
+            assert!(
+                OKABE_ITO.contains(&c),
+                "{}: marker colour {c} outside the palette",
+                path.display()
+            );
+        }
+    }
+}
+
+/// Where `entry` is among `texts`: one text, or consecutive ones (a
+/// wrapped legend entry) joined by spaces; (first index, how many).
+fn find(texts: &[String], entry: &str) -> Option<(usize, usize)> {
+    (0..texts.len()).find_map(|k| {
+        (1..=5).find_map(|m| {
+            let end = k + m;
+            (end <= texts.len() && texts[k..end].join(" ") == entry).then_some((k, m))
+        })
+    })
+}
+
+/// `entry` is among `texts`, whole or wrapped.
+fn has(texts: &[String], entry: &str) -> bool {
+    find(texts, entry).is_some()
+}
+
+/// The layout every figure keeps: texts inside the canvas; tick labels
+/// numbers of at most 4 significant digits left of the legend panel; every
+/// plotted line and marker left of the panel, every legend entry in it (so
+/// no legend covers data), the panel as wide as its widest entry needs.
+fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
+    let root = doc.root_element();
+    let (width, height) = (num(root, "width").unwrap(), num(root, "height").unwrap());
+    let texts: Vec<roxmltree::Node> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .collect();
+    let estimate = |n: &roxmltree::Node| {
+        let t = n.text().unwrap_or("").trim();
+        0.6 * num(*n, "font-size").unwrap_or(12.0) * t.chars().count() as f64
+    };
+    // The panel starts a sample strip (40 px) left of its entries.
+    let strings: Vec<String> = texts
+        .iter()
+        .map(|n| n.text().unwrap_or("").trim().to_string())
+        .collect();
+    let entries: Vec<&roxmltree::Node> = legends
+        .iter()
+        .flat_map(|l| {
+            let (k, m) = find(&strings, l)
+                .unwrap_or_else(|| panic!("{}: legend {l:?} missing", path.display()));
+            &texts[k..k + m]
+        })
+        .collect();
+    let panel_left = entries
+        .iter()
+        .filter_map(|n| num(**n, "x"))
+        .fold(width, f64::min)
+        - 40.0;
+    if !legends.is_empty() {
+        let widest = entries.iter().map(|n| estimate(n)).fold(0.0, f64::max);
+        assert!(
+            width - panel_left <= 40.0 + widest + 200.0_f64.min(0.3 * width),
+            "{}: a legend panel {} px wide for entries of {widest} px",
+            path.display(),
+            width - panel_left
+        );
+    }
+    for n in &texts {
+        let t = n.text().unwrap_or("").trim();
+        let (x, y) = (num(*n, "x").unwrap(), num(*n, "y").unwrap());
+        let w = estimate(n);
+        if n.attribute("transform").is_some() {
+            // A y axis title, turned upright: its length runs along y.
+            assert!(
+                y - w / 2.0 >= 0.0 && y + w / 2.0 <= height && x >= 0.0,
                 "{}: axis title {t:?} leaves the canvas",
                 path.display()
             );
             continue;
         }
         let left = match n.attribute("text-anchor") {
-            Some("end") => x - width,
-            Some("middle") => x - width / 2.0,
+            Some("end") => x - w,
+            Some("middle") => x - w / 2.0,
             _ => x,
         };
         assert!(
-            left >= 0.0 && left + width <= WIDTH + 1.0 && (0.0..=HEIGHT).contains(&y),
+            left >= 0.0 && left + w <= width + 1.0 && (0.0..=height).contains(&y),
             "{}: text {t:?} at ({x}, {y}) leaves the canvas",
             path.display()
         );
-        if let (Ok(v), true) = (t.parse::<f64>(), x < PANEL_LEFT) {
+        if let (Ok(v), true) = (t.parse::<f64>(), x < panel_left) {
             let mantissa = t.split('e').next().unwrap().replace(['-', '.'], "");
             let significant = mantissa.trim_start_matches('0').trim_end_matches('0').len();
             assert!(significant <= 4, "{}: tick {t:?}", path.display());
             assert!(v.is_finite());
             assert!(
-                left + width <= PANEL_LEFT,
+                left + w <= panel_left,
                 "{}: tick {t:?} in the legend panel",
                 path.display()
             );
         }
-        if legends.contains(&t) {
-            assert!(
-                x >= PANEL_LEFT,
-                "{}: legend {t:?} at x = {x} over the plot",
-                path.display()
-            );
-        }
+    }
+    if legends.is_empty() {
+        return;
     }
     // Lines and markers: in the plot, or a legend entry's sample (in the
     // panel's sample strip, on the row of a legend text).
-    let rows: Vec<f64> = doc
-        .descendants()
-        .filter(|n| n.has_tag_name("text") && num(*n, "x").is_some_and(|x| x >= PANEL_LEFT + 30.0))
-        .filter_map(|n| num(n, "y"))
+    let rows: Vec<f64> = texts
+        .iter()
+        .filter(|n| num(**n, "x").is_some_and(|x| x >= panel_left + 30.0))
+        .filter_map(|n| num(*n, "y"))
         .collect();
     let placed = |x: f64, y: f64, what: &str| {
-        let sample = (PANEL_LEFT..=PANEL_LEFT + 40.0).contains(&x)
-            && rows.iter().any(|r| (y - (r + 7.0)).abs() <= 9.0);
+        let sample = (panel_left..=panel_left + 40.0).contains(&x)
+            && rows.iter().any(|r| (y - (r + 8.0)).abs() <= 10.0);
         assert!(
-            x < PANEL_LEFT || sample,
+            x < panel_left || sample,
             "{}: {what} at ({x}, {y}) outside the plot",
             path.display()
         );
     };
     for n in doc.descendants().filter(|n| n.has_tag_name("polyline")) {
-        for p in n.attribute("points").unwrap_or("").split_whitespace() {
-            let (x, y) = p.split_once(',').unwrap();
-            placed(x.parse().unwrap(), y.parse().unwrap(), "line point");
+        for (x, y) in points(n) {
+            placed(x, y, "line point");
         }
     }
     for n in doc.descendants().filter(|n| n.has_tag_name("circle")) {
@@ -115,6 +299,7 @@ fn inspect_with(path: &Path, legends: &[&str]) -> (usize, usize, Vec<String>) {
     let doc = roxmltree::Document::parse(&text)
         .unwrap_or_else(|e| panic!("{}: not XML: {e}", path.display()));
     assert_eq!(doc.root_element().tag_name().name(), "svg");
+    check_report_scale(path, &doc);
     check_layout(path, &doc, legends);
     let lines = doc
         .descendants()
@@ -133,21 +318,52 @@ fn inspect_with(path: &Path, legends: &[&str]) -> (usize, usize, Vec<String>) {
     (lines, markers, texts)
 }
 
+/// The y axis titles of a figure, each joined from its wrapped lines (upright
+/// texts at the same height).
+fn y_titles(path: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let mut titles: Vec<(String, String)> = Vec::new();
+    for n in doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text") && n.attribute("transform").is_some())
+    {
+        let (y, t) = (
+            n.attribute("y").unwrap().to_string(),
+            n.text().unwrap().trim(),
+        );
+        match titles.iter_mut().find(|(at, _)| *at == y) {
+            Some((_, s)) => {
+                s.push(' ');
+                s.push_str(t);
+            }
+            None => titles.push((y, t.to_string())),
+        }
+    }
+    titles.into_iter().map(|(_, t)| t).collect()
+}
+
 #[test]
 fn evaluate_and_simulate_figures() {
     let dir = tempfile::tempdir().unwrap();
     plots("studies/evaluate.json", dir.path());
     plots("studies/time-domain.json", dir.path());
     let figs = dir.path().join("figs");
-    for (file, legends) in [
+    for (file, legends, y) in [
         (
             "response_accel.svg",
             vec!["traditional", "HVRS, linear", "HVRS, P(H) blend (velocity)"],
+            "sprung-mass acceleration / road velocity (1/s)",
         ),
-        ("response_dyn_load.svg", vec!["traditional", "HVRS, linear"]),
+        (
+            "response_dyn_load.svg",
+            vec!["traditional", "HVRS, linear"],
+            "relative dynamic load Fd/G / road velocity (s/m)",
+        ),
         (
             "response_deflection.svg",
             vec!["traditional", "HVRS, linear"],
+            "suspension deflection / road velocity (s)",
         ),
         (
             "response_velocities.svg",
@@ -156,6 +372,7 @@ fn evaluate_and_simulate_figures() {
                 "HVRS damper, HVRS (linear)",
                 "tyre, HVRS (linear)",
             ],
+            "damper velocity / road velocity (–)",
         ),
         (
             "power_vs_speed.svg",
@@ -163,23 +380,31 @@ fn evaluate_and_simulate_figures() {
                 "traditional: total",
                 "traditional: tyre",
                 "HVRS (linear): total",
+                "HVRS, P(H) blend (velocity): total",
             ],
+            "mean power (W)",
         ),
-        ("psd_accel.svg", vec!["traditional", "HVRS, gas spring"]),
-        ("psd_dyn_load.svg", vec!["traditional", "HVRS, gas spring"]),
+        (
+            "psd_accel.svg",
+            vec!["traditional", "HVRS, gas spring"],
+            "PSD of sprung-mass acceleration ((m/s²)²/Hz)",
+        ),
+        (
+            "psd_dyn_load.svg",
+            vec!["traditional", "HVRS, gas spring"],
+            "PSD of relative dynamic load Fd/G (1/Hz)",
+        ),
         (
             "psd_deflection.svg",
             vec!["traditional", "HVRS, gas spring"],
+            "PSD of suspension deflection (m²/Hz)",
         ),
     ] {
         let (lines, _, texts) = inspect_with(&figs.join(file), &legends);
         // One polyline per series plus one per legend entry at least.
         assert!(lines >= legends.len(), "{file}: {lines} polylines");
         for l in legends {
-            assert!(
-                texts.iter().any(|t| t == l),
-                "{file}: legend {l:?} missing in {texts:?}"
-            );
+            assert!(has(&texts, l), "{file}: legend {l:?} missing in {texts:?}");
         }
         assert!(
             texts
@@ -187,7 +412,115 @@ fn evaluate_and_simulate_figures() {
                 .any(|t| t.contains("frequency (Hz)") || t.contains("speed (km/h)")),
             "{file}: axis label"
         );
+        let titles = y_titles(&figs.join(file));
+        assert_eq!(titles.first().map(String::as_str), Some(y), "{file}");
     }
+}
+
+/// The responses are drawn on a log-spaced grid: on a log frequency axis
+/// the curve's points are evenly spaced (about 600 of them), not crowded
+/// at the top of the band as the study's linear grid is.
+#[test]
+fn responses_are_drawn_on_a_log_spaced_grid() {
+    let dir = tempfile::tempdir().unwrap();
+    plots("studies/evaluate.json", dir.path());
+    let text = std::fs::read_to_string(dir.path().join("figs/response_accel.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let curve = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(points)
+        .max_by_key(|p| p.len())
+        .unwrap();
+    assert!(curve.len() >= 500, "{} points", curve.len());
+    // Points per tenth of the x extent: even (a linear grid on a log axis
+    // puts 90 % of its points in the last third).
+    let (x0, x1) = (curve[0].0, curve[curve.len() - 1].0);
+    let first = curve.iter().filter(|p| p.0 < x0 + 0.1 * (x1 - x0)).count();
+    let last = curve.iter().filter(|p| p.0 > x1 - 0.1 * (x1 - x0)).count();
+    assert!(
+        first * 2 > last && last * 2 > first,
+        "{first} points in the first tenth, {last} in the last"
+    );
+}
+
+/// `power_vs_speed`: the three totals within a percent of each other get a
+/// lower plot of each total's difference from the traditional car's, where
+/// the blend's curve stands apart from the zero line.
+#[test]
+fn power_vs_speed_shows_each_totals_difference() {
+    let dir = tempfile::tempdir().unwrap();
+    plots("studies/evaluate.json", dir.path());
+    let path = dir.path().join("figs/power_vs_speed.svg");
+    let titles = y_titles(&path);
+    assert_eq!(
+        titles,
+        ["mean power (W)", "total − traditional total (W)"],
+        "{titles:?}"
+    );
+    let text = std::fs::read_to_string(&path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    // The lower plot's middle: its upright title's y.
+    let lower_mid: f64 = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("text") && n.attribute("transform").is_some())
+        .filter_map(|n| num(n, "y"))
+        .fold(0.0, f64::max);
+    let panel_left = doc
+        .descendants()
+        .filter(|n| {
+            n.has_tag_name("text") && n.text().is_some_and(|t| t.trim() == "traditional: total")
+        })
+        .filter_map(|n| num(n, "x"))
+        .fold(f64::MAX, f64::min)
+        - 40.0;
+    let lower = |colour: &str| -> Vec<(f64, f64)> {
+        doc.descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(colour))
+            .flat_map(points)
+            .filter(|(x, y)| *x < panel_left && (y - lower_mid).abs() < 120.0)
+            .collect()
+    };
+    let (blend, zero) = (lower("#D55E00"), lower("#000000"));
+    assert!(!blend.is_empty() && !zero.is_empty(), "no lower plot");
+    let apart = blend
+        .iter()
+        .filter(|b| zero.iter().all(|z| (b.1 - z.1).abs() > 20.0))
+        .count();
+    assert!(apart > 0, "the blend's difference lies on the zero line");
+}
+
+/// Every figure of every shipped study, at report scale (checked in
+/// `inspect`: text size, words on the axes, one tick format per axis, the
+/// palette, line widths); searches on coarser fronts, unverified.
+#[test]
+fn every_shipped_figure_is_at_report_scale() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut figures = 0;
+    for entry in std::fs::read_dir(repo().join("studies")).unwrap() {
+        let study = entry.unwrap().path();
+        let stem = study.file_stem().unwrap().to_str().unwrap().to_string();
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&study).unwrap()).unwrap();
+        if v["kind"] == "pareto" {
+            v["front"] = serde_json::json!({"points": 12});
+            v["verify"] = serde_json::Value::Bool(false);
+        }
+        let copy = dir.path().join(format!("{stem}.json"));
+        std::fs::write(&copy, v.to_string()).unwrap();
+        let out = dir.path().join(&stem);
+        std::fs::create_dir(&out).unwrap();
+        plots(copy.to_str().unwrap(), &out);
+        let Ok(files) = std::fs::read_dir(out.join("figs")) else {
+            continue;
+        };
+        for f in files {
+            let f = f.unwrap().path();
+            inspect(&f);
+            figures += 1;
+        }
+    }
+    assert!(figures >= 20, "{figures} figures");
 }
 
 #[test]
@@ -204,30 +537,59 @@ fn pareto_front_figure() {
     plots(study.to_str().unwrap(), dir.path());
     let legends = [
         "front, holds physically",
-        "paper's design (infeasible)",
-        "traditional reference (ξ 0.25)",
+        // Which limits the paper's design breaks, in which models.
+        "paper's design, breaks RMS dynamic load and RMS deflection in the P(H)-blended model and the linear model",
+        "traditional reference (ξ\u{a0}0.25)",
     ];
-    let (_, markers, texts) = inspect_with(&dir.path().join("figs/front.svg"), &legends);
+    let path = dir.path().join("figs/front.svg");
+    let (_, markers, texts) = inspect_with(&path, &legends);
     assert!(markers >= 12, "{markers} markers");
-    // The figure names the study: road, model, constraints.
+    // The figure names the problem, the road, the model and the limits
+    // with their units.
     for note in [
         "road: ISO 8608 class D, 60 km/h",
-        "dyn_load_rms ≤ 1.05 × the traditional",
+        "limit: suspension deflection, RMS ≤ 1.05 × the traditional reference (0.02203\u{a0}m)",
+        "paper's design over its limits: RMS dynamic load by",
     ] {
         assert!(
             texts.iter().any(|t| t.starts_with(note)),
             "{note:?} missing in {texts:?}"
         );
     }
-    for l in legends
-        .into_iter()
-        .chain(["power_total (W)", "accel_rms (m/s^2)"])
-    {
-        assert!(
-            texts.iter().any(|t| t == l),
-            "legend or label {l:?} missing in {texts:?}"
-        );
-    }
+    let all = texts.join(" ");
+    assert!(
+        all.contains("Pareto front, the paper's problem held physically"),
+        "title: {all}"
+    );
+    let x: Vec<&String> = texts.iter().filter(|t| t.contains("(W)")).collect();
+    assert!(
+        has(&texts, "suspension power, P(H)-blended (W)"),
+        "x axis label in {x:?}"
+    );
+    assert_eq!(
+        y_titles(&path),
+        ["sprung-mass acceleration, RMS, P(H)-blended (m/s²)"]
+    );
+}
+
+/// The paper's method names itself, and the paper's design breaks the
+/// limits in the linear model (which the method does not hold).
+#[test]
+fn paper_method_front_names_its_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/paper-method.json")).unwrap(),
+    )
+    .unwrap();
+    v["front"] = serde_json::json!({"points": 12});
+    v["verify"] = serde_json::Value::Bool(false);
+    let study = dir.path().join("method.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
+    let (_, _, texts) = inspect(&dir.path().join("figs/front.svg"));
+    let all = texts.join(" ");
+    assert!(all.contains("Pareto front, the paper's method"), "{all}");
+    assert!(all.contains("in the linear model"), "{all}");
 }
 
 #[test]
@@ -261,21 +623,50 @@ fn three_objectives_draw_their_pairwise_projections() {
     let study = dir.path().join("three.json");
     std::fs::write(&study, v.to_string()).unwrap();
     plots(study.to_str().unwrap(), dir.path());
-    for (file, x, y) in [
-        ("front-1-2.svg", "power_damper (W)", "accel_rms (m/s^2)"),
-        ("front-1-3.svg", "power_damper (W)", "dyn_load_rms (1)"),
-        ("front-2-3.svg", "accel_rms (m/s^2)", "dyn_load_rms (1)"),
+    let power = "shock-absorber power (W)";
+    let accel = "sprung-mass acceleration, RMS (m/s²)";
+    let load = "relative dynamic tyre load Fd/G, RMS (–)";
+    for (file, x, y, colour) in [
+        ("front-1-2.svg", power, accel, load),
+        ("front-1-3.svg", power, load, accel),
+        ("front-2-3.svg", accel, load, power),
     ] {
-        let (_, markers, texts) = inspect(&dir.path().join("figs").join(file));
+        let path = dir.path().join("figs").join(file);
+        let (_, markers, texts) = inspect(&path);
         assert!(markers >= 10, "{file}: {markers} markers");
         for l in [
             x,
-            y,
+            colour,
             "front, holds physically",
-            "traditional reference (ξ 0.25)",
+            "traditional reference (ξ\u{a0}0.25)",
         ] {
-            assert!(texts.iter().any(|t| t == l), "{file}: {l:?} missing");
+            assert!(has(&texts, l), "{file}: {l:?} missing in {texts:?}");
         }
+        assert_eq!(y_titles(&path), [y], "{file}");
+        // The third objective as colour: a colour bar (a gradient of
+        // rectangles) and markers in many colours.
+        let text = std::fs::read_to_string(&path).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let bar: std::collections::BTreeSet<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("rect"))
+            .filter_map(|n| n.attribute("fill"))
+            .collect();
+        assert!(
+            bar.len() >= 20,
+            "{file}: no colour bar ({} fills)",
+            bar.len()
+        );
+        let fills: std::collections::BTreeSet<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("circle"))
+            .filter_map(|n| n.attribute("fill"))
+            .collect();
+        assert!(
+            fills.len() >= 5,
+            "{file}: markers in {} colours",
+            fills.len()
+        );
     }
     assert!(!dir.path().join("figs/front.svg").exists());
 }

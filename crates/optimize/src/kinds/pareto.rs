@@ -648,19 +648,43 @@ impl StudyKind for Pareto {
                 .map(|(o, a)| p.aggregated(*a, |s| o.get(&scenarios[s].reference)))
                 .collect()
         };
-        let unit = |m: &suspension::Metric| format!("{} ({})", m.name(), m.unit());
+        use crate::plot::{Over, limit_words, metric_axis, metric_short};
+        let blend = self.space.model.blend();
+        let blended = blend != suspension::Blend::None;
+        let n_scenarios = scenarios.len();
+        let over = |i: usize| match (n_scenarios, p.aggregate.get(i)) {
+            (0, _) | (_, None) => Over::One,
+            (n, Some(crate::problem::Aggregate::Worst)) => Over::Worst(n),
+            (n, Some(crate::problem::Aggregate::Mean)) => Over::Mean(n),
+        };
+        // Each scenario is drawn on the axes beside the aggregate.
+        let axis = |i: usize| metric_axis(p.objectives[i], blend, over(i), n_scenarios > 0);
+        let model_words = |m: ModelKind| match m {
+            ModelKind::Model if blended => "the P(H)-blended model",
+            ModelKind::Model | ModelKind::Linear => "the linear model",
+            ModelKind::TimeDomain => "the time domain",
+        };
+        let problem = match (blended, p.feasible_in.contains(&ModelKind::Linear)) {
+            (true, false) => "the paper's method (P(H)-blended model, limits held in it only)",
+            (true, true) => {
+                "the paper's problem held physically (P(H)-blended objectives, limits also in the linear model)"
+            }
+            (false, _) => "the physical problem (linear model)",
+        };
         let road = self.space.model.road();
         let mut notes = vec![
             road_note(road),
             format!(
                 "model: {}; constraints held in {}",
-                crate::report::blend_words(self.space.model.blend()),
+                crate::report::blend_words(blend),
                 p.feasible_in
                     .iter()
-                    .map(|m| m.name())
+                    .map(|m| model_words(*m))
                     .collect::<Vec<_>>()
                     .join(" and ")
             ),
+            "holds physically: every limit holds in the linear model and in the time-domain simulation"
+                .into(),
         ];
         if !scenarios.is_empty() {
             notes.push(format!(
@@ -677,7 +701,11 @@ impl StudyKind for Pareto {
                         .join(", "),
                     None => String::new(),
                 },
-                if k == 2 { "thin lines" } else { "rings" }
+                if k == 2 {
+                    "lines (broken at the front's discontinuities)"
+                } else {
+                    "rings"
+                }
             ));
         }
         // A shard's piece of the sample: say so on the figure.
@@ -690,84 +718,203 @@ impl StudyKind for Pareto {
             );
         }
         let front_words = if sampled { "sampled front" } else { "front" };
-        for c in &self.space.constraints {
-            notes.push(match c.relative_to {
-                Some(_) if !scenarios.is_empty() => format!(
-                    "{} ≤ {} × each scenario's traditional car",
-                    c.metric,
-                    tick_label(c.max)
-                ),
-                Some(_) => format!(
-                    "{} ≤ {} × the traditional reference ({})",
-                    c.metric,
-                    tick_label(c.max),
-                    tick_label(c.max_si)
-                ),
-                None => format!("{} ≤ {}", c.metric, tick_label(c.max_si)),
-            });
+        for (c, limit) in self.space.constraints.iter().zip(&p.constraints) {
+            notes.push(format!(
+                "limit: {}",
+                limit_words(
+                    limit.metric,
+                    c.relative_to.map(|_| c.max),
+                    c.max_si,
+                    !scenarios.is_empty()
+                )
+            ));
         }
+        // Which limits the paper's design breaks, by how much, in which
+        // model (and scenario): those the search holds, and the linear
+        // model's too where the search does not hold it.
+        let paper_breaks: Vec<(suspension::Metric, &str, Option<usize>, f64)> = paper
+            .as_ref()
+            .map(|q| {
+                let mut broken: Vec<_> = p
+                    .constraint_rows()
+                    .zip(&q.constraints)
+                    .filter(|(_, g)| **g > crate::search::FEASIBILITY_TOL)
+                    .map(|(r, g)| (r.constraint.metric, model_words(r.model), r.case, *g))
+                    .collect();
+                if let (false, true, true, Some(linear)) = (
+                    p.feasible_in.contains(&ModelKind::Linear),
+                    p.has_separate_linear_model(),
+                    scenarios.is_empty(),
+                    q.payload.linear.as_ref(),
+                ) {
+                    for c in &p.constraints {
+                        let g = c.metric.get(linear) / c.max - 1.0;
+                        if g > crate::search::FEASIBILITY_TOL {
+                            broken.push((c.metric, model_words(ModelKind::Linear), None, g));
+                        }
+                    }
+                }
+                broken
+            })
+            .unwrap_or_default();
+        let paper_name = {
+            let mut metrics: Vec<&str> = Vec::new();
+            let mut models: Vec<&str> = Vec::new();
+            for (m, model, _, _) in &paper_breaks {
+                if !metrics.contains(&metric_short(*m)) {
+                    metrics.push(metric_short(*m));
+                }
+                if !models.contains(model) {
+                    models.push(model);
+                }
+            }
+            if paper_breaks.is_empty() {
+                "paper's design".to_string()
+            } else {
+                format!(
+                    "paper's design, breaks {} in {}",
+                    metrics.join(" and "),
+                    models.join(" and ")
+                )
+            }
+        };
+        if !paper_breaks.is_empty() {
+            // By limit and model: the excess (its range over the scenarios
+            // that break it, and which ones).
+            // (limit, model, [(scenario, excess)]).
+            type Group<'a> = (suspension::Metric, &'a str, Vec<(Option<usize>, f64)>);
+            let mut groups: Vec<Group> = Vec::new();
+            for &(m, model, case, g) in &paper_breaks {
+                match groups
+                    .iter_mut()
+                    .find(|(gm, gmodel, _)| *gm == m && *gmodel == model)
+                {
+                    Some((_, _, v)) => v.push((case, g)),
+                    None => groups.push((m, model, vec![(case, g)])),
+                }
+            }
+            let pct = |g: f64| tick_label((1000.0 * g).round() / 10.0);
+            let words: Vec<String> = groups
+                .iter()
+                .map(|(m, model, v)| {
+                    let lo = v.iter().map(|x| x.1).fold(f64::INFINITY, f64::min);
+                    let hi = v.iter().map(|x| x.1).fold(f64::NEG_INFINITY, f64::max);
+                    let by = if v.len() > 1 {
+                        format!("{}–{}", pct(lo), pct(hi))
+                    } else {
+                        pct(hi)
+                    };
+                    let cases = match (v.len(), v[0].0) {
+                        (_, None) => String::new(),
+                        (1, Some(c)) => format!(" ({})", scenarios[c].name),
+                        (n, _) if n == scenarios.len() => format!(" (all {n} scenarios)"),
+                        (n, _) => format!(" ({n} of {} scenarios)", scenarios.len()),
+                    };
+                    format!("{} by {by} % in {model}{cases}", metric_short(*m))
+                })
+                .collect();
+            notes.push(format!(
+                "paper's design over its limits: {}",
+                words.join(", ")
+            ));
+        }
+        // Where the front jumps (two objectives): no line across.
+        let jumps = &out.spacing.discontinuities;
+        let jump = |a: f64, b: f64| {
+            let near = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300);
+            jumps
+                .iter()
+                .any(|d| (near(d[0], a) && near(d[1], b)) || (near(d[0], b) && near(d[1], a)))
+        };
+        // The front's points in the first objective's order.
+        let mut order: Vec<usize> = (0..out.points.len()).collect();
+        order.sort_by(|&a, &b| out.points[a].objectives[0].total_cmp(&out.points[b].objectives[0]));
         let figures = pairs
             .into_iter()
             .map(|(i, j)| {
-                let split = |holds: bool| -> Vec<(f64, f64)> {
+                // Three objectives: the third as colour.
+                let third = (k == 3).then(|| 3 - i - j);
+                let split = |holds: bool| -> (Vec<(f64, f64)>, Vec<f64>) {
                     out.points
                         .iter()
                         .zip(&out.front)
                         .filter(|(_, f)| f.verdict.holds_physically() == holds)
-                        .map(|(q, _)| (q.objectives[i], q.objectives[j]))
-                        .collect()
+                        .map(|(q, _)| {
+                            (
+                                (q.objectives[i], q.objectives[j]),
+                                third.map_or(f64::NAN, |c| q.objectives[c]),
+                            )
+                        })
+                        .unzip()
+                };
+                let colour = |s: Series, values: Vec<f64>| match third {
+                    Some(_) => s.coloured(values),
+                    None => s,
                 };
                 // A series per verdict, only where it has points (a front
                 // that fails everywhere shows no empty "front" entry).
                 let mut list = Vec::new();
-                let holding = split(true);
+                let (holding, values) = split(true);
                 if !holding.is_empty() {
-                    list.push(Series::new(
-                        Look::Front,
-                        Mark::Circle,
-                        &format!("{front_words}, holds physically"),
-                        holding,
+                    list.push(colour(
+                        Series::new(
+                            Look::Front,
+                            Mark::Circle,
+                            &format!("{front_words}, holds physically"),
+                            holding,
+                        ),
+                        values,
                     ));
                 }
-                let failing = split(false);
+                let (failing, values) = split(false);
                 if !failing.is_empty() {
-                    list.push(Series::new(
-                        Look::FrontFails,
-                        Mark::Ring,
-                        &format!("{front_words}, fails physically"),
-                        failing,
+                    list.push(colour(
+                        Series::new(
+                            Look::FrontFails,
+                            Mark::Ring,
+                            &format!("{front_words}, fails physically"),
+                            failing,
+                        ),
+                        values,
                     ));
                 }
                 // Each scenario at the front's designs: the spread the
                 // aggregate hides.
                 for (s, sc) in scenarios.iter().enumerate() {
-                    let pts: Vec<(f64, f64)> = out
-                        .points
-                        .iter()
-                        .filter_map(|q| {
-                            let m = &q.payload.scenarios.get(s)?.metrics;
-                            Some((p.objectives[i].get(m), p.objectives[j].get(m)))
-                        })
-                        .collect();
-                    // Two objectives: a line along the front (sorted by the
-                    // first); a projection of three would zigzag, so rings.
-                    list.push(Series::new(
-                        Look::Scenario(s),
-                        if k == 2 { Mark::Solid(1) } else { Mark::Ring },
-                        &sc.name,
-                        pts,
-                    ));
+                    let at = |q: &Point| {
+                        let m = &q.payload.scenarios.get(s)?.metrics;
+                        Some((p.objectives[i].get(m), p.objectives[j].get(m)))
+                    };
+                    // Two objectives: a line along the front (in the first
+                    // objective's order), broken where the front jumps; a
+                    // projection of three would zigzag, so rings.
+                    let pts: Vec<(f64, f64)> = if k == 2 {
+                        let mut pts = Vec::new();
+                        for (n, &o) in order.iter().enumerate() {
+                            if n > 0 {
+                                let prev = &out.points[order[n - 1]];
+                                if jump(prev.objectives[0], out.points[o].objectives[0]) {
+                                    pts.push((f64::NAN, f64::NAN));
+                                }
+                            }
+                            pts.extend(at(&out.points[o]));
+                        }
+                        pts
+                    } else {
+                        out.points.iter().filter_map(at).collect()
+                    };
+                    let mark = match (k, s % 2) {
+                        (2, 0) => Mark::Solid(2),
+                        (2, _) => Mark::Dashed,
+                        _ => Mark::Ring,
+                    };
+                    list.push(Series::new(Look::Scenario(s), mark, &sc.name, pts));
                 }
                 if let Some(q) = &paper {
-                    let name = if q.feasible() {
-                        "paper's design"
-                    } else {
-                        "paper's design (infeasible)"
-                    };
                     list.push(Series::new(
                         Look::Paper,
                         Mark::Triangle,
-                        name,
+                        &paper_name,
                         vec![(q.objectives[i], q.objectives[j])],
                     ));
                 }
@@ -775,12 +922,29 @@ impl StudyKind for Pareto {
                     Look::Traditional,
                     Mark::Square,
                     if scenarios.is_empty() {
-                        "traditional reference (ξ 0.25)"
+                        "traditional reference (ξ\u{a0}0.25)"
                     } else {
-                        "traditional reference (ξ 0.25), aggregated"
+                        "traditional reference (ξ\u{a0}0.25), aggregated as the front"
                     },
                     vec![(reference[i], reference[j])],
                 ));
+                let front = if sampled {
+                    "Sampled Pareto front (a piece of the exploration sample)".to_string()
+                } else if !scenarios.is_empty() {
+                    format!("Robust Pareto front over {} scenarios", scenarios.len())
+                } else {
+                    "Pareto front".to_string()
+                };
+                let of = if k == 3 { " of 3 objectives" } else { "" };
+                let shown = format!(
+                    "{} against {}",
+                    metric_short(p.objectives[j]),
+                    metric_short(p.objectives[i])
+                );
+                let shown = match third {
+                    Some(c) => format!("{shown}, colour: {}", metric_short(p.objectives[c])),
+                    None => shown,
+                };
                 Figure {
                     file: if k == 2 {
                         "front.svg".into()
@@ -789,32 +953,15 @@ impl StudyKind for Pareto {
                     },
                     chart: Chart {
                         notes: notes.clone(),
-                        title: if k == 2 && sampled {
-                            "Sampled Pareto front (a piece of the exploration sample)".into()
-                        } else if k == 2 && !scenarios.is_empty() {
-                            format!("Robust Pareto front over {} scenarios", scenarios.len())
-                        } else if k == 2 {
-                            "Pareto front".into()
-                        } else {
-                            format!(
-                                "{} of {} objectives, projected on {} and {}",
-                                if sampled {
-                                    "Sampled Pareto front"
-                                } else if !scenarios.is_empty() {
-                                    "Robust Pareto front"
-                                } else {
-                                    "Pareto front"
-                                },
-                                k,
-                                p.objectives[i].name(),
-                                p.objectives[j].name()
-                            )
-                        },
-                        x_label: unit(&p.objectives[i]),
-                        y_label: unit(&p.objectives[j]),
+                        title: format!("{front}{of}, {problem}: {shown}"),
+                        x_label: axis(i),
+                        y_label: axis(j),
                         x_log: false,
                         y_log: false,
                         series: list,
+                        lower: None,
+                        colour_bar: third
+                            .map(|c| metric_axis(p.objectives[c], blend, over(c), false)),
                     },
                 }
             })

@@ -1027,35 +1027,51 @@ impl StudyKind for Simulate {
                 ),
             },
         ];
+        // The figure's spectra: Welch's estimate averaged again over
+        // twelfth-octave bands (the result keeps the raw estimate; no metric
+        // is taken from a spectrum).
+        const PER_OCTAVE: f64 = 12.0;
+        let mut notes = notes;
+        notes.push(format!(
+            "Welch PSD: {} s Hann segments, 50 % overlap; drawn averaged over 1/{} octave bands \
+             (bins kept as they are where a band holds one); the result holds the raw estimate.",
+            tick_label(self.config.welch_segment_s),
+            PER_OCTAVE
+        ));
+        notes.push(
+            "Both curves are the time-domain simulation, not the frequency-domain model.".into(),
+        );
         type Pick = fn(&Psd) -> &[f64];
         let picks: [(&str, &str, &str, Pick); 3] = [
             (
                 "accel",
-                "PSD of sprung acceleration",
-                "PSD ((m/s²)²/Hz)",
+                "PSD of sprung-mass acceleration, time domain",
+                "PSD of sprung-mass acceleration ((m/s²)²/Hz)",
                 |p| &p.accel,
             ),
             (
                 "dyn_load",
-                "PSD of relative dynamic load",
-                "PSD (1/Hz)",
+                "PSD of relative dynamic tyre load Fd/G, time domain",
+                "PSD of relative dynamic load Fd/G (1/Hz)",
                 |p| &p.dyn_load,
             ),
             (
                 "deflection",
-                "PSD of dynamic deflection",
-                "PSD (m²/Hz)",
+                "PSD of suspension deflection, time domain",
+                "PSD of suspension deflection (m²/Hz)",
                 |p| &p.deflection,
             ),
         ];
         for (key, title, unit, pick) in picks {
             let curve = |p: &Psd| -> Vec<(f64, f64)> {
-                p.frequency_hz
+                let (f, v): (Vec<f64>, Vec<f64>) = p
+                    .frequency_hz
                     .iter()
                     .copied()
                     .zip(pick(p).iter().copied())
                     .filter(|(f, _)| *f >= 0.1 && *f <= 100.0)
-                    .collect()
+                    .unzip();
+                crate::plot::band_average(&f, &v, PER_OCTAVE)
             };
             figures.push(Figure {
                 file: format!("psd_{key}.svg"),
@@ -1066,10 +1082,11 @@ impl StudyKind for Simulate {
                     x_log: true,
                     y_log: true,
                     series: vec![
-                        Series::new(Look::Traditional, Mark::Solid(3), "traditional", curve(t)),
+                        Series::new(Look::Traditional, Mark::Solid(4), "traditional", curve(t)),
                         Series::line(hvrs_look, &hvrs_name, curve(h)),
                     ],
                     notes: notes.clone(),
+                    ..Chart::default()
                 },
             });
         }

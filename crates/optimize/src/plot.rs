@@ -342,8 +342,20 @@ fn scientific(v: f64) -> (String, i32) {
     (mantissa.to_string(), exp.parse().unwrap_or(0))
 }
 
-/// The labels of one axis's ticks, all in one format: scientific
-/// (`5e-5`, `1e-4`) when any tick needs it, else decimals, with the same
+/// `e` in superscript digits (`⁻⁴`).
+fn superscript(e: i32) -> String {
+    e.to_string()
+        .chars()
+        .map(|c| match c {
+            '-' => '⁻',
+            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹']
+                [d.to_digit(10).unwrap_or(0) as usize],
+        })
+        .collect()
+}
+
+/// The labels of one axis's ticks, all in one format: powers of ten
+/// (`5×10⁻⁵`, `10⁻⁴`) when any tick needs them, else decimals, with the same
 /// number of decimals on a linear axis (`0.5`, `1.0`, `1.5`). Zero is `0`.
 pub fn axis_labels(ticks: &[f64], log: bool) -> Vec<String> {
     let sci = ticks
@@ -354,10 +366,14 @@ pub fn axis_labels(ticks: &[f64], log: bool) -> Vec<String> {
             .iter()
             .map(|&v| {
                 if v == 0.0 {
-                    "0".into()
-                } else {
-                    let (m, e) = scientific(v);
-                    format!("{m}e{e}")
+                    return "0".into();
+                }
+                let (m, e) = scientific(v);
+                let power = format!("10{}", superscript(e));
+                match m.as_str() {
+                    "1" => power,
+                    "-1" => format!("-{power}"),
+                    m => format!("{m}×{power}"),
                 }
             })
             .collect();
@@ -1245,7 +1261,7 @@ pub fn design_charts(
                     curve(&mh, OutputKind::WheelDeformationVelocity),
                 ),
                 Series::new(
-                    Look::GasSpring,
+                    Look::HvrsLinear,
                     Mark::Dashed,
                     "HVRS damper, HVRS (linear)",
                     curve(&mh, OutputKind::HvrsVelocity),
@@ -1432,14 +1448,14 @@ mod tests {
 
     #[test]
     fn one_label_format_per_axis() {
-        // Scientific for every tick when one needs it.
+        // Powers of ten for every tick when one needs them.
         assert_eq!(
-            axis_labels(&[1e-4, 1e-3, 1e-2], true),
-            vec!["1e-4", "1e-3", "1e-2"]
+            axis_labels(&[1e-4, 1e-3, 1e-2, 1.0, 10.0], true),
+            vec!["10⁻⁴", "10⁻³", "10⁻²", "10⁰", "10¹"]
         );
         assert_eq!(
-            axis_labels(&[0.0, 5e-5, 1e-4], false),
-            vec!["0", "5e-5", "1e-4"]
+            axis_labels(&[0.0, 5e-5, 1e-4, 1.5e-4], false),
+            vec!["0", "5×10⁻⁵", "10⁻⁴", "1.5×10⁻⁴"]
         );
         // A linear axis: the same decimals on every tick.
         assert_eq!(

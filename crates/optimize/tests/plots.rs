@@ -44,6 +44,31 @@ const METRIC_NAMES: [&str; 11] = [
     "hvrs_stroke_rms",
 ];
 
+/// A tick label's value: a decimal (`0.25`, `2500`) or a power of ten
+/// (`10⁻⁴`, `2×10⁻⁴`, `-10³`).
+fn tick_value(t: &str) -> Option<f64> {
+    if let Ok(v) = t.parse::<f64>() {
+        return Some(v);
+    }
+    let (m, power) = match t.split_once('×') {
+        Some((m, p)) => (m.parse::<f64>().ok()?, p),
+        None if t.starts_with('-') => (-1.0, &t[1..]),
+        None => (1.0, t),
+    };
+    let e: String = power
+        .strip_prefix("10")?
+        .chars()
+        .map(|c| match c {
+            '⁻' => Some('-'),
+            c => "⁰¹²³⁴⁵⁶⁷⁸⁹"
+                .chars()
+                .position(|d| d == c)
+                .map(|d| (b'0' + d as u8) as char),
+        })
+        .collect::<Option<String>>()?;
+    Some(m * 10f64.powi(e.parse().ok()?))
+}
+
 fn num(n: roxmltree::Node, a: &str) -> Option<f64> {
     n.attribute(a).and_then(|v| v.parse::<f64>().ok())
 }
@@ -105,7 +130,7 @@ fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
     let mut axes: std::collections::BTreeMap<String, Vec<&str>> = Default::default();
     for n in &texts {
         let t = n.text().unwrap_or("").trim();
-        if t.parse::<f64>().is_err() || n.attribute("transform").is_some() {
+        if tick_value(t).is_none() || n.attribute("transform").is_some() {
             continue;
         }
         let key = match n.attribute("text-anchor") {
@@ -116,14 +141,19 @@ fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
     }
     for (axis, labels) in &axes {
         let nonzero: Vec<&&str> = labels.iter().filter(|t| **t != "0").collect();
-        let sci = nonzero.iter().filter(|t| t.contains('e')).count();
+        let sci = nonzero
+            .iter()
+            .filter(|t| {
+                t.contains('e') || t.contains('⁰') || t.chars().any(|c| "¹²³⁴⁵⁶⁷⁸⁹⁻".contains(c))
+            })
+            .count();
         assert!(
             sci == 0 || sci == nonzero.len(),
             "{}: axis {axis} mixes formats: {labels:?}",
             path.display()
         );
         // Evenly spaced (a linear axis): the same number of decimals.
-        let v: Vec<f64> = labels.iter().map(|t| t.parse().unwrap()).collect();
+        let v: Vec<f64> = labels.iter().map(|t| tick_value(t).unwrap()).collect();
         let even = v.len() >= 3
             && v.windows(3)
                 .all(|w| ((w[2] - w[1]) - (w[1] - w[0])).abs() <= 1e-9 * (w[1] - w[0]).abs());
@@ -247,9 +277,11 @@ fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
             "{}: text {t:?} at ({x}, {y}) leaves the canvas",
             path.display()
         );
-        if let (Ok(v), true) = (t.parse::<f64>(), x < panel_left) {
-            let mantissa = t.split('e').next().unwrap().replace(['-', '.'], "");
-            let significant = mantissa.trim_start_matches('0').trim_end_matches('0').len();
+        if let (Some(v), true) = (tick_value(t), x < panel_left) {
+            // Significant digits of the value (to 6, trailing zeros dropped).
+            let shortest = format!("{v:.6e}");
+            let mantissa = shortest.split('e').next().unwrap().replace(['-', '.'], "");
+            let significant = mantissa.trim_end_matches('0').len();
             assert!(significant <= 4, "{}: tick {t:?}", path.display());
             assert!(v.is_finite());
             assert!(

@@ -624,6 +624,49 @@ fn paper_method_front_names_its_problem() {
     assert!(all.contains("in the linear model"), "{all}");
 }
 
+/// A robust front with a mean over its scenarios: the axes say "mean", and
+/// each scenario's line breaks where the front jumps (one piece more than
+/// the front's discontinuities, no line drawn across a gap).
+#[test]
+fn robust_front_says_mean_and_breaks_lines_at_jumps() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap())
+            .unwrap();
+    v["scenarios"] =
+        serde_json::json!([{"name": "nominal"}, {"name": "laden", "vehicle": {"ms": 3000}}]);
+    v["aggregate"] = serde_json::json!("mean");
+    v["verify"] = serde_json::Value::Bool(false);
+    let study = dir.path().join("robust-mean.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
+    let path = dir.path().join("figs/front.svg");
+    let (_, _, texts) = inspect_with(&path, &["nominal", "laden"]);
+    assert_eq!(
+        y_titles(&path),
+        ["sprung-mass acceleration, RMS, P(H)-blended, mean of 2 scenarios or each one (m/s²)"]
+    );
+    assert!(
+        has(
+            &texts,
+            "suspension power, P(H)-blended, mean of 2 scenarios or each one (W)"
+        ),
+        "{texts:?}"
+    );
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("result.json")).unwrap())
+            .unwrap();
+    let jumps = result["spacing"]["discontinuities"]
+        .as_array()
+        .unwrap()
+        .len();
+    assert!(jumps >= 1, "the front has no discontinuity to break at");
+    let text = std::fs::read_to_string(&path).unwrap();
+    // The first scenario's pieces, and its legend sample.
+    let pieces = text.matches("stroke=\"#56B4E9\"").count();
+    assert_eq!(pieces, jumps + 1 + 1, "{jumps} discontinuities");
+}
+
 #[test]
 fn the_plots_study_key_works_like_the_flag() {
     let dir = tempfile::tempdir().unwrap();

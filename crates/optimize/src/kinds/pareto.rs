@@ -683,8 +683,12 @@ impl StudyKind for Pareto {
                     .collect::<Vec<_>>()
                     .join(" and ")
             ),
-            "holds physically: every limit holds in the linear model and in the time-domain simulation"
-                .into(),
+            if self.verify.is_some() {
+                "holds physically: every limit holds in the linear model and in the time-domain simulation"
+            } else {
+                "holds physically: every limit holds in the linear model (not simulated: verify is off)"
+            }
+            .into(),
         ];
         if !scenarios.is_empty() {
             notes.push(format!(
@@ -807,6 +811,7 @@ impl StudyKind for Pareto {
                     let cases = match (v.len(), v[0].0) {
                         (_, None) => String::new(),
                         (1, Some(c)) => format!(" ({})", scenarios[c].name),
+                        (2, _) if scenarios.len() == 2 => " (both scenarios)".to_string(),
                         (n, _) if n == scenarios.len() => format!(" (all {n} scenarios)"),
                         (n, _) => format!(" ({n} of {} scenarios)", scenarios.len()),
                     };

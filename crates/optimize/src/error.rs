@@ -65,6 +65,15 @@ pub enum RunError {
         /// The model's error.
         source: suspension::ModelError,
     },
+    /// An output is one of the run's inputs (the study, a measured
+    /// profile, a shard being merged): refused before anything is written.
+    #[error("{}: is the input {}; writing there would overwrite it (give another output path)", path.display(), input.display())]
+    Input {
+        /// The output as named.
+        path: PathBuf,
+        /// The input it is.
+        input: PathBuf,
+    },
     /// Writing the result failed.
     #[error("{}: cannot write", path.display())]
     Write {

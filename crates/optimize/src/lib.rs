@@ -54,6 +54,7 @@ pub struct Outcome<'a> {
     envelope: Envelope,
     written: output::doc::Written,
     csv_path: Option<PathBuf>,
+    csv_dropped: bool,
 }
 
 impl Outcome<'_> {
@@ -106,6 +107,12 @@ impl Outcome<'_> {
     /// Where the CSV table was written, for a run into files that has one.
     pub fn csv_path(&self) -> Option<&Path> {
         self.csv_path.as_deref()
+    }
+
+    /// True when the run had a CSV table and its target (a stream) has no
+    /// place for one.
+    pub fn csv_dropped(&self) -> bool {
+        self.csv_dropped
     }
 
     /// The figures.
@@ -214,12 +221,14 @@ pub fn run_into<'a>(
         provenance: &envelope.provenance,
     })?;
     let csv_path = doc.csv_path().map(Path::to_path_buf);
+    let csv_dropped = doc.csv_dropped();
     let written = doc.finish()?;
     Ok(Outcome {
         finished,
         envelope,
         written,
         csv_path,
+        csv_dropped,
     })
 }
 

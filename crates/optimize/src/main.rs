@@ -4,9 +4,9 @@
 use anyhow::Context;
 use clap::Parser;
 use optimize::cli::Args;
-use optimize::error::StudyError;
+use optimize::error::{RunError, StudyError};
 use optimize::merge::MergeError;
-use optimize::output::{Target, default_output, write_atomic};
+use optimize::output::{Target, TargetKind, default_output, same_file, target_kind, write_atomic};
 use optimize::shard::Shard;
 use std::path::Path;
 use std::process::ExitCode;
@@ -23,8 +23,12 @@ fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             let input = matches!(
                 e.downcast_ref::<MergeError>(),
-                Some(MergeError::Shard { .. } | MergeError::Missing(_))
-            );
+                Some(
+                    MergeError::Shard { .. }
+                        | MergeError::Missing(_)
+                        | MergeError::Write(RunError::Input { .. })
+                )
+            ) || matches!(e.downcast_ref::<RunError>(), Some(RunError::Input { .. }));
             if input || e.downcast_ref::<StudyError>().is_some() {
                 ExitCode::from(2)
             } else {
@@ -110,6 +114,85 @@ fn run(args: &Args) -> anyhow::Result<()> {
         .clone()
         .unwrap_or_else(|| default_output(study_path, shard));
     not_a_directory(&out, |m, g| value_error("--out", m, g))?;
+    // A device, FIFO or standard output has no file beside it for the CSV.
+    let kind = target_kind(&out);
+    let stream = matches!(kind, TargetKind::Stdout | TargetKind::Stream);
+    if stream && args.format == Some(optimize::cli::Format::Csv) {
+        return Err(value_error(
+            "--format",
+            "the CSV is written beside --out, and --out is not a file here; give --out a file path"
+                .into(),
+            format!("csv with --out {:?}", out.display().to_string()),
+        )
+        .into());
+    }
+    if !stream && out.extension().is_some_and(|e| e == "csv") {
+        return Err(value_error(
+            "--out",
+            "names the result .csv, the name of the CSV table written beside it; name it .json"
+                .into(),
+            format!("{:?}", out.display().to_string()),
+        )
+        .into());
+    }
+    let mut inputs = vec![(study_path.clone(), "the study file".to_string())];
+    for f in study.inputs() {
+        inputs.push((
+            optimize::study::road::profile_path(study_path, &f),
+            format!("the measured profile {f:?} that the study reads"),
+        ));
+    }
+    let mut outputs = Vec::new();
+    if kind != TargetKind::Stdout {
+        outputs.push(("--out", out.clone(), "the result".to_string()));
+    }
+    if !stream {
+        let csv = out.with_extension("csv");
+        let what = format!("the CSV beside it, {:?},", csv.display().to_string());
+        outputs.push(("--out", csv, what));
+    }
+    if let Some(m) = &args.markdown {
+        outputs.push(("--markdown", m.clone(), "the Markdown table".into()));
+    }
+    let plots = args.plots.as_deref().or(study.header().plots());
+    if let Some(dir) = plots {
+        let field = if args.plots.is_some() {
+            "--plots"
+        } else {
+            "plots"
+        };
+        if dir.exists() && !dir.is_dir() {
+            return Err(value_error(
+                field,
+                "is not a directory".into(),
+                format!("{:?}", dir.display().to_string()),
+            )
+            .into());
+        }
+        // Figures are SVG files in the directory: any there now may be
+        // written over.
+        for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
+            let path = entry.path();
+            if path.extension().is_some_and(|e| e == "svg") {
+                let what = format!(
+                    "a figure written as {:?}",
+                    entry.file_name().to_string_lossy()
+                );
+                outputs.push((field, path, what));
+            }
+        }
+    }
+    refuse_inputs(&outputs, &inputs, |f, m, g| value_error(f, m, g))?;
+    optimize::output::protect(&inputs.into_iter().map(|i| i.0).collect::<Vec<_>>());
+    // With the result on standard output, everything else goes to stderr.
+    let say = |text: &str| -> anyhow::Result<()> {
+        if kind == TargetKind::Stdout {
+            eprint!("{text}");
+            Ok(())
+        } else {
+            say(text)
+        }
+    };
     if !args.quiet {
         for w in study.warnings() {
             eprintln!("warning: {}: {w}", study_path.display());
@@ -133,13 +216,13 @@ fn run(args: &Args) -> anyhow::Result<()> {
         },
         Target::Files {
             json: out.clone(),
-            csv: out.with_extension("csv"),
+            csv: (!stream).then(|| out.with_extension("csv")),
         },
     )?;
     if let (Some(path), Some(md)) = (&args.markdown, outcome.markdown()) {
         write_atomic(path, md.as_bytes())?;
     }
-    if let Some(dir) = args.plots.as_deref().or(study.header().plots()) {
+    if let Some(dir) = plots {
         let figures = outcome.figures()?;
         let files = optimize::plot::write_plots(&figures, dir)?;
         if !args.quiet {
@@ -150,13 +233,55 @@ fn run(args: &Args) -> anyhow::Result<()> {
             ))?;
         }
     }
+    let shown = if kind == TargetKind::Stdout {
+        "the result to standard output".to_string()
+    } else {
+        out.display().to_string()
+    };
     if optimize::interrupt::interrupted() {
-        eprintln!("interrupted: wrote the partial result to {}", out.display());
+        eprintln!("interrupted: wrote the partial result to {shown}");
     } else if !args.quiet {
         say(&outcome.summary())?;
         match outcome.csv_path() {
-            Some(c) => say(&format!("wrote {} and {}\n", out.display(), c.display()))?,
-            None => say(&format!("wrote {}\n", out.display()))?,
+            Some(c) => say(&format!("wrote {shown} and {}\n", c.display()))?,
+            None => say(&format!("wrote {shown}\n"))?,
+        }
+    }
+    if !args.quiet {
+        if outcome.csv_dropped() {
+            eprintln!(
+                "note: no CSV table written: it goes beside --out, and {} is not a file (give --out a file path)",
+                out.display()
+            );
+        } else if args.format == Some(optimize::cli::Format::Csv) && outcome.csv_path().is_none() {
+            eprintln!(
+                "note: --format csv: {} studies have no CSV table; wrote the JSON only",
+                study.kind()
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Refuses any output that is one of the run's inputs (the same canonical
+/// path, or the same device and inode: symbolic and hard links and other
+/// spellings count), before anything is written.
+fn refuse_inputs<E: Into<anyhow::Error>>(
+    outputs: &[(&str, std::path::PathBuf, String)],
+    inputs: &[(std::path::PathBuf, String)],
+    error: impl Fn(&str, String, String) -> E,
+) -> anyhow::Result<()> {
+    for (field, path, what) in outputs {
+        if let Some((input, is)) = inputs.iter().find(|(i, _)| same_file(path, i)) {
+            return Err(error(
+                field,
+                format!(
+                    "{what} would overwrite {is}, {:?} (give another path)",
+                    input.display().to_string()
+                ),
+                format!("{:?}", path.display().to_string()),
+            )
+            .into());
         }
     }
     Ok(())
@@ -170,18 +295,57 @@ fn merge(shards: &[std::path::PathBuf], out: &Path, quiet: bool) -> anyhow::Resu
     };
     not_a_directory(out, error)?;
     missing_dir(out, "the directory", error)?;
+    // The shards and their CSV tables are the inputs.
+    let mut inputs = Vec::new();
+    for s in shards {
+        inputs.push((
+            s.clone(),
+            format!("the shard {:?}", s.display().to_string()),
+        ));
+        let csv = s.with_extension("csv");
+        if csv.is_file() {
+            let what = format!("the shard's CSV table {:?}", csv.display().to_string());
+            inputs.push((csv, what));
+        }
+    }
+    let kind = target_kind(out);
+    let mut outputs = vec![("--out", out.to_path_buf(), "the merged result".to_string())];
+    if matches!(kind, TargetKind::Stdout | TargetKind::Stream) {
+        if inputs.len() > shards.len() {
+            return Err(error(
+                "the shards have CSV tables, written beside --out, and --out is not a file here; give --out a file path".into(),
+                format!("{:?}", out.display().to_string()),
+            )
+            .into());
+        }
+    } else {
+        let csv = out.with_extension("csv");
+        let what = format!("the CSV beside it, {:?},", csv.display().to_string());
+        outputs.push(("--out", csv, what));
+    }
+    refuse_inputs(&outputs, &inputs, |_, m, g| error(m, g))?;
+    optimize::output::protect(&inputs.into_iter().map(|i| i.0).collect::<Vec<_>>());
     let merged = optimize::merge::merge(shards, out)?;
     if !quiet {
         let csv = merged
             .csv
             .map(|c| format!(" and {}", c.display()))
             .unwrap_or_default();
-        say(&format!(
+        let text = format!(
             "merged {} shards ({} rows) into {}{csv}\n",
             merged.shards,
             merged.rows,
-            out.display()
-        ))?;
+            if kind == TargetKind::Stdout {
+                "standard output".to_string()
+            } else {
+                out.display().to_string()
+            }
+        );
+        if kind == TargetKind::Stdout {
+            eprint!("{text}");
+        } else {
+            say(&text)?;
+        }
     }
     Ok(())
 }

@@ -816,6 +816,16 @@ impl StudyKind for Simulate {
         &self.header
     }
 
+    fn inputs(&self) -> Vec<String> {
+        let mut files: Vec<String> = Vec::new();
+        for (file, _) in self.cases.iter().filter_map(|c| c.measured.as_ref()) {
+            if !files.contains(file) {
+                files.push(file.clone());
+            }
+        }
+        files
+    }
+
     fn seed(&self, env: &Env) -> Option<u64> {
         Some(self.profile_for(env).seed)
     }

@@ -12,12 +12,15 @@ use std::sync::Mutex;
 #[derive(Debug, Clone)]
 pub enum Target {
     /// The result document at `json` and, when the kind has a table, the
-    /// CSV at `csv`; each appears only complete ([`AtomicFile`]).
+    /// CSV at `csv`; each appears only complete ([`AtomicFile`]), or is
+    /// written directly to a device, FIFO or standard output (`-`).
     Files {
         /// The result document.
         json: PathBuf,
-        /// The CSV table.
-        csv: PathBuf,
+        /// The CSV table; `None`: none is written (the document goes to a
+        /// stream, beside which there is no file), and [`Doc::csv_dropped`]
+        /// says whether the run had one.
+        csv: Option<PathBuf>,
     },
     /// In memory (tests and tools), returned by [`Doc::finish`].
     Memory,
@@ -50,12 +53,14 @@ impl Write for Sink {
 }
 
 impl Sink {
-    fn open(target: &Target, csv: bool) -> Result<Self, RunError> {
+    /// The sink of the document or (`csv`) of its table; `None`: a table
+    /// that has nowhere to go.
+    fn open(target: &Target, csv: bool) -> Result<Option<Self>, RunError> {
         Ok(match target {
-            Target::Files { json, csv: c } => {
-                Sink::File(AtomicFile::create(if csv { c } else { json })?)
-            }
-            Target::Memory => Sink::Memory(Vec::new()),
+            Target::Files { json, .. } if !csv => Some(Sink::File(AtomicFile::create(json)?)),
+            Target::Files { csv: Some(c), .. } => Some(Sink::File(AtomicFile::create(c)?)),
+            Target::Files { csv: None, .. } => None,
+            Target::Memory => Some(Sink::Memory(Vec::new())),
         })
     }
     /// Commits a file; gives back the bytes held in memory.
@@ -70,6 +75,8 @@ impl Sink {
 struct Inner {
     json: JsonStream<Sink>,
     csv: Option<Sink>,
+    /// The run wrote CSV text that had nowhere to go.
+    csv_dropped: bool,
 }
 
 /// The result document and CSV table of one run, written as the run goes.
@@ -97,24 +104,24 @@ pub struct Written {
 impl Doc {
     /// Opens the document at its target.
     pub fn new(target: Target) -> Result<Self, RunError> {
-        let sink = Sink::open(&target, false)?;
+        let sink = Sink::open(&target, false)?
+            .ok_or_else(|| Self::error(&target, false, std::io::Error::other("no sink")))?;
         let json = JsonStream::new(sink).map_err(|e| Self::error(&target, false, e))?;
         Ok(Self {
             target,
-            inner: Mutex::new(Inner { json, csv: None }),
+            inner: Mutex::new(Inner {
+                json,
+                csv: None,
+                csv_dropped: false,
+            }),
         })
     }
 
     fn error(target: &Target, csv: bool, source: std::io::Error) -> RunError {
         RunError::Write {
             path: match target {
-                Target::Files { json, csv: c } => {
-                    if csv {
-                        c.clone()
-                    } else {
-                        json.clone()
-                    }
-                }
+                Target::Files { csv: Some(c), .. } if csv => c.clone(),
+                Target::Files { json, .. } => json.clone(),
                 Target::Memory => PathBuf::from("(memory)"),
             },
             source,
@@ -157,29 +164,37 @@ impl Doc {
     /// Appends text to the CSV table (created on the first call).
     pub fn csv(&self, text: &str) -> Result<(), RunError> {
         let mut inner = self.inner.lock().unwrap_or_else(|p| p.into_inner());
-        if inner.csv.is_none() {
-            inner.csv = Some(Sink::open(&self.target, true)?);
+        if inner.csv.is_none() && !inner.csv_dropped {
+            inner.csv = Sink::open(&self.target, true)?;
+            inner.csv_dropped = inner.csv.is_none();
         }
-        let sink = inner
-            .csv
-            .as_mut()
-            .ok_or_else(|| Self::error(&self.target, true, std::io::Error::other("no CSV sink")))?;
-        sink.write_all(text.as_bytes())
-            .map_err(|e| Self::error(&self.target, true, e))
+        match inner.csv.as_mut() {
+            Some(sink) => sink
+                .write_all(text.as_bytes())
+                .map_err(|e| Self::error(&self.target, true, e)),
+            None => Ok(()),
+        }
+    }
+
+    /// True when the run had a CSV table and the target has no place for
+    /// one (a document written to a stream).
+    pub fn csv_dropped(&self) -> bool {
+        let inner = self.inner.lock().unwrap_or_else(|p| p.into_inner());
+        inner.csv_dropped
     }
 
     /// The CSV's path, if the run wrote one to a file.
     pub fn csv_path(&self) -> Option<&Path> {
         let inner = self.inner.lock().unwrap_or_else(|p| p.into_inner());
         match (&self.target, inner.csv.is_some()) {
-            (Target::Files { csv, .. }, true) => Some(csv.as_path()),
+            (Target::Files { csv: Some(csv), .. }, true) => Some(csv.as_path()),
             _ => None,
         }
     }
 
     /// Closes the document and puts both files in place.
     pub fn finish(self) -> Result<Written, RunError> {
-        let Inner { json, csv } = self.inner.into_inner().unwrap_or_else(|p| p.into_inner());
+        let Inner { json, csv, .. } = self.inner.into_inner().unwrap_or_else(|p| p.into_inner());
         let json = json
             .finish()
             .map_err(|e| Self::error(&self.target, false, e))?;

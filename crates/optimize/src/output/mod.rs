@@ -9,7 +9,10 @@ mod atomic;
 pub mod doc;
 mod json;
 
-pub use atomic::AtomicFile;
+pub use atomic::{
+    AtomicFile, TargetKind, follow_links, protect, remove_temporary_files_and_exit, same_file,
+    target_kind,
+};
 pub use doc::{Doc, Target};
 pub use json::{JsonStream, row_text};
 

@@ -123,6 +123,12 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     fn warnings(&self) -> Vec<String> {
         Vec::new()
     }
+    /// Files the study reads besides itself (measured profiles), as
+    /// written: relative to the study file's directory. No output may be
+    /// written onto one.
+    fn inputs(&self) -> Vec<String> {
+        Vec::new()
+    }
     /// The seed the run used, when the kind is [`StudyKind::SEEDED`].
     fn seed(&self, _env: &Env) -> Option<u64> {
         None
@@ -165,6 +171,8 @@ pub trait Study: Send + Sync {
     fn work(&self) -> Option<Work>;
     /// Warnings about the study's inputs.
     fn warnings(&self) -> Vec<String>;
+    /// Files it reads besides itself, as written ([`StudyKind::inputs`]).
+    fn inputs(&self) -> Vec<String>;
     /// Runs it.
     fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>>;
 }
@@ -279,6 +287,9 @@ impl<K: StudyKind> Study for Parsed<K> {
     }
     fn warnings(&self) -> Vec<String> {
         self.0.warnings()
+    }
+    fn inputs(&self) -> Vec<String> {
+        self.0.inputs()
     }
     fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>> {
         let output = self.0.run(env)?;

@@ -197,14 +197,19 @@ pub struct Profile {
     pub measured: Option<(String, MeasuredProfile)>,
 }
 
+/// Where a measured profile `file` (as written in the study at `study`) is:
+/// relative to the study file's directory.
+pub fn profile_path(study: &Path, file: &str) -> std::path::PathBuf {
+    study
+        .parent()
+        .map_or_else(|| Path::new(file).to_path_buf(), |d| d.join(file))
+}
+
 /// Reads a measured profile: one point per line, distance (m) and
 /// elevation (m) separated by a comma, semicolon, tab or spaces; a first
 /// line that is not two numbers is a header; `#` starts a comment.
 pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfile, StudyError> {
-    let path = ctx
-        .file()
-        .parent()
-        .map_or_else(|| Path::new(file).to_path_buf(), |d| d.join(file));
+    let path = profile_path(&ctx.file(), file);
     let bad = |msg: String| ctx.value(field, &msg, &serde_json::Value::String(file.into()));
     let text = std::fs::read_to_string(&path)
         .map_err(|e| bad(format!("cannot read {}: {e}", path.display())))?;

@@ -44,6 +44,55 @@ pub enum StudyError {
         /// The value given, as written in JSON.
         got: String,
     },
+    /// Every error of a study that parses, in file order, one a line (at
+    /// most [`StudyError::SHOWN`] shown); never holds another `Many`.
+    #[error("{}", many_lines(.0))]
+    Many(Vec<StudyError>),
+}
+
+impl StudyError {
+    /// The most errors shown of a [`StudyError::Many`].
+    pub const SHOWN: usize = 20;
+
+    /// One error for all of `errors` (flattened; `None` when there is none).
+    pub fn many(errors: impl IntoIterator<Item = StudyError>) -> Option<StudyError> {
+        let mut all = Vec::new();
+        for e in errors {
+            match e {
+                StudyError::Many(v) => all.extend(v),
+                e => all.push(e),
+            }
+        }
+        match all.len() {
+            0 => None,
+            1 => all.pop(),
+            _ => Some(StudyError::Many(all)),
+        }
+    }
+
+    /// How many errors this is.
+    pub fn count(&self) -> usize {
+        match self {
+            StudyError::Many(v) => v.len(),
+            _ => 1,
+        }
+    }
+}
+
+fn many_lines(errors: &[StudyError]) -> String {
+    let mut lines: Vec<String> = errors
+        .iter()
+        .take(StudyError::SHOWN)
+        .map(|e| e.to_string())
+        .collect();
+    if errors.len() > StudyError::SHOWN {
+        lines.push(format!(
+            "… and {} more errors (the first {} are shown)",
+            errors.len() - StudyError::SHOWN,
+            StudyError::SHOWN
+        ));
+    }
+    lines.join("\n")
 }
 
 fn field_prefix(field: &str) -> String {

@@ -20,7 +20,10 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(_) if optimize::interrupt::interrupted() => ExitCode::from(130),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            // One line an error (a study's validation reports every one).
+            for line in format!("{e:#}").lines() {
+                eprintln!("error: {line}");
+            }
             let input = matches!(
                 e.downcast_ref::<MergeError>(),
                 Some(
@@ -276,7 +279,7 @@ fn refuse_inputs<E: Into<anyhow::Error>>(
             return Err(error(
                 field,
                 format!(
-                    "{what} would overwrite {is}, {:?} (give another path)",
+                    "{what} is {is}, {:?}, and would replace it (give another path)",
                     input.display().to_string()
                 ),
                 format!("{:?}", path.display().to_string()),

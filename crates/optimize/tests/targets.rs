@@ -71,7 +71,7 @@ fn out_onto_the_study_is_refused_however_spelt() {
         abs.to_str().unwrap(),
     ] {
         let o = optimize(&["s.json", "--out", out], d);
-        refused(&o, "--out", "would overwrite the study file");
+        refused(&o, "--out", "is the study file");
         assert_eq!(
             std::fs::read_to_string(d.join("s.json")).unwrap(),
             text,
@@ -88,11 +88,11 @@ fn out_onto_the_study_is_refused_however_spelt() {
     std::fs::copy(repo().join("studies/paper.json"), d.join("p.json")).unwrap();
     let p = std::fs::read_to_string(d.join("p.json")).unwrap();
     let o = optimize(&["p.json", "--markdown", "./p.json"], d);
-    refused(&o, "--markdown", "would overwrite the study file");
+    refused(&o, "--markdown", "is the study file");
     std::fs::create_dir(d.join("figs")).unwrap();
     std::fs::hard_link(d.join("s.json"), d.join("figs/response.svg")).unwrap();
     let o = optimize(&["s.json", "--plots", "figs", "--out", "r.json"], d);
-    refused(&o, "--plots", "would overwrite the study file");
+    refused(&o, "--plots", "is the study file");
     assert!(!d.join("r.json").exists(), "nothing written");
     std::fs::write(d.join("t.csv"), "keep").unwrap();
     std::fs::write(d.join("t.json"), &text).unwrap();
@@ -131,11 +131,7 @@ fn out_onto_a_measured_profile_is_refused() {
     std::fs::create_dir(d.join("sub")).unwrap();
     std::os::unix::fs::symlink("../road.csv", d.join("sub/r.csv")).unwrap();
     let o = optimize(&["road.json", "--out", "sub/r.json"], d);
-    refused(
-        &o,
-        "--out",
-        "would overwrite the measured profile \"road.csv\"",
-    );
+    refused(&o, "--out", "is the measured profile \"road.csv\"");
     // In a scenario.
     std::fs::write(d.join("other.csv"), &profile).unwrap();
     let study = format!(
@@ -179,7 +175,7 @@ fn merge_out_onto_a_shard_is_refused() {
     std::fs::hard_link(d.join("p1.json"), d.join("h.json")).unwrap();
     for out in ["p1.json", "./p0.json", "h.json"] {
         let o = optimize(&["merge", "p0.json", "p1.json", "--out", out], d);
-        refused(&o, "--out", "would overwrite the shard");
+        refused(&o, "--out", "the merged result is the shard");
     }
     assert_eq!(std::fs::read(d.join("p1.json")).unwrap(), before);
     let o = optimize(&["merge", "p0.json", "p1.json", "--out", "m.json"], d);
@@ -399,4 +395,157 @@ fn a_later_interrupt_aborts_and_leaves_no_temporary_file() {
         temporaries(dir.path())
     );
     assert!(!out.exists() && !out.with_extension("csv").exists());
+}
+
+/// After the file parses, every validation error is reported, one a line.
+#[test]
+fn every_validation_error_is_reported_at_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let study = r#"{"kind": "evaluate", "vehicle": {"ms": -1, "ku": 0},
+        "road": {"class": "J", "speed_kmh": 0},
+        "designs": [{"delta": 0, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0},
+                    {"delta": 1, "chi": -5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.2}]}"#;
+    std::fs::write(d.join("m.json"), study).unwrap();
+    let o = optimize(&["m.json", "--out", "r.json"], d);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    let want = [
+        "vehicle.ms: must be finite and positive (got -1.0)",
+        "vehicle.ku: must be finite and positive (got 0.0)",
+        "road.class: must be an ISO 8608 class",
+        "road.speed_kmh: must be finite and positive (got 0.0)",
+        "designs[0].delta: must be finite and positive (got 0.0)",
+        "designs[0].xi: must be finite and positive (got 0.0)",
+        "designs[1].chi: must be finite and positive (got -5.0)",
+    ];
+    let lines: Vec<&str> = err.lines().collect();
+    assert_eq!(lines.len(), want.len(), "{err}");
+    for (line, w) in lines.iter().zip(want) {
+        assert!(
+            line.starts_with("error: m.json: ") && line.contains(w),
+            "{w:?} in {line}"
+        );
+    }
+    assert!(!d.join("r.json").exists());
+    // At most 20 shown, and a line saying how many more.
+    let designs: Vec<_> = (0..30)
+        .map(
+            |_| serde_json::json!({"delta": 0, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}),
+        )
+        .collect();
+    let many = serde_json::json!({"kind": "evaluate", "designs": designs});
+    std::fs::write(d.join("many.json"), many.to_string()).unwrap();
+    let o = optimize(&["many.json"], d);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(err.lines().count(), 21, "{err}");
+    assert!(
+        err.lines().last().unwrap().contains("and 10 more errors"),
+        "{err}"
+    );
+    // Search kinds too: variables, objectives and the sweep's sample.
+    std::fs::write(
+        d.join("sw.json"),
+        r#"{"kind": "sweep", "variables": {"xi": [0.6, 0.1], "delta": 0},
+            "metrics": ["power_totl"], "sweep": {"samples": 0}}"#,
+    )
+    .unwrap();
+    let o = optimize(&["sw.json"], d);
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 4, "{err}");
+    for w in [
+        "variables.delta",
+        "variables.xi[1]",
+        "sweep.samples",
+        "metrics",
+    ] {
+        assert!(err.contains(&format!("sw.json: {w}")), "{w} in {err}");
+    }
+}
+
+/// A value of none of a key's forms says what was given, at the value.
+#[test]
+fn a_value_of_no_allowed_form_says_what_was_given_and_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let cases = [
+        (
+            "{\"kind\": \"pareto\",\n \"variables\": {\"chi\": \"20\",\n   \"xi\": [0.1, 0.6]},\n \"objectives\": [\"power_total\", \"accel_rms\"]}",
+            "variables.chi: is none of the allowed forms (a number to fix the variable, or [min, max] to search it), got the string \"20\" at line 2 column",
+        ),
+        (
+            "{\"kind\": \"pareto\",\n \"variables\": {\"xi\": [0.1],\n   \"chi\": 5},\n \"objectives\": [\"power_total\", \"accel_rms\"]}",
+            "variables.xi: is none of the allowed forms (a number to fix the variable, or [min, max] to search it), got [0.1], a list of 1 value at line 2 column 26",
+        ),
+        (
+            "{\"kind\": \"evaluate\", \"road\": {\"waviness\": true},\n \"designs\": [{\"delta\": 1.5, \"chi\": 5, \"varsigma\": 0.01, \"u_h\": 0.1, \"xi\": 0.25}]}",
+            "road.waviness: is none of the allowed forms (a number, or [below n0, above n0]), got true at line 1 column",
+        ),
+    ];
+    for (text, want) in cases {
+        std::fs::write(d.join("s.json"), text).unwrap();
+        let o = optimize(&["s.json"], d);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(want), "{want:?} in {err}");
+    }
+}
+
+/// Keys that contradict each other are an error naming both; keys a kind
+/// ignores are a warning; --format csv on a kind without a table says so.
+#[test]
+fn contradictory_and_ignored_keys_are_said() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("r.csv"), "0,0\n1000,0.01\n").unwrap();
+    let design = r#"{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}"#;
+    for (key, value) in [("class", "\"C\""), ("duration_s", "50"), ("seed", "3")] {
+        let study = format!(
+            r#"{{"kind": "simulate", "road": {{"profile": "r.csv", "{key}": {value}}}, "designs": [{design}]}}"#
+        );
+        std::fs::write(d.join("sim.json"), study).unwrap();
+        let o = optimize(&["sim.json", "--out", "o.json"], d);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.contains(&format!("road.{key}: contradicts road.profile (\"r.csv\")")),
+            "{err}"
+        );
+        assert!(!d.join("o.json").exists());
+    }
+    std::fs::write(
+        d.join("sw.json"),
+        r#"{"kind": "sweep", "variables": {"xi": [0.1, 0.6]}, "objectives": ["power_total"], "sweep": {"samples": 4}}"#,
+    )
+    .unwrap();
+    let o = optimize(&["sw.json"], d);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains(
+            "warning: sw.json: objectives: a sweep evaluates every metric and minimises none"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    let o = optimize(
+        &[
+            repo().join("studies/paper.json").to_str().unwrap(),
+            "--format",
+            "csv",
+            "--out",
+            "p.json",
+        ],
+        d,
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains(
+            "note: --format csv: reproduce studies have no CSV table; wrote the JSON only"
+        ),
+        "{}",
+        stderr(&o)
+    );
 }

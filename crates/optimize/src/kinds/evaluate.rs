@@ -207,14 +207,20 @@ impl StudyKind for Evaluate {
     type Output = EvaluateOutput;
 
     fn validate(f: EvaluateFile, ctx: &Ctx) -> Result<Self, StudyError> {
-        let vehicle = f.vehicle.resolve(ctx)?;
-        let road = f.road.resolve(ctx)?;
-        let grid = f.model.grid.resolve(ctx)?;
+        use crate::study::All;
+        let (vehicle, road, grid, scenarios, designs, metrics) = (
+            f.vehicle.resolve(ctx),
+            f.road.resolve(ctx),
+            f.model.grid.resolve(ctx),
+            crate::study::scenario::resolve(&f.scenarios, &f.vehicle, &f.road, ctx),
+            resolve_list(&f.designs, ctx),
+            MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx),
+        )
+            .all()?;
         let model = frequency_model(vehicle, road, grid, f.model.blend.blend(), ctx)?;
-        let scenarios = crate::study::scenario::resolve(&f.scenarios, &f.vehicle, &f.road, ctx)?;
         Ok(Self {
-            designs: resolve_list(&f.designs, ctx)?,
-            metrics: MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx)?,
+            designs,
+            metrics,
             models: crate::study::scenario::models(&model, &scenarios),
             scenarios,
             model,

@@ -681,8 +681,8 @@ impl StudyKind for Simulate {
     type Output = SimulateOutput;
 
     fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Self, StudyError> {
-        let profile = f.road.resolve(ctx)?;
-        let vehicle = f.vehicle.resolve(ctx)?;
+        use crate::study::All;
+        let (profile, vehicle) = (f.road.resolve(ctx), f.vehicle.resolve(ctx)).all()?;
         let defaults = ModelFile::default();
         let model = frequency_model(
             vehicle,

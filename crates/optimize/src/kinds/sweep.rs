@@ -115,6 +115,8 @@ pub struct Sweep {
     pub method: SweepMethod,
     /// The metrics reported.
     pub metrics: MetricSet,
+    /// Objectives the file lists, which a sweep does not use.
+    ignored_objectives: usize,
 }
 
 /// One design of the sweep, as written.
@@ -196,6 +198,7 @@ impl StudyKind for Sweep {
     type Output = SweepOutput;
 
     fn validate(f: SweepFile, ctx: &Ctx) -> Result<Self, StudyError> {
+        use crate::study::All;
         let space = SpaceFile {
             vehicle: &f.vehicle,
             road: &f.road,
@@ -215,9 +218,11 @@ impl StudyKind for Sweep {
                 words: "any number of objectives",
             },
             ctx,
-        )?;
-        let dim = space.problem.dim();
-        let method = match f.sweep.method {
+        );
+        // The grid's size needs the space (its free variables): checked
+        // once the space is valid.
+        let dim = space.as_ref().ok().map(|s| s.problem.dim());
+        let method = (|| match f.sweep.method {
             SweepMethodFile::Sobol => {
                 if f.sweep.samples == 0 {
                     return Err(ctx.value(
@@ -236,10 +241,11 @@ impl StudyKind for Sweep {
                         &serde_json::json!(f.sweep.samples),
                     ));
                 }
-                SweepMethod::Sobol(f.sweep.samples)
+                Ok(SweepMethod::Sobol(f.sweep.samples))
             }
             SweepMethodFile::Grid => {
                 let k = f.sweep.points_per_variable;
+                let dim = dim.unwrap_or(0);
                 if k == 0 || (k as f64).powi(dim as i32) > 1e7 {
                     return Err(ctx.value(
                         "sweep.points_per_variable",
@@ -249,15 +255,18 @@ impl StudyKind for Sweep {
                         &serde_json::json!(k),
                     ));
                 }
-                SweepMethod::Grid(k)
+                Ok(SweepMethod::Grid(k))
             }
-        };
+        })();
+        let metrics = MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx);
+        let (space, method, metrics) = (space, method, metrics).all()?;
         Ok(Self {
             header: Header::new(f.description, f.plots),
             space,
             seed: f.seed,
             method,
-            metrics: MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx)?,
+            metrics,
+            ignored_objectives: f.objectives.len(),
         })
     }
 
@@ -266,7 +275,14 @@ impl StudyKind for Sweep {
     }
 
     fn warnings(&self) -> Vec<String> {
-        self.space.warnings()
+        let mut w = self.space.warnings();
+        if self.ignored_objectives > 0 {
+            w.push(format!(
+                "objectives: a sweep evaluates every metric and minimises none, so its {} objective(s) are ignored (remove \"objectives\", or make it a pareto study)",
+                self.ignored_objectives
+            ));
+        }
+        w
     }
 
     fn seed(&self, env: &Env) -> Option<u64> {

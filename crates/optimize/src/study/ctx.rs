@@ -124,6 +124,64 @@ impl<'a> Ctx<'a> {
     }
 }
 
+/// Every error of a list of independent checks, not only the first: the
+/// values if all pass, else one [`StudyError`] holding each failure
+/// ([`StudyError::Many`]). With [`All::all`] for a few checks of
+/// different types, this is how validation reports every error at once:
+/// checks that do not depend on each other run side by side, and a check
+/// that needs another's value runs after it passes.
+pub fn each<T>(
+    checks: impl IntoIterator<Item = Result<T, StudyError>>,
+) -> Result<Vec<T>, StudyError> {
+    let mut ok = Vec::new();
+    let mut errors = Vec::new();
+    for c in checks {
+        match c {
+            Ok(v) => ok.push(v),
+            Err(e) => errors.push(e),
+        }
+    }
+    match StudyError::many(errors) {
+        None => Ok(ok),
+        Some(e) => Err(e),
+    }
+}
+
+/// Independent checks of different types, run side by side: `(a, b,
+/// c).all()?` gives the three values, or every error of the three.
+pub trait All {
+    /// The values of the checks.
+    type Values;
+    /// The values, or every error.
+    fn all(self) -> Result<Self::Values, StudyError>;
+}
+
+macro_rules! all_for_tuples {
+    ($(($($t:ident $v:ident),+)),+) => {$(
+        impl<$($t),+> All for ($(Result<$t, StudyError>,)+) {
+            type Values = ($($t,)+);
+            fn all(self) -> Result<Self::Values, StudyError> {
+                let ($($v,)+) = self;
+                match ($($v,)+) {
+                    ($(Ok($v),)+) => Ok(($($v,)+)),
+                    ($($v,)+) => Err(StudyError::many(
+                        [$($v.err()),+].into_iter().flatten(),
+                    )
+                    .unwrap_or_else(|| StudyError::Many(Vec::new()))),
+                }
+            }
+        }
+    )+};
+}
+
+all_for_tuples!(
+    (A a, B b),
+    (A a, B b, C c),
+    (A a, B b, C c, D d),
+    (A a, B b, C c, D d, E e),
+    (A a, B b, C c, D d, E e, F f)
+);
+
 /// serde's message in the words of a study file rather than of Rust types:
 /// `invalid type: string "x", expected f64` becomes `expected a number, got
 /// the string "x"`; a struct is named by its keys.
@@ -198,6 +256,106 @@ fn keys_of(name: &str) -> Option<Vec<String>> {
         .get("properties")?
         .as_object()?;
     Some(props.keys().map(|k| format!("\"{k}\"")).collect())
+}
+
+/// Reads a value of one of several forms (an untagged enum of a study
+/// file, `name`): `pick` tries each form ([`form`]); when none fits, the
+/// error names the allowed forms and what was given (`the string "20"`,
+/// `a list of 1 value`), at the value's own place in the file.
+pub fn one_of<'de, D, T>(
+    d: D,
+    name: &str,
+    pick: impl FnOnce(&serde_json::Value) -> Option<T>,
+) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+{
+    d.deserialize_any(OneOf { name, pick })
+}
+
+/// The visitor of [`one_of`]: it reads the value whole and fails inside
+/// the visit, so that the parser places the error at the value (not at the
+/// end of the object around it).
+struct OneOf<'a, F> {
+    name: &'a str,
+    pick: F,
+}
+
+impl<T, F: FnOnce(&serde_json::Value) -> Option<T>> OneOf<'_, F> {
+    fn finish<E: serde::de::Error>(self, v: serde_json::Value) -> Result<T, E> {
+        (self.pick)(&v).ok_or_else(|| {
+            E::custom(format!(
+                "is none of the allowed forms ({}), got {}",
+                untagged_forms(self.name).unwrap_or("see docs/study-format.md"),
+                given(&v)
+            ))
+        })
+    }
+}
+
+impl<'de, T, F: FnOnce(&serde_json::Value) -> Option<T>> serde::de::Visitor<'de> for OneOf<'_, F> {
+    type Value = T;
+    fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+        f.write_str(untagged_forms(self.name).unwrap_or("one of the allowed forms"))
+    }
+    fn visit_bool<E: serde::de::Error>(self, v: bool) -> Result<T, E> {
+        self.finish(v.into())
+    }
+    fn visit_i64<E: serde::de::Error>(self, v: i64) -> Result<T, E> {
+        self.finish(v.into())
+    }
+    fn visit_u64<E: serde::de::Error>(self, v: u64) -> Result<T, E> {
+        self.finish(v.into())
+    }
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<T, E> {
+        self.finish(v.into())
+    }
+    fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<T, E> {
+        self.finish(v.into())
+    }
+    fn visit_unit<E: serde::de::Error>(self) -> Result<T, E> {
+        self.finish(serde_json::Value::Null)
+    }
+    fn visit_none<E: serde::de::Error>(self) -> Result<T, E> {
+        self.finish(serde_json::Value::Null)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<T, A::Error> {
+        let mut items = Vec::new();
+        while let Some(v) = seq.next_element::<serde_json::Value>()? {
+            items.push(v);
+        }
+        self.finish(serde_json::Value::Array(items))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<T, A::Error> {
+        let mut object = serde_json::Map::new();
+        while let Some((k, v)) = map.next_entry::<String, serde_json::Value>()? {
+            object.insert(k, v);
+        }
+        self.finish(serde_json::Value::Object(object))
+    }
+}
+
+/// One form of [`one_of`]: `v` read as `T`, made the enum's variant by `make`.
+pub fn form<T: serde::de::DeserializeOwned, E>(
+    v: &serde_json::Value,
+    make: impl FnOnce(T) -> E,
+) -> Option<E> {
+    T::deserialize(v).ok().map(make)
+}
+
+/// A JSON value in words, for a message.
+fn given(v: &serde_json::Value) -> String {
+    use serde_json::Value;
+    match v {
+        Value::String(s) => format!("the string {}", Value::String(s.clone())),
+        Value::Array(a) => format!(
+            "{v}, a list of {} value{}",
+            a.len(),
+            if a.len() == 1 { "" } else { "s" }
+        ),
+        Value::Object(_) => "an object".into(),
+        other => other.to_string(),
+    }
 }
 
 /// What an untagged enum of a study file accepts.

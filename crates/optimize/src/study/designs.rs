@@ -24,18 +24,23 @@ pub struct DesignFile {
 impl DesignFile {
     /// The validated design (errors name `<field>.<variable>`).
     pub fn resolve(&self, field: &str, ctx: &Ctx) -> Result<Design, StudyError> {
-        let d = Design::new(self.delta, self.chi, self.varsigma, self.u_h, self.xi)
-            .map_err(|e| ctx.model(field, e))?;
-        for (name, v) in [
-            ("delta", self.delta),
-            ("chi", self.chi),
-            ("varsigma", self.varsigma),
-            ("u_h", self.u_h),
-            ("xi", self.xi),
-        ] {
-            super::plausible::check(ctx, &format!("{field}.{name}"), name, v)?;
-        }
-        Ok(d)
+        // Each variable on its own, so that every bad one is reported.
+        super::each(
+            [
+                ("delta", self.delta),
+                ("chi", self.chi),
+                ("varsigma", self.varsigma),
+                ("u_h", self.u_h),
+                ("xi", self.xi),
+            ]
+            .map(|(name, v)| {
+                let at = format!("{field}.{name}");
+                ctx.positive(&at, v)?;
+                super::plausible::check(ctx, &at, name, v)
+            }),
+        )?;
+        Design::new(self.delta, self.chi, self.varsigma, self.u_h, self.xi)
+            .map_err(|e| ctx.model(field, e))
     }
 }
 
@@ -49,8 +54,9 @@ pub fn resolve_list(list: &[DesignFile], ctx: &Ctx) -> Result<Vec<Design>, Study
             &serde_json::json!([]),
         ));
     }
-    list.iter()
-        .enumerate()
-        .map(|(i, d)| d.resolve(&format!("designs[{i}]"), ctx))
-        .collect()
+    super::each(
+        list.iter()
+            .enumerate()
+            .map(|(i, d)| d.resolve(&format!("designs[{i}]"), ctx)),
+    )
 }

@@ -3,7 +3,7 @@
 //! Each kind's own file type, validation, run and figures live in
 //! [`crate::kinds`].
 
-mod ctx;
+pub mod ctx;
 pub mod designs;
 pub mod element;
 mod header;
@@ -15,7 +15,7 @@ pub mod road;
 pub mod scenario;
 pub mod vehicle;
 
-pub use ctx::Ctx;
+pub use ctx::{All, Ctx, each};
 pub use header::Header;
 pub use kind::{Entry, Env, Extras, Figure, Sharding, Study, StudyKind, Work};
 

@@ -62,13 +62,22 @@ impl RoadFile {
 }
 
 /// The waviness as written: one slope or two.
-#[derive(Debug, Clone, Copy, PartialEq, schemars::JsonSchema, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum WavinessFile {
     /// One waviness at every spatial frequency.
     One(f64),
     /// Below and above n0.
     Two([f64; 2]),
+}
+
+impl<'de> Deserialize<'de> for WavinessFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use super::ctx::{form, one_of};
+        one_of(d, "WavinessFile", |v| {
+            form(v, WavinessFile::One).or_else(|| form(v, WavinessFile::Two))
+        })
+    }
 }
 
 impl Default for WavinessFile {
@@ -104,15 +113,20 @@ fn road(
     waviness: WavinessFile,
     ctx: &Ctx,
 ) -> Result<Road, StudyError> {
-    let class = RoadClass::from_letter(class).map_err(|_| {
-        ctx.value(
-            "road.class",
-            "must be an ISO 8608 class A, B, C, D, E, F, G or H",
-            &serde_json::Value::String(class.into()),
-        )
-    })?;
+    use super::All;
+    let (class, ()) = (
+        RoadClass::from_letter(class).map_err(|_| {
+            ctx.value(
+                "road.class",
+                "must be an ISO 8608 class A, B, C, D, E, F, G or H",
+                &serde_json::Value::String(class.into()),
+            )
+        }),
+        ctx.positive("road.speed_kmh", speed_kmh)
+            .and_then(|v| super::plausible::check(ctx, "road.speed_kmh", "speed_kmh", v)),
+    )
+        .all()?;
     let road = Road::from_kmh(class, speed_kmh).map_err(|e| ctx.model("road", e))?;
-    super::plausible::check(ctx, "road.speed_kmh", "speed_kmh", speed_kmh)?;
     let road = road.with_class_value(match value {
         ClassValueFile::GeometricMean => ClassValue::GeometricMean,
         ClassValueFile::UpperLimit => ClassValue::UpperLimit,
@@ -138,8 +152,8 @@ fn road(
 #[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ProfileFile {
-    /// ISO 8608 class "A" … "H".
-    class: String,
+    /// ISO 8608 class "A" … "H" (default "D"; not with `profile`).
+    class: Option<String>,
     /// Speed, km/h (> 0).
     speed_kmh: f64,
     /// Which value of the class range.
@@ -150,12 +164,12 @@ pub struct ProfileFile {
     generator: GeneratorFile,
     /// Band of the profile's harmonics, Hz.
     band_hz: [f64; 2],
-    /// Period and measured length, s.
-    duration_s: f64,
+    /// Period and measured length, s (default 100; not with `profile`).
+    duration_s: Option<f64>,
     /// Simulated before measuring, s (≥ 0).
     warmup_s: f64,
-    /// Seed of the phases or amplitudes (ChaCha8).
-    seed: u64,
+    /// Seed of the phases or amplitudes (ChaCha8; default 1; not with `profile`).
+    seed: Option<u64>,
     /// A measured profile instead of a generated one: a CSV file of
     /// distance (m) and elevation (m), relative to the study file.
     profile: Option<String>,
@@ -165,15 +179,15 @@ impl Default for ProfileFile {
     fn default() -> Self {
         let r = RoadFile::default();
         Self {
-            class: r.class,
+            class: None,
             speed_kmh: r.speed_kmh,
             class_value: r.class_value,
             waviness: r.waviness,
             generator: GeneratorFile::Harmonic,
             band_hz: [0.1, 100.0],
-            duration_s: 100.0,
+            duration_s: None,
             warmup_s: 10.0,
-            seed: 1,
+            seed: None,
             profile: None,
         }
     }
@@ -248,11 +262,56 @@ pub fn read_profile(file: &str, field: &str, ctx: &Ctx) -> Result<MeasuredProfil
     })
 }
 
+/// A generated profile's period when the study gives none, s.
+const DURATION_S: f64 = 100.0;
+
 impl ProfileFile {
+    /// The road class (default "D").
+    fn class(&self) -> &str {
+        self.class.as_deref().unwrap_or("D")
+    }
+
+    /// Keys of a generated profile given beside a measured one (which they
+    /// would not change) are errors naming both keys.
+    fn contradictions(&self, ctx: &Ctx) -> Result<(), StudyError> {
+        let Some(file) = &self.profile else {
+            return Ok(());
+        };
+        let given = [
+            (
+                "class",
+                self.class.as_ref().map(|c| serde_json::json!(c)),
+                "the class of a generated road",
+            ),
+            (
+                "duration_s",
+                self.duration_s.map(|d| serde_json::json!(d)),
+                "a generated road's period (a measured record's length sets the measured time)",
+            ),
+            (
+                "seed",
+                self.seed.map(|s| serde_json::json!(s)),
+                "the seed of a generated road's random phases",
+            ),
+        ];
+        super::ctx::each(given.into_iter().filter_map(|(key, v, what)| {
+            v.map(|v| {
+                Err(ctx.value(
+                    &format!("road.{key}"),
+                    &format!(
+                        "contradicts road.profile ({file:?}): a measured profile is driven as recorded, and {key} is {what}; remove one of the two"
+                    ),
+                    &v,
+                ))
+            })
+        }))
+        .map(|_: Vec<()>| ())
+    }
+
     /// The frequency-domain keys of this road block (for scenarios' changes).
     pub fn road_file(&self) -> RoadFile {
         RoadFile {
-            class: self.class.clone(),
+            class: self.class().into(),
             speed_kmh: self.speed_kmh,
             class_value: self.class_value,
             waviness: self.waviness,
@@ -262,12 +321,14 @@ impl ProfileFile {
     /// The validated profile (errors name `road.<key>`).
     pub fn resolve(&self, ctx: &Ctx) -> Result<Profile, StudyError> {
         let road = road(
-            &self.class,
+            self.class(),
             self.speed_kmh,
             self.class_value,
             self.waviness,
             ctx,
         )?;
+        self.contradictions(ctx)?;
+        let duration_s = self.duration_s.unwrap_or(DURATION_S);
         let num = |field: &str, v: f64, msg: &str| ctx.value(field, msg, &serde_json::json!(v));
         let [lo, hi] = self.band_hz;
         ctx.positive("road.band_hz[0]", lo)?;
@@ -278,7 +339,7 @@ impl ProfileFile {
                 &format!("must be finite and above band_hz[0] = {lo}"),
             ));
         }
-        ctx.positive("road.duration_s", self.duration_s)?;
+        ctx.positive("road.duration_s", duration_s)?;
         if !(self.warmup_s.is_finite() && self.warmup_s >= 0.0) {
             return Err(num(
                 "road.warmup_s",
@@ -292,10 +353,10 @@ impl ProfileFile {
             // with the integrator's sampling (`simulate`).
             Some(file) => Some((file.clone(), read_profile(file, "road.profile", ctx)?)),
         };
-        if self.duration_s * lo < 1.0 {
+        if duration_s * lo < 1.0 {
             return Err(num(
                 "road.duration_s",
-                self.duration_s,
+                duration_s,
                 &format!(
                     "must hold at least one period of the lowest band frequency ({} s)",
                     1.0 / lo
@@ -310,8 +371,8 @@ impl ProfileFile {
                     GeneratorFile::FilteredNoise => Generator::FilteredNoise,
                 },
                 band_hz: (lo, hi),
-                duration_s: self.duration_s,
-                seed: self.seed,
+                duration_s,
+                seed: self.seed.unwrap_or(1),
             },
             warmup_s: self.warmup_s,
             measured,

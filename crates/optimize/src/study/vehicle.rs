@@ -40,6 +40,26 @@ impl Default for VehicleFile {
 impl VehicleFile {
     /// The validated vehicle (errors name `vehicle.<key>`).
     pub fn resolve(&self, ctx: &Ctx) -> Result<Vehicle, StudyError> {
+        // Each key on its own, so that every bad one is reported.
+        use suspension::ModelError::{Negative, NotPositive};
+        let keys = [
+            ("ms", self.ms),
+            ("mu", self.mu),
+            ("ks", self.ks),
+            ("ku", self.ku),
+            ("cu", self.cu),
+            ("g", self.g),
+        ];
+        super::each(keys.map(|(field, value)| {
+            let zero_ok = field == "cu";
+            if value.is_finite() && (value > 0.0 || zero_ok && value == 0.0) {
+                Ok(())
+            } else if zero_ok {
+                Err(ctx.model("vehicle", Negative { field, value }))
+            } else {
+                Err(ctx.model("vehicle", NotPositive { field, value }))
+            }
+        }))?;
         Vehicle::new(self.ms, self.mu, self.ks, self.ku, self.cu, self.g)
             .map_err(|e| ctx.model("vehicle", e))
     }

@@ -38,11 +38,20 @@ pub enum ConfigurationFile {
     Traditional,
 }
 
-#[derive(Debug, Clone, Copy, schemars::JsonSchema, Deserialize)]
+#[derive(Debug, Clone, Copy, schemars::JsonSchema)]
 #[serde(untagged)]
 pub(super) enum VariableFile {
     Fixed(f64),
     Range([f64; 2]),
+}
+
+impl<'de> Deserialize<'de> for VariableFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use crate::study::ctx::{form, one_of};
+        one_of(d, "VariableFile", |v| {
+            form(v, VariableFile::Fixed).or_else(|| form(v, VariableFile::Range))
+        })
+    }
 }
 
 /// `"variables"`: each a `[lower, upper]` range or a fixed number.
@@ -231,10 +240,10 @@ pub enum FormatFile {
 impl VariablesFile {
     pub(super) fn resolve(&self, ctx: &Ctx) -> Result<[Variable; 5], StudyError> {
         let files = [self.delta, self.chi, self.varsigma, self.u_h, self.xi];
-        let mut variables = [Variable::Fixed(0.0); 5];
-        for (i, (name, v)) in VARIABLES.iter().zip(files).enumerate() {
+        // Each variable on its own, so that every bad one is reported.
+        let each = crate::study::each(VARIABLES.iter().zip(files).map(|(name, v)| {
             let field = format!("variables.{name}");
-            variables[i] = match v {
+            Ok(match v {
                 VariableFile::Fixed(x) => {
                     ctx.positive(&field, x)?;
                     crate::study::plausible::check(ctx, &field, name, x)?;
@@ -258,20 +267,33 @@ impl VariablesFile {
                     crate::study::plausible::check(ctx, &format!("{field}[1]"), name, hi)?;
                     Variable::Range(lo, hi)
                 }
-            };
+            })
+        }))?;
+        let mut variables = [Variable::Fixed(0.0); 5];
+        for (slot, v) in variables.iter_mut().zip(each) {
+            *slot = v;
         }
         Ok(variables)
     }
 }
 
 /// `"aggregate"`: how each objective is taken over the scenarios.
-#[derive(Debug, Clone, schemars::JsonSchema, Deserialize)]
+#[derive(Debug, Clone, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum AggregateFile {
     /// The same for every objective.
     One(AggregateName),
     /// One per objective, in their order.
     Each(Vec<AggregateName>),
+}
+
+impl<'de> Deserialize<'de> for AggregateFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use crate::study::ctx::{form, one_of};
+        one_of(d, "AggregateFile", |v| {
+            form(v, AggregateFile::One).or_else(|| form(v, AggregateFile::Each))
+        })
+    }
 }
 
 /// One aggregate by name.

@@ -246,10 +246,15 @@ impl SpaceFile<'_> {
             (Some(b), false) => b,
             (None, false) => BlendFile::Velocity,
         };
-        let vehicle = self.vehicle.resolve(ctx)?;
-        let road = self.road.resolve(ctx)?;
-        let scenarios =
-            crate::study::scenario::resolve(self.scenarios, self.vehicle, self.road, ctx)?;
+        use crate::study::All;
+        let (vehicle, road, scenarios, grid, mut variables) = (
+            self.vehicle.resolve(ctx),
+            self.road.resolve(ctx),
+            crate::study::scenario::resolve(self.scenarios, self.vehicle, self.road, ctx),
+            self.model.grid.resolve(ctx),
+            self.variables.resolve(ctx),
+        )
+            .all()?;
         let aggregate = aggregates(self.aggregate, self.objectives.len(), scenarios.len(), ctx)?;
         let roads = std::iter::once(("".to_string(), road)).chain(
             scenarios
@@ -269,9 +274,7 @@ impl SpaceFile<'_> {
                 },
             ));
         }
-        let grid = self.model.grid.resolve(ctx)?;
         let model = frequency_model(vehicle, road, grid, blend.blend(), ctx)?;
-        let mut variables = self.variables.resolve(ctx)?;
         let configuration = match self.configuration {
             ConfigurationFile::Hvrs => Configuration::Hvrs,
             ConfigurationFile::Traditional => Configuration::Traditional,
@@ -325,9 +328,14 @@ impl SpaceFile<'_> {
             }
             Ok(m)
         };
+        let named = crate::study::each(
+            self.objectives
+                .iter()
+                .enumerate()
+                .map(|(i, name)| metric(name, &format!("objectives[{i}]"))),
+        )?;
         let mut objectives = Vec::new();
-        for (i, name) in self.objectives.iter().enumerate() {
-            let m = metric(name, &format!("objectives[{i}]"))?;
+        for (i, (m, name)) in named.into_iter().zip(self.objectives).enumerate() {
             if objectives.contains(&m) {
                 return Err(ctx.value(
                     &format!("objectives[{i}]"),

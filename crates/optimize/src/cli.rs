@@ -13,8 +13,13 @@ use std::path::PathBuf;
 ///   optimize studies/pareto.json --threads 2    the Pareto front, on 2 threads
 ///   optimize studies/evaluate.json --plots figs frequency responses and powers as SVG
 ///   optimize schema                             the JSON Schema of study files
-///   optimize studies/sweep.json --shard 0/4     the first of four pieces of a sweep
+///   optimize studies/evaluate.json --shard 0/4  the first of four pieces of an evaluation
 ///   optimize merge results/*-of-4.json --out r.json   the four pieces as one result
+///   optimize studies/evaluate.json --out -      the result to standard output
+///
+/// Exit codes: 0 done; 1 a run that failed (a model error, a write that
+/// failed); 2 bad input (the study, an argument, an output onto an input),
+/// nothing written; 130 interrupted by Ctrl-C (the partial result written).
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -25,7 +30,8 @@ pub struct Args {
     /// The study file (JSON); its "kind" selects the job.
     #[arg(required = true)]
     pub study: Option<PathBuf>,
-    /// Where to write the result JSON [default: results/<study file stem>.json].
+    /// Where to write the result JSON [default: results/<study file stem>.json];
+    /// `-`: standard output. Never one of the run's inputs.
     #[arg(long, value_name = "PATH")]
     pub out: Option<PathBuf>,
     /// Also write the reproduction table as Markdown (reproduce studies only).
@@ -47,7 +53,7 @@ pub struct Args {
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
     /// Run only piece I (from 0) of N of the study's designs or sample
-    /// points (sweep, evaluate, simulate); `optimize merge` joins the pieces.
+    /// points (sweep, evaluate, simulate, pareto); `optimize merge` joins the pieces.
     /// In a Slurm array job the task's index and count are used without it.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<Shard>,

@@ -549,3 +549,44 @@ fn contradictory_and_ignored_keys_are_said() {
         stderr(&o)
     );
 }
+
+/// The help names shipped studies, every kind that shards and the exit codes.
+#[test]
+fn help_names_shipped_studies_and_exit_codes() {
+    let o = optimize(&["--help"], &repo());
+    let help = String::from_utf8_lossy(&o.stdout).into_owned();
+    let words = help.split_whitespace().collect::<Vec<_>>().join(" ");
+    assert!(o.status.success());
+    for line in help.lines().filter(|l| l.contains("studies/")) {
+        let study = line
+            .split_whitespace()
+            .find(|w| w.starts_with("studies/"))
+            .unwrap();
+        assert!(
+            repo().join(study).is_file(),
+            "{study} in --help is not shipped"
+        );
+    }
+    assert!(
+        words.contains("(sweep, evaluate, simulate, pareto)"),
+        "{help}"
+    );
+    for code in [
+        "0 done",
+        "1 a run that failed",
+        "2 bad input",
+        "130 interrupted",
+    ] {
+        assert!(words.contains(code), "{code:?} in --help");
+    }
+    assert!(words.contains("`-`: standard output"));
+    let readme = std::fs::read_to_string(repo().join("README.md")).unwrap();
+    assert!(
+        readme.contains("Optional: pandas"),
+        "the pandas example's requirement"
+    );
+    assert!(readme.contains("Exit codes: 0 done, 1 a failed run"));
+    let format = std::fs::read_to_string(repo().join("docs/study-format.md")).unwrap();
+    assert!(!format.contains("ignored by `sweep`"));
+    assert!(format.contains("objectives there are a warning"));
+}

@@ -787,8 +787,8 @@ impl StudyKind for Simulate {
     type Output = SimulateOutput;
 
     fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Self, StudyError> {
-        let profile = f.road.resolve(ctx)?;
-        let vehicle = f.vehicle.resolve(ctx)?;
+        use crate::study::All;
+        let (profile, vehicle) = (f.road.resolve(ctx), f.vehicle.resolve(ctx)).all()?;
         let defaults = ModelFile::default();
         let model = frequency_model(
             vehicle,
@@ -920,6 +920,16 @@ impl StudyKind for Simulate {
 
     fn header(&self) -> &Header {
         &self.header
+    }
+
+    fn inputs(&self) -> Vec<String> {
+        let mut files: Vec<String> = Vec::new();
+        for (file, _) in self.cases.iter().filter_map(|c| c.measured.as_ref()) {
+            if !files.contains(file) {
+                files.push(file.clone());
+            }
+        }
+        files
     }
 
     fn seed(&self, env: &Env) -> Option<u64> {

@@ -166,13 +166,7 @@ pub fn time_domain(
         };
         let hvrs = simulate(&h, road, &cfg)?;
         let traditional = simulate(&t, road, &cfg)?.metrics;
-        let warnings = [
-            energy_warning(&traditional, "the traditional car"),
-            energy_warning(&hvrs.metrics, "the HVRS car"),
-        ]
-        .into_iter()
-        .flatten()
-        .collect();
+        let warnings = energy_warnings(&traditional, &hvrs.metrics);
         Ok(TimeDomainCheck::Simulated {
             traditional,
             hvrs: hvrs.metrics,
@@ -185,6 +179,18 @@ pub fn time_domain(
     run().unwrap_or_else(|e| TimeDomainCheck::Failed {
         error: e.to_string(),
     })
+}
+
+/// The warnings of a pair of simulations whose energy balance does not
+/// close ([`suspension::time::energy_warning`]), traditional car first.
+pub fn energy_warnings(traditional: &TimeMetrics, hvrs: &TimeMetrics) -> Vec<String> {
+    [
+        energy_warning(traditional, "the traditional car"),
+        energy_warning(hvrs, "the HVRS car"),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
 }
 
 fn profile(model: &FrequencyModel, spec: &VerifySpec, seed: u64) -> ProfileSpec {

@@ -3,7 +3,7 @@
 //! unblended HVRS; only the metrics the study's `"metrics"` names (default:
 //! all), computed in parallel and written in study order.
 
-use super::search::{csv_cell, csv_column, design_cells};
+use super::search::{design_csv_header, design_csv_row};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{MAX_DESIGN_FIGURES, design_charts};
@@ -184,57 +184,49 @@ impl Evaluate {
     /// traditional car, the HVRS in the study's model and the unblended
     /// HVRS, named as the JSON's keys with the unit (`hvrs_power_total_W`).
     fn csv_header(&self) -> String {
-        let mut out = String::new();
-        if !self.scenarios.is_empty() {
-            out.push_str("scenario,");
-        }
-        out.push_str("delta,chi,varsigma,u_h,xi,infeasible");
-        for model in ["traditional", "hvrs", "hvrs_linear"] {
-            for m in self.metrics.metrics() {
-                out.push_str(&format!(",{model}_{}", csv_column(m.name(), m.unit())));
-            }
-        }
-        out.push('\n');
-        out
+        let metrics: Vec<_> = self
+            .metrics
+            .metrics()
+            .iter()
+            .map(|m| (m.name(), m.unit()))
+            .collect();
+        design_csv_header(
+            !self.scenarios.is_empty(),
+            &["traditional", "hvrs", "hvrs_linear"],
+            &metrics,
+        )
     }
 
     /// One row's CSV line (with its newline), as [`Evaluate::csv_header`].
     fn csv_row(&self, r: &DesignResult) -> String {
-        use std::fmt::Write;
-        let (DesignResult::Evaluated {
-            design: d,
-            scenario,
-            ..
-        }
-        | DesignResult::Infeasible {
-            design: d,
-            scenario,
-            ..
-        }) = r;
-        let mut out = design_cells(
-            (!self.scenarios.is_empty()).then_some(scenario.as_deref()),
-            d,
-        );
-        match r {
+        let metrics = self.metrics.metrics();
+        let (d, scenario, values) = match r {
             DesignResult::Evaluated {
+                design,
+                scenario,
                 traditional,
                 hvrs,
                 hvrs_linear,
-                ..
-            } => {
-                for v in [traditional, hvrs, hvrs_linear] {
-                    for m in self.metrics.metrics() {
-                        let _ = write!(out, ",{}", m.get(v));
-                    }
-                }
-            }
-            DesignResult::Infeasible { infeasible, .. } => {
-                out.push_str(&csv_cell(infeasible));
-                out.push_str(&",".repeat(3 * self.metrics.metrics().len()));
-            }
-        }
-        out.push('\n');
-        out
+            } => (
+                design,
+                scenario,
+                Ok([traditional, hvrs, hvrs_linear]
+                    .iter()
+                    .flat_map(|v| metrics.iter().map(|m| m.get(v)))
+                    .collect()),
+            ),
+            DesignResult::Infeasible {
+                design,
+                scenario,
+                infeasible,
+            } => (design, scenario, Err(infeasible.as_str())),
+        };
+        design_csv_row(
+            (!self.scenarios.is_empty()).then_some(scenario.as_deref()),
+            d,
+            values,
+            3 * metrics.len(),
+        )
     }
 
     /// Row `i` of the work list: design i / k in scenario i % k (k models).

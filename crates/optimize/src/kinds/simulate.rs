@@ -1,7 +1,7 @@
 //! `"kind": "simulate"`: the traditional suspension and the HVRS of each
 //! design on one random road in the time domain.
 
-use super::search::{csv_cell, csv_column, design_cells};
+use super::search::{design_csv_header, design_csv_row};
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::plot::{Chart, Look, Mark, Series, design_note, road_note, tick_label};
@@ -18,10 +18,10 @@ use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::time::{
-    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, energy_warning,
-    simulate, simulate::validate,
+    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, simulate,
+    simulate::validate,
 };
-use suspension::{Design, FrequencyModel, ModelError, TimeMetrics};
+use suspension::{Design, FrequencyModel, ModelError, TimeMetric, TimeMetrics};
 
 /// Sample spacing of the road for the adaptive integrator, s.
 pub const ADAPTIVE_ROAD_SPACING: f64 = 5e-5;
@@ -534,54 +534,46 @@ impl Simulate {
     /// traditional car and of the HVRS, named as the JSON's keys with the
     /// unit (`hvrs_power_damper_W`); no spectra or series.
     fn csv_header(&self) -> String {
-        let mut out = String::new();
-        if !self.scenarios.is_empty() {
-            out.push_str("scenario,");
-        }
-        out.push_str("delta,chi,varsigma,u_h,xi,infeasible");
-        for model in ["traditional", "hvrs"] {
-            for m in suspension::TimeMetric::ALL {
-                out.push_str(&format!(",{model}_{}", csv_column(m.name(), m.unit())));
-            }
-        }
-        out.push('\n');
-        out
+        let metrics: Vec<_> = TimeMetric::ALL
+            .iter()
+            .map(|m| (m.name(), m.unit()))
+            .collect();
+        design_csv_header(
+            !self.scenarios.is_empty(),
+            &["traditional", "hvrs"],
+            &metrics,
+        )
     }
 
     /// One row's CSV line (with its newline), as [`Simulate::csv_header`].
     fn csv_row(&self, r: &DesignRun) -> String {
-        use std::fmt::Write;
-        let (DesignRun::Simulated {
-            design: d,
-            scenario,
-            ..
-        }
-        | DesignRun::Infeasible {
-            design: d,
-            scenario,
-            ..
-        }) = r;
-        let mut out = design_cells(
+        let (d, scenario, values) = match r {
+            DesignRun::Simulated {
+                design,
+                scenario,
+                traditional,
+                hvrs,
+                ..
+            } => (
+                design,
+                scenario,
+                Ok([traditional, hvrs]
+                    .iter()
+                    .flat_map(|v| TimeMetric::ALL.iter().map(|m| m.get(v)))
+                    .collect()),
+            ),
+            DesignRun::Infeasible {
+                design,
+                scenario,
+                infeasible,
+            } => (design, scenario, Err(infeasible.as_str())),
+        };
+        design_csv_row(
             (!self.scenarios.is_empty()).then_some(scenario.as_deref()),
             d,
-        );
-        match r {
-            DesignRun::Simulated {
-                traditional, hvrs, ..
-            } => {
-                for v in [traditional, hvrs] {
-                    for m in suspension::TimeMetric::ALL {
-                        let _ = write!(out, ",{}", m.get(v));
-                    }
-                }
-            }
-            DesignRun::Infeasible { infeasible, .. } => {
-                out.push_str(&csv_cell(infeasible));
-                out.push_str(&",".repeat(2 * suspension::TimeMetric::ALL.len()));
-            }
-        }
-        out.push('\n');
-        out
+            values,
+            2 * TimeMetric::ALL.len(),
+        )
     }
 
     /// What the summary says is measured: one road period after the
@@ -593,7 +585,7 @@ impl Simulate {
             .iter()
             .filter_map(|c| {
                 let (_, m) = c.measured.as_ref()?;
-                Some(m.length() / c.profile.road.speed() - self.config.warmup_s)
+                Some(self.window_s(c.profile.road.speed(), m))
             })
             .collect();
         match windows.first() {
@@ -610,6 +602,14 @@ impl Simulate {
                  warm-up measured (its profile.duration_s)"
             ),
         }
+    }
+
+    /// The time a measured profile's window integrates at `speed_ms`
+    /// (m/s): whole steps of the record after the warm-up (validated to be
+    /// at least 1 s), s.
+    fn window_s(&self, speed_ms: f64, m: &suspension::time::MeasuredProfile) -> f64 {
+        m.measured_s(speed_ms, self.road_spacing(), self.config.warmup_s)
+            .unwrap_or(0.0)
     }
 
     /// Sampling of the road for the study's integrator, s.
@@ -694,13 +694,7 @@ impl Simulate {
         };
         match run() {
             Ok((t, h)) => DesignRun::Simulated {
-                warnings: [
-                    energy_warning(&t.metrics, "the traditional car"),
-                    energy_warning(&h.metrics, "the HVRS car"),
-                ]
-                .into_iter()
-                .flatten()
-                .collect(),
+                warnings: crate::verify::energy_warnings(&t.metrics, &h.metrics),
                 scenario,
                 design,
                 traditional: t.metrics,
@@ -765,11 +759,7 @@ impl Simulate {
                     // What the record resolves at this speed: its length,
                     // and twice its mean spacing.
                     band_hz: [v / m.length(), v / (2.0 * m.spacing())],
-                    // The window integrated: whole steps of the record
-                    // after the warm-up (validated to be at least 1 s).
-                    duration_s: m
-                        .measured_s(v, self.road_spacing(), self.config.warmup_s)
-                        .unwrap_or(0.0),
+                    duration_s: self.window_s(v, m),
                     periodic: false,
                     seed: p.seed,
                     measured: Some(measured_report(file, m)),
@@ -800,14 +790,12 @@ impl StudyKind for Simulate {
         let element = f.hvrs_element.resolve("hvrs_element", ctx)?;
         let endstop = f.endstop.map(|e| e.resolve(ctx)).transpose()?;
         let hi = profile.spec.band_hz.1;
-        // What is measured: the period, or a measured record after its warm-up.
-        let duration = match &profile.measured {
-            Some((_, m)) => m.length() / profile.spec.road.speed() - profile.warmup_s,
-            None => profile.spec.duration_s,
-        };
-        // A measured profile is not periodic: its window need not hold
-        // whole steps.
-        let periodic = profile.measured.is_none().then_some(duration);
+        // A periodic road's period must hold whole steps; a measured
+        // profile's window is cut to whole steps (MeasuredProfile::window).
+        let periodic = profile
+            .measured
+            .is_none()
+            .then_some(profile.spec.duration_s);
         let integrator = integrator(&f.integrator, periodic, hi, ctx)?;
         check_covers(
             &profile.measured,
@@ -817,6 +805,18 @@ impl StudyKind for Simulate {
             "road.profile",
             ctx,
         )?;
+        // What is measured: the period, or a measured record's window (whole
+        // steps after the warm-up; check_covers found it at least 1 s).
+        let duration = match &profile.measured {
+            Some((_, m)) => m
+                .measured_s(
+                    profile.spec.road.speed(),
+                    road_spacing(integrator),
+                    profile.warmup_s,
+                )
+                .unwrap_or(0.0),
+            None => profile.spec.duration_s,
+        };
         let (record_dt, welch_segment_s, export_series) = match &f.record {
             None => (None, 10.0, false),
             Some(rec) => {

@@ -155,10 +155,35 @@ pub fn csv_cell(s: &str) -> String {
     }
 }
 
-/// The first cells of a design's row in `evaluate`'s and `simulate`'s CSV:
-/// its scenario (when the study has scenarios: `scenario` is `Some`) and
-/// the five variables, each followed by a comma.
-pub fn design_cells(scenario: Option<Option<&str>>, d: &suspension::Design) -> String {
+/// The header line (with its newline) of `evaluate`'s and `simulate`'s
+/// CSV: the scenario (when `scenario`), the five variables, why the model
+/// refused the design (empty when it did not), then each of `metrics`
+/// (name, unit) for each of `models`, named `<model>_<metric>_<unit>`.
+pub fn design_csv_header(scenario: bool, models: &[&str], metrics: &[(&str, &str)]) -> String {
+    let mut out = String::new();
+    if scenario {
+        out.push_str("scenario,");
+    }
+    out.push_str("delta,chi,varsigma,u_h,xi,infeasible");
+    for model in models {
+        for (name, unit) in metrics {
+            out.push_str(&format!(",{model}_{}", csv_column(name, unit)));
+        }
+    }
+    out.push('\n');
+    out
+}
+
+/// One design's line (with its newline) as [`design_csv_header`] names the
+/// columns: its scenario (when the study has scenarios: `scenario` is
+/// `Some`), its variables, then the `width` values, or why it could not be
+/// evaluated and `width` empty cells.
+pub fn design_csv_row(
+    scenario: Option<Option<&str>>,
+    d: &suspension::Design,
+    values: Result<Vec<f64>, &str>,
+    width: usize,
+) -> String {
     let mut out = String::new();
     if let Some(name) = scenario {
         out.push_str(&csv_cell(name.unwrap_or("")));
@@ -172,6 +197,18 @@ pub fn design_cells(scenario: Option<Option<&str>>, d: &suspension::Design) -> S
         d.u_h(),
         d.xi()
     ));
+    match values {
+        Ok(v) => {
+            for x in v {
+                out.push_str(&format!(",{x}"));
+            }
+        }
+        Err(why) => {
+            out.push_str(&csv_cell(why));
+            out.push_str(&",".repeat(width));
+        }
+    }
+    out.push('\n');
     out
 }
 

@@ -164,28 +164,35 @@ fn energy_balance_linear_gas_spring_end_stop() {
     }
 }
 
-#[test]
-fn rk4_converges_at_fourth_order_and_matches_the_adaptive_integrator() {
+/// The paper's road over 20 s and the paper's design with the gas spring
+/// and a valve of return ratio `r`.
+fn twenty_seconds_of_gas_spring(r: f64) -> (ProfileSpec, TimeModel) {
     let spec = ProfileSpec {
         duration_s: 20.0,
         ..ProfileSpec::paper()
     };
     let (_, hvrs) = networks();
     let e = Design::paper().physical(&suspension::Vehicle::paper());
-    let model = TimeModel::with_element(
-        &hvrs,
-        HvrsElement::gas(GasSpring::paper(), e.ch, 1.0).unwrap(),
-    )
-    .unwrap();
-    let at = |dt: f64| {
-        let road = RoadSamples::generate(&spec, dt / 2.0).unwrap();
-        let cfg = SimulationConfig {
-            integrator: Integrator::Rk4 { dt },
-            warmup_s: 2.0,
-            ..SimulationConfig::default()
-        };
-        run(&model, &road, &cfg).power_damper
+    let gas = HvrsElement::gas(GasSpring::paper(), e.ch, r).unwrap();
+    (spec, TimeModel::with_element(&hvrs, gas).unwrap())
+}
+
+/// `model` on the road of `spec` by RK4 at `dt` (the road sampled at dt/2),
+/// after 2 s of warm-up.
+fn rk4_at(spec: &ProfileSpec, model: &TimeModel, dt: f64) -> suspension::time::Simulation {
+    let road = RoadSamples::generate(spec, dt / 2.0).unwrap();
+    let cfg = SimulationConfig {
+        integrator: Integrator::Rk4 { dt },
+        warmup_s: 2.0,
+        ..SimulationConfig::default()
     };
+    simulate(model, &road, &cfg).unwrap()
+}
+
+#[test]
+fn rk4_converges_at_fourth_order_and_matches_the_adaptive_integrator() {
+    let (spec, model) = twenty_seconds_of_gas_spring(1.0);
+    let at = |dt: f64| rk4_at(&spec, &model, dt).metrics.power_damper;
     // Successive differences of a C·h⁴ error halve by 2⁴: the observed order
     // log2((p(h) − p(h/2))/(p(h/2) − p(h/4))) is 4 up to higher-order terms
     // (the HVRS mass's fast mode, |λ|·dt ≈ 1.1 at 1e-4 s, adds some).
@@ -619,27 +626,10 @@ fn rk4_keeps_its_order_through_the_one_way_valve() {
     // The shipped valve (r = 0.1) switches about 80 times a second: each
     // switch located and stepped to, RK4 stays fourth order and the energy
     // residual falls with dt.
-    let spec = ProfileSpec {
-        duration_s: 20.0,
-        ..ProfileSpec::paper()
-    };
-    let (_, hvrs) = networks();
-    let e = Design::paper().physical(&suspension::Vehicle::paper());
-    let model = TimeModel::with_element(
-        &hvrs,
-        HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap(),
-    )
-    .unwrap();
-    let at = |dt: f64| {
-        let road = RoadSamples::generate(&spec, dt / 2.0).unwrap();
-        let cfg = SimulationConfig {
-            integrator: Integrator::Rk4 { dt },
-            warmup_s: 2.0,
-            ..SimulationConfig::default()
-        };
-        simulate(&model, &road, &cfg).unwrap()
-    };
-    let runs: Vec<_> = [1e-4, 5e-5, 2.5e-5, 1.25e-5].map(at).into();
+    let (spec, model) = twenty_seconds_of_gas_spring(0.1);
+    let runs: Vec<_> = [1e-4, 5e-5, 2.5e-5, 1.25e-5]
+        .map(|dt| rk4_at(&spec, &model, dt))
+        .into();
     for r in &runs {
         eprintln!(
             "switches {} residual {:.3e} hvrs {:.12} damper {:.12} accel {:.12}",

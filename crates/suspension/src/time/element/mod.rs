@@ -197,7 +197,8 @@ impl Laws {
         if let Some(e) = &self.endstop {
             code |= (e.piece(s, sd) as u16) << 2;
         }
-        for (k, l) in self.rest.iter().enumerate().take(MAX_OTHER_LAWS) {
+        // At most MAX_OTHER_LAWS of them (System::new refuses more).
+        for (k, l) in self.rest.iter().enumerate() {
             code |= (l.piece(s, sd) as u16) << (4 + 2 * k);
         }
         code
@@ -229,12 +230,7 @@ impl Laws {
             add(e.state_on(((code >> 2) & 3) as u8, s, sd));
         }
         for (k, l) in self.rest.iter().enumerate() {
-            let piece = if k < MAX_OTHER_LAWS {
-                ((code >> (4 + 2 * k)) & 3) as u8
-            } else {
-                0
-            };
-            add(l.state_on(piece, s, sd));
+            add(l.state_on(((code >> (4 + 2 * k)) & 3) as u8, s, sd));
         }
         out
     }

@@ -68,8 +68,9 @@ pub struct Evaluate {
 
 /// Rows of the summary table at most (the result file has every design).
 const SUMMARY_ROWS: usize = 20;
-/// Designs per parallel chunk (an interruption stops between chunks).
-const CHUNK: usize = 4096;
+/// Designs per parallel chunk (an interruption stops between chunks; a
+/// chunk is written while the next is computed).
+const CHUNK: usize = 1024;
 
 /// One design's metrics, or why the model could not evaluate it.
 // Almost every entry is the large variant: boxing it would only add an
@@ -302,33 +303,40 @@ impl StudyKind for Evaluate {
         }
         let mut first = Vec::new();
         let mut written = 0;
-        for start in range.clone().step_by(CHUNK) {
-            if observer.interrupted() {
-                break;
-            }
-            let chunk: Vec<usize> = (start..(start + CHUNK).min(range.end)).collect();
-            let rows = chunk
-                .par_iter()
-                .map(|&i| {
-                    let r = self.one(i, needs);
-                    let text = row_text(&Row::of(&r, &self.metrics));
-                    let csv = env.csv.then(|| self.csv_row(&r));
-                    observer.advance(1);
-                    text.map(|t| (t, csv, r))
-                })
-                .collect::<std::io::Result<Vec<_>>>()
-                .context("writing a design's result")?;
-            for (text, csv, r) in rows {
-                env.doc.row_raw(&text)?;
-                if let Some(line) = csv {
-                    env.doc.csv(&line)?;
+        crate::output::pipeline::in_order(
+            range.clone(),
+            CHUNK,
+            |chunk| {
+                if observer.interrupted() {
+                    return Ok(None);
                 }
-                if first.len() < SUMMARY_ROWS {
-                    first.push(r);
+                chunk
+                    .into_par_iter()
+                    .map(|i| {
+                        let r = self.one(i, needs);
+                        let text = row_text(&Row::of(&r, &self.metrics));
+                        let csv = env.csv.then(|| self.csv_row(&r));
+                        observer.advance(1);
+                        text.map(|t| (t, csv, r))
+                    })
+                    .collect::<std::io::Result<Vec<_>>>()
+                    .map(Some)
+                    .context("writing a design's result")
+            },
+            |rows| {
+                for (text, csv, r) in rows {
+                    env.doc.row_raw(&text)?;
+                    if let Some(line) = csv {
+                        env.doc.csv(&line)?;
+                    }
+                    if first.len() < SUMMARY_ROWS {
+                        first.push(r);
+                    }
+                    written += 1;
                 }
-                written += 1;
-            }
-        }
+                Ok(())
+            },
+        )?;
         env.doc.end_rows()?;
         observer.finish();
         Ok(EvaluateOutput {

@@ -215,8 +215,9 @@ impl Tally {
 }
 
 /// Designs per chunk: computed in parallel, then written in sample order
-/// (an interruption stops between chunks; memory is bounded by a chunk).
-const CHUNK: usize = 4096;
+/// while the next is computed (an interruption stops between chunks;
+/// memory is bounded by two chunks).
+const CHUNK: usize = 1024;
 
 /// The result, after its designs (which the run writes as it goes, under
 /// `"designs"`, before these fields: every design in sample order with its
@@ -393,80 +394,88 @@ impl StudyKind for Sweep {
         env.observer.stage("sweep", range.len());
         let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
         let mut tally = Tally::new(&self.metrics);
-        for start in range.clone().step_by(CHUNK) {
-            if env.observer.interrupted() {
-                break;
-            }
-            let chunk = points(start..(start + CHUNK).min(range.end));
-            let (points, refused) = space.evaluate_many(&chunk, env.observer);
-            if env.observer.interrupted() {
-                // A chunk cut short is not written: the result ends at a
-                // chunk's end, in sample order.
-                break;
-            }
-            let rows = points
-                .par_iter()
-                .map(|q| {
-                    let (v, each) = if self.space.scenarios.is_empty() {
-                        (Verdict::of(&self.space, &q.payload, None), Vec::new())
-                    } else {
-                        Verdict::over_scenarios(&self.space, &q.payload, &[])
-                    };
-                    let scenarios = self
-                        .space
-                        .problem
-                        .scenarios
-                        .iter()
-                        .zip(&q.payload.scenarios)
-                        .zip(&each)
-                        .map(|((c, m), v)| SweepScenario {
-                            name: &c.name,
+        crate::output::pipeline::in_order(
+            range.clone(),
+            CHUNK,
+            |r| {
+                if env.observer.interrupted() {
+                    return Ok(None);
+                }
+                let chunk = points(r);
+                let (points, refused) = space.evaluate_many(&chunk, env.observer);
+                if env.observer.interrupted() {
+                    // A chunk cut short is not written: the result ends at
+                    // a chunk's end, in sample order.
+                    return Ok(None);
+                }
+                let rows = points
+                    .par_iter()
+                    .map(|q| {
+                        let (v, each) = if self.space.scenarios.is_empty() {
+                            (Verdict::of(&self.space, &q.payload, None), Vec::new())
+                        } else {
+                            Verdict::over_scenarios(&self.space, &q.payload, &[])
+                        };
+                        let scenarios = self
+                            .space
+                            .problem
+                            .scenarios
+                            .iter()
+                            .zip(&q.payload.scenarios)
+                            .zip(&each)
+                            .map(|((c, m), v)| SweepScenario {
+                                name: &c.name,
+                                feasible_model: v.model.feasible,
+                                feasible_linear: v.linear.feasible,
+                                metrics: self.metrics.of(&m.metrics),
+                                linear: m.linear.as_ref().map(|l| self.metrics.of(l)),
+                            })
+                            .collect();
+                        let row = SweepPoint {
+                            design: &q.payload.design,
+                            feasible: q.feasible(),
                             feasible_model: v.model.feasible,
                             feasible_linear: v.linear.feasible,
-                            metrics: self.metrics.of(&m.metrics),
-                            linear: m.linear.as_ref().map(|l| self.metrics.of(l)),
-                        })
-                        .collect();
-                    let row = SweepPoint {
-                        design: &q.payload.design,
-                        feasible: q.feasible(),
-                        feasible_model: v.model.feasible,
-                        feasible_linear: v.linear.feasible,
-                        metrics: self.metrics.of(&q.payload.metrics),
-                        linear: q.payload.linear.as_ref().map(|l| self.metrics.of(l)),
-                        scenarios,
-                    };
-                    Ok((
-                        row_text(&row)?,
-                        {
-                            let mut line = csv_row(q, &v, cols, None);
-                            if !each.is_empty() {
-                                line.pop();
-                                line.push_str(&super::search::scenario_csv_cells(
-                                    &self.space,
-                                    &q.payload,
-                                    &each,
-                                    false,
-                                ));
-                                line.push('\n');
-                            }
-                            line
-                        },
-                        q.feasible(),
-                    ))
-                })
-                .collect::<std::io::Result<Vec<_>>>()
-                .context("writing a design of the sweep")?;
-            for ((json, csv, ok), q) in rows.iter().zip(&points) {
-                env.doc.row_raw(json)?;
-                env.doc.csv(csv)?;
-                feasible += usize::from(*ok);
-                tally.add(&self.metrics, q);
-            }
-            written += rows.len();
-            failed += refused;
-            run += chunk.len();
-        }
+                            metrics: self.metrics.of(&q.payload.metrics),
+                            linear: q.payload.linear.as_ref().map(|l| self.metrics.of(l)),
+                            scenarios,
+                        };
+                        Ok((
+                            row_text(&row)?,
+                            {
+                                let mut line = csv_row(q, &v, cols, None);
+                                if !each.is_empty() {
+                                    line.pop();
+                                    line.push_str(&super::search::scenario_csv_cells(
+                                        &self.space,
+                                        &q.payload,
+                                        &each,
+                                        false,
+                                    ));
+                                    line.push('\n');
+                                }
+                                line
+                            },
+                            q.feasible(),
+                        ))
+                    })
+                    .collect::<std::io::Result<Vec<_>>>()
+                    .context("writing a design of the sweep")?;
+                anyhow::Ok(Some((rows, points, refused, chunk.len())))
+            },
+            |(rows, points, refused, len)| {
+                for ((json, csv, ok), q) in rows.iter().zip(&points) {
+                    env.doc.row_raw(json)?;
+                    env.doc.csv(csv)?;
+                    feasible += usize::from(*ok);
+                    tally.add(&self.metrics, q);
+                }
+                written += rows.len();
+                failed += refused;
+                run += len;
+                Ok(())
+            },
+        )?;
         env.doc.end_rows()?;
         env.observer.finish();
         Ok(SweepOutput {

@@ -118,10 +118,99 @@ impl<W: Write> JsonStream<W> {
 
 /// The text of an element of the rows array as it stands in the document
 /// (for rows rendered in parallel and written with
-/// [`JsonStream::row_raw`] in order).
+/// [`JsonStream::row_raw`] in order): serde_json's pretty layout, two
+/// levels deeper, written in one pass.
 pub fn row_text<T: Serialize + ?Sized>(value: &T) -> io::Result<String> {
-    // JSON strings hold no raw newline, so every newline is layout.
-    Ok(serde_json::to_string_pretty(value)?.replace('\n', ROW_INDENT))
+    let mut out = Vec::with_capacity(2048);
+    let mut ser = serde_json::Serializer::with_formatter(&mut out, RowFormatter::new());
+    value.serialize(&mut ser)?;
+    // serde_json writes only valid UTF-8.
+    String::from_utf8(out).map_err(io::Error::other)
+}
+
+/// serde_json's `PrettyFormatter` (two spaces a level) starting at the
+/// depth of a row: its lines indented as [`ROW_INDENT`] indents them.
+struct RowFormatter {
+    depth: usize,
+    has_value: bool,
+}
+
+impl RowFormatter {
+    /// Rows are elements of an array inside the top-level object.
+    const DEPTH: usize = 2;
+
+    fn new() -> Self {
+        Self {
+            depth: Self::DEPTH,
+            has_value: false,
+        }
+    }
+
+    fn newline<W: ?Sized + Write>(&self, w: &mut W, comma: bool) -> io::Result<()> {
+        const SPACES: &[u8] = b"                                                                ";
+        w.write_all(if comma { b",\n" } else { b"\n" })?;
+        let mut n = 2 * self.depth;
+        while n > 0 {
+            let k = n.min(SPACES.len());
+            w.write_all(&SPACES[..k])?;
+            n -= k;
+        }
+        Ok(())
+    }
+
+    fn open<W: ?Sized + Write>(&mut self, w: &mut W, bracket: &[u8]) -> io::Result<()> {
+        self.depth += 1;
+        self.has_value = false;
+        w.write_all(bracket)
+    }
+
+    fn close<W: ?Sized + Write>(&mut self, w: &mut W, bracket: &[u8]) -> io::Result<()> {
+        self.depth -= 1;
+        if self.has_value {
+            self.newline(w, false)?;
+        }
+        w.write_all(bracket)
+    }
+}
+
+impl serde_json::ser::Formatter for RowFormatter {
+    fn begin_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.open(w, b"[")
+    }
+
+    fn end_array<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.close(w, b"]")
+    }
+
+    fn begin_array_value<W: ?Sized + Write>(&mut self, w: &mut W, first: bool) -> io::Result<()> {
+        self.newline(w, !first)
+    }
+
+    fn end_array_value<W: ?Sized + Write>(&mut self, _w: &mut W) -> io::Result<()> {
+        self.has_value = true;
+        Ok(())
+    }
+
+    fn begin_object<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.open(w, b"{")
+    }
+
+    fn end_object<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        self.close(w, b"}")
+    }
+
+    fn begin_object_key<W: ?Sized + Write>(&mut self, w: &mut W, first: bool) -> io::Result<()> {
+        self.newline(w, !first)
+    }
+
+    fn begin_object_value<W: ?Sized + Write>(&mut self, w: &mut W) -> io::Result<()> {
+        w.write_all(b": ")
+    }
+
+    fn end_object_value<W: ?Sized + Write>(&mut self, _w: &mut W) -> io::Result<()> {
+        self.has_value = true;
+        Ok(())
+    }
 }
 
 #[cfg(test)]
@@ -138,6 +227,7 @@ mod tests {
             json!([]),
             json!({}),
             json!(3.25e-12),
+            json!({"a": [{"b": [[], [{}]]}, {}], "c": {"d": {"e": [1, {"f": null, "g": -0.5}]}}}),
         ];
         let tail = json!({"evaluations": 4, "empty": [], "nested": [[1], {"z": null}]});
         for n in 0..=rows.len() {

@@ -8,6 +8,7 @@
 mod atomic;
 pub mod doc;
 mod json;
+pub mod pipeline;
 
 pub use atomic::{
     AtomicFile, TargetKind, follow_links, protect, remove_temporary_files_and_exit, same_file,

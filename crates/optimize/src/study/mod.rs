@@ -57,18 +57,25 @@ pub fn load(path: &Path) -> Result<Box<dyn Study>, StudyError> {
 pub fn parse(text: &str, path: &Path) -> Result<Box<dyn Study>, StudyError> {
     let ctx = Ctx::new(path);
     // Syntax, then the top level's type, without holding the whole file as
-    // a `Value` (a study of 10^5 designs would take ~100 MB as one).
-    // Only a file that is not a JSON object is parsed whole, for the
-    // message (serde_json's `Value` names trailing commas and the like).
-    use serde::de::IgnoredAny;
-    if serde_json::from_str::<std::collections::BTreeMap<String, IgnoredAny>>(text).is_err() {
-        let top: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| ctx.syntax(String::new(), e))?;
-        if !top.is_object() {
-            return Err(ctx.value("(top level)", "a study must be a JSON object", &top));
+    // a `Value` (a study of 10^5 designs would take ~100 MB as one): a
+    // JSON object that parses is read once here. Only a file that is not
+    // one is parsed again, and whole, for the message (serde_json's `Value`
+    // names trailing commas and the like).
+    let kind = match serde_json::from_str::<KindOnly>(text) {
+        Ok(k) if text.trim_start().starts_with('{') => k.kind,
+        _ => {
+            use serde::de::IgnoredAny;
+            if serde_json::from_str::<std::collections::BTreeMap<String, IgnoredAny>>(text).is_err()
+            {
+                let top: serde_json::Value =
+                    serde_json::from_str(text).map_err(|e| ctx.syntax(String::new(), e))?;
+                if !top.is_object() {
+                    return Err(ctx.value("(top level)", "a study must be a JSON object", &top));
+                }
+            }
+            ctx.typed::<KindOnly>(text)?.kind
         }
-    }
-    let kind = ctx.typed::<KindOnly>(text)?.kind;
+    };
     let name = match &kind {
         Some(serde_json::Value::String(s)) => s.as_str(),
         Some(other) => return Err(ctx.value("kind", "must be a string", other)),

@@ -147,15 +147,18 @@ impl RowFormatter {
     }
 
     fn newline<W: ?Sized + Write>(&self, w: &mut W, comma: bool) -> io::Result<()> {
-        const SPACES: &[u8] = b"                                                                ";
-        w.write_all(if comma { b",\n" } else { b"\n" })?;
-        let mut n = 2 * self.depth;
-        while n > 0 {
-            let k = n.min(SPACES.len());
-            w.write_all(&SPACES[..k])?;
+        // A comma, a newline and the indentation, in one write.
+        const LINE: &[u8] = b",\n                                                              ";
+        let (mut from, mut n) = (usize::from(!comma), 2 * self.depth);
+        loop {
+            let k = n.min(LINE.len() - 2);
+            w.write_all(&LINE[from..2 + k])?;
             n -= k;
+            if n == 0 {
+                return Ok(());
+            }
+            from = 2;
         }
-        Ok(())
     }
 
     fn open<W: ?Sized + Write>(&mut self, w: &mut W, bracket: &[u8]) -> io::Result<()> {

@@ -18,16 +18,23 @@ simulate:
 repro:
     cargo run --release -p optimize -- studies/paper.json --markdown docs/reproduction.md
 
-# Benchmarks: a 20 000-design evaluate as a whole process beside the batched numpy evaluator
-# (peers/numpy), then divan: the frequency-domain hot path beside its complex-solve baseline,
-# and 1e6 RK4 steps beside a plain nalgebra RK4.
+# Benchmarks, each beside its baseline in this one run, logs in results/bench/: the standalone
+# yardsticks (scripts/bench/yardsticks.sh: when $YARDSTICKS, default ../shared/yardsticks, holds
+# them), a 20 000-design evaluate as a whole process beside the batched numpy evaluator
+# (peers/numpy), the pareto study beside pymoo's NSGA-II on that evaluator (peers/pymoo), divan's
+# frequency-domain and time-domain benches (each with its previous or plain baseline) and the
+# front bench; then the targets table (scripts/bench/table.py).
 bench:
     cargo build --release -p optimize
-    python3 -c "import numpy" 2>/dev/null || pip install numpy
-    python3 peers/numpy/bench.py
-    cargo bench -p suspension --bench frequency
-    cargo bench -p suspension --bench time_domain
-    cargo bench -p optimize --bench front
+    python3 -c "import numpy, pymoo" 2>/dev/null || pip install numpy pymoo
+    mkdir -p results/bench
+    bash scripts/bench/yardsticks.sh results/bench
+    python3 peers/numpy/bench.py | tee results/bench/evaluate.txt
+    python3 peers/pymoo/bench.py | tee results/bench/search.txt
+    cargo bench -p suspension --bench frequency | tee results/bench/frequency.txt
+    cargo bench -p suspension --bench time_domain | tee results/bench/time_domain.txt
+    cargo bench -p optimize --bench front | tee results/bench/front.txt
+    python3 scripts/bench/table.py results/bench | tee results/bench/table.md
 
 # A real single-node Slurm on this machine: a sweep and a simulate study as array jobs with a
 # dependent merge, compared with unsharded runs (needs root; installs Debian's Slurm and munge).

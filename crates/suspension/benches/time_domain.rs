@@ -3,12 +3,18 @@
 //! the baseline measured in the same run, a straightforward RK4 on nalgebra's
 //! dynamic vectors and matrices for the gas-spring model.
 //!
+//! The `*_lanes` benches simulate `LANES` designs of that kind in one batch
+//! (`simulate_many`, one design per SIMD lane on the shared road): their time
+//! divided by `LANES` is the cost per design in a batch, beside the single
+//! design's bench.
+//!
 //! `cargo bench -p suspension --bench time_domain` (or `just bench`).
 
 use divan::{Bencher, black_box};
 use nalgebra::DVector;
 use suspension::time::{
-    GasSpring, HvrsElement, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
+    GasSpring, HvrsElement, LANES, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
+    simulate_many,
 };
 use suspension::{Design, FrequencyModel, Network};
 
@@ -45,6 +51,24 @@ fn hvrs_linear(b: Bencher) {
     let (_, h, road, _) = setup();
     let m = TimeModel::linear(&h);
     b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+/// `LANES` traditional cars in one batch.
+#[divan::bench(sample_count = 10)]
+fn traditional_lanes(b: Bencher) {
+    let (t, _, road, _) = setup();
+    let m = TimeModel::linear(&t);
+    let batch = vec![&m; LANES];
+    b.bench(|| simulate_many(black_box(&batch), &road, &cfg()).len());
+}
+
+/// `LANES` linear HVRS cars in one batch.
+#[divan::bench(sample_count = 10)]
+fn hvrs_linear_lanes(b: Bencher) {
+    let (_, h, road, _) = setup();
+    let m = TimeModel::linear(&h);
+    let batch = vec![&m; LANES];
+    b.bench(|| simulate_many(black_box(&batch), &road, &cfg()).len());
 }
 
 #[divan::bench(sample_count = 10)]

@@ -100,16 +100,16 @@ fn instant<const N: usize>(sys: &System<N>, p: &Point<N>) -> Instant {
 
 /// Weighted sums over the measured period (the trapezoid rule on the points).
 #[derive(Debug, Clone, Copy, Default)]
-struct Sums {
-    accel: f64,
-    dyn_load: f64,
-    deflection: f64,
-    hvrs_stroke: f64,
-    shock_absorber: f64,
-    tyre: f64,
-    hvrs: f64,
-    road: f64,
-    peak_stroke: f64,
+pub(super) struct Sums {
+    pub(super) accel: f64,
+    pub(super) dyn_load: f64,
+    pub(super) deflection: f64,
+    pub(super) hvrs_stroke: f64,
+    pub(super) shock_absorber: f64,
+    pub(super) tyre: f64,
+    pub(super) hvrs: f64,
+    pub(super) road: f64,
+    pub(super) peak_stroke: f64,
     engaged_time: f64,
     /// The end corrections of the integrands ([`integrands`]), summed.
     corrections: [f64; INTEGRANDS],
@@ -182,7 +182,7 @@ impl Sums {
     /// The end correction of a point where the step changes from
     /// `before` to `after` (s).
     #[inline(always)]
-    fn correct<const N: usize>(
+    pub(super) fn correct<const N: usize>(
         &mut self,
         sys: &System<N>,
         road: &RoadSamples,
@@ -201,7 +201,7 @@ impl Sums {
 
     /// The metrics over `t` seconds integrated, with the stored energy
     /// changed by `stored_change` J.
-    fn finish(&self, t: f64, stored_change: f64) -> TimeMetrics {
+    pub(super) fn finish(&self, t: f64, stored_change: f64) -> TimeMetrics {
         let c = &self.corrections;
         let mean = |x: f64, i: usize| (x + c[i]) / t;
         let (shock, tyre, hvrs, road) = (

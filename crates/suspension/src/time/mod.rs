@@ -8,10 +8,13 @@
 //! - [`model`]: the model (masses and connections) and its assembled system;
 //! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
 //! - [`measure`]: warm-up, the measured period, observers, energy;
+//! - `lanes`: the same loop for linear models by their RK4 map, several designs
+//!   at a time, one per SIMD lane (bitwise each design's own run);
 //! - [`simulate`](mod@simulate): configuration, entry point, results;
 //! - [`road`], [`measured`], [`welch`]: generated and measured road profiles, spectra.
 
 pub mod element;
+mod lanes;
 pub mod measure;
 pub mod measured;
 pub mod model;
@@ -28,6 +31,6 @@ pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};
 pub use simulate::{
-    ENERGY_TOLERANCE, Integrator, Series, Simulation, SimulationConfig, Spectra, energy_warning,
-    simulate,
+    ENERGY_TOLERANCE, Integrator, LANES, Series, Simulation, SimulationConfig, Spectra,
+    energy_warning, simulate, simulate_many,
 };

@@ -215,18 +215,18 @@ struct Group {
 /// The ODE of a model with N masses, in fixed-size arrays.
 #[derive(Debug, Clone)]
 pub(crate) struct System<const N: usize> {
-    minv: [f64; N],
+    pub(crate) minv: [f64; N],
     mass: [f64; N],
-    k: [[f64; N]; N],
-    c: [[f64; N]; N],
-    kr: [f64; N],
-    cr: [f64; N],
+    pub(crate) k: [[f64; N]; N],
+    pub(crate) c: [[f64; N]; N],
+    pub(crate) kr: [f64; N],
+    pub(crate) cr: [f64; N],
     /// Nonlinear elements, grouped by their pair of nodes.
     groups: Vec<Group>,
     /// Linear springs (a, b or road, k), for the stored energy.
     springs: Vec<(usize, Option<usize>, f64)>,
     /// Linear dampers between masses (a, b, c, role), for the powers.
-    dampers: Vec<(usize, usize, f64, Role)>,
+    pub(crate) dampers: Vec<(usize, usize, f64, Role)>,
     /// Linear tyre links to the road: (mass, k, c), for the load and tyre power.
     pub(crate) tyre: Vec<(usize, f64, f64)>,
     pub(crate) sprung: usize,

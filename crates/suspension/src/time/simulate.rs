@@ -3,7 +3,9 @@
 //! stepper ([`super::stepper`]) advances it, and the measuring loop
 //! ([`super::measure`]) warms it up and measures one road period.
 
-use super::measure::measure;
+pub use super::lanes::LANES;
+use super::lanes::{Shape, measure_lanes};
+use super::measure::{Measured, measure};
 use super::model::{System, TimeModel};
 use super::road::RoadSamples;
 use super::stepper::{Dopri5, Rk4, Rk4Linear};
@@ -209,21 +211,16 @@ fn run<const N: usize>(
 ) -> Result<Simulation> {
     validate(model, road, cfg)?;
     let sys = System::<N>::new(model)?;
-    let substeps = match cfg.integrator {
-        Integrator::Rk4 { dt } if cfg.linear_substeps && sys.is_linear() => {
-            rk4_substeps(model.fastest_mode(), dt)
-        }
-        _ => 1,
-    };
+    let substeps = substeps_of(model, &sys, cfg);
     let measured = match cfg.integrator {
-        // A linear model steps by its precomputed RK4 map.
-        Integrator::Rk4 { dt } if sys.is_linear() => measure(
-            &sys,
-            road,
-            &mut Rk4Linear::new(&sys, dt, substeps),
-            cfg.warmup_s,
-            cfg.record_dt,
-        )?,
+        // A linear model steps by its precomputed RK4 map, measured by the
+        // lanes' loop with one lane (the general loop's numbers, bitwise).
+        Integrator::Rk4 { dt } if sys.is_linear() => {
+            let map = Rk4Linear::new(&sys, dt, substeps);
+            let [m] =
+                measure_lanes::<N, 1>(&[&sys], &[&map], road, dt, cfg.warmup_s, cfg.record_dt);
+            m
+        }
         Integrator::Rk4 { dt } => {
             measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?
         }
@@ -235,6 +232,27 @@ fn run<const N: usize>(
             cfg.record_dt,
         )?,
     };
+    finish(measured, cfg, substeps)
+}
+
+/// RK4 substeps per step of a linear model's map (1 unless
+/// [`SimulationConfig::linear_substeps`] needs more).
+fn substeps_of<const N: usize>(
+    model: &TimeModel,
+    sys: &System<N>,
+    cfg: &SimulationConfig,
+) -> usize {
+    match cfg.integrator {
+        Integrator::Rk4 { dt } if cfg.linear_substeps && sys.is_linear() => {
+            rk4_substeps(model.fastest_mode(), dt)
+        }
+        _ => 1,
+    }
+}
+
+/// The simulation's results from what the measuring loop returned: the
+/// metrics checked finite, the spectra of the records.
+fn finish(measured: Measured, cfg: &SimulationConfig, substeps: usize) -> Result<Simulation> {
     let metrics = measured.metrics;
     if let Some(bad) = crate::metrics::TimeMetric::ALL
         .iter()
@@ -267,4 +285,95 @@ fn run<const N: usize>(
         switches: measured.switches,
         measured_s: measured.duration,
     })
+}
+
+/// Simulates each of `models` on the one `road` with the one `cfg`, as
+/// [`simulate`] does one at a time and with the same results, bitwise: the
+/// linear models under RK4 run [`LANES`] at a time, one per SIMD lane of
+/// the measuring loop (the step maps, accelerations and powers each
+/// design's own, the road and the loop shared); the others, and models
+/// whose masses or links are arranged differently from their neighbours',
+/// one by one. The results are in the order of `models`, and do not depend
+/// on how the models are batched or on the thread that runs them.
+pub fn simulate_many(
+    models: &[&TimeModel],
+    road: &RoadSamples,
+    cfg: &SimulationConfig,
+) -> Vec<Result<Simulation>> {
+    let mut out: Vec<Option<Result<Simulation>>> = (0..models.len()).map(|_| None).collect();
+    for dof in 2..=5 {
+        let group: Vec<usize> = (0..models.len())
+            .filter(|&i| models[i].dof() == dof && models[i].is_linear())
+            .collect();
+        match dof {
+            2 => batches::<2>(models, &group, road, cfg, &mut out),
+            3 => batches::<3>(models, &group, road, cfg, &mut out),
+            4 => batches::<4>(models, &group, road, cfg, &mut out),
+            _ => batches::<5>(models, &group, road, cfg, &mut out),
+        }
+    }
+    out.into_iter()
+        .zip(models)
+        .map(|(r, m)| r.unwrap_or_else(|| simulate(m, road, cfg)))
+        .collect()
+}
+
+/// The linear models `group` (indices into `models`, all of N masses) under
+/// RK4, [`LANES`] at a time where they share a [`Shape`]; each result into
+/// `out`. Models that cannot join a batch are left for [`simulate`].
+fn batches<const N: usize>(
+    models: &[&TimeModel],
+    group: &[usize],
+    road: &RoadSamples,
+    cfg: &SimulationConfig,
+    out: &mut [Option<Result<Simulation>>],
+) {
+    let Integrator::Rk4 { dt } = cfg.integrator else {
+        return;
+    };
+    // Those that would fail validation or assembly are simulated alone
+    // (which reports why).
+    let ready: Vec<(usize, System<N>)> = group
+        .iter()
+        .filter_map(|&i| {
+            validate(models[i], road, cfg).ok()?;
+            Some((i, System::<N>::new(models[i]).ok()?))
+        })
+        .collect();
+    let mut shapes: Vec<(Shape, Vec<usize>)> = Vec::new();
+    for (k, (_, sys)) in ready.iter().enumerate() {
+        let shape = Shape::of(sys);
+        match shapes.iter_mut().find(|(s, _)| *s == shape) {
+            Some((_, members)) => members.push(k),
+            None => shapes.push((shape, vec![k])),
+        }
+    }
+    for (_, members) in shapes {
+        for chunk in members.chunks(LANES) {
+            let maps: Vec<(usize, Rk4Linear<N>)> = chunk
+                .iter()
+                .map(|&k| {
+                    let (i, sys) = &ready[k];
+                    let substeps = substeps_of(models[*i], sys, cfg);
+                    (substeps, Rk4Linear::new(sys, dt, substeps))
+                })
+                .collect();
+            // A short last batch fills its lanes with its first design
+            // (computed and dropped).
+            let lane = |l: usize| chunk.get(l).map_or(0, |_| l);
+            let systems: [&System<N>; LANES] = std::array::from_fn(|l| &ready[chunk[lane(l)]].1);
+            let lane_maps: [&Rk4Linear<N>; LANES] = std::array::from_fn(|l| &maps[lane(l)].1);
+            let measured = measure_lanes::<N, LANES>(
+                &systems,
+                &lane_maps,
+                road,
+                dt,
+                cfg.warmup_s,
+                cfg.record_dt,
+            );
+            for ((m, &k), (substeps, _)) in measured.into_iter().zip(chunk).zip(&maps) {
+                out[ready[k].0] = Some(finish(m, cfg, *substeps));
+            }
+        }
+    }
 }

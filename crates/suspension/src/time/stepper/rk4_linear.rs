@@ -21,13 +21,13 @@ use crate::time::road::RoadSamples;
 pub(crate) struct Rk4Linear<const N: usize> {
     dt: f64,
     /// Φ in blocks: q⁺ from q and v, v⁺ from q and v.
-    qq: [[f64; N]; N],
-    qv: [[f64; N]; N],
-    vq: [[f64; N]; N],
-    vv: [[f64; N]; N],
+    pub(crate) qq: [[f64; N]; N],
+    pub(crate) qv: [[f64; N]; N],
+    pub(crate) vq: [[f64; N]; N],
+    pub(crate) vv: [[f64; N]; N],
     /// G for (z, v) of the road at the start, the middle and the end:
     /// `g[s][c]` is the (q⁺, v⁺) response to unit road component c at stage s.
-    g: [[([f64; N], [f64; N]); 2]; 3],
+    pub(crate) g: [[([f64; N], [f64; N]); 2]; 3],
     k: i64,
     i: usize,
     current: Point<N>,

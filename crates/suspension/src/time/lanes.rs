@@ -1,0 +1,527 @@
+//! The measuring loop of linear models stepped by their RK4 map
+//! ([`Rk4Linear`]), `L` designs at a time: one design per lane of fixed-size
+//! arrays (`[f64; L]`, which the compiler packs into SIMD registers), every
+//! lane on the one shared road. The map, the accelerations and the powers
+//! are each lane's own; the road samples, the loop and the trapezoid weights
+//! are shared.
+//!
+//! Every lane does exactly the operations, in exactly the order, of the
+//! general loop ([`super::measure::measure`] driving [`Rk4Linear`]): the map
+//! row by row, the sprung mass's acceleration as [`System::rates`] forms it,
+//! the outputs and powers as `measure`'s `instant` does, the weighted sums
+//! as its `Sums::add` does (Rust never contracts a multiply and an add into
+//! an FMA). So a lane's metrics are bitwise those of the design simulated
+//! alone, whatever `L` and whatever the other lanes hold (tested). With
+//! `L = 1` it is the single-design path of [`super::simulate`]: the general
+//! loop's points, rates and observers reduced to the few numbers a linear
+//! model's metrics need, in registers.
+//!
+//! The window's two end corrections, the energy at its ends and the first
+//! point's outputs are computed per lane by the general loop's own scalar
+//! functions.
+
+// Index loops over masses and lanes read as the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
+use super::measure::{Measured, Sums};
+use super::model::{System, role_index};
+use super::road::RoadSamples;
+use super::simulate::Series;
+use super::stepper::{Point, Rk4Linear, State};
+use crate::network::Role;
+
+/// Designs per batch of [`super::simulate::simulate_many`]: four lanes fill
+/// two SSE2 or one AVX2 register per quantity.
+pub const LANES: usize = 4;
+
+/// What a batch's lanes must share to run together: the indices of the
+/// sprung, wheel and HVRS masses, of the tyre's links and of the linear
+/// dampers (their values are each lane's own).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Shape {
+    sprung: usize,
+    wheel: usize,
+    stroke: Option<(usize, usize)>,
+    tyre: Vec<usize>,
+    dampers: Vec<(usize, usize, usize)>,
+}
+
+impl Shape {
+    /// The shape of a linear system.
+    pub(crate) fn of<const N: usize>(sys: &System<N>) -> Self {
+        Self {
+            sprung: sys.sprung,
+            wheel: sys.wheel,
+            stroke: sys.stroke,
+            tyre: sys.tyre.iter().map(|t| t.0).collect(),
+            dampers: sys
+                .dampers
+                .iter()
+                .map(|&(a, b, _, r)| (a, b, role_index(r)))
+                .collect(),
+        }
+    }
+}
+
+/// A vector of the N masses, lane by lane.
+type Masses<const N: usize, const L: usize> = [[f64; L]; N];
+
+/// `L` linear systems and their RK4 maps, lane by lane.
+struct Lanes<const N: usize, const L: usize> {
+    qq: [[[f64; L]; N]; N],
+    qv: [[[f64; L]; N]; N],
+    vq: [[[f64; L]; N]; N],
+    vv: [[[f64; L]; N]; N],
+    /// `g[s][c]`: the (q⁺, v⁺) response to unit road component c (0: zr,
+    /// 1: zr') at stage s (start, middle, end).
+    g: [[(Masses<N, L>, Masses<N, L>); 2]; 3],
+    /// The sprung mass's rows of K and C, its road terms and 1/m.
+    k_row: [[f64; L]; N],
+    c_row: [[f64; L]; N],
+    kr: [f64; L],
+    cr: [f64; L],
+    minv: [f64; L],
+    /// Tyre links (mass, k, c).
+    tyre: Vec<(usize, [f64; L], [f64; L])>,
+    /// Linear dampers between masses (a, b, c, role index).
+    dampers: Vec<(usize, usize, [f64; L], usize)>,
+    weight: [f64; L],
+    sprung: usize,
+    wheel: usize,
+    stroke: Option<(usize, usize)>,
+}
+
+/// The integrands of one point, lane by lane (the order of `Sums::add`).
+struct Observed<const L: usize> {
+    accel: [f64; L],
+    dyn_load: [f64; L],
+    deflection: [f64; L],
+    hvrs_stroke: [f64; L],
+    shock_absorber: [f64; L],
+    tyre: [f64; L],
+    hvrs: [f64; L],
+    road: [f64; L],
+}
+
+/// The sums of `Sums::add`, lane by lane.
+#[derive(Clone, Copy)]
+struct LaneSums<const L: usize> {
+    accel: [f64; L],
+    dyn_load: [f64; L],
+    deflection: [f64; L],
+    hvrs_stroke: [f64; L],
+    shock_absorber: [f64; L],
+    tyre: [f64; L],
+    hvrs: [f64; L],
+    road: [f64; L],
+    peak_stroke: [f64; L],
+}
+
+impl<const L: usize> LaneSums<L> {
+    /// `Sums::add` with weight `w` (s), lane by lane, in its order.
+    #[inline(always)]
+    fn add(&mut self, w: f64, o: &Observed<L>) {
+        for l in 0..L {
+            self.accel[l] += w * o.accel[l] * o.accel[l];
+            self.dyn_load[l] += w * o.dyn_load[l] * o.dyn_load[l];
+            self.deflection[l] += w * o.deflection[l] * o.deflection[l];
+            self.hvrs_stroke[l] += w * o.hvrs_stroke[l] * o.hvrs_stroke[l];
+            self.shock_absorber[l] += w * o.shock_absorber[l];
+            self.tyre[l] += w * o.tyre[l];
+            self.hvrs[l] += w * o.hvrs[l];
+            self.road[l] += w * o.road[l];
+            self.peak_stroke[l] = self.peak_stroke[l].max(o.hvrs_stroke[l].abs());
+        }
+    }
+}
+
+impl<const N: usize, const L: usize> Lanes<N, L> {
+    fn new(systems: &[&System<N>; L], maps: &[&Rk4Linear<N>; L]) -> Self {
+        let s0 = systems[0];
+        let lane = |f: &dyn Fn(usize) -> f64| -> [f64; L] { std::array::from_fn(f) };
+        let block = |f: &dyn Fn(usize, usize, usize) -> f64| -> [[[f64; L]; N]; N] {
+            std::array::from_fn(|i| std::array::from_fn(|j| lane(&|l| f(l, i, j))))
+        };
+        let vector = |f: &dyn Fn(usize, usize) -> f64| -> [[f64; L]; N] {
+            std::array::from_fn(|i| lane(&|l| f(l, i)))
+        };
+        let sp = s0.sprung;
+        Self {
+            qq: block(&|l, i, j| maps[l].qq[i][j]),
+            qv: block(&|l, i, j| maps[l].qv[i][j]),
+            vq: block(&|l, i, j| maps[l].vq[i][j]),
+            vv: block(&|l, i, j| maps[l].vv[i][j]),
+            g: std::array::from_fn(|s| {
+                std::array::from_fn(|c| {
+                    (
+                        vector(&|l, i| maps[l].g[s][c].0[i]),
+                        vector(&|l, i| maps[l].g[s][c].1[i]),
+                    )
+                })
+            }),
+            k_row: vector(&|l, j| systems[l].k[sp][j]),
+            c_row: vector(&|l, j| systems[l].c[sp][j]),
+            kr: lane(&|l| systems[l].kr[sp]),
+            cr: lane(&|l| systems[l].cr[sp]),
+            minv: lane(&|l| systems[l].minv[sp]),
+            tyre: (0..s0.tyre.len())
+                .map(|t| {
+                    (
+                        s0.tyre[t].0,
+                        lane(&|l| systems[l].tyre[t].1),
+                        lane(&|l| systems[l].tyre[t].2),
+                    )
+                })
+                .collect(),
+            dampers: (0..s0.dampers.len())
+                .map(|d| {
+                    let (a, b, _, r) = s0.dampers[d];
+                    (a, b, lane(&|l| systems[l].dampers[d].2), role_index(r))
+                })
+                .collect(),
+            weight: lane(&|l| systems[l].weight),
+            sprung: sp,
+            wheel: s0.wheel,
+            stroke: s0.stroke,
+        }
+    }
+
+    /// One RK4 step by the map, as [`Rk4Linear`] takes it.
+    #[inline(always)]
+    fn step(
+        &self,
+        q: &[[f64; L]; N],
+        v: &[[f64; L]; N],
+        u: [(f64, f64); 3],
+    ) -> ([[f64; L]; N], [[f64; L]; N]) {
+        let mut nq = [[0.0; L]; N];
+        let mut nv = [[0.0; L]; N];
+        for i in 0..N {
+            let (mut a, mut b) = ([0.0; L], [0.0; L]);
+            for j in 0..N {
+                for l in 0..L {
+                    a[l] += self.qq[i][j][l] * q[j][l] + self.qv[i][j][l] * v[j][l];
+                    b[l] += self.vq[i][j][l] * q[j][l] + self.vv[i][j][l] * v[j][l];
+                }
+            }
+            for (s, us) in u.iter().enumerate() {
+                let (gz, gv) = (&self.g[s][0], &self.g[s][1]);
+                for l in 0..L {
+                    a[l] += gz.0[i][l] * us.0 + gv.0[i][l] * us.1;
+                    b[l] += gz.1[i][l] * us.0 + gv.1[i][l] * us.1;
+                }
+            }
+            nq[i] = a;
+            nv[i] = b;
+        }
+        (nq, nv)
+    }
+
+    /// The integrands at state (q, v) under road (zr, vr), as `instant`
+    /// forms them for a linear model (whose nonlinear terms are zeros).
+    #[inline(always)]
+    fn observe(&self, q: &[[f64; L]; N], v: &[[f64; L]; N], zr: f64, vr: f64) -> Observed<L> {
+        let sp = self.sprung;
+        let mut accel = [0.0; L];
+        for l in 0..L {
+            let mut f = self.kr[l] * zr + self.cr[l] * vr;
+            for j in 0..N {
+                f -= self.k_row[j][l] * q[j][l] + self.c_row[j][l] * v[j][l];
+            }
+            accel[l] = f * self.minv[l];
+        }
+        let (mut load, mut tyre) = ([0.0; L], [0.0; L]);
+        for (i, k, c) in &self.tyre {
+            for l in 0..L {
+                load[l] += k[l] * (zr - q[*i][l]) + c[l] * (vr - v[*i][l]);
+                tyre[l] += c[l] * (v[*i][l] - vr) * (v[*i][l] - vr);
+            }
+        }
+        let mut power = [[0.0; L]; 3];
+        for (a, b, c, r) in &self.dampers {
+            for l in 0..L {
+                power[*r][l] += c[l] * (v[*a][l] - v[*b][l]) * (v[*a][l] - v[*b][l]);
+            }
+        }
+        let mut o = Observed {
+            accel,
+            dyn_load: [0.0; L],
+            deflection: [0.0; L],
+            hvrs_stroke: [0.0; L],
+            shock_absorber: [0.0; L],
+            tyre: [0.0; L],
+            hvrs: [0.0; L],
+            road: [0.0; L],
+        };
+        let (shock, hv) = (role_index(Role::Suspension), role_index(Role::Hvrs));
+        for l in 0..L {
+            // The nonlinear elements' zeros, added as `instant` adds them.
+            let load = load[l] + 0.0;
+            o.dyn_load[l] = load / self.weight[l];
+            o.deflection[l] = q[sp][l] - q[self.wheel][l];
+            o.hvrs_stroke[l] = self.stroke.map_or(0.0, |(h, w)| q[h][l] - q[w][l]);
+            o.shock_absorber[l] = power[shock][l] + 0.0;
+            o.tyre[l] = tyre[l] + 0.0;
+            o.hvrs[l] = power[hv][l] + 0.0;
+            o.road[l] = load * vr;
+        }
+        o
+    }
+}
+
+/// A lane's state as the general loop's point (its rates by [`System::rates`]).
+fn point<const N: usize, const L: usize>(
+    sys: &System<N>,
+    q: &[[f64; L]; N],
+    v: &[[f64; L]; N],
+    l: usize,
+    t: f64,
+    (zr, vr): (f64, f64),
+) -> Point<N> {
+    let x = State {
+        q: std::array::from_fn(|i| q[i][l]),
+        v: std::array::from_fn(|i| v[i][l]),
+    };
+    Point {
+        t,
+        x,
+        rates: sys.rates(&x.q, &x.v, zr, vr),
+        zr,
+        vr,
+        pieces: 0,
+    }
+}
+
+/// Runs `L` linear systems by their RK4 maps (each of step `dt`, s) from
+/// rest at t = −`warmup` (s) to 0, then over one road period, measuring
+/// every step's point and recording series every `record_dt` s (rounded to
+/// whole steps): what [`super::measure::measure`] returns for each driving
+/// [`Rk4Linear`], bitwise. The systems must share a [`Shape`].
+pub(crate) fn measure_lanes<const N: usize, const L: usize>(
+    systems: &[&System<N>; L],
+    maps: &[&Rk4Linear<N>; L],
+    road: &RoadSamples,
+    dt: f64,
+    warmup: f64,
+    record_dt: Option<f64>,
+) -> [Measured; L] {
+    debug_assert!(
+        systems
+            .iter()
+            .all(|s| Shape::of(s) == Shape::of(systems[0]))
+    );
+    let lanes = Lanes::new(systems, maps);
+    let n = road.len();
+    let wrap = |i: usize| if i >= n { i - n } else { i };
+    // As `Rk4Linear::init`: time in whole steps, two road samples a step.
+    let mut k = (-warmup / dt).round() as i64;
+    let mut i = (2 * k).rem_euclid(n as i64) as usize;
+    let (mut q, mut v) = ([[0.0; L]; N], [[0.0; L]; N]);
+    let mut steps = 0usize;
+    let advance = |q: &mut [[f64; L]; N], v: &mut [[f64; L]; N], i: &mut usize| {
+        let u0 = road.at(*i);
+        let half = road.at(wrap(*i + 1));
+        *i = wrap(wrap(*i + 1) + 1);
+        let u1 = road.at(*i);
+        (*q, *v) = lanes.step(q, v, [u0, half, u1]);
+        u1
+    };
+    while k < 0 {
+        advance(&mut q, &mut v, &mut i);
+        k += 1;
+        steps += 1;
+    }
+    let k_stop = (road.period() / dt).round() as i64;
+    let every = record_dt.map(|r| ((r / dt).round() as usize).max(1));
+    let mut series: [Option<Series>; L] = std::array::from_fn(|_| {
+        every.map(|e| Series {
+            dt: e as f64 * dt,
+            ..Series::default()
+        })
+    });
+    let t_start = k as f64 * dt;
+    let mut u = road.at(i);
+    let start: [Point<N>; L] = std::array::from_fn(|l| point(systems[l], &q, &v, l, t_start, u));
+    let e_start: [f64; L] = std::array::from_fn(|l| {
+        let p = &start[l];
+        systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates)
+    });
+    // The window's first end correction, as `measure`'s first visit makes it.
+    let mut corrections: [Sums; L] = std::array::from_fn(|_| Sums::default());
+    if k < k_stop {
+        for l in 0..L {
+            corrections[l].correct(systems[l], road, &start[l], 0.0, dt);
+        }
+    }
+    let mut sums = LaneSums {
+        accel: [0.0; L],
+        dyn_load: [0.0; L],
+        deflection: [0.0; L],
+        hvrs_stroke: [0.0; L],
+        shock_absorber: [0.0; L],
+        tyre: [0.0; L],
+        hvrs: [0.0; L],
+        road: [0.0; L],
+        peak_stroke: [0.0; L],
+    };
+    let half = 0.5 * dt;
+    // `measure`'s weights: the pending half step plus this one's half.
+    let mut w = 0.0 + half;
+    let mut k_window = 0usize;
+    let record = |series: &mut [Option<Series>; L], o: &Observed<L>| {
+        for (l, s) in series.iter_mut().enumerate() {
+            if let Some(s) = s {
+                s.accel.push(o.accel[l]);
+                s.dyn_load.push(o.dyn_load[l]);
+                s.deflection.push(o.deflection[l]);
+                s.hvrs_stroke.push(o.hvrs_stroke[l]);
+            }
+        }
+    };
+    while k < k_stop {
+        let o = lanes.observe(&q, &v, u.0, u.1);
+        sums.add(w, &o);
+        if let Some(e) = every {
+            if k_window % e == 0 {
+                record(&mut series, &o);
+            }
+        }
+        w = half + half;
+        u = advance(&mut q, &mut v, &mut i);
+        k += 1;
+        steps += 1;
+        k_window += 1;
+    }
+    let last = if k_window == 0 { 0.0 } else { half };
+    sums.add(last, &lanes.observe(&q, &v, u.0, u.1));
+    let t_end = k as f64 * dt;
+    let duration = t_end - t_start;
+    std::array::from_fn(|l| {
+        let p = point(systems[l], &q, &v, l, t_end, u);
+        let mut s = corrections[l];
+        s.accel = sums.accel[l];
+        s.dyn_load = sums.dyn_load[l];
+        s.deflection = sums.deflection[l];
+        s.hvrs_stroke = sums.hvrs_stroke[l];
+        s.shock_absorber = sums.shock_absorber[l];
+        s.tyre = sums.tyre[l];
+        s.hvrs = sums.hvrs[l];
+        s.road = sums.road[l];
+        s.peak_stroke = sums.peak_stroke[l];
+        s.correct(systems[l], road, &p, 2.0 * last, 0.0);
+        let e_end = systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates);
+        Measured {
+            metrics: s.finish(duration, e_end - e_start[l]),
+            series: series[l].take(),
+            steps,
+            rejected: 0,
+            switches: 0,
+            duration,
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::metrics::TimeMetric;
+    use crate::time::measure::measure;
+    use crate::time::model::TimeModel;
+    use crate::time::road::ProfileSpec;
+    use crate::time::simulate::{SimulationConfig, simulate, simulate_many};
+    use crate::{Design, FrequencyModel};
+
+    /// Six designs about the paper's (a stiff one among them, whose map
+    /// takes substeps), their (traditional, HVRS) linear models.
+    fn models() -> Vec<(TimeModel, TimeModel)> {
+        let fm = FrequencyModel::paper().unwrap();
+        let mut designs = vec![Design::paper()];
+        for (delta, chi, varsigma, u_h, xi) in [
+            (1.2, 4.0, 0.02, 0.15, 0.3),
+            (2.0, 6.0, 0.005, 0.05, 0.5),
+            (4.5, 15.0, 0.01, 0.02, 0.2),
+            (1.0, 3.0, 0.03, 0.3, 0.8),
+            (3.0, 9.0, 0.002, 0.01, 1.5),
+        ] {
+            designs.push(Design::new(delta, chi, varsigma, u_h, xi).unwrap());
+        }
+        designs
+            .iter()
+            .map(|d| {
+                let (t, h) = fm.networks(d).unwrap();
+                (TimeModel::linear(&t), TimeModel::linear(&h))
+            })
+            .collect()
+    }
+
+    fn road() -> RoadSamples {
+        let spec = ProfileSpec {
+            duration_s: 10.0,
+            ..ProfileSpec::paper()
+        };
+        RoadSamples::generate(&spec, 5e-5).unwrap()
+    }
+
+    fn bits(m: &crate::TimeMetrics) -> Vec<u64> {
+        TimeMetric::ALL.iter().map(|t| t.get(m).to_bits()).collect()
+    }
+
+    fn one_lane<const N: usize>(model: &TimeModel, road: &RoadSamples, record: Option<f64>) {
+        let sys = System::<N>::new(model).unwrap();
+        let substeps = crate::time::simulate::rk4_substeps(model.fastest_mode(), 1e-4);
+        let map = Rk4Linear::new(&sys, 1e-4, substeps);
+        let want = measure(&sys, road, &mut map.clone(), 1.0, record).unwrap();
+        let [got] = measure_lanes::<N, 1>(&[&sys], &[&map], road, 1e-4, 1.0, record);
+        assert_eq!(bits(&got.metrics), bits(&want.metrics));
+        assert_eq!((got.steps, got.duration), (want.steps, want.duration));
+        assert_eq!(got.series, want.series);
+    }
+
+    /// One lane gives the general loop's numbers bitwise: every metric, the
+    /// records, the counts.
+    #[test]
+    fn one_lane_is_the_general_loop() {
+        let road = road();
+        for (t, h) in models() {
+            one_lane::<2>(&t, &road, Some(1e-3));
+            one_lane::<3>(&h, &road, None);
+            one_lane::<3>(&h, &road, Some(5e-4));
+        }
+    }
+
+    /// Designs in lanes give the numbers each gives alone, bitwise, however
+    /// they are batched (a short last batch, a stiff design among them).
+    #[test]
+    fn lanes_are_each_design_alone() {
+        let road = road();
+        let cfg = SimulationConfig {
+            warmup_s: 1.0,
+            linear_substeps: true,
+            ..SimulationConfig::default()
+        };
+        let all = models();
+        // Interleaved: 2- and 3-mass models, six of each (a full batch and
+        // a short one).
+        let list: Vec<&TimeModel> = all.iter().flat_map(|(t, h)| [t, h]).collect();
+        let many = simulate_many(&list, &road, &cfg);
+        let mut stiff = false;
+        for (m, got) in list.iter().zip(many) {
+            let got = got.unwrap();
+            let want = simulate(m, &road, &cfg).unwrap();
+            assert_eq!(bits(&got.metrics), bits(&want.metrics));
+            assert_eq!(
+                (got.steps, got.rk4_substeps, got.measured_s),
+                (want.steps, want.rk4_substeps, want.measured_s)
+            );
+            stiff |= got.rk4_substeps > 1;
+        }
+        assert!(stiff, "no design took substeps");
+        // A batch of one design and one of the first three: the same.
+        let again = simulate_many(&list[1..2], &road, &cfg);
+        let first = simulate(list[1], &road, &cfg).unwrap();
+        assert_eq!(
+            bits(&again[0].as_ref().unwrap().metrics),
+            bits(&first.metrics)
+        );
+    }
+}

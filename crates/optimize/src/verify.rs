@@ -7,7 +7,9 @@ use crate::study::element::{ElementChoice, ElementFile, time_models};
 use serde::{Deserialize, Serialize};
 use suspension::time::energy_warning;
 use suspension::time::simulate::rk4_substeps;
-use suspension::time::{Integrator, ProfileSpec, RoadSamples, SimulationConfig, simulate};
+use suspension::time::{
+    Integrator, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate, simulate_many,
+};
 use suspension::{Design, FrequencyModel, TimeMetrics};
 
 /// `"verify"`: `true` (default), `false`, or the element and road length.
@@ -49,6 +51,13 @@ pub struct VerifySpecFile {
 /// resonances). 5e-3 holds it with a margin; `verify_tolerance` in
 /// `crates/optimize/tests/verdicts.rs` checks it.
 pub const TIME_DOMAIN_TOLERANCE: f64 = 5e-3;
+
+/// The verification's RK4 step, s (a nonlinear element's stiff design takes
+/// a fraction of it).
+const BASE_DT: f64 = 1e-4;
+
+/// The verification's warm-up, s.
+const WARMUP_S: f64 = 5.0;
 
 fn default_duration() -> f64 {
     20.0
@@ -139,7 +148,7 @@ pub fn time_domain(
 ) -> TimeDomainCheck {
     let run = || -> Result<TimeDomainCheck, suspension::ModelError> {
         let (t, h) = time_models(model, spec.element, None, design)?;
-        let base = 1e-4;
+        let base = BASE_DT;
         // Linear models step at the base dt on the shared road, each step
         // a precomputed map of as many RK4 substeps as the design's fastest
         // mode needs; a nonlinear element needs the finer step itself (and
@@ -160,7 +169,7 @@ pub fn time_domain(
         };
         let cfg = SimulationConfig {
             integrator: Integrator::Rk4 { dt },
-            warmup_s: 5.0,
+            warmup_s: WARMUP_S,
             linear_substeps: true,
             ..SimulationConfig::default()
         };
@@ -179,6 +188,61 @@ pub fn time_domain(
     run().unwrap_or_else(|e| TimeDomainCheck::Failed {
         error: e.to_string(),
     })
+}
+
+/// [`time_domain`] for each of `designs`, with the same results bitwise:
+/// designs whose traditional and HVRS models are both linear are simulated
+/// together, one per SIMD lane on the shared road
+/// ([`suspension::time::simulate_many`]); the others one by one. The results
+/// are in the order of `designs` and do not depend on the batching or the
+/// thread count.
+pub fn time_domain_many(
+    model: &FrequencyModel,
+    spec: &VerifySpec,
+    road: &RoadSamples,
+    seed: u64,
+    designs: &[Design],
+) -> Vec<TimeDomainCheck> {
+    let pairs: Vec<Option<(TimeModel, TimeModel)>> = designs
+        .iter()
+        .map(|d| {
+            time_models(model, spec.element, None, d)
+                .ok()
+                .filter(|(t, h)| t.is_linear() && h.is_linear())
+        })
+        .collect();
+    let linear: Vec<&(TimeModel, TimeModel)> = pairs.iter().flatten().collect();
+    let cfg = SimulationConfig {
+        integrator: Integrator::Rk4 { dt: BASE_DT },
+        warmup_s: WARMUP_S,
+        linear_substeps: true,
+        ..SimulationConfig::default()
+    };
+    let hvrs = simulate_many(&linear.iter().map(|p| &p.1).collect::<Vec<_>>(), road, &cfg);
+    let traditional = simulate_many(&linear.iter().map(|p| &p.0).collect::<Vec<_>>(), road, &cfg);
+    let mut batched = hvrs.into_iter().zip(traditional);
+    designs
+        .iter()
+        .zip(&pairs)
+        .map(
+            |(d, pair)| match pair.as_ref().and_then(|_| batched.next()) {
+                Some((h, t)) => match (h, t) {
+                    (Ok(h), Ok(t)) => TimeDomainCheck::Simulated {
+                        warnings: energy_warnings(&t.metrics, &h.metrics),
+                        traditional: t.metrics,
+                        hvrs: h.metrics,
+                        dt_s: BASE_DT,
+                        rk4_substeps: h.rk4_substeps,
+                        duration_s: spec.duration_s,
+                    },
+                    (Err(e), _) | (_, Err(e)) => TimeDomainCheck::Failed {
+                        error: e.to_string(),
+                    },
+                },
+                None => time_domain(model, spec, road, seed, d),
+            },
+        )
+        .collect()
 }
 
 /// The warnings of a pair of simulations whose energy balance does not

@@ -9,7 +9,9 @@ use optimize::search::{Point, Problem, Space};
 use optimize::study::element::ElementChoice;
 use optimize::study::{Ctx, StudyKind};
 use optimize::verdict::Verdict;
-use optimize::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck, VerifySpec, road, time_domain};
+use optimize::verify::{
+    TIME_DOMAIN_TOLERANCE, TimeDomainCheck, VerifySpec, road, time_domain, time_domain_many,
+};
 use optimize::{RunOptions, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -219,4 +221,32 @@ fn verify_tolerance_covers_the_linear_time_domain_agreement() {
         }
     }
     assert!(worst < TIME_DOMAIN_TOLERANCE, "worst {worst}");
+}
+
+#[test]
+fn verification_in_lanes_is_each_design_alone() {
+    // Seven designs: one full batch of lanes and a short one; each check
+    // must be the one-design check exactly (every digit of its JSON).
+    let model = FrequencyModel::paper().unwrap();
+    let spec = VerifySpec {
+        element: ElementChoice::Linear,
+        duration_s: 10.0,
+    };
+    let r = road(&model, &spec, 3).unwrap();
+    let mut designs = suspension::samples::random_designs(6, 11);
+    designs.insert(2, Design::paper());
+    let many = time_domain_many(&model, &spec, &r, 3, &designs);
+    assert_eq!(many.len(), designs.len());
+    for (d, got) in designs.iter().zip(&many) {
+        let want = time_domain(&model, &spec, &r, 3, d);
+        assert!(
+            matches!(want, TimeDomainCheck::Simulated { .. }),
+            "{want:?}"
+        );
+        assert_eq!(
+            serde_json::to_string(got).unwrap(),
+            serde_json::to_string(&want).unwrap(),
+            "{d:?}"
+        );
+    }
 }

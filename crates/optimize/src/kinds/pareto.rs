@@ -414,34 +414,54 @@ impl StudyKind for Pareto {
                     .map(|m| crate::verify::road(m, spec, seed))
                     .collect();
                 obs.stage("verification", run.front.len() * models.len());
+                // Batches of front points per model: a batch's linear
+                // designs run one per SIMD lane (bitwise each one's own run,
+                // so the checks do not depend on the batching or threads).
+                let batch = suspension::time::LANES;
                 let jobs: Vec<(usize, usize)> = (0..run.front.len())
+                    .step_by(batch)
                     .flat_map(|q| (0..models.len()).map(move |i| (q, i)))
                     .collect();
-                let flat: Vec<TimeDomainCheck> = jobs
+                let done: Vec<Vec<TimeDomainCheck>> = jobs
                     .par_iter()
                     .map(|&(q, i)| {
-                        let check = if obs.interrupted() {
-                            TimeDomainCheck::Failed {
-                                error: "interrupted".into(),
-                            }
+                        let points = &run.front[q..(q + batch).min(run.front.len())];
+                        let checks = if obs.interrupted() {
+                            points
+                                .iter()
+                                .map(|_| TimeDomainCheck::Failed {
+                                    error: "interrupted".into(),
+                                })
+                                .collect()
                         } else {
                             match &roads[i] {
-                                Ok(r) => crate::verify::time_domain(
-                                    models[i],
-                                    spec,
-                                    r,
-                                    seed,
-                                    &run.front[q].payload.design,
-                                ),
-                                Err(e) => TimeDomainCheck::Failed {
-                                    error: e.to_string(),
-                                },
+                                Ok(r) => {
+                                    let designs: Vec<_> =
+                                        points.iter().map(|p| p.payload.design).collect();
+                                    crate::verify::time_domain_many(
+                                        models[i], spec, r, seed, &designs,
+                                    )
+                                }
+                                Err(e) => points
+                                    .iter()
+                                    .map(|_| TimeDomainCheck::Failed {
+                                        error: e.to_string(),
+                                    })
+                                    .collect(),
                             }
                         };
-                        obs.advance(1);
-                        check
+                        obs.advance(points.len());
+                        checks
                     })
                     .collect();
+                // Back to one row per point, one check per model.
+                let mut flat: Vec<TimeDomainCheck> = Vec::with_capacity(jobs.len() * batch);
+                for start in (0..done.len()).step_by(models.len().max(1)) {
+                    let rows = &done[start..start + models.len()];
+                    for k in 0..rows.first().map_or(0, |r| r.len()) {
+                        flat.extend(rows.iter().map(|r| r[k].clone()));
+                    }
+                }
                 obs.finish();
                 flat.chunks(models.len().max(1))
                     .map(|c| c.iter().cloned().map(Some).collect())

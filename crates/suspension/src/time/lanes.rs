@@ -47,9 +47,14 @@ pub(crate) struct Shape {
 }
 
 impl Shape {
-    /// The shape of a linear system.
-    pub(crate) fn of<const N: usize>(sys: &System<N>) -> Self {
-        Self {
+    /// The shape of a linear system, or None when it holds more tyre links
+    /// than masses or more than [`MAX_DAMPERS`] dampers (the general loop
+    /// then measures it).
+    pub(crate) fn of<const N: usize>(sys: &System<N>) -> Option<Self> {
+        if sys.tyre.len() > N || sys.dampers.len() > MAX_DAMPERS {
+            return None;
+        }
+        Some(Self {
             sprung: sys.sprung,
             wheel: sys.wheel,
             stroke: sys.stroke,
@@ -59,9 +64,12 @@ impl Shape {
                 .iter()
                 .map(|&(a, b, _, r)| (a, b, role_index(r)))
                 .collect(),
-        }
+        })
     }
 }
+
+/// Linear dampers between masses a batch holds (one a pair of 5 masses).
+const MAX_DAMPERS: usize = 10;
 
 /// A vector of the N masses, lane by lane.
 type Masses<const N: usize, const L: usize> = [[f64; L]; N];
@@ -81,10 +89,13 @@ struct Lanes<const N: usize, const L: usize> {
     kr: [f64; L],
     cr: [f64; L],
     minv: [f64; L],
-    /// Tyre links (mass, k, c).
-    tyre: Vec<(usize, [f64; L], [f64; L])>,
-    /// Linear dampers between masses (a, b, c, role index).
-    dampers: Vec<(usize, usize, [f64; L], usize)>,
+    /// Tyre links (mass, k, c): the first `tyres` (at most one a mass).
+    tyre: [(usize, [f64; L], [f64; L]); N],
+    tyres: usize,
+    /// Linear dampers between masses (a, b, c, role index): the first
+    /// `n_dampers` (at most [`MAX_DAMPERS`]).
+    dampers: [(usize, usize, [f64; L], usize); MAX_DAMPERS],
+    n_dampers: usize,
     weight: [f64; L],
     sprung: usize,
     wheel: usize,
@@ -164,21 +175,20 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
             kr: lane(&|l| systems[l].kr[sp]),
             cr: lane(&|l| systems[l].cr[sp]),
             minv: lane(&|l| systems[l].minv[sp]),
-            tyre: (0..s0.tyre.len())
-                .map(|t| {
-                    (
-                        s0.tyre[t].0,
-                        lane(&|l| systems[l].tyre[t].1),
-                        lane(&|l| systems[l].tyre[t].2),
-                    )
-                })
-                .collect(),
-            dampers: (0..s0.dampers.len())
-                .map(|d| {
-                    let (a, b, _, r) = s0.dampers[d];
-                    (a, b, lane(&|l| systems[l].dampers[d].2), role_index(r))
-                })
-                .collect(),
+            tyre: std::array::from_fn(|t| match s0.tyre.get(t) {
+                Some(&(i, _, _)) => (
+                    i,
+                    lane(&|l| systems[l].tyre[t].1),
+                    lane(&|l| systems[l].tyre[t].2),
+                ),
+                None => (0, [0.0; L], [0.0; L]),
+            }),
+            tyres: s0.tyre.len().min(N),
+            dampers: std::array::from_fn(|d| match s0.dampers.get(d) {
+                Some(&(a, b, _, r)) => (a, b, lane(&|l| systems[l].dampers[d].2), role_index(r)),
+                None => (0, 0, [0.0; L], 0),
+            }),
+            n_dampers: s0.dampers.len().min(MAX_DAMPERS),
             weight: lane(&|l| systems[l].weight),
             sprung: sp,
             wheel: s0.wheel,
@@ -217,6 +227,28 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         (nq, nv)
     }
 
+    /// One step from road sample `i` (the step's start) on, as
+    /// [`Rk4Linear`] takes it; returns the road at the step's end (its
+    /// sample index then in `i`).
+    #[inline(always)]
+    fn advance(
+        &self,
+        (z, zv): (&[f64], &[f64]),
+        q: &mut Masses<N, L>,
+        v: &mut Masses<N, L>,
+        i: &mut usize,
+    ) -> (f64, f64) {
+        let n = z.len();
+        let wrap = |i: usize| if i >= n { i - n } else { i };
+        let at = |i: usize| (z[i], zv[i]);
+        let u0 = at(*i);
+        let m = wrap(*i + 1);
+        *i = wrap(m + 1);
+        let u1 = at(*i);
+        (*q, *v) = self.step(q, v, [u0, at(m), u1]);
+        u1
+    }
+
     /// The integrands at state (q, v) under road (zr, vr), as `instant`
     /// forms them for a linear model (whose nonlinear terms are zeros).
     #[inline(always)]
@@ -231,14 +263,14 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
             accel[l] = f * self.minv[l];
         }
         let (mut load, mut tyre) = ([0.0; L], [0.0; L]);
-        for (i, k, c) in &self.tyre {
+        for (i, k, c) in &self.tyre[..self.tyres] {
             for l in 0..L {
                 load[l] += k[l] * (zr - q[*i][l]) + c[l] * (vr - v[*i][l]);
                 tyre[l] += c[l] * (v[*i][l] - vr) * (v[*i][l] - vr);
             }
         }
         let mut power = [[0.0; L]; 3];
-        for (a, b, c, r) in &self.dampers {
+        for (a, b, c, r) in &self.dampers[..self.n_dampers] {
             for l in 0..L {
                 power[*r][l] += c[l] * (v[*a][l] - v[*b][l]) * (v[*a][l] - v[*b][l]);
             }
@@ -296,7 +328,7 @@ fn point<const N: usize, const L: usize>(
 /// rest at t = −`warmup` (s) to 0, then over one road period, measuring
 /// every step's point and recording series every `record_dt` s (rounded to
 /// whole steps): what [`super::measure::measure`] returns for each driving
-/// [`Rk4Linear`], bitwise. The systems must share a [`Shape`].
+/// [`Rk4Linear`], bitwise. The systems must share a [`Shape`] (not None).
 pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     systems: &[&System<N>; L],
     maps: &[&Rk4Linear<N>; L],
@@ -311,21 +343,14 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
             .all(|s| Shape::of(s) == Shape::of(systems[0]))
     );
     let lanes = Lanes::new(systems, maps);
-    let n = road.len();
-    let wrap = |i: usize| if i >= n { i - n } else { i };
+    let samples = road.samples();
     // As `Rk4Linear::init`: time in whole steps, two road samples a step.
     let mut k = (-warmup / dt).round() as i64;
-    let mut i = (2 * k).rem_euclid(n as i64) as usize;
+    let mut i = (2 * k).rem_euclid(road.len() as i64) as usize;
     let (mut q, mut v) = ([[0.0; L]; N], [[0.0; L]; N]);
     let mut steps = 0usize;
-    let advance = |q: &mut [[f64; L]; N], v: &mut [[f64; L]; N], i: &mut usize| {
-        let u0 = road.at(*i);
-        let half = road.at(wrap(*i + 1));
-        *i = wrap(wrap(*i + 1) + 1);
-        let u1 = road.at(*i);
-        (*q, *v) = lanes.step(q, v, [u0, half, u1]);
-        u1
-    };
+    let advance =
+        |q: &mut Masses<N, L>, v: &mut Masses<N, L>, i: &mut usize| lanes.advance(samples, q, v, i);
     while k < 0 {
         advance(&mut q, &mut v, &mut i);
         k += 1;

@@ -212,6 +212,11 @@ impl RoadSamples {
 
     /// Displacement (m) and velocity (m/s) at sample `i` (periodic index).
     #[inline(always)]
+    /// The displacement (m) and velocity (m/s) samples, at `spacing` apart.
+    pub(crate) fn samples(&self) -> (&[f64], &[f64]) {
+        (&self.z, &self.v)
+    }
+
     pub fn at(&self, i: usize) -> (f64, f64) {
         let i = if i < self.z.len() {
             i

@@ -215,12 +215,19 @@ fn run<const N: usize>(
     let measured = match cfg.integrator {
         // A linear model steps by its precomputed RK4 map, measured by the
         // lanes' loop with one lane (the general loop's numbers, bitwise).
-        Integrator::Rk4 { dt } if sys.is_linear() => {
+        Integrator::Rk4 { dt } if sys.is_linear() && Shape::of(&sys).is_some() => {
             let map = Rk4Linear::new(&sys, dt, substeps);
             let [m] =
                 measure_lanes::<N, 1>(&[&sys], &[&map], road, dt, cfg.warmup_s, cfg.record_dt);
             m
         }
+        Integrator::Rk4 { dt } if sys.is_linear() => measure(
+            &sys,
+            road,
+            &mut Rk4Linear::new(&sys, dt, substeps),
+            cfg.warmup_s,
+            cfg.record_dt,
+        )?,
         Integrator::Rk4 { dt } => {
             measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?
         }
@@ -342,7 +349,9 @@ fn batches<const N: usize>(
         .collect();
     let mut shapes: Vec<(Shape, Vec<usize>)> = Vec::new();
     for (k, (_, sys)) in ready.iter().enumerate() {
-        let shape = Shape::of(sys);
+        let Some(shape) = Shape::of(sys) else {
+            continue;
+        };
         match shapes.iter_mut().find(|(s, _)| *s == shape) {
             Some((_, members)) => members.push(k),
             None => shapes.push((shape, vec![k])),

@@ -18,8 +18,8 @@ use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::time::{
-    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, simulate,
-    simulate::validate,
+    Generator, Integrator, ProfileSpec, RoadSamples, Simulation, SimulationConfig, TimeModel,
+    simulate::validate, simulate_many,
 };
 use suspension::{Design, FrequencyModel, ModelError, TimeMetric, TimeMetrics};
 
@@ -682,17 +682,53 @@ impl Simulate {
         }
     }
 
-    /// Both simulations of one design on the road of a scenario.
-    fn one(&self, case: &Case, design: Design, road: &RoadSamples) -> DesignRun {
+    /// Both simulations of each of `designs` on the road of a scenario, with
+    /// the numbers [`simulate`](suspension::time::simulate) gives one at a
+    /// time, bitwise: linear models under RK4 run one design per SIMD lane
+    /// ([`suspension::time::simulate_many`]).
+    fn many(&self, case: &Case, designs: &[Design], road: &RoadSamples) -> Vec<DesignRun> {
+        let models: Vec<Result<(TimeModel, TimeModel), ModelError>> = designs
+            .iter()
+            .map(|d| time_models(&case.model, case.element, self.endstop, d))
+            .collect();
+        let ok: Vec<&(TimeModel, TimeModel)> = models.iter().flatten().collect();
+        let hvrs = simulate_many(
+            &ok.iter().map(|p| &p.1).collect::<Vec<_>>(),
+            road,
+            &self.config,
+        );
+        let traditional = simulate_many(
+            &ok.iter().map(|p| &p.0).collect::<Vec<_>>(),
+            road,
+            &self.config,
+        );
+        let mut done = traditional.into_iter().zip(hvrs);
+        designs
+            .iter()
+            .zip(models)
+            .map(|(&design, m)| {
+                // The models' error, else the traditional car's, else the
+                // HVRS's.
+                let r = m.and_then(|_| {
+                    let (t, h) = done.next().ok_or(ModelError::InvalidNetwork {
+                        reason: "a simulation went missing".into(),
+                    })?;
+                    Ok((t?, h?))
+                });
+                self.design_run(case, design, r)
+            })
+            .collect()
+    }
+
+    /// A design's row from its two simulations, or from why they failed.
+    fn design_run(
+        &self,
+        case: &Case,
+        design: Design,
+        run: Result<(Simulation, Simulation), ModelError>,
+    ) -> DesignRun {
         let scenario = case.name.clone();
-        let run = || -> Result<(Simulation, Simulation), ModelError> {
-            let (t, h) = time_models(&case.model, case.element, self.endstop, &design)?;
-            Ok((
-                simulate(&t, road, &self.config)?,
-                simulate(&h, road, &self.config)?,
-            ))
-        };
-        match run() {
+        match run {
             Ok((t, h)) => DesignRun::Simulated {
                 warnings: crate::verify::energy_warnings(&t.metrics, &h.metrics),
                 scenario,
@@ -983,19 +1019,25 @@ impl StudyKind for Simulate {
             let chunk: Vec<Design> = (start..end).map(|i| self.designs[i % n]).collect();
             start = end;
             type Done = Option<(String, Option<String>, DesignRun)>;
-            let rows: Vec<Done> = chunk
-                .par_iter()
-                .map(|&design| {
+            // Batches of designs per worker, each in SIMD lanes where linear.
+            let batches: Vec<Vec<Done>> = chunk
+                .par_chunks(suspension::time::LANES)
+                .map(|batch| {
                     if obs.interrupted() {
-                        return Ok(None);
+                        return Ok(vec![None]);
                     }
-                    let r = self.one(case, design, samples);
-                    let csv = env.csv.then(|| self.csv_row(&r));
-                    obs.advance(1);
-                    row_text(&r).map(|t| Some((t, csv, r)))
+                    let runs = self.many(case, batch, samples);
+                    obs.advance(batch.len());
+                    runs.into_iter()
+                        .map(|r| {
+                            let csv = env.csv.then(|| self.csv_row(&r));
+                            row_text(&r).map(|t| Some((t, csv, r)))
+                        })
+                        .collect::<std::io::Result<Vec<Done>>>()
                 })
                 .collect::<std::io::Result<_>>()
                 .context("writing a design's simulation")?;
+            let rows = batches.into_iter().flatten();
             // The rows before the first one skipped: the result ends there.
             for row in rows {
                 let Some((text, csv, r)) = row else {

@@ -358,7 +358,8 @@ fn batches<const N: usize>(
         }
     }
     for (_, members) in shapes {
-        for chunk in members.chunks(LANES) {
+        // A lone design runs alone (one lane), not in a batch of copies.
+        for chunk in members.chunks(LANES).filter(|c| c.len() > 1) {
             let maps: Vec<(usize, Rk4Linear<N>)> = chunk
                 .iter()
                 .map(|&k| {

@@ -371,3 +371,48 @@ fn three_objectives_give_a_surface_with_its_exact_hypervolume() {
     }
     assert_eq!(r["spacing"]["stopped"], "grid_solved");
 }
+
+/// Issue 23 item 6: the paper's method has feasible non-dominated designs
+/// all along 3562–3637 W (δ leaving its upper bound toward 4.5, χ rising
+/// from 13 to 17); its main branch used to stop at 3561.7 W with δ on that
+/// bound and report a discontinuity up to 3639.1 W.
+#[test]
+fn paper_method_front_follows_the_branch_where_delta_leaves_its_bound() {
+    let mut v: Value = serde_json::from_str(
+        &std::fs::read_to_string(repo().join("studies/paper-method.json")).unwrap(),
+    )
+    .unwrap();
+    v["verify"] = Value::Bool(false);
+    let r = run_text(&v.to_string());
+    let (lo, hi) = (3565.0, 3635.0);
+    let gaps: Vec<[f64; 2]> = r["spacing"]["discontinuities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|g| [g[0].as_f64().unwrap(), g[1].as_f64().unwrap()])
+        .collect();
+    assert!(
+        gaps.iter().all(|g| g[1] <= lo || g[0] >= hi),
+        "a discontinuity inside {lo}–{hi} W: {gaps:?}"
+    );
+    let inside: Vec<&Value> = r["front"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|p| (lo..hi).contains(&p["objectives"]["power_total"].as_f64().unwrap()))
+        .collect();
+    assert!(
+        inside.len() >= 5,
+        "{} front points inside {lo}–{hi} W",
+        inside.len()
+    );
+    // The branch reaches 3635 W at no worse than the 2.486 m/s² known there.
+    assert!(
+        inside.iter().any(|p| {
+            let o = &p["objectives"];
+            o["power_total"].as_f64().unwrap() <= 3635.0
+                && o["accel_rms"].as_f64().unwrap() <= 2.4865
+        }),
+        "the branch toward 3637 W is missing"
+    );
+}

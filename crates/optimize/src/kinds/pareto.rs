@@ -158,6 +158,37 @@ pub struct Hypervolume {
     pub reference_given: bool,
 }
 
+/// The search's work divided by the front's points (0 for an empty front).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PerPoint {
+    /// Model evaluations (the exploration's included).
+    pub evaluations: f64,
+    /// Evaluations taken by finite-difference gradients.
+    pub gradient_evaluations: f64,
+    /// SQP iterations.
+    pub iterations: f64,
+    /// QPs solved.
+    pub qps: f64,
+}
+
+impl PerPoint {
+    fn of(evaluations: usize, r: &RefinementCounts, points: usize) -> Self {
+        let per = |v: usize| {
+            if points == 0 {
+                0.0
+            } else {
+                v as f64 / points as f64
+            }
+        };
+        Self {
+            evaluations: per(evaluations),
+            gradient_evaluations: per(r.gradient_evaluations),
+            iterations: per(r.iterations),
+            qps: per(r.qps),
+        }
+    }
+}
+
 /// The result.
 #[derive(Debug, Serialize)]
 pub struct ParetoOutput {
@@ -192,6 +223,8 @@ pub struct ParetoOutput {
     pub failed_evaluations: usize,
     /// The refinement's work.
     pub refinement: RefinementCounts,
+    /// Evaluations, gradient evaluations, SQP iterations and QPs per front point.
+    pub per_point: PerPoint,
     /// The spacing reached, and why the refinement stopped.
     pub spacing: pareto::Spacing,
     /// Things the user should know about this front.
@@ -492,6 +525,7 @@ impl StudyKind for Pareto {
             evaluations: run.evaluations,
             failed_evaluations: run.failed,
             refinement: run.refinement,
+            per_point: PerPoint::of(run.evaluations, &run.refinement, run.front.len()),
             spacing: run.spacing.clone(),
             warnings,
             seed,
@@ -532,6 +566,18 @@ impl StudyKind for Pareto {
             r.polished,
             r.failed
         );
+        let pp = &out.per_point;
+        s.push_str(&format!(
+            "work: {} evaluations ({} for finite-difference gradients), {} SQP iterations, {} QPs; per front point {:.1}, {:.1}, {:.1}, {:.1}\n",
+            out.evaluations,
+            r.gradient_evaluations,
+            r.iterations,
+            r.qps,
+            pp.evaluations,
+            pp.gradient_evaluations,
+            pp.iterations,
+            pp.qps
+        ));
         let sp = &out.spacing;
         let stopped = serde_json::to_value(sp.stopped)
             .ok()

@@ -72,6 +72,27 @@ pub trait Problem: Sync {
     /// Objectives and constraint values (feasible when every gᵢ ≤ 0; scale
     /// them to be comparable, e.g. value/limit − 1) at physical `x`.
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation<Self::Payload>, Self::Error>;
+    /// Derivatives of the objectives and constraints at physical `x`,
+    /// where `at` is the evaluation there (so that a gradient may share its
+    /// set-up), per physical variable. `None`, the default, lets the engine
+    /// take forward differences ([`Space::jacobian`]).
+    fn jacobian(
+        &self,
+        _x: &[f64],
+        _at: &Evaluation<Self::Payload>,
+    ) -> Option<Result<Jacobian, Self::Error>> {
+        None
+    }
+}
+
+/// Derivatives of a [`Problem`]'s functions: one row per objective and per
+/// constraint, one column per variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Jacobian {
+    /// ∂fᵢ/∂xₖ, rows by objective.
+    pub objectives: Vec<Vec<f64>>,
+    /// ∂gⱼ/∂xₖ, rows by constraint.
+    pub constraints: Vec<Vec<f64>>,
 }
 
 /// One evaluation of a [`Problem`].
@@ -155,6 +176,8 @@ pub struct Space<'a, P: Problem> {
     problem: &'a P,
     bounds: Vec<(f64, f64)>,
     evaluations: AtomicUsize,
+    gradient_evaluations: AtomicUsize,
+    gradients: AtomicUsize,
 }
 
 impl<'a, P: Problem> Space<'a, P> {
@@ -164,6 +187,8 @@ impl<'a, P: Problem> Space<'a, P> {
             bounds: problem.bounds(),
             problem,
             evaluations: AtomicUsize::new(0),
+            gradient_evaluations: AtomicUsize::new(0),
+            gradients: AtomicUsize::new(0),
         }
     }
 
@@ -182,9 +207,74 @@ impl<'a, P: Problem> Space<'a, P> {
         self.bounds[k].1 - self.bounds[k].0
     }
 
-    /// Evaluations so far.
+    /// Evaluations so far (those of finite differences included).
     pub fn evaluations(&self) -> usize {
         self.evaluations.load(Ordering::Relaxed)
+    }
+
+    /// Evaluations taken by finite differences so far (part of
+    /// [`Space::evaluations`]).
+    pub fn gradient_evaluations(&self) -> usize {
+        self.gradient_evaluations.load(Ordering::Relaxed)
+    }
+
+    /// Jacobians computed so far (by the problem's hook or by differences).
+    pub fn gradients(&self) -> usize {
+        self.gradients.load(Ordering::Relaxed)
+    }
+
+    /// The Jacobian at an evaluated point, per scaled variable: the
+    /// problem's [`Problem::jacobian`] when it has one, else forward
+    /// differences of step `h` (backward where the step would leave the
+    /// box), one evaluation per variable, the point's own reused.
+    pub fn jacobian(
+        &self,
+        at: &Point<P::Payload>,
+        h: f64,
+    ) -> Result<Jacobian, EvaluationError<P::Error>> {
+        self.gradients.fetch_add(1, Ordering::Relaxed);
+        let v = self.physical(&at.x);
+        let evaluation = Evaluation {
+            objectives: at.objectives.clone(),
+            constraints: at.constraints.clone(),
+            payload: at.payload.clone(),
+        };
+        if let Some(j) = self.problem.jacobian(&v, &evaluation) {
+            let mut j = j.map_err(EvaluationError::Problem)?;
+            for row in j.objectives.iter_mut().chain(j.constraints.iter_mut()) {
+                for (k, d) in row.iter_mut().enumerate() {
+                    *d *= self.width(k);
+                }
+            }
+            return Ok(j);
+        }
+        let n = at.x.len();
+        let mut j = Jacobian {
+            objectives: vec![vec![0.0; n]; at.objectives.len()],
+            constraints: vec![vec![0.0; n]; at.constraints.len()],
+        };
+        for k in 0..n {
+            let step = if at.x[k] + h <= 1.0 { h } else { -h };
+            let mut xp = at.x.clone();
+            xp[k] += step;
+            self.gradient_evaluations.fetch_add(1, Ordering::Relaxed);
+            let p = self.evaluate(&xp)?;
+            for (row, (a, b)) in j
+                .objectives
+                .iter_mut()
+                .zip(p.objectives.iter().zip(&at.objectives))
+            {
+                row[k] = (a - b) / step;
+            }
+            for (row, (a, b)) in j
+                .constraints
+                .iter_mut()
+                .zip(p.constraints.iter().zip(&at.constraints))
+            {
+                row[k] = (a - b) / step;
+            }
+        }
+        Ok(j)
     }
 
     /// Physical values at scaled `x` (clamped into the box).

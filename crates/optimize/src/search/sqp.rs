@@ -82,6 +82,10 @@ pub enum Status {
     GradientFailed,
     /// The observer asked to stop.
     Interrupted,
+    /// Feasible, and the last accepted steps together lowered the objective
+    /// by less than [`Settings::reduction_tolerance`]·10³ (relative): a
+    /// kink or a flat valley the quasi-Newton model crawls along.
+    Stalled,
 }
 
 /// Why a run could not start.
@@ -90,6 +94,21 @@ pub enum SqpError<E: std::error::Error + 'static> {
     /// The start, or the gradient there, could not be evaluated.
     #[error("the start cannot be evaluated: {0}")]
     Start(#[source] EvaluationError<E>),
+}
+
+/// What a run hands on to a run nearby (a neighbouring subproblem): its
+/// quasi-Newton matrix, multipliers, trust region and penalty at the end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warm {
+    /// The damped-BFGS approximation of the Lagrangian's Hessian (row-major
+    /// n×n, scaled variables).
+    pub hessian: Vec<f64>,
+    /// Multipliers of the constraints (problem's, then ε).
+    pub multipliers: Vec<f64>,
+    /// The trust region's radius.
+    pub radius: f64,
+    /// The ℓ1 merit's penalty.
+    pub penalty: f64,
 }
 
 /// The outcome of one run.
@@ -105,6 +124,13 @@ pub struct Outcome<T> {
     pub multipliers: Vec<f64>,
     /// Iterations taken.
     pub iterations: usize,
+    /// QPs solved (one an iteration, one more after a polish).
+    pub qps: usize,
+    /// Jacobians computed (the start's, one per accepted step, one after a
+    /// polish).
+    pub gradients: usize,
+    /// The state a neighbouring run may start from.
+    pub warm: Warm,
     /// How the SQP iterations ended.
     pub status: Status,
     /// True when the Nelder–Mead polish replaced the SQP's last iterate.
@@ -112,9 +138,10 @@ pub struct Outcome<T> {
 }
 
 impl<T> Outcome<T> {
-    /// The SQP converged on its own (no polish was needed).
+    /// The SQP converged on its own (no polish was needed), or stalled at
+    /// a feasible point.
     pub fn converged(&self) -> bool {
-        self.status == Status::Converged
+        matches!(self.status, Status::Converged | Status::Stalled)
     }
 }
 
@@ -145,21 +172,18 @@ impl<P: Problem> Target<'_, '_, P> {
         e.f + mu * e.g.iter().map(|v| v.max(0.0)).sum::<f64>()
     }
 
-    /// Forward differences (backward at the upper bound).
-    fn gradients(&self, x: &[f64], e: &Eval<P::Payload>, h: f64) -> Gradients<P> {
-        let n = x.len();
-        let m = e.g.len();
-        let mut df = vec![0.0; n];
-        let mut dg = vec![vec![0.0; n]; m];
-        for k in 0..n {
-            let step = if x[k] + h <= 1.0 { h } else { -h };
-            let mut xp = x.to_vec();
-            xp[k] += step;
-            let ep = self.eval(&xp)?;
-            df[k] = (ep.f - e.f) / step;
-            for j in 0..m {
-                dg[j][k] = (ep.g[j] - e.g[j]) / step;
-            }
+    /// ∇F and the Jacobian of the constraints (ε rows last) at an evaluated
+    /// point: the space's Jacobian ([`Space::jacobian`]: the problem's hook
+    /// or forward differences that reuse the point's evaluation).
+    fn gradients(&self, e: &Eval<P::Payload>, h: f64) -> Gradients<P> {
+        let j = self.space.jacobian(&e.point, h)?;
+        let df: Vec<f64> = j.objectives[self.objective]
+            .iter()
+            .map(|v| v / self.scale)
+            .collect();
+        let mut dg = j.constraints;
+        for &(k, _, scale) in &self.epsilon {
+            dg.push(j.objectives[k].iter().map(|v| v / scale).collect());
         }
         Ok((df, dg))
     }
@@ -171,17 +195,35 @@ impl<P: Problem> Target<'_, '_, P> {
         s: &Settings,
         observer: &dyn Observer,
     ) -> Result<Outcome<P::Payload>, SqpError<P::Error>> {
+        self.solve_warm(x0, None, s, observer)
+    }
+
+    /// Runs the SQP from `x0`, starting from a neighbouring run's
+    /// quasi-Newton matrix, multipliers, radius and penalty when given (and
+    /// of this problem's dimensions; else as [`Target::solve`] does).
+    pub fn solve_warm(
+        &self,
+        x0: &[f64],
+        warm: Option<&Warm>,
+        s: &Settings,
+        observer: &dyn Observer,
+    ) -> Result<Outcome<P::Payload>, SqpError<P::Error>> {
         let n = x0.len();
         let mut x = x0.to_vec();
         let mut e = self.eval(&x).map_err(SqpError::Start)?;
         let m = e.g.len();
-        let (mut df, mut dg) = self.gradients(&x, &e, s.fd_step).map_err(SqpError::Start)?;
-        let mut b = identity(n);
-        let mut radius = s.radius;
-        let mut mu = 10.0;
-        let mut lambda = vec![0.0; m];
+        let (mut df, mut dg) = self.gradients(&e, s.fd_step).map_err(SqpError::Start)?;
+        let mut gradients = 1;
+        let mut qps = 0;
+        let warm = warm.filter(|w| w.hessian.len() == n * n && w.multipliers.len() == m);
+        let mut b = warm.map_or_else(|| identity(n), |w| w.hessian.clone());
+        let mut radius = warm.map_or(s.radius, |w| w.radius.clamp(1e-3, s.radius));
+        let mut mu = warm.map_or(10.0, |w| w.penalty);
+        let mut lambda = warm.map_or_else(|| vec![0.0; m], |w| w.multipliers.clone());
         let status: Status;
         let mut iterations = 0;
+        // F at the last accepted points (feasible ones), for the stall test.
+        let mut history: Vec<f64> = Vec::new();
         loop {
             if iterations >= s.max_iterations {
                 status = Status::IterationLimit;
@@ -193,6 +235,7 @@ impl<P: Problem> Target<'_, '_, P> {
             }
             iterations += 1;
             let qp = step_qp(&x, &e.g, &df, &dg, &b, mu, radius);
+            qps += 1;
             let sol = match qp.solve() {
                 Ok(sol) => sol,
                 Err(e) => {
@@ -248,7 +291,8 @@ impl<P: Problem> Target<'_, '_, P> {
             if ratio > 0.1
                 && let Ok(t) = trial
             {
-                let Ok((dfn, dgn)) = self.gradients(&xn, &t, s.fd_step) else {
+                gradients += 1;
+                let Ok((dfn, dgn)) = self.gradients(&t, s.fd_step) else {
                     status = Status::GradientFailed;
                     break;
                 };
@@ -264,6 +308,20 @@ impl<P: Problem> Target<'_, '_, P> {
                 bfgs_damped(&mut b, &sv, &mut y);
                 x = xn;
                 e = t;
+                if e.g.iter().all(|g| *g <= 0.0) {
+                    history.push(e.f);
+                } else {
+                    history.clear();
+                }
+                if history.len() > STALL_STEPS
+                    && history[history.len() - 1 - STALL_STEPS] - e.f
+                        <= 1e3 * s.reduction_tolerance * (1.0 + e.f.abs())
+                {
+                    df = dfn;
+                    lambda = qp_lambda;
+                    status = Status::Stalled;
+                    break;
+                }
                 df = dfn;
                 dg = dgn;
                 lambda = qp_lambda;
@@ -280,13 +338,21 @@ impl<P: Problem> Target<'_, '_, P> {
                 }
             }
         }
-        let converged = status == Status::Converged;
+        let converged = matches!(status, Status::Converged | Status::Stalled);
         let mut out = Outcome {
             values: (e.f, e.g.clone()),
             point: e.point.clone(),
             gradient: df.clone(),
+            warm: Warm {
+                hessian: b.clone(),
+                multipliers: lambda.clone(),
+                radius,
+                penalty: mu,
+            },
             multipliers: lambda,
             iterations,
+            qps,
+            gradients,
             status,
             polished: false,
         };
@@ -299,7 +365,9 @@ impl<P: Problem> Target<'_, '_, P> {
                 // Gradient and multipliers at the point reported, not at the
                 // SQP's last iterate.
                 let xb = better.point.x.clone();
-                if let Ok((dfb, dgb)) = self.gradients(&xb, &better, s.fd_step) {
+                out.gradients += 1;
+                if let Ok((dfb, dgb)) = self.gradients(&better, s.fd_step) {
+                    out.qps += 1;
                     if let Ok(sol) = step_qp(&xb, &better.g, &dfb, &dgb, &b, mu, s.radius).solve() {
                         out.multipliers = sol.row_multipliers;
                     }
@@ -357,6 +425,9 @@ impl<P: Problem> Target<'_, '_, P> {
 fn qp_error(e: &QpError) -> String {
     e.to_string()
 }
+
+/// Accepted steps over which a stall is judged.
+const STALL_STEPS: usize = 4;
 
 /// Largest penalty of the ℓ1 merit (the objective and constraints are scaled
 /// to order one, so multipliers beyond it mean a degenerate QP).

@@ -24,6 +24,8 @@ pub(super) fn refine_gaps<P: Problem>(
     let mut front = nondominated(&all, scale);
     let spent = |solved: usize, budget: &mut usize| *budget = budget.saturating_sub(solved);
     let mut chords = 0;
+    // The SQP state at each point a subproblem found, by its variables.
+    let mut warms: Warms = Vec::new();
     let stopped = loop {
         if observer.interrupted() {
             break Stop::Interrupted;
@@ -50,7 +52,7 @@ pub(super) fn refine_gaps<P: Problem>(
             chords += 1;
             if chords > CHORD_PASSES
                 || !chord_pass(
-                    space, scale, &mut all, &mut front, settings, observer, counts,
+                    space, scale, &mut all, &mut front, &mut warms, settings, observer, counts,
                 )
             {
                 break stop;
@@ -72,53 +74,105 @@ pub(super) fn refine_gaps<P: Problem>(
                 let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
                 let d = vec![d0 / norm, d1 / norm];
                 let starts: Vec<&Point<P::Payload>> = vec![&front[i - 1], &front[i]];
-                let mut r = solve_at(
-                    space,
-                    scale,
-                    z.clone(),
-                    d.clone(),
-                    &starts,
-                    &settings.sqp,
-                    observer,
-                );
+                let warm: Vec<Option<&sqp::Warm>> =
+                    starts.iter().map(|p| warm_of(&warms, p)).collect();
                 let splits = |r: &Solved<P::Payload>| {
                     r.best.as_ref().is_some_and(|p| {
                         let f = scale.norm(&p.objectives);
                         !norms.iter().any(|g| same(g, &f) || dominates_norm(g, &f))
                     })
                 };
+                // The predictor: the design halfway between the neighbours
+                // (the secant along the front), solved from a neighbour's
+                // quasi-Newton matrix; the neighbours themselves only when
+                // it does not split the gap.
+                let mid: Vec<f64> = front[i - 1]
+                    .x
+                    .iter()
+                    .zip(&front[i].x)
+                    .map(|(p, q)| 0.5 * (p + q))
+                    .collect();
+                let predicted = space.evaluate(&mid).ok();
+                let mut r = match &predicted {
+                    Some(m) => solve_warm(
+                        space,
+                        scale,
+                        z.clone(),
+                        d.clone(),
+                        &[m],
+                        &[warm[0].or(warm[1])],
+                        &settings.sqp,
+                        observer,
+                    ),
+                    None => Solved {
+                        best: None,
+                        warm: None,
+                        counts: RefinementCounts::default(),
+                    },
+                };
+                if !splits(&r) {
+                    let again = solve_warm(
+                        space,
+                        scale,
+                        z.clone(),
+                        d.clone(),
+                        &starts,
+                        &warm,
+                        &settings.sqp,
+                        observer,
+                    );
+                    let mut counts = r.counts;
+                    add(&mut counts, again.counts);
+                    r = Solved { counts, ..again };
+                }
                 if !splits(&r) {
                     // Nothing between the neighbours from them: try the
                     // samples best for this subproblem (another basin or
                     // branch), then the design halfway between the
                     // neighbours aimed at a third and two thirds of the gap,
-                    // before calling the gap a discontinuity.
-                    let mut retry = |z: Vec<f64>, starts: Vec<&Point<P::Payload>>| {
-                        let again =
-                            solve_at(space, scale, z, d.clone(), &starts, &settings.sqp, observer);
+                    // then each objective alone with the other held to the
+                    // gap's middle, from the neighbour that satisfies it
+                    // (ε-constraints: a branch that leaves a neighbour flat,
+                    // on which a bound stops being active, lies above the
+                    // gap's chord and below its normal's reach), before
+                    // calling the gap a discontinuity.
+                    let mut retry = |z: Vec<f64>, d: Vec<f64>, starts: Vec<&Point<P::Payload>>| {
+                        let again = solve_at(space, scale, z, d, &starts, &settings.sqp, observer);
                         add(&mut r.counts, again.counts);
                         if splits(&again) {
                             r.best = again.best;
+                            r.warm = again.warm;
                             true
                         } else {
                             false
                         }
                     };
                     let more = sample_starts(pool, scale, &z, &d, settings.starts);
-                    if !retry(z.clone(), more) {
-                        let mid: Vec<f64> = front[i - 1]
-                            .x
-                            .iter()
-                            .zip(&front[i].x)
-                            .map(|(p, q)| 0.5 * (p + q))
-                            .collect();
-                        if let Ok(m) = space.evaluate(&mid) {
-                            for f in [1.0 / 3.0, 2.0 / 3.0] {
-                                let zf: Vec<f64> =
-                                    a.iter().zip(b).map(|(x, y)| x + f * (y - x)).collect();
-                                if retry(zf, vec![&m, &front[i - 1], &front[i]]) {
-                                    break;
-                                }
+                    let mut split = retry(z.clone(), d.clone(), more);
+                    if !split && let Some(m) = &predicted {
+                        for f in [1.0 / 3.0, 2.0 / 3.0] {
+                            let zf: Vec<f64> =
+                                a.iter().zip(b).map(|(x, y)| x + f * (y - x)).collect();
+                            if retry(zf, d.clone(), vec![m, &front[i - 1], &front[i]]) {
+                                split = true;
+                                break;
+                            }
+                        }
+                    }
+                    if !split {
+                        split = retry(z.clone(), vec![0.0, 1.0], vec![&front[i - 1]])
+                            || retry(z.clone(), vec![1.0, 0.0], vec![&front[i]]);
+                    }
+                    if !split {
+                        // The same from each neighbour with one variable on
+                        // a bound moved off it: the branch on which that
+                        // bound stops being active.
+                        for (dir, p) in
+                            [(vec![0.0, 1.0], &front[i - 1]), (vec![1.0, 0.0], &front[i])]
+                        {
+                            let off = off_bounds(space, p);
+                            if retry(z.clone(), dir, off.iter().collect()) {
+                                break;
                             }
                         }
                     }
@@ -136,7 +190,12 @@ pub(super) fn refine_gaps<P: Problem>(
                 !norms.iter().any(|g| same(g, &f) || dominates_norm(g, &f))
             });
             match new {
-                Some(p) => all.push(p),
+                Some(p) => {
+                    if let Some(w) = r.warm {
+                        warms.push((p.x.clone(), w));
+                    }
+                    all.push(p)
+                }
                 None => discontinuous.push((a, b)),
             }
         }
@@ -171,11 +230,13 @@ pub(super) fn refine_gaps<P: Problem>(
 /// The last pass of a two-objective refinement: every point above the
 /// chord of its neighbours is solved again from them (a local optimum the
 /// bisection left behind). True when the front changed.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn chord_pass<P: Problem>(
     space: &Space<P>,
     scale: &Scale,
     all: &mut Vec<Point<P::Payload>>,
     front: &mut Vec<Point<P::Payload>>,
+    warms: &mut Warms,
     settings: &Settings,
     observer: &dyn Observer,
     counts: &mut RefinementCounts,
@@ -201,12 +262,14 @@ pub(super) fn chord_pass<P: Problem>(
             let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
             let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
             let starts = [&front[i - 1], &front[i + 1], &front[i]];
-            solve_at(
+            let warm: Vec<Option<&sqp::Warm>> = starts.iter().map(|p| warm_of(warms, p)).collect();
+            solve_warm(
                 space,
                 scale,
                 z,
                 vec![d0 / norm, d1 / norm],
                 &starts,
+                &warm,
                 &settings.sqp,
                 observer,
             )
@@ -214,6 +277,9 @@ pub(super) fn chord_pass<P: Problem>(
         .collect();
     for r in results {
         add(counts, r.counts);
+        if let (Some(p), Some(w)) = (&r.best, r.warm) {
+            warms.push((p.x.clone(), w));
+        }
         all.extend(r.best);
     }
     let new = nondominated(all, scale);
@@ -224,4 +290,36 @@ pub(super) fn chord_pass<P: Problem>(
             .any(|(a, b)| !same(&scale.norm(&a.objectives), &scale.norm(&b.objectives)));
     *front = new;
     changed
+}
+
+/// The SQP state at points found, by their variables.
+pub(super) type Warms = Vec<(Vec<f64>, sqp::Warm)>;
+
+/// The SQP state at `p`, when a subproblem found it.
+fn warm_of<'a, T>(warms: &'a Warms, p: &Point<T>) -> Option<&'a sqp::Warm> {
+    warms.iter().rev().find(|(x, _)| *x == p.x).map(|(_, w)| w)
+}
+
+/// Steps a variable on a bound takes off it, in scaled units.
+const OFF_BOUND: f64 = 0.05;
+
+/// `p` with each variable that lies on a bound moved [`OFF_BOUND`] inside,
+/// one at a time, evaluated (those the problem refuses left out).
+fn off_bounds<P: Problem>(space: &Space<P>, p: &Point<P::Payload>) -> Vec<Point<P::Payload>> {
+    let xs: Vec<Vec<f64>> = (0..p.x.len())
+        .filter_map(|k| {
+            let v = p.x[k];
+            let moved = if v <= 1e-6 {
+                OFF_BOUND
+            } else if v >= 1.0 - 1e-6 {
+                1.0 - OFF_BOUND
+            } else {
+                return None;
+            };
+            let mut x = p.x.clone();
+            x[k] = moved;
+            Some(x)
+        })
+        .collect();
+    xs.iter().filter_map(|x| space.evaluate(x).ok()).collect()
 }

@@ -30,7 +30,9 @@
 //! the three-objective grid.
 
 use super::sample::{sobol, sobol_range};
-use super::{Evaluation, EvaluationError, Observer, Point, Problem, Space, Termination, sqp};
+use super::{
+    Evaluation, EvaluationError, Jacobian, Observer, Point, Problem, Space, Termination, sqp,
+};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -111,6 +113,15 @@ pub struct RefinementCounts {
     pub polished: usize,
     /// Runs that could not start or ended without a feasible point.
     pub failed: usize,
+    /// SQP iterations, over every run.
+    pub iterations: usize,
+    /// QPs solved (Clarabel), over every run.
+    pub qps: usize,
+    /// Jacobians computed, over every run.
+    pub gradients: usize,
+    /// Evaluations taken by finite differences for those Jacobians (part of
+    /// the run's evaluations).
+    pub gradient_evaluations: usize,
 }
 
 /// The spacing of a two-objective front.
@@ -221,10 +232,13 @@ pub fn run<P: Problem>(
     let xs = sobol(settings.samples, space.dim(), settings.seed);
     let (sampled, failed) = space.evaluate_all(&xs, observer, "exploration");
     let mut counts = RefinementCounts::default();
-    let empty = |counts, reason, stopped| Run {
+    let empty = |counts: RefinementCounts, reason, stopped| Run {
         front: Vec::new(),
         sampled_front: 0,
-        refinement: counts,
+        refinement: RefinementCounts {
+            gradient_evaluations: space.gradient_evaluations(),
+            ..counts
+        },
         spacing: Spacing {
             target: settings.spacing,
             achieved: f64::NAN,
@@ -376,6 +390,7 @@ pub fn run<P: Problem>(
     {
         warnings.push("the front's ends coincide".into());
     }
+    counts.gradient_evaluations = space.gradient_evaluations();
     Run {
         front,
         sampled_front: sampled_front.len(),

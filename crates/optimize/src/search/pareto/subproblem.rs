@@ -60,9 +60,11 @@ pub(super) struct Scalarised<'s, 'p, P: Problem> {
     pub(super) scale: &'s Scale,
     pub(super) z: Vec<f64>,
     pub(super) d: Vec<f64>,
-    /// The last inner evaluation: a finite-difference step in t alone
-    /// re-evaluates the same design.
+    /// The last inner evaluation: a start that is a known point, or a
+    /// trial in t alone, is not evaluated again.
     pub(super) last: std::sync::Mutex<Option<Cached<P::Payload>>>,
+    /// The forward-difference step of the inner Jacobian (scaled units).
+    pub(super) fd_step: f64,
 }
 
 impl<P: Problem> Problem for Scalarised<'_, '_, P> {
@@ -103,6 +105,38 @@ impl<P: Problem> Problem for Scalarised<'_, '_, P> {
             payload: inner,
         })
     }
+    /// The inner problem's Jacobian ([`Space::jacobian`]), the rows in t
+    /// exact: ∂t = (0, 1), ∂g = (∂g, 0), ∂(f̂ⱼ − zⱼ − t·dⱼ) = (∂fⱼ/rangeⱼ, −dⱼ).
+    fn jacobian(
+        &self,
+        _x: &[f64],
+        at: &Evaluation<Point<P::Payload>>,
+    ) -> Option<Result<Jacobian, Self::Error>> {
+        let n = self.space.dim();
+        let inner = match self.space.jacobian(&at.payload, self.fd_step) {
+            Ok(j) => j,
+            Err(e) => return Some(Err(e)),
+        };
+        let mut objective = vec![0.0; n + 1];
+        objective[n] = 1.0;
+        let mut constraints: Vec<Vec<f64>> = inner
+            .constraints
+            .into_iter()
+            .map(|mut r| {
+                r.push(0.0);
+                r
+            })
+            .collect();
+        for (j, row) in inner.objectives.into_iter().enumerate() {
+            let mut r: Vec<f64> = row.iter().map(|v| v / self.scale.range[j]).collect();
+            r.push(-self.d[j]);
+            constraints.push(r);
+        }
+        Some(Ok(Jacobian {
+            objectives: vec![objective],
+            constraints,
+        }))
+    }
 }
 
 impl<P: Problem> Scalarised<'_, '_, P> {
@@ -120,6 +154,8 @@ impl<P: Problem> Scalarised<'_, '_, P> {
 /// One subproblem's outcome.
 pub(super) struct Solved<T> {
     pub(super) best: Option<Point<T>>,
+    /// The SQP's state at the best point, for a neighbouring subproblem.
+    pub(super) warm: Option<sqp::Warm>,
     pub(super) counts: RefinementCounts,
 }
 
@@ -134,12 +170,31 @@ pub(super) fn solve_at<P: Problem>(
     settings: &sqp::Settings,
     observer: &dyn Observer,
 ) -> Solved<P::Payload> {
+    let warm = vec![None; starts.len()];
+    solve_warm(space, scale, z, d, starts, &warm, settings, observer)
+}
+
+/// [`solve_at`], each start with the SQP state of the run that found it
+/// (when known): its quasi-Newton matrix, multipliers and trust region.
+/// A start is a known point: it is not evaluated again.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn solve_warm<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    starts: &[&Point<P::Payload>],
+    warm: &[Option<&sqp::Warm>],
+    settings: &sqp::Settings,
+    observer: &dyn Observer,
+) -> Solved<P::Payload> {
     let problem = Scalarised {
         space,
         scale,
         z,
         d,
         last: std::sync::Mutex::new(None),
+        fd_step: settings.fd_step,
     };
     let outer = Space::new(&problem);
     let target = sqp::Target {
@@ -152,26 +207,33 @@ pub(super) fn solve_at<P: Problem>(
         subproblems: 1,
         ..RefinementCounts::default()
     };
-    let mut best: Option<(f64, Point<P::Payload>)> = None;
-    for s in starts {
+    let mut best: Option<(f64, Point<P::Payload>, sqp::Warm)> = None;
+    for (i, s) in starts.iter().enumerate() {
         if observer.interrupted() {
             break;
         }
         let t0 = problem.t_of(&s.objectives);
         let mut x0 = s.x.clone();
         x0.push((t0 - T_RANGE.0) / (T_RANGE.1 - T_RANGE.0));
+        if let Ok(mut c) = problem.last.lock() {
+            *c = Some((s.x.clone(), (*s).clone()));
+        }
         counts.runs += 1;
-        match target.solve(&x0, settings, observer) {
+        let w = warm.get(i).copied().flatten();
+        match target.solve_warm(&x0, w, settings, observer) {
             Ok(out) => {
                 counts.converged += usize::from(out.converged());
                 counts.polished += usize::from(out.polished);
+                counts.iterations += out.iterations;
+                counts.qps += out.qps;
+                counts.gradients += out.gradients;
                 // Feasible in the original problem and on its ray.
                 let t = out.point.objectives[0];
                 let on_ray = out.point.feasible();
                 let inner = out.point.payload;
                 if inner.feasible() && on_ray {
-                    if best.as_ref().is_none_or(|(bt, _)| t < *bt) {
-                        best = Some((t, inner));
+                    if best.as_ref().is_none_or(|(bt, _, _)| t < *bt) {
+                        best = Some((t, inner, out.warm));
                     }
                 } else {
                     counts.failed += 1;
@@ -180,10 +242,11 @@ pub(super) fn solve_at<P: Problem>(
             Err(_) => counts.failed += 1,
         }
     }
-    Solved {
-        best: best.map(|b| b.1),
-        counts,
-    }
+    let (best, warm) = match best {
+        Some((_, p, w)) => (Some(p), Some(w)),
+        None => (None, None),
+    };
+    Solved { best, warm, counts }
 }
 
 pub(super) fn add(a: &mut RefinementCounts, b: RefinementCounts) {
@@ -192,6 +255,10 @@ pub(super) fn add(a: &mut RefinementCounts, b: RefinementCounts) {
     a.converged += b.converged;
     a.polished += b.polished;
     a.failed += b.failed;
+    a.iterations += b.iterations;
+    a.qps += b.qps;
+    a.gradients += b.gradients;
+    a.gradient_evaluations += b.gradient_evaluations;
 }
 
 /// a dominates b in normalised objectives, beyond the duplicate tolerance.

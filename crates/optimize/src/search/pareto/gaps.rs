@@ -126,16 +126,17 @@ pub(super) fn refine_gaps<P: Problem>(
                     r = Solved { counts, ..again };
                 }
                 if !splits(&r) {
-                    // Nothing between the neighbours from them: try the
-                    // samples best for this subproblem (another basin or
-                    // branch), then the design halfway between the
-                    // neighbours aimed at a third and two thirds of the gap,
-                    // then each objective alone with the other held to the
-                    // gap's middle, from the neighbour that satisfies it
-                    // (ε-constraints: a branch that leaves a neighbour flat,
-                    // on which a bound stops being active, lies above the
-                    // gap's chord and below its normal's reach), before
-                    // calling the gap a discontinuity.
+                    // Nothing between the neighbours from them: try each
+                    // objective alone with the other held to the gap's
+                    // middle, from the neighbour that satisfies it
+                    // (ε-constraints, cheap from a neighbour: a branch that
+                    // leaves a neighbour flat lies above the gap's chord,
+                    // out of its normal's reach), then the samples best for
+                    // this subproblem (another basin or branch), then the
+                    // design halfway between the neighbours aimed at a third
+                    // and two thirds of the gap, then the ε-constraints from
+                    // the neighbours with a variable moved off its bound,
+                    // before calling the gap a discontinuity.
                     let mut retry = |z: Vec<f64>, d: Vec<f64>, starts: Vec<&Point<P::Payload>>| {
                         let again = solve_at(space, scale, z, d, &starts, &settings.sqp, observer);
                         add(&mut r.counts, again.counts);
@@ -147,8 +148,12 @@ pub(super) fn refine_gaps<P: Problem>(
                             false
                         }
                     };
-                    let more = sample_starts(pool, scale, &z, &d, settings.starts);
-                    let mut split = retry(z.clone(), d.clone(), more);
+                    let mut split = retry(z.clone(), vec![0.0, 1.0], vec![&front[i - 1]])
+                        || retry(z.clone(), vec![1.0, 0.0], vec![&front[i]]);
+                    if !split {
+                        let more = sample_starts(pool, scale, &z, &d, settings.starts);
+                        split = retry(z.clone(), d.clone(), more);
+                    }
                     if !split && let Some(m) = &predicted {
                         for f in [1.0 / 3.0, 2.0 / 3.0] {
                             let zf: Vec<f64> =
@@ -158,10 +163,6 @@ pub(super) fn refine_gaps<P: Problem>(
                                 break;
                             }
                         }
-                    }
-                    if !split {
-                        split = retry(z.clone(), vec![0.0, 1.0], vec![&front[i - 1]])
-                            || retry(z.clone(), vec![1.0, 0.0], vec![&front[i]]);
                     }
                     if !split {
                         // The same from each neighbour with one variable on

@@ -485,6 +485,7 @@ fn exploration_shards_of_a_pareto_study_merge_to_the_whole_sample_front() {
         "objectives",
         "spacing",
         "refinement",
+        "per_point",
         "conventions",
     ] {
         assert_eq!(one[key], m[key], "{key}");

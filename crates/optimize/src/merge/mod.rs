@@ -34,6 +34,7 @@ const FRONT_FIELDS: &[&str] = &[
     "hypervolume",
     "verdicts",
     "sampled_front",
+    "per_point",
     "warnings",
 ];
 
@@ -588,6 +589,24 @@ fn write_front(
             "hypervolume" => depth1(&hypervolume),
             "verdicts" => depth1(&verdicts),
             "sampled_front" => front.len().to_string(),
+            "per_point" => {
+                // Exploration only: evaluations, and no SQP work.
+                let evaluations = sums
+                    .iter()
+                    .find(|(s, _)| *s == "evaluations")
+                    .map_or(0, |(_, t)| *t);
+                let per = if front.is_empty() {
+                    0.0
+                } else {
+                    evaluations as f64 / front.len() as f64
+                };
+                depth1(&json!({
+                    "evaluations": per,
+                    "gradient_evaluations": 0.0,
+                    "iterations": 0.0,
+                    "qps": 0.0
+                }))
+            }
             "warnings" => depth1(&warnings),
             "complete" => "true".into(),
             "reason" if !front.is_empty() => continue,

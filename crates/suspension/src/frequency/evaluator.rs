@@ -2,12 +2,13 @@
 //! the blend. The fast path and the readable reference give the same numbers.
 
 use super::blend::{Blend, Peak, blend_magnitudes, reference_peak};
-use super::fast::{BandSums, Needs, Traditional, pair_sums_with};
+use super::compiled::{self, QuarterCar};
+use super::fast::{BandSums, Needs, PairSums, Traditional, pair_sums_with};
 use super::grid::FrequencyGrid;
 use super::spectral::{DamperCoefficients, Magnitudes, assemble, metrics};
 use super::transfer::TransferSet;
 use crate::design::Design;
-use crate::error::{ModelError, Result};
+use crate::error::{ModelError, Result, non_negative, positive};
 use crate::metrics::{Metric, Metrics};
 use crate::network::{Network, OutputKind};
 use crate::road::Road;
@@ -43,6 +44,8 @@ pub struct FrequencyModel {
     band: FrequencyGrid,
     blend: Blend,
     peak: Option<Peak>,
+    /// The two configurations compiled for `vehicle`.
+    car: QuarterCar,
 }
 
 impl FrequencyModel {
@@ -62,6 +65,7 @@ impl FrequencyModel {
             band,
             blend,
             peak,
+            car: QuarterCar::new(&vehicle),
         })
     }
 
@@ -73,6 +77,7 @@ impl FrequencyModel {
             vehicle,
             band: shaped(&self.grid, &road),
             road,
+            car: QuarterCar::new(&vehicle),
             ..self.clone()
         }
     }
@@ -148,6 +153,32 @@ impl FrequencyModel {
     /// [`Needs::traditional`] the traditional car's metrics are NaN (the mean
     /// squares, RMS values and powers of the HVRS are always computed).
     pub fn evaluate_with(&self, design: &Design, needs: Needs) -> Result<PairMetrics> {
+        let e = design.physical(&self.design_vehicle);
+        // The checks (and errors) of Network::traditional and Network::hvrs.
+        positive("cs", e.cs)?;
+        positive("kh", e.kh)?;
+        non_negative("ch", e.ch)?;
+        positive("mh", e.mh)?;
+        let (ct, chv) = self.car.setup(&e);
+        let sums = compiled::pair_sums(&ct, &chv, &self.band, self.blend, self.mh(design), needs);
+        let c = DamperCoefficients {
+            cs: e.cs,
+            ch: e.ch,
+            cu: self.vehicle.cu(),
+        };
+        let traditional = DamperCoefficients { ch: 0.0, ..c };
+        match self.from_pair(&sums, traditional, c, needs) {
+            Ok(p) => Ok(p),
+            // Extreme designs (D beyond the range where the paired division
+            // 1/(Dₐ·D_b) is finite): the generic path decides.
+            Err(_) => self.evaluate_with_sets(design, needs),
+        }
+    }
+
+    /// [`FrequencyModel::evaluate_with`] by the generic path: the networks'
+    /// [`TransferSet`]s and the moments kernel of [`super::fast`] (the
+    /// compiled path's oracle, and the previous search path).
+    pub fn evaluate_with_sets(&self, design: &Design, needs: Needs) -> Result<PairMetrics> {
         let (trad, hvrs) = self.networks(design)?;
         let th = TransferSet::new(&hvrs);
         let traditional = if needs.traditional {
@@ -163,8 +194,19 @@ impl FrequencyModel {
             self.mh(design),
             needs,
         );
-        let gv = self.road.velocity_psd();
         let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
+        self.from_pair(&sums, ct, ch, needs)
+    }
+
+    /// The metrics of a pair's band sums, with what `needs` left out NaN.
+    fn from_pair(
+        &self,
+        sums: &PairSums,
+        ct: DamperCoefficients,
+        ch: DamperCoefficients,
+        needs: Needs,
+    ) -> Result<PairMetrics> {
+        let gv = self.road.velocity_psd();
         let p = PairMetrics {
             traditional: from_sums(&sums.traditional, ct, gv),
             hvrs: from_sums(&sums.blended, ch, gv),

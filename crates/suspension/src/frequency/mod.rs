@@ -3,6 +3,7 @@
 
 pub mod baseline;
 pub mod blend;
+pub mod compiled;
 pub mod evaluator;
 pub mod fast;
 pub mod grid;

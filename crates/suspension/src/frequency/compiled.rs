@@ -1,0 +1,724 @@
+//! The compiled path: the two configurations the model builds, the
+//! traditional 2-DOF car ([`Network::traditional`]) and the HVRS 3-DOF car
+//! ([`Network::hvrs`]), with their transfer functions in closed form.
+//!
+//! What is compiled, and how. A [`FrequencyModel`](super::FrequencyModel)
+//! only ever builds these two topologies, so it compiles them once (per
+//! model: [`QuarterCar`] holds the vehicle's constants) into the coefficient
+//! expressions of det D(s) and of every output's numerator N(s) in the
+//! design's physical parameters (cs, kh, ch, mh). Per design, the set-up
+//! ([`QuarterCar::setup`]) evaluates those expressions on stack arrays: no
+//! `Poly` algebra, no `Network`, no heap. The expressions are the cofactor
+//! expansion of the networks' dynamic stiffness, written out by hand (not
+//! generated from an arbitrary `Network`); any other topology goes through
+//! the generic [`TransferSet`](super::TransferSet) path, which is also the
+//! test oracle of this one (`tests/fast_path.rs` holds every coefficient and
+//! every metric to it and to the complex-solve reference).
+//!
+//! The algebra. With Cᵢ the cofactors of the wheel's column of D(s) and
+//! R = ku + cu·s, each node is Zᵢ = Cᵢ·R/(s·det) per unit road velocity, and
+//! the force balance on the whole car gives det = R·C_u + s²·S with
+//! S = Σ mᵢ·Cᵢ: every coefficient of det is a sum of positive terms. The
+//! cofactors share their constant and linear terms, so every difference of
+//! two of them keeps a factor s²: each output is s^a·Q(s)·R/det (or s²·S/det
+//! for the tyre's deformation velocity), and |N(jω)|² = x^a·|Q·R|²(x) with
+//! x = ω². Every |N|² therefore has a factor x: the moments M₋₁ and M₀ of
+//! the generic path have zero coefficients and are not computed.
+//!
+//! The kernel ([`pair_sums`]): one pass per network over blocks of
+//! [`LANES`] frequencies, two blocks at a time so that one division
+//! 1/(Dₐ·D_b) serves both (1/Dₐ = D_b/(Dₐ·D_b)); D = Re² + x·Im² from the
+//! real and imaginary parts of det(jω) by Horner; the moments
+//! Mₘ = Σ wᵢ xᵢᵐ/Dᵢ, m = 1 … (6 for the HVRS, 4 for the traditional car), in
+//! per-lane accumulators; the blend test Sh² > Mh² division-free in the same
+//! loop, and the blend itself, vectorised over the block, only in the blocks
+//! where some lane has P < 1, reusing the pass's 1/D. No fused multiply-add
+//! and a fixed order of every sum: the AVX2 and AVX-512 builds give bitwise
+//! the portable build's results.
+
+// Explicit lane indices over fixed-size blocks are the idiom the
+// auto-vectoriser turns into packed arithmetic.
+#![allow(clippy::needless_range_loop)]
+
+use super::baseline::{BandSums, PairSums};
+use super::blend::Blend;
+use super::fast::Needs;
+use super::grid::{FrequencyGrid, LANES};
+use crate::design::HvrsElements;
+use crate::network::{OutputKind, PerOutput};
+use crate::vehicle::Vehicle;
+
+const KINDS: usize = OutputKind::COUNT;
+/// Outputs whose average amplitude is a metric (acceleration, load, deflection).
+const AVERAGED: usize = 3;
+const ACCEL: usize = OutputKind::SprungAcceleration.index();
+const LOAD: usize = OutputKind::RelativeDynamicLoad.index();
+const DEFLECTION: usize = OutputKind::Deflection.index();
+const SHOCK: usize = OutputKind::ShockAbsorberVelocity.index();
+const HVRS_VELOCITY: usize = OutputKind::HvrsVelocity.index();
+const DEFORMATION: usize = OutputKind::HvrsDeformation.index();
+const WHEEL: usize = OutputKind::WheelDeformationVelocity.index();
+
+type Block = [f64; LANES];
+
+/// One network in closed form at one design: det(jω) = re(x) + jω·im(x)
+/// and, per output, |N(jω)|²/x as coefficients of x⁰ … x^{M−1} (so that
+/// |H|² = x·out(x)/D(x) with D = re² + x·im²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients<const R: usize, const I: usize, const M: usize> {
+    /// Real part of det(jω) in x, ascending.
+    pub re: [f64; R],
+    /// Imaginary part of det(jω) over ω, in x, ascending.
+    pub im: [f64; I],
+    /// Per [`OutputKind`] index: |N|²/x in x, ascending (zeros for an
+    /// output the network does not have).
+    pub out: [[f64; M]; KINDS],
+    /// Whether the network has each output.
+    pub present: [bool; KINDS],
+}
+
+/// The traditional car's coefficients: det of degree 4, |N|² up to x⁴.
+pub type TraditionalCoefficients = Coefficients<3, 2, 4>;
+/// The HVRS car's coefficients: det of degree 6, |N|² up to x⁶.
+pub type HvrsCoefficients = Coefficients<4, 3, 6>;
+
+impl<const R: usize, const I: usize, const M: usize> Coefficients<R, I, M> {
+    /// |det D(jω)|² at ω² = `x` (rad²/s²).
+    pub fn determinant_abs2(&self, x: f64) -> f64 {
+        let (re, im) = (horner(&self.re, x), horner(&self.im, x));
+        re * re + x * (im * im)
+    }
+
+    /// |N(jω)|² of output `kind` at ω² = `x` (0 if absent).
+    pub fn numerator_abs2(&self, kind: OutputKind, x: f64) -> f64 {
+        x * horner(&self.out[kind.index()], x)
+    }
+}
+
+/// The compiled quarter car of a model: the vehicle's constants that the
+/// closed forms use (SI: kg, N/m, N·s/m, N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuarterCar {
+    ms: f64,
+    mu: f64,
+    ks: f64,
+    ku: f64,
+    cu: f64,
+    /// 1/G², N⁻², G = (ms + mu)·g the static weight.
+    inv_weight2: f64,
+}
+
+impl QuarterCar {
+    /// Compiles the two configurations for `vehicle` (the vehicle driven).
+    pub fn new(vehicle: &Vehicle) -> Self {
+        let g = vehicle.weight();
+        Self {
+            ms: vehicle.ms(),
+            mu: vehicle.mu(),
+            ks: vehicle.ks(),
+            ku: vehicle.ku(),
+            cu: vehicle.cu(),
+            inv_weight2: 1.0 / (g * g),
+        }
+    }
+
+    /// The per-design set-up of both networks: the traditional car with the
+    /// shock absorber `e.cs`, the HVRS car with `e` (SI), on stack arrays.
+    #[inline(always)]
+    pub fn setup(&self, e: &HvrsElements) -> (TraditionalCoefficients, HvrsCoefficients) {
+        (self.traditional(e.cs), self.hvrs(e))
+    }
+
+    /// The traditional car: ks ∥ cs between body and wheel, ku ∥ cu to the
+    /// road. `cs` in N·s/m.
+    #[inline(always)]
+    pub fn traditional(&self, cs: f64) -> TraditionalCoefficients {
+        let Self {
+            ms, mu, ks, ku, cu, ..
+        } = *self;
+        let r = [ku, cu];
+        let m = ms + mu;
+        // Cofactors: C_s = ks + cs·s (body), C_u = ks + cs·s + ms·s² (wheel).
+        let czs = [ks, cs];
+        // S = ms·C_s + mu·C_u.
+        let sum = [m * ks, m * cs, mu * ms];
+        // det = R·C_u + s²·S.
+        let det = [
+            ku * ks,
+            ku * cs + cu * ks,
+            ku * ms + cu * cs + sum[0],
+            cu * ms + sum[1],
+            sum[2],
+        ];
+        let mut out = [[0.0; 4]; KINDS];
+        // Acceleration: s·C_s·R.
+        place(&mut out[ACCEL], 0, &abs2(mul::<2, 2, 3>(czs, r)));
+        // Dynamic load: s·S·R/G.
+        place(
+            &mut out[LOAD],
+            0,
+            &scale(abs2(mul::<3, 2, 4>(sum, r)), self.inv_weight2),
+        );
+        // Deflection: C_s − C_u = −ms·s², so s·ms·R (sign dropped).
+        let r2 = scale(abs2(r), ms * ms);
+        place(&mut out[DEFLECTION], 0, &r2);
+        // Shock absorber velocity: s²·ms·R.
+        place(&mut out[SHOCK], 1, &r2);
+        // Tyre deformation velocity: s·Z_u − 1 = −s²·S/det.
+        place(&mut out[WHEEL], 1, &abs2(sum));
+        let mut present = [true; KINDS];
+        present[HVRS_VELOCITY] = false;
+        present[DEFORMATION] = false;
+        Coefficients {
+            re: [det[0], -det[2], det[4]],
+            im: [det[1], -det[3]],
+            out,
+            present,
+        }
+    }
+
+    /// The HVRS car (the paper's Eq. 10): ks between body and wheel, cs
+    /// between body and mh, kh ∥ ch between mh and the wheel, ku ∥ cu to the
+    /// road.
+    #[inline(always)]
+    pub fn hvrs(&self, e: &HvrsElements) -> HvrsCoefficients {
+        let Self {
+            ms, mu, ks, ku, cu, ..
+        } = *self;
+        let HvrsElements { cs, kh, ch, mh } = *e;
+        let r = [ku, cu];
+        // The cofactors of the wheel's column share k0 + c1·s.
+        let k0 = ks * kh;
+        let c1 = cs * kh + ks * (cs + ch);
+        let czs2 = cs * ch + ks * mh;
+        let czh2 = ms * kh + cs * ch;
+        let czh3 = ms * ch;
+        let czu2 = ms * kh + cs * ch + ks * mh;
+        let czu3 = ms * (cs + ch) + cs * mh;
+        let czu4 = ms * mh;
+        let czs = [k0, c1, czs2];
+        let m = ms + mh + mu;
+        // S = ms·C_s + mh·C_h + mu·C_u.
+        let sum = [
+            m * k0,
+            m * c1,
+            ms * czs2 + mh * czh2 + mu * czu2,
+            mh * czh3 + mu * czu3,
+            mu * czu4,
+        ];
+        // det = R·C_u + s²·S.
+        let det = [
+            ku * k0,
+            ku * c1 + cu * k0,
+            ku * czu2 + cu * c1 + sum[0],
+            ku * czu3 + cu * czu2 + sum[1],
+            ku * czu4 + cu * czu3 + sum[2],
+            cu * czu4 + sum[3],
+            sum[4],
+        ];
+        // C_s − C_u = −s²·A, C_h − C_u = −s²·B, C_s − C_h = s²·L.
+        let a = [ms * kh, czu3, czu4];
+        let b = [ks * mh, cs * (ms + mh), czu4];
+        let l = [ks * mh - ms * kh, -czh3];
+        let br = abs2(mul::<3, 2, 4>(b, r));
+        let mut out = [[0.0; 6]; KINDS];
+        // Acceleration: s·C_s·R.
+        place(&mut out[ACCEL], 0, &abs2(mul::<3, 2, 4>(czs, r)));
+        // Dynamic load: R·(1/s − Z_u)/G = s·S·R/(G·det).
+        place(
+            &mut out[LOAD],
+            0,
+            &scale(abs2(mul::<5, 2, 6>(sum, r)), self.inv_weight2),
+        );
+        // Deflection: (C_s − C_u)·R/s = −s·A·R.
+        place(&mut out[DEFLECTION], 0, &abs2(mul::<3, 2, 4>(a, r)));
+        // Shock absorber velocity: s·(Z_s − Z_h) = s²·L·R.
+        place(&mut out[SHOCK], 1, &abs2(mul::<2, 2, 3>(l, r)));
+        // HVRS damper velocity: s·(Z_h − Z_u) = −s²·B·R.
+        place(&mut out[HVRS_VELOCITY], 1, &br);
+        // HVRS deformation: Z_h − Z_u = −s·B·R.
+        place(&mut out[DEFORMATION], 0, &br);
+        // Tyre deformation velocity: −s²·S.
+        place(&mut out[WHEEL], 1, &abs2(sum));
+        Coefficients {
+            re: [det[0], -det[2], det[4], -det[6]],
+            im: [det[1], -det[3], det[5]],
+            out,
+            present: [true; KINDS],
+        }
+    }
+}
+
+/// Σ cₖ xᵏ (Horner).
+#[inline(always)]
+fn horner<const N: usize>(c: &[f64; N], x: f64) -> f64 {
+    let mut acc = c[N - 1];
+    for k in (0..N - 1).rev() {
+        acc = acc * x + c[k];
+    }
+    acc
+}
+
+/// The product of two polynomials (ascending coefficients); `C` = `A + B − 1`.
+#[inline(always)]
+fn mul<const A: usize, const B: usize, const C: usize>(a: [f64; A], b: [f64; B]) -> [f64; C] {
+    let mut c = [0.0; C];
+    for i in 0..A {
+        for j in 0..B {
+            c[i + j] += a[i] * b[j];
+        }
+    }
+    c
+}
+
+/// |P(jω)|² as a polynomial in x = ω² of a real polynomial P(s) with `N`
+/// coefficients: cₘ = Σⱼ (−1)^{m+j} p_{2m−j}·pⱼ, m = 0 … N−1.
+#[inline(always)]
+fn abs2<const N: usize>(p: [f64; N]) -> [f64; N] {
+    let mut c = [0.0; N];
+    for m in 0..N {
+        // Pairs (j, 2m − j), j < m, twice, and the square of p_m.
+        let mut s = p[m] * p[m];
+        let lo = (2 * m + 1).saturating_sub(N);
+        for j in lo..m {
+            let t = 2.0 * (p[j] * p[2 * m - j]);
+            if (m - j) % 2 == 0 { s += t } else { s -= t }
+        }
+        c[m] = s;
+    }
+    c
+}
+
+/// Every coefficient times `k`.
+#[inline(always)]
+fn scale<const N: usize>(mut p: [f64; N], k: f64) -> [f64; N] {
+    for c in &mut p {
+        *c *= k;
+    }
+    p
+}
+
+/// Writes `p` into `dst` from index `at`.
+#[inline(always)]
+fn place<const M: usize, const N: usize>(dst: &mut [f64; M], at: usize, p: &[f64; N]) {
+    dst[at..at + N].copy_from_slice(p);
+}
+
+/// x·Σ cₖ xᵏ per lane.
+#[inline(always)]
+fn numerator<const M: usize>(c: &[f64; M], x: &Block) -> Block {
+    let mut p = [c[M - 1]; LANES];
+    for k in (0..M - 1).rev() {
+        for l in 0..LANES {
+            p[l] = p[l] * x[l] + c[k];
+        }
+    }
+    for l in 0..LANES {
+        p[l] *= x[l];
+    }
+    p
+}
+
+/// D = re² + x·im² per lane.
+#[inline(always)]
+fn determinant<const R: usize, const I: usize, const M: usize>(
+    n: &Coefficients<R, I, M>,
+    x: &Block,
+) -> Block {
+    let mut re = [n.re[R - 1]; LANES];
+    for k in (0..R - 1).rev() {
+        for l in 0..LANES {
+            re[l] = re[l] * x[l] + n.re[k];
+        }
+    }
+    let mut im = [n.im[I - 1]; LANES];
+    for k in (0..I - 1).rev() {
+        for l in 0..LANES {
+            im[l] = im[l] * x[l] + n.im[k];
+        }
+    }
+    let mut d = [0.0; LANES];
+    for l in 0..LANES {
+        d[l] = re[l] * re[l] + x[l] * (im[l] * im[l]);
+    }
+    d
+}
+
+/// What the HVRS pass needs for the blend.
+#[derive(Clone, Copy)]
+struct BlendPlan<'a> {
+    traditional: &'a TraditionalCoefficients,
+    mh: f64,
+    mh2: f64,
+    displacement: bool,
+    means: bool,
+}
+
+/// The blend's corrections of the blocks where some P < 1, per lane.
+struct Corrections {
+    squares: [Block; KINDS],
+    means: [Block; AVERAGED],
+    points: usize,
+}
+
+/// One network's pass: the moments M₁ … M_M, the average amplitudes and
+/// the blend's corrections, per lane.
+struct Pass<const M: usize> {
+    moments: [Block; M],
+    means: [Block; AVERAGED],
+    corrections: Corrections,
+}
+
+/// One block of a pass, given its 1/D.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn block<const R: usize, const I: usize, const M: usize>(
+    net: &Coefficients<R, I, M>,
+    x: &Block,
+    w: &Block,
+    wm: &Block,
+    d: &Block,
+    inv: &Block,
+    means: bool,
+    blend: Option<&BlendPlan>,
+    pass: &mut Pass<M>,
+) {
+    let mut t = [0.0; LANES];
+    for l in 0..LANES {
+        t[l] = w[l] * x[l] * inv[l];
+    }
+    for m in 0..M {
+        for l in 0..LANES {
+            pass.moments[m][l] += t[l];
+        }
+        if m + 1 < M {
+            for l in 0..LANES {
+                t[l] *= x[l];
+            }
+        }
+    }
+    if means {
+        for k in 0..AVERAGED {
+            let p = numerator(&net.out[k], x);
+            for l in 0..LANES {
+                pass.means[k][l] += wm[l] * (p[l] * inv[l]).sqrt();
+            }
+        }
+    }
+    if let Some(plan) = blend {
+        // Sh² > Mh² ⇔ |N_def|²·(x for the displacement reading) > Mh²·D.
+        let num = numerator(&net.out[DEFORMATION], x);
+        let mut sh2n = [0.0; LANES];
+        let mut over = [false; LANES];
+        let mut any = false;
+        for l in 0..LANES {
+            sh2n[l] = if plan.displacement {
+                num[l] * x[l]
+            } else {
+                num[l]
+            };
+            over[l] = (sh2n[l] > plan.mh2 * d[l]) & (wm[l] > 0.0);
+            any |= over[l];
+        }
+        if any {
+            blend_block(
+                net,
+                plan,
+                x,
+                w,
+                wm,
+                inv,
+                &sh2n,
+                &over,
+                &mut pass.corrections,
+            );
+        }
+    }
+}
+
+/// The blend in one block: in the lanes with P < 1, each amplitude becomes
+/// P·|H_HVRS| + (1 − P)·|H_traditional| and the HVRS's own P·|H_HVRS|; the
+/// corrections to the HVRS sums are accumulated per lane.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn blend_block<const R: usize, const I: usize, const M: usize>(
+    net: &Coefficients<R, I, M>,
+    plan: &BlendPlan,
+    x: &Block,
+    w: &Block,
+    wm: &Block,
+    inv: &Block,
+    sh2n: &Block,
+    over: &[bool; LANES],
+    c: &mut Corrections,
+) {
+    let t = plan.traditional;
+    let dt = determinant(t, x);
+    let mut invt = [0.0; LANES];
+    let mut p = [0.0; LANES];
+    for l in 0..LANES {
+        invt[l] = 1.0 / dt[l];
+        p[l] = plan.mh / (sh2n[l] * inv[l]).sqrt();
+    }
+    for k in [HVRS_VELOCITY, DEFORMATION] {
+        let hh = numerator(&net.out[k], x);
+        for l in 0..LANES {
+            let v = w[l] * (p[l] * p[l] - 1.0) * (hh[l] * inv[l]);
+            c.squares[k][l] += if over[l] { v } else { 0.0 };
+        }
+    }
+    for k in [ACCEL, LOAD, DEFLECTION, SHOCK, WHEEL] {
+        let hh = numerator(&net.out[k], x);
+        let ht = numerator(&t.out[k], x);
+        let mut bl = [0.0; LANES];
+        let mut h = [0.0; LANES];
+        for l in 0..LANES {
+            let h2 = hh[l] * inv[l];
+            h[l] = h2.sqrt();
+            bl[l] = p[l] * h[l] + (1.0 - p[l]) * (ht[l] * invt[l]).sqrt();
+            let v = w[l] * (bl[l] * bl[l] - h2);
+            c.squares[k][l] += if over[l] { v } else { 0.0 };
+        }
+        if k < AVERAGED && plan.means {
+            for l in 0..LANES {
+                let v = wm[l] * (bl[l] - h[l]);
+                c.means[k][l] += if over[l] { v } else { 0.0 };
+            }
+        }
+    }
+    c.points += over.iter().filter(|o| **o).count();
+}
+
+/// A block of a padded grid array.
+#[inline(always)]
+fn at(s: &[f64], i: usize) -> &Block {
+    match s.get(i..i + LANES).and_then(|b| b.try_into().ok()) {
+        Some(b) => b,
+        None => &[0.0; LANES],
+    }
+}
+
+/// One network's pass over the grid, two blocks per division.
+#[inline(always)]
+fn pass<const R: usize, const I: usize, const M: usize>(
+    net: &Coefficients<R, I, M>,
+    grid: &FrequencyGrid,
+    means: bool,
+    blend: Option<&BlendPlan>,
+) -> Pass<M> {
+    let mut pass = Pass {
+        moments: [[0.0; LANES]; M],
+        means: [[0.0; LANES]; AVERAGED],
+        corrections: Corrections {
+            squares: [[0.0; LANES]; KINDS],
+            means: [[0.0; LANES]; AVERAGED],
+            points: 0,
+        },
+    };
+    let (xs, ws, wms) = (&grid.x, &grid.trapezoid, &grid.mean);
+    let blocks = xs.len() / LANES;
+    let mut b = 0;
+    while b + 2 <= blocks {
+        let (i, j) = (b * LANES, (b + 1) * LANES);
+        let (xa, xb) = (at(xs, i), at(xs, j));
+        let (da, db) = (determinant(net, xa), determinant(net, xb));
+        let mut ia = [0.0; LANES];
+        let mut ib = [0.0; LANES];
+        for l in 0..LANES {
+            let inv = 1.0 / (da[l] * db[l]);
+            ia[l] = db[l] * inv;
+            ib[l] = da[l] * inv;
+        }
+        block(
+            net,
+            xa,
+            at(ws, i),
+            at(wms, i),
+            &da,
+            &ia,
+            means,
+            blend,
+            &mut pass,
+        );
+        block(
+            net,
+            xb,
+            at(ws, j),
+            at(wms, j),
+            &db,
+            &ib,
+            means,
+            blend,
+            &mut pass,
+        );
+        b += 2;
+    }
+    if b < blocks {
+        let i = b * LANES;
+        let x = at(xs, i);
+        let d = determinant(net, x);
+        let mut inv = [0.0; LANES];
+        for l in 0..LANES {
+            inv[l] = 1.0 / d[l];
+        }
+        block(
+            net,
+            x,
+            at(ws, i),
+            at(wms, i),
+            &d,
+            &inv,
+            means,
+            blend,
+            &mut pass,
+        );
+    }
+    pass
+}
+
+/// Σ over lanes, in lane order.
+#[inline(always)]
+fn total(b: &Block) -> f64 {
+    b.iter().sum()
+}
+
+impl<const M: usize> Pass<M> {
+    /// The band sums: Σ w|H|² = Σₘ cₘ·Mₘ₊₁ per output.
+    #[inline(always)]
+    fn reduce<const R: usize, const I: usize>(&self, net: &Coefficients<R, I, M>) -> BandSums {
+        let mut m = [0.0; M];
+        for k in 0..M {
+            m[k] = total(&self.moments[k]);
+        }
+        BandSums {
+            squares: PerOutput::from_fn(|kind| {
+                let c = &net.out[kind.index()];
+                let mut s = 0.0;
+                for k in 0..M {
+                    s += c[k] * m[k];
+                }
+                s
+            }),
+            means: self.means.map(|b| total(&b)),
+        }
+    }
+}
+
+/// Band sums of the traditional car, the HVRS and the blend from the
+/// compiled coefficients of one design (as [`super::fast::pair_sums`]
+/// computes them from transfer sets). `mh` = u_h·M is the blend's amplitude
+/// limit (ignored without a blend). Dispatched at run time to AVX-512 or
+/// AVX2 where present; the results are bitwise those of
+/// [`pair_sums_portable`].
+pub fn pair_sums(
+    traditional: &TraditionalCoefficients,
+    hvrs: &HvrsCoefficients,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the processor supports AVX-512F, checked just above.
+            return unsafe { pair_sums_avx512(traditional, hvrs, grid, blend, mh, needs) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor supports AVX2, checked just above.
+            return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh, needs) };
+        }
+    }
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+/// [`pair_sums`] compiled for the baseline instruction set only.
+pub fn pair_sums_portable(
+    traditional: &TraditionalCoefficients,
+    hvrs: &HvrsCoefficients,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn pair_sums_avx2(
+    traditional: &TraditionalCoefficients,
+    hvrs: &HvrsCoefficients,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn pair_sums_avx512(
+    traditional: &TraditionalCoefficients,
+    hvrs: &HvrsCoefficients,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    kernel(traditional, hvrs, grid, blend, mh, needs)
+}
+
+#[inline(always)]
+fn kernel(
+    traditional: &TraditionalCoefficients,
+    hvrs: &HvrsCoefficients,
+    grid: &FrequencyGrid,
+    blend: Blend,
+    mh: f64,
+    needs: Needs,
+) -> PairSums {
+    let plan = (needs.blend && blend != Blend::None).then_some(BlendPlan {
+        traditional,
+        mh,
+        mh2: mh * mh,
+        displacement: blend == Blend::Displacement,
+        means: needs.means,
+    });
+    let ph = if needs.means {
+        pass(hvrs, grid, true, plan.as_ref())
+    } else {
+        pass(hvrs, grid, false, plan.as_ref())
+    };
+    let hv = ph.reduce(hvrs);
+    let traditional = if needs.traditional {
+        let pt = if needs.means {
+            pass(traditional, grid, true, None)
+        } else {
+            pass(traditional, grid, false, None)
+        };
+        pt.reduce(traditional)
+    } else {
+        BandSums {
+            squares: PerOutput::from_fn(|_| f64::NAN),
+            means: [f64::NAN; AVERAGED],
+        }
+    };
+    let mut blended = hv;
+    let c = &ph.corrections;
+    if c.points > 0 {
+        for kind in OutputKind::ALL {
+            blended.squares[kind] += total(&c.squares[kind.index()]);
+        }
+        for k in 0..AVERAGED {
+            blended.means[k] += total(&c.means[k]);
+        }
+    }
+    PairSums {
+        traditional,
+        hvrs: hv,
+        blended,
+        blended_points: c.points,
+    }
+}

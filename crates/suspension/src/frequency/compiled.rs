@@ -43,7 +43,7 @@
 use super::baseline::{BandSums, PairSums};
 use super::blend::Blend;
 use super::fast::Needs;
-use super::grid::{FrequencyGrid, LANES};
+use super::grid::{FrequencyGrid, LANES, POWERS};
 use crate::design::HvrsElements;
 use crate::network::{OutputKind, PerOutput};
 use crate::vehicle::Vehicle;
@@ -304,21 +304,6 @@ fn place<const M: usize, const N: usize>(dst: &mut [f64; M], at: usize, p: &[f64
     dst[at..at + N].copy_from_slice(p);
 }
 
-/// x·Σ cₖ xᵏ per lane.
-#[inline(always)]
-fn numerator<const M: usize>(c: &[f64; M], x: &Block) -> Block {
-    let mut p = [c[M - 1]; LANES];
-    for k in (0..M - 1).rev() {
-        for l in 0..LANES {
-            p[l] = p[l] * x[l] + c[k];
-        }
-    }
-    for l in 0..LANES {
-        p[l] *= x[l];
-    }
-    p
-}
-
 /// D = re² + x·im² per lane.
 #[inline(always)]
 fn determinant<const R: usize, const I: usize, const M: usize>(
@@ -349,10 +334,15 @@ fn determinant<const R: usize, const I: usize, const M: usize>(
 struct BlendPlan<'a> {
     traditional: &'a TraditionalCoefficients,
     mh: f64,
-    mh2: f64,
+    /// The test's polynomial: Sh² > Mh² ⇔ x·q(x) > D(x), with
+    /// q = |N_def|²/(x·Mh²) (velocity reading) or x times that (displacement).
+    q: [f64; TEST + 1],
     displacement: bool,
     means: bool,
 }
+
+/// Coefficients of the HVRS deformation's |N|²/x: |B·R|² has four.
+const TEST: usize = 4;
 
 /// The blend's corrections of the blocks where some P < 1, per lane.
 struct Corrections {
@@ -362,114 +352,79 @@ struct Corrections {
 }
 
 /// One network's pass: the moments M₁ … M_M, the average amplitudes and
-/// the blend's corrections, per lane.
+/// the blend's corrections, summed over the lanes.
 struct Pass<const M: usize> {
-    moments: [Block; M],
-    means: [Block; AVERAGED],
+    moments: [f64; M],
+    means: [f64; AVERAGED],
     corrections: Corrections,
 }
 
-/// One block of a pass, given its 1/D.
+/// The highest non-zero coefficient's index plus one (at least one): the
+/// structural degree, so that Horner skips the zeros above it (exactly).
+#[inline(always)]
+fn used<const M: usize>(c: &[f64; M]) -> usize {
+    let mut n = M;
+    while n > 1 && c[n - 1] == 0.0 {
+        n -= 1;
+    }
+    n
+}
+
+/// x·Σ cₖ xᵏ per lane, over the first `n` coefficients.
+#[inline(always)]
+fn numerator_n<const M: usize>(c: &[f64; M], n: usize, x: &Block) -> Block {
+    let top = n.clamp(1, M);
+    let mut p = [c[top - 1]; LANES];
+    for k in (0..top - 1).rev() {
+        for l in 0..LANES {
+            p[l] = p[l] * x[l] + c[k];
+        }
+    }
+    for l in 0..LANES {
+        p[l] *= x[l];
+    }
+    p
+}
+
+/// The blend in one block: in the lanes with P < 1, each amplitude becomes
+/// P·|H_HVRS| + (1 − P)·|H_traditional| and the HVRS's own P·|H_HVRS|; the
+/// corrections to the HVRS sums are accumulated per lane. `inv` is the
+/// pass's 1/D of the block.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn block<const R: usize, const I: usize, const M: usize>(
+fn blend_block<const R: usize, const I: usize, const M: usize>(
     net: &Coefficients<R, I, M>,
+    degrees: &[usize; KINDS],
+    plan: &BlendPlan,
     x: &Block,
     w: &Block,
     wm: &Block,
     d: &Block,
     inv: &Block,
-    means: bool,
-    blend: Option<&BlendPlan>,
-    pass: &mut Pass<M>,
-) {
-    let mut t = [0.0; LANES];
-    for l in 0..LANES {
-        t[l] = w[l] * x[l] * inv[l];
-    }
-    for m in 0..M {
-        for l in 0..LANES {
-            pass.moments[m][l] += t[l];
-        }
-        if m + 1 < M {
-            for l in 0..LANES {
-                t[l] *= x[l];
-            }
-        }
-    }
-    if means {
-        for k in 0..AVERAGED {
-            let p = numerator(&net.out[k], x);
-            for l in 0..LANES {
-                pass.means[k][l] += wm[l] * (p[l] * inv[l]).sqrt();
-            }
-        }
-    }
-    if let Some(plan) = blend {
-        // Sh² > Mh² ⇔ |N_def|²·(x for the displacement reading) > Mh²·D.
-        let num = numerator(&net.out[DEFORMATION], x);
-        let mut sh2n = [0.0; LANES];
-        let mut over = [false; LANES];
-        let mut any = false;
-        for l in 0..LANES {
-            sh2n[l] = if plan.displacement {
-                num[l] * x[l]
-            } else {
-                num[l]
-            };
-            over[l] = (sh2n[l] > plan.mh2 * d[l]) & (wm[l] > 0.0);
-            any |= over[l];
-        }
-        if any {
-            blend_block(
-                net,
-                plan,
-                x,
-                w,
-                wm,
-                inv,
-                &sh2n,
-                &over,
-                &mut pass.corrections,
-            );
-        }
-    }
-}
-
-/// The blend in one block: in the lanes with P < 1, each amplitude becomes
-/// P·|H_HVRS| + (1 − P)·|H_traditional| and the HVRS's own P·|H_HVRS|; the
-/// corrections to the HVRS sums are accumulated per lane.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn blend_block<const R: usize, const I: usize, const M: usize>(
-    net: &Coefficients<R, I, M>,
-    plan: &BlendPlan,
-    x: &Block,
-    w: &Block,
-    wm: &Block,
-    inv: &Block,
-    sh2n: &Block,
-    over: &[bool; LANES],
     c: &mut Corrections,
 ) {
     let t = plan.traditional;
     let dt = determinant(t, x);
+    let def = numerator_n(&net.out[DEFORMATION], degrees[DEFORMATION], x);
     let mut invt = [0.0; LANES];
     let mut p = [0.0; LANES];
+    let mut over = [false; LANES];
     for l in 0..LANES {
         invt[l] = 1.0 / dt[l];
-        p[l] = plan.mh / (sh2n[l] * inv[l]).sqrt();
+        let sh2 = def[l] * inv[l] * if plan.displacement { x[l] } else { 1.0 };
+        over[l] = (x[l] * horner(&plan.q, x[l]) - d[l] > 0.0) & (wm[l] > 0.0);
+        p[l] = plan.mh / sh2.sqrt();
     }
     for k in [HVRS_VELOCITY, DEFORMATION] {
-        let hh = numerator(&net.out[k], x);
+        let hh = numerator_n(&net.out[k], degrees[k], x);
         for l in 0..LANES {
             let v = w[l] * (p[l] * p[l] - 1.0) * (hh[l] * inv[l]);
             c.squares[k][l] += if over[l] { v } else { 0.0 };
         }
     }
     for k in [ACCEL, LOAD, DEFLECTION, SHOCK, WHEEL] {
-        let hh = numerator(&net.out[k], x);
-        let ht = numerator(&t.out[k], x);
+        let hh = numerator_n(&net.out[k], degrees[k], x);
+        let ht = numerator_n(&t.out[k], 4, x);
         let mut bl = [0.0; LANES];
         let mut h = [0.0; LANES];
         for l in 0..LANES {
@@ -498,82 +453,131 @@ fn at(s: &[f64], i: usize) -> &Block {
     }
 }
 
-/// One network's pass over the grid, two blocks per division.
+/// Whether some lane is positive (NaN is not): the blend test's verdict
+/// on a block, from x·q(x) − D per lane.
 #[inline(always)]
-fn pass<const R: usize, const I: usize, const M: usize>(
+fn any_positive(g: &Block) -> bool {
+    let mut m = [0.0; LANES / 2];
+    for l in 0..LANES / 2 {
+        m[l] = if g[l] > g[l + LANES / 2] {
+            g[l]
+        } else {
+            g[l + LANES / 2]
+        };
+    }
+    m.iter().fold(false, |a, &v| a | (v > 0.0))
+}
+
+/// The average amplitudes of one block: Σ w̄·|H| of the first outputs.
+#[inline(always)]
+fn means_block<const R: usize, const I: usize, const M: usize>(
+    net: &Coefficients<R, I, M>,
+    degrees: &[usize; KINDS],
+    x: &Block,
+    wm: &Block,
+    inv: &Block,
+    a: &mut [Block; AVERAGED],
+) {
+    for k in 0..AVERAGED {
+        let p = numerator_n(&net.out[k], degrees[k], x);
+        for l in 0..LANES {
+            a[k][l] += wm[l] * (p[l] * inv[l]).sqrt();
+        }
+    }
+}
+
+/// Blocks per strip of a pass (even, so that the pairs of a division stay
+/// inside a strip): D and 1/D of a strip live on the stack.
+const STRIP: usize = 32;
+
+/// One network's pass over the grid, strip by strip: D and 1/D, two blocks
+/// per division; then each moment as one dot product over the strip (its
+/// accumulator stays in registers); the blend test per block and, where it
+/// flags a lane, the blend; the means (`MEANS`).
+#[inline(always)]
+fn pass<const R: usize, const I: usize, const M: usize, const MEANS: bool>(
     net: &Coefficients<R, I, M>,
     grid: &FrequencyGrid,
-    means: bool,
     blend: Option<&BlendPlan>,
 ) -> Pass<M> {
-    let mut pass = Pass {
-        moments: [[0.0; LANES]; M],
+    let degrees: [usize; KINDS] = std::array::from_fn(|k| used(&net.out[k]));
+    let mut m = [[0.0; LANES]; POWERS];
+    let mut a = [[0.0; LANES]; AVERAGED];
+    let mut c = Corrections {
+        squares: [[0.0; LANES]; KINDS],
         means: [[0.0; LANES]; AVERAGED],
-        corrections: Corrections {
-            squares: [[0.0; LANES]; KINDS],
-            means: [[0.0; LANES]; AVERAGED],
-            points: 0,
-        },
+        points: 0,
     };
-    let (xs, ws, wms) = (&grid.x, &grid.trapezoid, &grid.mean);
-    let blocks = xs.len() / LANES;
-    let mut b = 0;
-    while b + 2 <= blocks {
-        let (i, j) = (b * LANES, (b + 1) * LANES);
-        let (xa, xb) = (at(xs, i), at(xs, j));
-        let (da, db) = (determinant(net, xa), determinant(net, xb));
-        let mut ia = [0.0; LANES];
-        let mut ib = [0.0; LANES];
-        for l in 0..LANES {
-            let inv = 1.0 / (da[l] * db[l]);
-            ia[l] = db[l] * inv;
-            ib[l] = da[l] * inv;
+    // Without a blend the test never fires (q = 0, D > 0).
+    let q = blend.map_or([0.0; TEST + 1], |p| p.q);
+    let n = grid.x.len();
+    let blocks = n / LANES;
+    let mut d = [[0.0; LANES]; STRIP];
+    let mut inv = [[0.0; LANES]; STRIP];
+    let mut start = 0;
+    while start < blocks {
+        let len = STRIP.min(blocks - start);
+        let (lo, hi) = (start * LANES, (start + len) * LANES);
+        let x = &grid.x[lo..hi];
+        for (dv, x) in d.iter_mut().zip(x.chunks_exact(LANES)) {
+            if let Ok(x) = <&Block>::try_from(x) {
+                *dv = determinant(net, x);
+            }
         }
-        block(
-            net,
-            xa,
-            at(ws, i),
-            at(wms, i),
-            &da,
-            &ia,
-            means,
-            blend,
-            &mut pass,
-        );
-        block(
-            net,
-            xb,
-            at(ws, j),
-            at(wms, j),
-            &db,
-            &ib,
-            means,
-            blend,
-            &mut pass,
-        );
-        b += 2;
-    }
-    if b < blocks {
-        let i = b * LANES;
-        let x = at(xs, i);
-        let d = determinant(net, x);
-        let mut inv = [0.0; LANES];
-        for l in 0..LANES {
-            inv[l] = 1.0 / d[l];
+        let pairs = len / 2;
+        for (i, dp) in inv.chunks_exact_mut(2).zip(d.chunks_exact(2)).take(pairs) {
+            for l in 0..LANES {
+                let r = 1.0 / (dp[0][l] * dp[1][l]);
+                i[0][l] = r * dp[1][l];
+                i[1][l] = r * dp[0][l];
+            }
         }
-        block(
-            net,
-            x,
-            at(ws, i),
-            at(wms, i),
-            &d,
-            &inv,
-            means,
-            blend,
-            &mut pass,
-        );
+        if len % 2 == 1 {
+            let k = len - 1;
+            for l in 0..LANES {
+                inv[k][l] = 1.0 / d[k][l];
+            }
+        }
+        for (k, acc) in m.iter_mut().enumerate().take(M) {
+            let p = &grid.powers[k * n + lo..k * n + hi];
+            let mut s = *acc;
+            for (iv, p) in inv.iter().zip(p.chunks_exact(LANES)) {
+                for l in 0..LANES {
+                    s[l] += iv[l] * p[l];
+                }
+            }
+            *acc = s;
+        }
+        if let Some(plan) = blend {
+            for (b, (x, dv)) in x.chunks_exact(LANES).zip(&d).enumerate() {
+                let Ok(x) = <&Block>::try_from(x) else {
+                    continue;
+                };
+                let mut g = [0.0; LANES];
+                for l in 0..LANES {
+                    g[l] = x[l] * horner(&q, x[l]) - dv[l];
+                }
+                if any_positive(&g) {
+                    let i = lo + b * LANES;
+                    let (w, wm) = (at(&grid.trapezoid, i), at(&grid.mean, i));
+                    blend_block(net, &degrees, plan, x, w, wm, dv, &inv[b], &mut c);
+                }
+            }
+        }
+        if MEANS {
+            for (b, (x, iv)) in x.chunks_exact(LANES).zip(&inv).enumerate() {
+                if let Ok(x) = <&Block>::try_from(x) {
+                    means_block(net, &degrees, x, at(&grid.mean, lo + b * LANES), iv, &mut a);
+                }
+            }
+        }
+        start += len;
     }
-    pass
+    Pass {
+        moments: std::array::from_fn(|k| total(&m[k])),
+        means: a.map(|b| total(&b)),
+        corrections: c,
+    }
 }
 
 /// Σ over lanes, in lane order.
@@ -586,20 +590,16 @@ impl<const M: usize> Pass<M> {
     /// The band sums: Σ w|H|² = Σₘ cₘ·Mₘ₊₁ per output.
     #[inline(always)]
     fn reduce<const R: usize, const I: usize>(&self, net: &Coefficients<R, I, M>) -> BandSums {
-        let mut m = [0.0; M];
-        for k in 0..M {
-            m[k] = total(&self.moments[k]);
-        }
         BandSums {
             squares: PerOutput::from_fn(|kind| {
                 let c = &net.out[kind.index()];
                 let mut s = 0.0;
                 for k in 0..M {
-                    s += c[k] * m[k];
+                    s += c[k] * self.moments[k];
                 }
                 s
             }),
-            means: self.means.map(|b| total(&b)),
+            means: self.means,
         }
     }
 }
@@ -679,24 +679,36 @@ fn kernel(
     mh: f64,
     needs: Needs,
 ) -> PairSums {
+    let inv_mh2 = 1.0 / (mh * mh);
+    let def = &hvrs.out[DEFORMATION];
     let plan = (needs.blend && blend != Blend::None).then_some(BlendPlan {
         traditional,
         mh,
-        mh2: mh * mh,
+        q: std::array::from_fn(|k| {
+            // Velocity: q₀ … q₃, 0; displacement: 0, q₀ … q₃.
+            let k = if blend == Blend::Displacement {
+                k.wrapping_sub(1)
+            } else {
+                k
+            };
+            def.get(..TEST)
+                .and_then(|d| d.get(k))
+                .map_or(0.0, |c| c * inv_mh2)
+        }),
         displacement: blend == Blend::Displacement,
         means: needs.means,
     });
     let ph = if needs.means {
-        pass(hvrs, grid, true, plan.as_ref())
+        pass::<4, 3, 6, true>(hvrs, grid, plan.as_ref())
     } else {
-        pass(hvrs, grid, false, plan.as_ref())
+        pass::<4, 3, 6, false>(hvrs, grid, plan.as_ref())
     };
     let hv = ph.reduce(hvrs);
     let traditional = if needs.traditional {
         let pt = if needs.means {
-            pass(traditional, grid, true, None)
+            pass::<3, 2, 4, true>(traditional, grid, None)
         } else {
-            pass(traditional, grid, false, None)
+            pass::<3, 2, 4, false>(traditional, grid, None)
         };
         pt.reduce(traditional)
     } else {

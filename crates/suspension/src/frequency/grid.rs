@@ -6,6 +6,10 @@ use std::f64::consts::PI;
 /// Lanes per block in the fast evaluation loop; grids are padded to a multiple.
 pub const LANES: usize = 8;
 
+/// Powers of x kept with the weights for the compiled kernel's moments
+/// (wᵢ·xᵢᵐ, m = 1 … POWERS).
+pub const POWERS: usize = 6;
+
 /// A set of frequencies with trapezoid-rule weights, padded to whole blocks
 /// of [`LANES`] for the fast path (padding has zero weight).
 #[derive(Debug, Clone, PartialEq)]
@@ -19,6 +23,9 @@ pub struct FrequencyGrid {
     pub(crate) trapezoid: Vec<f64>,
     /// 1/N for real points, 0 for padding (the arithmetic mean).
     pub(crate) mean: Vec<f64>,
+    /// wᵢ·xᵢᵐ (trapezoid weight times ω^{2m}, Hz·rad^{2m}/s^{2m}) for
+    /// m = 1 … [`POWERS`], one padded array after the other: [m − 1][point].
+    pub(crate) powers: Vec<f64>,
 }
 
 impl FrequencyGrid {
@@ -60,13 +67,34 @@ impl FrequencyGrid {
         let mean = (0..padded)
             .map(|i| if i < n { 1.0 / n as f64 } else { 0.0 })
             .collect();
-        Ok(Self {
+        let mut grid = Self {
             hz,
             x,
             inv_x,
             trapezoid,
             mean,
-        })
+            powers: Vec::new(),
+        };
+        grid.powers = grid.weighted_powers();
+        Ok(grid)
+    }
+
+    /// wᵢ·xᵢᵐ, m = 1 … [`POWERS`] (see [`FrequencyGrid::powers`]).
+    fn weighted_powers(&self) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.x.len() * POWERS);
+        let mut t: Vec<f64> = self
+            .x
+            .iter()
+            .zip(&self.trapezoid)
+            .map(|(x, w)| w * x)
+            .collect();
+        for _ in 0..POWERS {
+            out.extend_from_slice(&t);
+            for (t, x) in t.iter_mut().zip(&self.x) {
+                *t *= x;
+            }
+        }
+        out
     }
 
     /// `n` points linearly spaced from `f_min` to `f_max` Hz inclusive.
@@ -110,6 +138,7 @@ impl FrequencyGrid {
         for (w, &f) in out.trapezoid.iter_mut().zip(&self.hz) {
             *w *= shape(f);
         }
+        out.powers = out.weighted_powers();
         out
     }
 

@@ -359,23 +359,12 @@ struct Pass<const M: usize> {
     corrections: Corrections,
 }
 
-/// The highest non-zero coefficient's index plus one (at least one): the
-/// structural degree, so that Horner skips the zeros above it (exactly).
+/// x·Σ cₖ xᵏ per lane (a fixed trip count: the zero coefficients above an
+/// output's degree cost a multiply-add each, and change nothing).
 #[inline(always)]
-fn used<const M: usize>(c: &[f64; M]) -> usize {
-    let mut n = M;
-    while n > 1 && c[n - 1] == 0.0 {
-        n -= 1;
-    }
-    n
-}
-
-/// x·Σ cₖ xᵏ per lane, over the first `n` coefficients.
-#[inline(always)]
-fn numerator_n<const M: usize>(c: &[f64; M], n: usize, x: &Block) -> Block {
-    let top = n.clamp(1, M);
-    let mut p = [c[top - 1]; LANES];
-    for k in (0..top - 1).rev() {
+fn numerator<const M: usize>(c: &[f64; M], x: &Block) -> Block {
+    let mut p = [c[M - 1]; LANES];
+    for k in (0..M - 1).rev() {
         for l in 0..LANES {
             p[l] = p[l] * x[l] + c[k];
         }
@@ -394,7 +383,6 @@ fn numerator_n<const M: usize>(c: &[f64; M], n: usize, x: &Block) -> Block {
 #[inline(always)]
 fn blend_block<const R: usize, const I: usize, const M: usize>(
     net: &Coefficients<R, I, M>,
-    degrees: &[usize; KINDS],
     plan: &BlendPlan,
     x: &Block,
     w: &Block,
@@ -405,7 +393,7 @@ fn blend_block<const R: usize, const I: usize, const M: usize>(
 ) {
     let t = plan.traditional;
     let dt = determinant(t, x);
-    let def = numerator_n(&net.out[DEFORMATION], degrees[DEFORMATION], x);
+    let def = numerator(&net.out[DEFORMATION], x);
     let mut invt = [0.0; LANES];
     let mut p = [0.0; LANES];
     let mut over = [false; LANES];
@@ -416,15 +404,15 @@ fn blend_block<const R: usize, const I: usize, const M: usize>(
         p[l] = plan.mh / sh2.sqrt();
     }
     for k in [HVRS_VELOCITY, DEFORMATION] {
-        let hh = numerator_n(&net.out[k], degrees[k], x);
+        let hh = numerator(&net.out[k], x);
         for l in 0..LANES {
             let v = w[l] * (p[l] * p[l] - 1.0) * (hh[l] * inv[l]);
             c.squares[k][l] += if over[l] { v } else { 0.0 };
         }
     }
     for k in [ACCEL, LOAD, DEFLECTION, SHOCK, WHEEL] {
-        let hh = numerator_n(&net.out[k], degrees[k], x);
-        let ht = numerator_n(&t.out[k], 4, x);
+        let hh = numerator(&net.out[k], x);
+        let ht = numerator(&t.out[k], x);
         let mut bl = [0.0; LANES];
         let mut h = [0.0; LANES];
         for l in 0..LANES {
@@ -472,14 +460,13 @@ fn any_positive(g: &Block) -> bool {
 #[inline(always)]
 fn means_block<const R: usize, const I: usize, const M: usize>(
     net: &Coefficients<R, I, M>,
-    degrees: &[usize; KINDS],
     x: &Block,
     wm: &Block,
     inv: &Block,
     a: &mut [Block; AVERAGED],
 ) {
     for k in 0..AVERAGED {
-        let p = numerator_n(&net.out[k], degrees[k], x);
+        let p = numerator(&net.out[k], x);
         for l in 0..LANES {
             a[k][l] += wm[l] * (p[l] * inv[l]).sqrt();
         }
@@ -500,7 +487,6 @@ fn pass<const R: usize, const I: usize, const M: usize, const MEANS: bool>(
     grid: &FrequencyGrid,
     blend: Option<&BlendPlan>,
 ) -> Pass<M> {
-    let degrees: [usize; KINDS] = std::array::from_fn(|k| used(&net.out[k]));
     let mut m = [[0.0; LANES]; POWERS];
     let mut a = [[0.0; LANES]; AVERAGED];
     let mut c = Corrections {
@@ -548,26 +534,24 @@ fn pass<const R: usize, const I: usize, const M: usize, const MEANS: bool>(
             }
             *acc = s;
         }
-        if let Some(plan) = blend {
-            for (b, (x, dv)) in x.chunks_exact(LANES).zip(&d).enumerate() {
+        if blend.is_some() || MEANS {
+            for (b, ((x, dv), iv)) in x.chunks_exact(LANES).zip(&d).zip(&inv).enumerate() {
                 let Ok(x) = <&Block>::try_from(x) else {
                     continue;
                 };
-                let mut g = [0.0; LANES];
-                for l in 0..LANES {
-                    g[l] = x[l] * horner(&q, x[l]) - dv[l];
+                let i = lo + b * LANES;
+                if MEANS {
+                    means_block(net, x, at(&grid.mean, i), iv, &mut a);
                 }
-                if any_positive(&g) {
-                    let i = lo + b * LANES;
-                    let (w, wm) = (at(&grid.trapezoid, i), at(&grid.mean, i));
-                    blend_block(net, &degrees, plan, x, w, wm, dv, &inv[b], &mut c);
-                }
-            }
-        }
-        if MEANS {
-            for (b, (x, iv)) in x.chunks_exact(LANES).zip(&inv).enumerate() {
-                if let Ok(x) = <&Block>::try_from(x) {
-                    means_block(net, &degrees, x, at(&grid.mean, lo + b * LANES), iv, &mut a);
+                if let Some(plan) = blend {
+                    let mut g = [0.0; LANES];
+                    for l in 0..LANES {
+                        g[l] = x[l] * horner(&q, x[l]) - dv[l];
+                    }
+                    if any_positive(&g) {
+                        let (w, wm) = (at(&grid.trapezoid, i), at(&grid.mean, i));
+                        blend_block(net, plan, x, w, wm, dv, iv, &mut c);
+                    }
                 }
             }
         }

@@ -197,3 +197,52 @@ fn the_moments_kernel_equals_the_previous_kernel() {
         }
     }
 }
+
+#[test]
+fn compiled_path_equals_the_generic_path_on_random_designs() {
+    // The compiled closed forms (FrequencyModel::evaluate_with) against the
+    // generic TransferSet path (evaluate_with_sets), every plan, on designs
+    // drawn over the study bounds (half of them with P < 1 points).
+    use suspension::frequency::fast::Needs;
+    for blend in [Blend::Velocity, Blend::Displacement] {
+        let model = FrequencyModel::new(
+            Vehicle::paper(),
+            Road::paper(),
+            FrequencyGrid::paper(),
+            blend,
+        )
+        .unwrap();
+        let mut blended = 0;
+        for d in random_designs(150, 31) {
+            for i in 0..8 {
+                let needs = Needs {
+                    means: i & 1 > 0,
+                    blend: i & 2 > 0,
+                    traditional: i & 4 > 0,
+                };
+                let a = model.evaluate_with(&d, needs).unwrap();
+                let b = model.evaluate_with_sets(&d, needs).unwrap();
+                for (x, y) in [
+                    (&a.traditional, &b.traditional),
+                    (&a.hvrs, &b.hvrs),
+                    (&a.hvrs_linear, &b.hvrs_linear),
+                ] {
+                    for m in Metric::ALL {
+                        let (u, v) = (m.get(x), m.get(y));
+                        if u.is_nan() || v.is_nan() {
+                            assert!(u.is_nan() && v.is_nan(), "{d:?} {}", m.name());
+                            continue;
+                        }
+                        assert!(
+                            (u - v).abs() <= 1e-12 * u.abs().max(v.abs()),
+                            "{blend:?} {needs:?} {d:?} {}: {u} vs {v}",
+                            m.name()
+                        );
+                    }
+                }
+                blended += usize::from(i == 7 && a.hvrs != a.hvrs_linear);
+            }
+        }
+        assert!(blended > 50, "{blend:?}: {blended}");
+    }
+}

@@ -12,12 +12,22 @@ fn main() {
     divan::main();
 }
 
-/// Fast path, paper design (velocity blend).
+/// Fast path (compiled closed forms), paper design (velocity blend), every metric.
 #[divan::bench]
 fn fast_paper_design(b: Bencher) {
     let model = FrequencyModel::paper().unwrap();
     let d = Design::paper();
     b.bench(|| model.evaluate(black_box(&d)).unwrap());
+}
+
+/// Baseline: the previous fast path (TransferSet per design, the moments
+/// kernel of `fast`), paper design, every metric.
+#[divan::bench]
+fn previous_paper_design(b: Bencher) {
+    use suspension::frequency::fast::Needs;
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    b.bench(|| model.evaluate_with_sets(black_box(&d), Needs::ALL).unwrap());
 }
 
 /// Fast path over 64 random designs within the study bounds (per design).
@@ -81,6 +91,46 @@ fn transfer_sets(b: Bencher) {
     });
 }
 
+/// The compiled set-up alone: both networks' closed-form coefficients of
+/// one design (what replaces `transfer_sets` on the fast path).
+#[divan::bench]
+fn compiled_setup(b: Bencher) {
+    use suspension::frequency::compiled::QuarterCar;
+    let model = FrequencyModel::paper().unwrap();
+    let car = QuarterCar::new(model.vehicle());
+    let e = Design::paper().physical(model.design_vehicle());
+    b.bench(|| car.setup(black_box(&e)));
+}
+
+/// The compiled kernel alone (set-up outside the timing), dispatched and
+/// portable, every metric (`all`) or what a search of the HVRS asks
+/// (`search`: the blend, no averages, the traditional car only where the
+/// blend mixes it in).
+#[divan::bench(args = ["all dispatched", "all portable", "search dispatched", "search portable"])]
+fn compiled_kernel_only(b: Bencher, which: &str) {
+    use suspension::frequency::compiled::{QuarterCar, pair_sums, pair_sums_portable};
+    use suspension::frequency::fast::Needs;
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let (t, h) = QuarterCar::new(model.vehicle()).setup(&d.physical(model.design_vehicle()));
+    let needs = if which.starts_with("search") {
+        Needs {
+            means: false,
+            blend: true,
+            traditional: false,
+        }
+    } else {
+        Needs::ALL
+    };
+    let f = if which.ends_with("portable") {
+        pair_sums_portable
+    } else {
+        pair_sums
+    };
+    let (grid, blend, mh) = (model.grid(), model.blend(), model.mh(&d));
+    b.bench(|| f(black_box(&t), black_box(&h), grid, blend, mh, needs));
+}
+
 /// The band-sum kernel alone (transfer functions built outside the timing):
 /// the moments kernel dispatched (AVX-512 or AVX2 where present) and
 /// portable, with everything (`all`: blend and averages) or only what a
@@ -125,8 +175,9 @@ fn kernel_only(b: Bencher, which: &str) {
     }
 }
 
-/// One design as a search of the HVRS evaluates it: no averages, and the
-/// traditional car only at the frequencies where the blend mixes it in.
+/// One design as a search of the HVRS evaluates it (compiled path): no
+/// averages, and the traditional car only at the frequencies where the
+/// blend mixes it in.
 #[divan::bench]
 fn fast_paper_design_search(b: Bencher) {
     use suspension::frequency::fast::Needs;
@@ -138,6 +189,21 @@ fn fast_paper_design_search(b: Bencher) {
         traditional: false,
     };
     b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
+}
+
+/// Baseline: [`fast_paper_design_search`]'s work by the previous fast path
+/// (TransferSet, the traditional car's set built on demand).
+#[divan::bench]
+fn previous_paper_design_search(b: Bencher) {
+    use suspension::frequency::fast::Needs;
+    let model = FrequencyModel::paper().unwrap();
+    let d = Design::paper();
+    let needs = Needs {
+        means: false,
+        blend: true,
+        traditional: false,
+    };
+    b.bench(|| model.evaluate_with_sets(black_box(&d), needs).unwrap());
 }
 
 /// One design, the metrics a search needs (no averages), fast path.

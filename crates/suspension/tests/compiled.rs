@@ -214,3 +214,34 @@ fn compiled_and_generic_paths_agree_and_count_the_same_points() {
         }
     }
 }
+
+#[test]
+fn numerators_have_their_structural_lengths() {
+    // The closed forms' structure: what lies above these lengths is zero
+    // (the blend test evaluates the deformation's first four only).
+    let v = Vehicle::paper();
+    let car = QuarterCar::new(&v);
+    for d in random_designs(10, 2) {
+        let (t, h) = car.setup(&d.physical(&v));
+        use OutputKind::*;
+        for (kind, len) in [
+            (SprungAcceleration, 4),
+            (RelativeDynamicLoad, 6),
+            (Deflection, 4),
+            (HvrsDeformation, 4),
+        ] {
+            let c = &h.out[kind.index()];
+            assert!(c[len..].iter().all(|&v| v == 0.0), "{kind:?} {c:?}");
+            assert!(c[len - 1] != 0.0, "{kind:?} {c:?}");
+        }
+        for (kind, len) in [
+            (SprungAcceleration, 3),
+            (RelativeDynamicLoad, 4),
+            (Deflection, 2),
+        ] {
+            let c = &t.out[kind.index()];
+            assert!(c[len..].iter().all(|&v| v == 0.0), "{kind:?} {c:?}");
+            assert!(c[len - 1] != 0.0, "{kind:?} {c:?}");
+        }
+    }
+}

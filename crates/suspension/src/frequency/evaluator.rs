@@ -142,7 +142,7 @@ impl FrequencyModel {
         ))
     }
 
-    /// Every metric of a design by the fast polynomial path.
+    /// Every metric of a design by the compiled path ([`super::compiled`]).
     pub fn evaluate(&self, design: &Design) -> Result<PairMetrics> {
         self.evaluate_with(design, Needs::ALL)
     }
@@ -152,6 +152,11 @@ impl FrequencyModel {
     /// [`Needs::blend`] the blended metrics equal the unblended ones, without
     /// [`Needs::traditional`] the traditional car's metrics are NaN (the mean
     /// squares, RMS values and powers of the HVRS are always computed).
+    ///
+    /// By the compiled closed forms of the two configurations, set up on the
+    /// stack: no heap allocation (`crates/suspension/tests/no_alloc.rs`),
+    /// except where a design's values overflow the kernel's paired division
+    /// and the generic path ([`FrequencyModel::evaluate_with_sets`]) decides.
     pub fn evaluate_with(&self, design: &Design, needs: Needs) -> Result<PairMetrics> {
         let e = design.physical(&self.design_vehicle);
         // The checks (and errors) of Network::traditional and Network::hvrs.

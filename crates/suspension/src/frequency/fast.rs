@@ -1,4 +1,9 @@
-//! The fast path: band sums of a traditional/HVRS pair by moments.
+//! The generic moments kernel: band sums of a traditional/HVRS pair by
+//! moments, from any networks' [`TransferSet`]s. [`FrequencyModel`]'s
+//! evaluation runs the compiled closed forms of [`super::compiled`] instead;
+//! this kernel is their oracle (`FrequencyModel::evaluate_with_sets`).
+//!
+//! [`FrequencyModel`]: super::FrequencyModel
 //!
 //! Every unblended |H|² of a network is P(x)/(x^q·D(x)) with x = ω², D the
 //! squared magnitude of the determinant and P a polynomial per output

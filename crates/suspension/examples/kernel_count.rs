@@ -5,7 +5,9 @@
 //! `cargo run --release -p suspension --example kernel_count -- MODE N`, MODE one of
 //! `search` (compiled path, what a search of the HVRS asks), `all` (compiled,
 //! every metric), `search-sets` and `all-sets` (the generic TransferSet path),
-//! `setup` (the compiled set-up of both networks alone).
+//! `setup` (the compiled set-up of both networks alone), `portable` (the
+//! set-up and the compiled kernel built for the baseline instruction set,
+//! a search's needs).
 
 use std::hint::black_box;
 use suspension::frequency::compiled::QuarterCar;
@@ -43,6 +45,18 @@ fn main() {
             "setup" => {
                 let (t, h) = car.setup(black_box(&e));
                 Ok(black_box(t).re[0] + black_box(h).re[0])
+            }
+            "portable" => {
+                let (t, h) = car.setup(black_box(&e));
+                let s = suspension::frequency::compiled::pair_sums_portable(
+                    &t,
+                    &h,
+                    model.grid(),
+                    model.blend(),
+                    model.mh(d),
+                    search,
+                );
+                Ok(s.hvrs.squares[suspension::OutputKind::Deflection])
             }
             other => panic!("unknown mode {other}"),
         }

@@ -435,10 +435,9 @@ fn blend_block<const R: usize, const I: usize, const M: usize>(
 /// A block of a padded grid array.
 #[inline(always)]
 fn at(s: &[f64], i: usize) -> &Block {
-    match s.get(i..i + LANES).and_then(|b| b.try_into().ok()) {
-        Some(b) => b,
-        None => &[0.0; LANES],
-    }
+    s.get(i..i + LANES)
+        .and_then(|b| b.try_into().ok())
+        .unwrap_or(&[0.0; LANES])
 }
 
 /// Whether some lane is positive (NaN is not): the blend test's verdict

@@ -172,7 +172,7 @@ impl FrequencyModel {
             cu: self.vehicle.cu(),
         };
         let traditional = DamperCoefficients { ch: 0.0, ..c };
-        match self.from_pair(&sums, traditional, c, needs) {
+        match self.metrics_of(&sums, traditional, c, needs) {
             Ok(p) => Ok(p),
             // Extreme designs (D beyond the range where the paired division
             // 1/(Dₐ·D_b) is finite): the generic path decides.
@@ -200,11 +200,11 @@ impl FrequencyModel {
             needs,
         );
         let (ct, ch) = (DamperCoefficients::of(&trad), DamperCoefficients::of(&hvrs));
-        self.from_pair(&sums, ct, ch, needs)
+        self.metrics_of(&sums, ct, ch, needs)
     }
 
     /// The metrics of a pair's band sums, with what `needs` left out NaN.
-    fn from_pair(
+    fn metrics_of(
         &self,
         sums: &PairSums,
         ct: DamperCoefficients,

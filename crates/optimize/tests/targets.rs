@@ -360,14 +360,16 @@ fn two_interrupts_at_once_write_the_partial_result() {
 #[test]
 fn a_later_interrupt_aborts_and_leaves_no_temporary_file() {
     let dir = tempfile::tempdir().unwrap();
-    // One chunk of 2000 designs on 10^5 frequencies: seconds of work on
-    // one thread, which an interruption does not cut short.
+    // One chunk of 2000 designs on 4·10^5 frequencies: seconds of work on
+    // one thread (about 9 s with the compiled kernel on the 2-core EPYC
+    // VM; 10^5 frequencies took 2 s, done before the second interrupt),
+    // which an interruption does not cut short.
     let study = dir.path().join("slow.json");
     let design =
         serde_json::json!({"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25});
     let text = serde_json::json!({
         "kind": "evaluate",
-        "model": {"grid": {"points": 100000}},
+        "model": {"grid": {"points": 400000}},
         "designs": vec![design; 2000],
     });
     std::fs::write(&study, text.to_string()).unwrap();

@@ -587,62 +587,25 @@ impl<const M: usize> Pass<M> {
     }
 }
 
-/// Band sums of the traditional car, the HVRS and the blend from the
-/// compiled coefficients of one design (as [`super::fast::pair_sums`]
-/// computes them from transfer sets). `mh` = u_h·M is the blend's amplitude
-/// limit (ignored without a blend). Dispatched at run time to AVX-512 or
-/// AVX2 where present; the results are bitwise those of
-/// [`pair_sums_portable`].
-pub fn pair_sums(
-    traditional: &TraditionalCoefficients,
-    hvrs: &HvrsCoefficients,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the processor supports AVX-512F, checked just above.
-            return unsafe { pair_sums_avx512(traditional, hvrs, grid, blend, mh, needs) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor supports AVX2, checked just above.
-            return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh, needs) };
-        }
-    }
-    kernel(traditional, hvrs, grid, blend, mh, needs)
+dispatched! {
+    /// Band sums of the traditional car, the HVRS and the blend from the
+    /// compiled coefficients of one design (as [`super::fast::pair_sums`]
+    /// computes them from transfer sets). `mh` = u_h·M is the blend's amplitude
+    /// limit (ignored without a blend). Dispatched at run time to AVX-512 or
+    /// AVX2 where present; the results are bitwise those of
+    /// [`pair_sums_portable`].
+    pub fn pair_sums(
+        traditional: &TraditionalCoefficients,
+        hvrs: &HvrsCoefficients,
+        grid: &FrequencyGrid,
+        blend: Blend,
+        mh: f64,
+        needs: Needs,
+    ) -> PairSums = kernel;
 }
 
 /// [`pair_sums`] compiled for the baseline instruction set only.
 pub fn pair_sums_portable(
-    traditional: &TraditionalCoefficients,
-    hvrs: &HvrsCoefficients,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh, needs)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn pair_sums_avx2(
-    traditional: &TraditionalCoefficients,
-    hvrs: &HvrsCoefficients,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh, needs)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn pair_sums_avx512(
     traditional: &TraditionalCoefficients,
     hvrs: &HvrsCoefficients,
     grid: &FrequencyGrid,

@@ -174,27 +174,16 @@ pub fn pair_sums(
     pair_sums_with(Traditional::Set(traditional), hvrs, grid, blend, mh, needs)
 }
 
-/// [`pair_sums`] with the traditional car built only if needed.
-pub fn pair_sums_with(
-    traditional: Traditional,
-    hvrs: &TransferSet,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the processor supports AVX-512F, checked just above.
-            return unsafe { pair_sums_avx512(traditional, hvrs, grid, blend, mh, needs) };
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the processor supports AVX2, checked just above.
-            return unsafe { pair_sums_avx2(traditional, hvrs, grid, blend, mh, needs) };
-        }
-    }
-    kernel(traditional, hvrs, grid, blend, mh, needs)
+dispatched! {
+    /// [`pair_sums`] with the traditional car built only if needed.
+    pub fn pair_sums_with(
+        traditional: Traditional,
+        hvrs: &TransferSet,
+        grid: &FrequencyGrid,
+        blend: Blend,
+        mh: f64,
+        needs: Needs,
+    ) -> PairSums = kernel;
 }
 
 /// [`pair_sums`] compiled for the baseline instruction set only.
@@ -207,32 +196,6 @@ pub fn pair_sums_portable(
     needs: Needs,
 ) -> PairSums {
     kernel(Traditional::Set(traditional), hvrs, grid, blend, mh, needs)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn pair_sums_avx2(
-    traditional: Traditional,
-    hvrs: &TransferSet,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh, needs)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn pair_sums_avx512(
-    traditional: Traditional,
-    hvrs: &TransferSet,
-    grid: &FrequencyGrid,
-    blend: Blend,
-    mh: f64,
-    needs: Needs,
-) -> PairSums {
-    kernel(traditional, hvrs, grid, blend, mh, needs)
 }
 
 /// One network's pass over the grid: its moments, its average amplitudes

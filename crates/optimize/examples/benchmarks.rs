@@ -9,7 +9,7 @@ use optimize::search::{Silent, front, pareto};
 
 fn report<B: Benchmark>(b: &B, settings: &pareto::Settings) {
     let started = std::time::Instant::now();
-    let run = pareto::run(b, settings, &Silent);
+    let run = pareto::run(b, settings, &Silent).expect("a benchmark has two objectives");
     let objs: Vec<Vec<f64>> = run.front.iter().map(|p| p.objectives.clone()).collect();
     let hv = front::hypervolume(&objs, &b.reference());
     let exact = b.analytic_hypervolume();

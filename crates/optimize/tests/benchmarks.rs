@@ -12,7 +12,7 @@ fn ratio<B: Benchmark>(b: &B) -> f64 {
         points: 100,
         ..pareto::Settings::default()
     };
-    let run = pareto::run(b, &settings, &Silent);
+    let run = pareto::run(b, &settings, &Silent).expect("a benchmark has two objectives");
     assert!(run.front.iter().all(|p| p.feasible()), "{}", b.name());
     let objs: Vec<Vec<f64>> = run.front.iter().map(|p| p.objectives.clone()).collect();
     front::hypervolume(&objs, &b.reference()) / b.analytic_hypervolume()

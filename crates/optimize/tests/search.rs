@@ -369,7 +369,24 @@ fn three_objectives_give_a_surface_with_its_exact_hypervolume() {
             .fold((f64::MAX, f64::MIN), |(a, b), p| (a.min(p[j]), b.max(p[j])));
         assert!(hi / lo - 1.0 > 0.05, "objective {j}: {lo}..{hi}");
     }
-    assert_eq!(r["spacing"]["stopped"], "grid_solved");
+    // The lattice refined until its edges met the spacing, or the budget
+    // ended first and a warning says by how much.
+    let stopped = r["spacing"]["stopped"].as_str().unwrap();
+    let achieved = r["spacing"]["achieved"].as_f64().unwrap();
+    let target = r["spacing"]["target"].as_f64().unwrap();
+    match stopped {
+        "spacing_met" | "only_discontinuities" => assert!(achieved <= target),
+        "budget" => assert!(
+            r["warnings"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|w| w.as_str().unwrap().contains("above the target")),
+            "{}",
+            r["warnings"]
+        ),
+        other => panic!("stopped: {other}"),
+    }
 }
 
 /// Issue 23 item 6: the paper's method has feasible non-dominated designs

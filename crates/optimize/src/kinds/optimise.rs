@@ -260,6 +260,21 @@ impl StudyKind for Optimise {
         }
         let samples = f.exploration.resolve(ctx)?;
         f.refinement.check(ctx)?;
+        for (field, set) in [
+            (
+                "refinement.max_evaluations",
+                f.refinement.max_evaluations.is_some(),
+            ),
+            ("refinement.max_seconds", f.refinement.max_seconds.is_some()),
+        ] {
+            if set {
+                return Err(ctx.value(
+                    field,
+                    "applies to pareto studies only (an optimise study's budget is its starts and iterations)",
+                    &serde_json::Value::Null,
+                ));
+            }
+        }
         let verify = f.verify.resolve(ctx)?;
         Ok(Self {
             verify,

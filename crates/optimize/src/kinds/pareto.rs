@@ -252,10 +252,10 @@ impl Pareto {
         settings: &pareto::Settings,
         shard: crate::shard::Shard,
         obs: &dyn crate::search::Observer,
-    ) -> pareto::Run<crate::problem::Evaluated> {
+    ) -> Result<pareto::Run<crate::problem::Evaluated>, pareto::Error> {
         let range = shard.range(settings.samples);
-        let e = pareto::explore(&self.space.problem, settings, range.clone(), obs);
-        pareto::Run {
+        let e = pareto::explore(&self.space.problem, settings, range.clone(), obs)?;
+        Ok(pareto::Run {
             sampled_front: e.front.len(),
             reason: e
                 .front
@@ -264,7 +264,7 @@ impl Pareto {
             front: e.front,
             refinement: Default::default(),
             spacing: pareto::Spacing {
-                target: settings.spacing,
+                target: settings.spacing_target(self.space.problem.objectives.len()),
                 achieved: f64::NAN,
                 points_target: settings.points,
                 discontinuities: Vec::new(),
@@ -278,7 +278,7 @@ impl Pareto {
                 range.start, range.end, settings.samples
             )],
             termination: e.termination,
-        }
+        })
     }
 }
 
@@ -382,6 +382,8 @@ impl StudyKind for Pareto {
                 points: f.front.points,
                 spacing: f.front.spacing,
                 budget: f.refinement.budget,
+                max_evaluations: f.refinement.max_evaluations,
+                max_seconds: f.refinement.max_seconds,
                 sqp: f.refinement.sqp(),
             },
             seed: f.seed,
@@ -413,13 +415,13 @@ impl StudyKind for Pareto {
         let obs = env.observer;
         let (mut run, verify) = match env.shard {
             None => (
-                pareto::run(&self.space.problem, &settings, obs),
+                pareto::run(&self.space.problem, &settings, obs)?,
                 &self.verify,
             ),
             // A shard explores its piece of the sample only; the merge of
             // every piece's front is the whole sample's (not refined, so
             // not verified either).
-            Some(shard) => (self.explore_piece(&settings, shard, obs), &None),
+            Some(shard) => (self.explore_piece(&settings, shard, obs)?, &None),
         };
         for q in &mut run.front {
             q.payload = self.space.problem.evaluated(&q.payload);

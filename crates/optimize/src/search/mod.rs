@@ -9,10 +9,11 @@
 //! - [`sample`]: Sobol and grid samples of the unit box;
 //! - [`qp`]: the QP subproblem, solved with Clarabel;
 //! - [`sqp`]: one SQP run (optionally with ε-constraints), its [`sqp::Status`];
-//! - [`pareto`]: exploration → ends → gap refinement (two objectives) or a
-//!   reference grid (three) → chord passes → front;
+//! - [`pareto`]: exploration → ends → gap refinement and chord passes (two
+//!   objectives) or a reference lattice with hole and patch refinement (any
+//!   k ≥ 3) → front, within budgets of subproblems, evaluations and time;
 //! - [`minimise`]: a single objective from several starts;
-//! - [`front`]: non-dominated sorting and exact hypervolume;
+//! - [`front`]: non-dominated sorting and exact hypervolume (any k);
 //! - [`benchmarks`]: standard test problems with analytic fronts (BNH, TNK, OSY).
 //!
 //! ```
@@ -35,9 +36,9 @@
 //! }
 //! // 20 points, no gap wider than 10 % of each objective's range.
 //! let settings = pareto::Settings {
-//!     samples: 256, points: 20, spacing: 0.1, ..pareto::Settings::default()
+//!     samples: 256, points: 20, spacing: Some(0.1), ..pareto::Settings::default()
 //! };
-//! let run = pareto::run(&Schaffer, &settings, &Silent);
+//! let run = pareto::run(&Schaffer, &settings, &Silent).expect("two objectives");
 //! // The front is x ∈ [0.5, 2]: f1 from 0.25 to 4, f2 from 2.25 to 0.
 //! let f1: Vec<f64> = run.front.iter().map(|p| p.objectives[0]).collect();
 //! assert!((f1[0] - 0.25).abs() < 1e-6 && (f1[f1.len() - 1] - 4.0).abs() < 1e-2);
@@ -112,6 +113,17 @@ pub enum EvaluationError<E: std::error::Error + 'static> {
     /// The problem's evaluation failed.
     #[error(transparent)]
     Problem(E),
+    /// An evaluation returned another number of objectives than the problem
+    /// declares, or another number of constraints than its first evaluation.
+    #[error("the evaluation returned {returned} {what} where {expected} were expected")]
+    Shape {
+        /// "objectives" or "constraints".
+        what: &'static str,
+        /// The count declared ([`Problem::objectives`]) or first returned.
+        expected: usize,
+        /// The count returned.
+        returned: usize,
+    },
     /// An objective or constraint came out NaN or infinite.
     #[error("objective or constraint {index} is not finite ({value})")]
     NotFinite {
@@ -175,6 +187,11 @@ impl Observer for Silent {}
 pub struct Space<'a, P: Problem> {
     problem: &'a P,
     bounds: Vec<(f64, f64)>,
+    objectives: usize,
+    /// Constraints per evaluation, set by the first (plus one; 0 before).
+    constraints: AtomicUsize,
+    /// The first shape mismatch seen: what, expected, returned.
+    mismatch: std::sync::OnceLock<(&'static str, usize, usize)>,
     evaluations: AtomicUsize,
     gradient_evaluations: AtomicUsize,
     gradients: AtomicUsize,
@@ -185,6 +202,9 @@ impl<'a, P: Problem> Space<'a, P> {
     pub fn new(problem: &'a P) -> Self {
         Self {
             bounds: problem.bounds(),
+            objectives: problem.objectives(),
+            constraints: AtomicUsize::new(0),
+            mismatch: std::sync::OnceLock::new(),
             problem,
             evaluations: AtomicUsize::new(0),
             gradient_evaluations: AtomicUsize::new(0),
@@ -205,6 +225,13 @@ impl<'a, P: Problem> Space<'a, P> {
     /// Width of variable k (physical units per scaled unit).
     pub fn width(&self, k: usize) -> f64 {
         self.bounds[k].1 - self.bounds[k].0
+    }
+
+    /// The first evaluation whose shape did not match (what, expected,
+    /// returned): objectives against [`Problem::objectives`], constraints
+    /// against the first evaluation's. Such evaluations are refused.
+    pub fn mismatch(&self) -> Option<(&'static str, usize, usize)> {
+        self.mismatch.get().copied()
     }
 
     /// Evaluations so far (those of finite differences included).
@@ -301,6 +328,25 @@ impl<'a, P: Problem> Space<'a, P> {
             .problem
             .evaluate(&v)
             .map_err(EvaluationError::Problem)?;
+        let shape = |what, expected, returned| {
+            let _ = self.mismatch.set((what, expected, returned));
+            EvaluationError::Shape {
+                what,
+                expected,
+                returned,
+            }
+        };
+        if e.objectives.len() != self.objectives {
+            return Err(shape("objectives", self.objectives, e.objectives.len()));
+        }
+        let m = e.constraints.len() + 1;
+        if let Err(first) =
+            self.constraints
+                .compare_exchange(0, m, Ordering::Relaxed, Ordering::Relaxed)
+            && first != m
+        {
+            return Err(shape("constraints", first - 1, m - 1));
+        }
         if let Some((index, &value)) = e
             .objectives
             .iter()
@@ -364,4 +410,10 @@ pub enum Termination {
     Completed,
     /// The observer asked to stop; the result holds what was found so far.
     Interrupted,
+    /// The evaluation budget (`max_evaluations`) was spent; the result holds
+    /// what was found so far.
+    EvaluationBudget,
+    /// The wall-time limit (`max_seconds`) passed; the result holds what was
+    /// found so far.
+    TimeLimit,
 }

@@ -134,6 +134,14 @@ pub struct RefinementFile {
     pub max_iterations: usize,
     /// Most subproblems, as a multiple of `front.points` (≥ 1).
     pub budget: usize,
+    /// Most evaluations of the model, the exploration's included (≥ 2;
+    /// pareto studies). Checked between batches of subproblems, so that the
+    /// run stays the same whatever the thread count; the exploration takes
+    /// at most half of it.
+    pub max_evaluations: Option<usize>,
+    /// Most wall time of the search, s (> 0; pareto studies). A run cut by
+    /// it is not reproducible.
+    pub max_seconds: Option<f64>,
 }
 
 impl Default for RefinementFile {
@@ -142,6 +150,8 @@ impl Default for RefinementFile {
             starts: 2,
             max_iterations: 40,
             budget: 4,
+            max_evaluations: None,
+            max_seconds: None,
         }
     }
 }
@@ -157,6 +167,24 @@ impl RefinementFile {
             if v == 0 {
                 return Err(ctx.value(field, "must be at least 1", &serde_json::json!(v)));
             }
+        }
+        if let Some(v) = self.max_evaluations
+            && v < 2
+        {
+            return Err(ctx.value(
+                "refinement.max_evaluations",
+                "must be at least 2 (the exploration takes at most half)",
+                &serde_json::json!(v),
+            ));
+        }
+        if let Some(v) = self.max_seconds
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(ctx.value(
+                "refinement.max_seconds",
+                "must be a number of seconds above 0",
+                &serde_json::json!(v),
+            ));
         }
         Ok(())
     }
@@ -177,15 +205,18 @@ pub struct FrontFile {
     /// Front points aimed at (≥ 3).
     pub points: usize,
     /// Largest gap between neighbours, as a fraction of the front's range in
-    /// each objective (0 < spacing < 1; two objectives).
-    pub spacing: f64,
+    /// each objective (0 < spacing < 1). Two objectives: along the front
+    /// (default 0.01). Three: between the solutions of neighbouring
+    /// reference points of the grid (default twice the grid's own spacing,
+    /// so that only holes are filled).
+    pub spacing: Option<f64>,
 }
 
 impl Default for FrontFile {
     fn default() -> Self {
         Self {
             points: 100,
-            spacing: 0.01,
+            spacing: None,
         }
     }
 }
@@ -200,11 +231,13 @@ impl FrontFile {
                 &serde_json::json!(self.points),
             ));
         }
-        if !(self.spacing > 0.0 && self.spacing < 1.0) {
+        if let Some(spacing) = self.spacing
+            && !(spacing > 0.0 && spacing < 1.0)
+        {
             return Err(ctx.value(
                 "front.spacing",
                 "must be above 0 and below 1 (a fraction of each objective's range)",
-                &serde_json::json!(self.spacing),
+                &serde_json::json!(spacing),
             ));
         }
         Ok(())

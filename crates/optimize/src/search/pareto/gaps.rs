@@ -12,10 +12,12 @@ pub(super) fn refine_gaps<P: Problem>(
     mut all: Vec<Point<P::Payload>>,
     pool: &[&Point<P::Payload>],
     settings: &Settings,
+    limits: &Limits,
     budget: &mut usize,
-    observer: &dyn Observer,
     counts: &mut RefinementCounts,
 ) -> (Vec<Point<P::Payload>>, Spacing) {
+    let observer: &dyn Observer = limits;
+    let spacing = settings.spacing_target(2);
     observer.stage("refinement", *budget);
     // Gaps known to be discontinuities, by the normalised ends.
     let mut discontinuous: Vec<(Vec<f64>, Vec<f64>)> = Vec::new();
@@ -27,8 +29,8 @@ pub(super) fn refine_gaps<P: Problem>(
     // The SQP state at each point a subproblem found, by its variables.
     let mut warms: Warms = Vec::new();
     let stopped = loop {
-        if observer.interrupted() {
-            break Stop::Interrupted;
+        if let Some(stop) = limits.stop(space) {
+            break stop;
         }
         let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
         let mut gaps: Vec<(f64, usize)> = (1..front.len())
@@ -41,7 +43,7 @@ pub(super) fn refine_gaps<P: Problem>(
             .collect();
         gaps.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let widest = gaps.first().map_or(0.0, |g| g.0);
-        let done = if widest <= settings.spacing && front.len() >= settings.points {
+        let done = if widest <= spacing && front.len() >= settings.points {
             Some(Stop::SpacingMet)
         } else if gaps.is_empty() || widest <= DUPLICATE * 10.0 {
             Some(Stop::OnlyDiscontinuities)
@@ -219,7 +221,7 @@ pub(super) fn refine_gaps<P: Problem>(
     (
         front,
         Spacing {
-            target: settings.spacing,
+            target: spacing,
             achieved,
             points_target: settings.points,
             discontinuities,

@@ -1,4 +1,4 @@
-//! Pareto fronts of two or three objectives: a Sobol exploration, the
+//! Pareto fronts of any number k ≥ 2 of objectives: a Sobol exploration, the
 //! front's ends, then Pascoletti–Serafini subproblems placed where the front
 //! is still sparse, each solved by the SQP from several starts.
 //!
@@ -16,18 +16,34 @@
 //! discontinuity of the front (kept, reported). Starts: both neighbours, the
 //! sampled points best for that subproblem (other basins, other branches),
 //! and, when no sample is feasible, the least-violating ones (the SQP's
-//! constraints are elastic). With three objectives z runs over an even
-//! (Das–Dennis) grid of the simplex spanned by the ends and d = (1, 1, 1);
-//! the front is then the grid's solutions and the ends (a known point that
-//! dominates one replaces it), not every non-dominated sample: in three
-//! objectives most of a Sobol sample is mutually non-dominated.
-//! A last pass solves again, from its neighbours, every point that the
-//! straight line between its neighbours dominates.
+//! constraints are elastic). A last pass solves again, from its neighbours,
+//! every point that the straight line between its neighbours dominates.
+//!
+//! With k ≥ 3 objectives ([`simplex`]) the ends are lexicographic optima
+//! (each objective least, then each other one, the rest by an augmented
+//! Chebyshev term: Pareto optimal, never weakly dominated), the box is the
+//! ideal and the nadir of those k(k − 1) points, and z runs over an even
+//! (Das–Dennis) lattice of the simplex Σ ẑ = 1 of that box with
+//! d = (1, …, 1)/√k; the box is re-estimated from the solved front and the
+//! lattice solved again when it moved. Then the lattice's edges whose
+//! solutions lie further apart than the spacing are split (a finer lattice
+//! there, up to 8 × finer), an edge whose split lands on one of its ends
+//! being a discontinuity, and every cluster of non-dominated samples the
+//! front neither dominates nor reaches gets a subproblem of its own (a
+//! patch the lattice missed). The front is then the solved points and the
+//! ends (a known point that dominates one replaces it), not every
+//! non-dominated sample: with k ≥ 3 most of a Sobol sample is mutually
+//! non-dominated.
+//!
+//! Budgets: `budget` subproblems (a multiple of `points`), `max_evaluations`
+//! (checked between batches of subproblems, so that a run is the same
+//! whatever the thread count; the exploration takes at most half) and
+//! `max_seconds` (wall time, checked everywhere: not reproducible).
 //!
 //! `mod.rs` is the pipeline (settings, result, ends, rounds);
 //! `subproblem.rs` the normalisation and one Pascoletti–Serafini solve;
-//! `gaps.rs` the two-objective gap refinement and chord passes; `grid.rs`
-//! the three-objective grid.
+//! `gaps.rs` the two-objective gap refinement and chord passes;
+//! `simplex.rs` the k-objective ends, lattice, holes and patches.
 
 use super::sample::{sobol, sobol_range};
 use super::{
@@ -37,10 +53,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 mod gaps;
-mod grid;
+mod simplex;
 mod subproblem;
 use gaps::*;
-use grid::*;
 use subproblem::*;
 
 /// How a front is searched.
@@ -55,10 +70,19 @@ pub struct Settings {
     /// Front points aimed at.
     pub points: usize,
     /// Largest gap allowed between neighbours, as a fraction of the front's
-    /// range in each objective (two objectives).
-    pub spacing: f64,
-    /// Most subproblems solved, as a multiple of `points`.
+    /// range in each objective (Chebyshev). Two objectives: between
+    /// neighbours along the front (`None`: 0.01). k ≥ 3: between the
+    /// solutions of neighbouring reference points of the lattice (`None`:
+    /// twice the lattice's own spacing, 2/H, so that only holes are filled).
+    pub spacing: Option<f64>,
+    /// Most subproblems solved, as a multiple of `points` (at least 8).
     pub budget: usize,
+    /// Most evaluations of the problem (`None`: no limit). Checked between
+    /// batches of subproblems: a run may overshoot by one batch.
+    pub max_evaluations: Option<usize>,
+    /// Most wall time, s (`None`: no limit). Checked before every
+    /// evaluation; a run cut by it is not reproducible.
+    pub max_seconds: Option<f64>,
     /// The SQP's settings.
     pub sqp: sqp::Settings,
 }
@@ -70,8 +94,10 @@ impl Default for Settings {
             seed: 1,
             starts: 2,
             points: 100,
-            spacing: 0.01,
+            spacing: None,
             budget: 4,
+            max_evaluations: None,
+            max_seconds: None,
             sqp: sqp::Settings::default(),
         }
     }
@@ -88,10 +114,12 @@ pub enum Stop {
     OnlyDiscontinuities,
     /// The subproblem budget ran out first.
     Budget,
+    /// The evaluation budget (`max_evaluations`) ran out first.
+    EvaluationBudget,
+    /// The wall-time limit (`max_seconds`) passed first.
+    TimeLimit,
     /// Interrupted by the observer.
     Interrupted,
-    /// Three objectives: the reference grid was solved.
-    GridSolved,
     /// No feasible point was found.
     NoFeasiblePoint,
     /// Only a piece of the sample was explored (a shard): no refinement.
@@ -124,16 +152,18 @@ pub struct RefinementCounts {
     pub gradient_evaluations: usize,
 }
 
-/// The spacing of a two-objective front.
+/// The spacing of a front.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Spacing {
     /// The spacing asked for (fraction of each objective's range).
     pub target: f64,
-    /// The widest gap between neighbours, discontinuities aside.
+    /// The widest gap between neighbours, discontinuities aside (k ≥ 3:
+    /// between the solutions of neighbouring reference points).
     pub achieved: f64,
     /// The points asked for.
     pub points_target: usize,
-    /// Discontinuities of the front: (first objective at the gap's ends).
+    /// Discontinuities of the front: (first objective at the gap's ends;
+    /// k ≥ 3: at the ends of each lattice edge that is one).
     pub discontinuities: Vec<[f64; 2]>,
     /// Why the refinement stopped.
     pub stopped: Stop,
@@ -190,7 +220,11 @@ pub fn explore<P: Problem>(
     settings: &Settings,
     range: std::ops::Range<usize>,
     observer: &dyn Observer,
-) -> Explored<P::Payload> {
+) -> Result<Explored<P::Payload>, Error> {
+    let k = problem.objectives();
+    if k < 2 {
+        return Err(Error::TooFewObjectives { objectives: k });
+    }
     let space = Space::new(problem);
     observer.stage("exploration", range.len());
     let mut front: Vec<Point<P::Payload>> = Vec::new();
@@ -208,29 +242,178 @@ pub fn explore<P: Problem>(
         let keep = super::front::nondominated_exact(&objectives);
         let mut slots: Vec<Option<Point<P::Payload>>> = front.into_iter().map(Some).collect();
         front = keep.into_iter().filter_map(|i| slots[i].take()).collect();
+        if let Some((what, expected, returned)) = space.mismatch() {
+            observer.finish();
+            return Err(Error::Shape {
+                what,
+                expected,
+                returned,
+            });
+        }
     }
     observer.finish();
-    Explored {
+    Ok(Explored {
         front,
         evaluations: space.evaluations(),
         failed,
         termination: termination(observer),
-    }
+    })
 }
 
 /// Normalised Chebyshev distance under which two points are one.
 pub const DUPLICATE: f64 = 1e-6;
 
-/// Searches the front of `problem`.
+/// Why a front cannot be searched at all.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum Error {
+    /// A front needs at least two objectives ([`super::minimise`] takes one).
+    #[error("a Pareto front needs at least 2 objectives; the problem declares {objectives}")]
+    TooFewObjectives {
+        /// The objectives declared.
+        objectives: usize,
+    },
+    /// The problem's evaluations do not have the shape it declares.
+    #[error("the problem's evaluations returned {returned} {what} where {expected} were expected")]
+    Shape {
+        /// "objectives" or "constraints".
+        what: &'static str,
+        /// Declared ([`Problem::objectives`]) or the first evaluation's count.
+        expected: usize,
+        /// Returned.
+        returned: usize,
+    },
+}
+
+/// The run's limits beside the observer: the wall-time limit interrupts
+/// like the observer does (and is remembered), the evaluation budget is
+/// checked between batches ([`Limits::spent`]).
+pub(super) struct Limits<'a> {
+    inner: &'a dyn Observer,
+    deadline: Option<std::time::Instant>,
+    timed_out: std::sync::atomic::AtomicBool,
+    max_evaluations: Option<usize>,
+}
+
+impl<'a> Limits<'a> {
+    fn new(settings: &Settings, inner: &'a dyn Observer) -> Self {
+        Self {
+            inner,
+            deadline: settings
+                .max_seconds
+                .filter(|s| s.is_finite() && *s >= 0.0)
+                .map(|s| std::time::Instant::now() + std::time::Duration::from_secs_f64(s)),
+            timed_out: std::sync::atomic::AtomicBool::new(false),
+            max_evaluations: settings.max_evaluations,
+        }
+    }
+
+    /// True when the evaluation budget is spent.
+    pub(super) fn spent<P: Problem>(&self, space: &Space<P>) -> bool {
+        self.max_evaluations
+            .is_some_and(|m| space.evaluations() >= m)
+    }
+
+    /// Why a stage stops taking work, if it must: a budget, a limit or
+    /// the observer.
+    pub(super) fn stop<P: Problem>(&self, space: &Space<P>) -> Option<Stop> {
+        if self.interrupted() {
+            Some(self.interrupted_stop())
+        } else if self.spent(space) {
+            Some(Stop::EvaluationBudget)
+        } else {
+            None
+        }
+    }
+
+    /// The stop an interruption means: the time limit or the observer.
+    pub(super) fn interrupted_stop(&self) -> Stop {
+        if self.timed_out.load(std::sync::atomic::Ordering::Relaxed) {
+            Stop::TimeLimit
+        } else {
+            Stop::Interrupted
+        }
+    }
+
+    fn termination<P: Problem>(&self, space: &Space<P>) -> Termination {
+        if self.timed_out.load(std::sync::atomic::Ordering::Relaxed) {
+            Termination::TimeLimit
+        } else if self.inner.interrupted() {
+            Termination::Interrupted
+        } else if self.spent(space) {
+            Termination::EvaluationBudget
+        } else {
+            Termination::Completed
+        }
+    }
+}
+
+impl Observer for Limits<'_> {
+    fn stage(&self, name: &str, total: usize) {
+        self.inner.stage(name, total)
+    }
+    fn advance(&self, n: usize) {
+        self.inner.advance(n)
+    }
+    fn interrupted(&self) -> bool {
+        if self.inner.interrupted() {
+            return true;
+        }
+        match self.deadline {
+            Some(d) if std::time::Instant::now() >= d => {
+                self.timed_out
+                    .store(true, std::sync::atomic::Ordering::Relaxed);
+                true
+            }
+            _ => false,
+        }
+    }
+    fn finish(&self) {
+        self.inner.finish()
+    }
+}
+
+impl Settings {
+    /// The spacing a run of k objectives aims at: `spacing`, or by default
+    /// 0.01 for two objectives and 2/H for k ≥ 3 (H the divisions of the
+    /// smallest Das–Dennis lattice with `points` points).
+    pub fn spacing_target(&self, k: usize) -> f64 {
+        self.spacing.unwrap_or(if k == 2 {
+            0.01
+        } else {
+            2.0 / simplex::divisions(self.points, k) as f64
+        })
+    }
+}
+
+/// Searches the front of `problem`: [`Error`] when it has fewer than two
+/// objectives or its evaluations do not have the shape it declares.
 pub fn run<P: Problem>(
     problem: &P,
     settings: &Settings,
     observer: &dyn Observer,
-) -> Run<P::Payload> {
-    let space = Space::new(problem);
+) -> Result<Run<P::Payload>, Error> {
     let k = problem.objectives();
-    let xs = sobol(settings.samples, space.dim(), settings.seed);
+    if k < 2 {
+        return Err(Error::TooFewObjectives { objectives: k });
+    }
+    let limits = Limits::new(settings, observer);
+    let observer: &dyn Observer = &limits;
+    let space = Space::new(problem);
+    // The exploration takes at most half of an evaluation budget.
+    let samples = match settings.max_evaluations {
+        Some(m) => settings.samples.min((m / 2).max(1)),
+        None => settings.samples,
+    };
+    let xs = sobol(samples, space.dim(), settings.seed);
     let (sampled, failed) = space.evaluate_all(&xs, observer, "exploration");
+    if let Some((what, expected, returned)) = space.mismatch() {
+        observer.finish();
+        return Err(Error::Shape {
+            what,
+            expected,
+            returned,
+        });
+    }
     let mut counts = RefinementCounts::default();
     let empty = |counts: RefinementCounts, reason, stopped| Run {
         front: Vec::new(),
@@ -240,7 +423,7 @@ pub fn run<P: Problem>(
             ..counts
         },
         spacing: Spacing {
-            target: settings.spacing,
+            target: settings.spacing_target(k),
             achieved: f64::NAN,
             points_target: settings.points,
             discontinuities: Vec::new(),
@@ -250,15 +433,23 @@ pub fn run<P: Problem>(
         failed,
         reason: Some(reason),
         warnings: Vec::new(),
-        termination: termination(observer),
+        termination: limits.termination(&space),
     };
     if sampled.is_empty() {
         observer.finish();
-        return empty(
+        return Ok(empty(
             counts,
             "no sampled design could be evaluated",
             Stop::NoFeasiblePoint,
-        );
+        ));
+    }
+    let mut warnings = Vec::new();
+    if samples < settings.samples {
+        warnings.push(format!(
+            "the exploration took {samples} samples instead of {}: half the evaluation budget of {}",
+            settings.samples,
+            settings.max_evaluations.unwrap_or(0)
+        ));
     }
     // The start pool: feasible samples, or the least violating ones.
     let feasible: Vec<&Point<P::Payload>> = sampled.iter().filter(|p| p.feasible()).collect();
@@ -275,28 +466,32 @@ pub fn run<P: Problem>(
     // The ends: each objective alone (a unit direction from far below),
     // from the samples best for it.
     observer.stage("ends", k);
-    let end_runs: Vec<Solved<P::Payload>> = (0..k)
-        .into_par_iter()
-        .map(|j| {
-            let mut d = vec![0.0; k];
-            d[j] = 1.0;
-            // z far below in objective j and far above in the others: the
-            // subproblem minimises fⱼ with the others free.
-            let z: Vec<f64> = (0..k).map(|i| if i == j { 0.0 } else { 1e3 }).collect();
-            let starts = sample_starts(&pool, &sampled_scale, &z, &d, END_STARTS);
-            let r = solve_at(
-                &space,
-                &sampled_scale,
-                z,
-                d,
-                &starts,
-                &settings.sqp,
-                observer,
-            );
-            observer.advance(1);
-            r
-        })
-        .collect();
+    let end_runs: Vec<Solved<P::Payload>> = if limits.stop(&space).is_some() {
+        Vec::new()
+    } else {
+        (0..k)
+            .into_par_iter()
+            .map(|j| {
+                let mut d = vec![0.0; k];
+                d[j] = 1.0;
+                // z far below in objective j and far above in the others: the
+                // subproblem minimises fⱼ with the others free.
+                let z: Vec<f64> = (0..k).map(|i| if i == j { 0.0 } else { 1e3 }).collect();
+                let starts = sample_starts(&pool, &sampled_scale, &z, &d, END_STARTS);
+                let r = solve_at(
+                    &space,
+                    &sampled_scale,
+                    z,
+                    d,
+                    &starts,
+                    &settings.sqp,
+                    observer,
+                );
+                observer.advance(1);
+                r
+            })
+            .collect()
+    };
     let mut found: Vec<Point<P::Payload>> = Vec::new();
     for r in end_runs {
         add(&mut counts, r.counts);
@@ -306,11 +501,45 @@ pub fn run<P: Problem>(
     let feasible_found: Vec<&Point<P::Payload>> = found.iter().filter(|p| p.feasible()).collect();
     if feasible_found.is_empty() {
         observer.finish();
-        return empty(
+        return Ok(empty(
             counts,
             "no feasible design found (samples and SQP from the least-violating samples)",
             Stop::NoFeasiblePoint,
+        ));
+    }
+    if k > 2 {
+        let out = simplex::refine(
+            &space,
+            &feasible_found,
+            &sampled_front,
+            &pool,
+            settings,
+            &limits,
+            &mut counts,
         );
+        drop(feasible_found);
+        observer.finish();
+        warnings.extend(out.warnings);
+        counts.gradient_evaluations = space.gradient_evaluations();
+        let mut front = out.front;
+        front.retain(|p| p.feasible());
+        if front.len() < 3 {
+            warnings.push(format!(
+                "the front has only {} point(s): the objectives may not conflict under these constraints",
+                front.len()
+            ));
+        }
+        return Ok(Run {
+            front,
+            sampled_front: sampled_front.len(),
+            refinement: counts,
+            spacing: out.spacing,
+            evaluations: space.evaluations(),
+            failed,
+            reason: None,
+            warnings,
+            termination: limits.termination(&space),
+        });
     }
     let mut ends = tidy_ends(
         &space,
@@ -321,36 +550,23 @@ pub fn run<P: Problem>(
         &mut counts,
     );
     found.extend(ends.iter().cloned());
-    let mut warnings = Vec::new();
     let mut budget = settings.budget * settings.points.max(8);
     let mut round = 0;
-    let (front, spacing) = loop {
+    let (front, mut spacing) = loop {
         let end_refs: Vec<&Point<P::Payload>> = ends.iter().collect();
         let scale = Scale::of(&end_refs, k);
-        let (front, spacing) = if k == 2 {
-            refine_gaps(
-                &space,
-                &scale,
-                found.clone(),
-                &pool,
-                settings,
-                &mut budget,
-                observer,
-                &mut counts,
-            )
-        } else {
-            refine_grid(
-                &space,
-                &scale,
-                found.clone(),
-                &pool,
-                settings,
-                observer,
-                &mut counts,
-            )
-        };
+        let (front, spacing) = refine_gaps(
+            &space,
+            &scale,
+            found.clone(),
+            &pool,
+            settings,
+            &limits,
+            &mut budget,
+            &mut counts,
+        );
         round += 1;
-        if round >= END_ROUNDS || observer.interrupted() || front.is_empty() {
+        if round >= END_ROUNDS || limits.stop(&space).is_some() || front.is_empty() {
             break (front, spacing);
         }
         // The ends again, from the front points nearest each: a branch the
@@ -388,10 +604,54 @@ pub fn run<P: Problem>(
             &scale.norm(&front[front.len() - 1].objectives),
         )
     {
-        warnings.push("the front's ends coincide".into());
+        warnings.push(format!(
+            "the front's ends coincide at ({}): the objectives do not conflict here",
+            numbers(&front[0].objectives)
+        ));
+    }
+    if matches!(
+        spacing.stopped,
+        Stop::Budget | Stop::EvaluationBudget | Stop::TimeLimit | Stop::Interrupted
+    ) && spacing.achieved > spacing.target
+    {
+        warnings.push(format!(
+            "the widest gap is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
+            100.0 * spacing.achieved,
+            100.0 * spacing.target,
+            stop_name(spacing.stopped)
+        ));
+    }
+    if !spacing.discontinuities.is_empty() {
+        // Each gap's width: the Chebyshev distance of its ends, normalised.
+        let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+        let widths: Vec<f64> = spacing
+            .discontinuities
+            .iter()
+            .filter_map(|d| {
+                (1..front.len())
+                    .find(|&i| front[i - 1].objectives[0] == d[0] && front[i].objectives[0] == d[1])
+                    .map(|i| chebyshev(&norms[i - 1], &norms[i]))
+            })
+            .collect();
+        let list: Vec<String> = spacing
+            .discontinuities
+            .iter()
+            .take(4)
+            .map(|d| format!("{} to {}", sig(d[0]), sig(d[1])))
+            .collect();
+        warnings.push(format!(
+            "{} gap(s) of the front are marked discontinuities (their subproblems found nothing between the neighbours), the widest {:.2} % of the range; first objective {}{}",
+            spacing.discontinuities.len(),
+            100.0 * widths.iter().copied().fold(0.0, f64::max),
+            list.join(", "),
+            if spacing.discontinuities.len() > 4 { ", …" } else { "" }
+        ));
+    }
+    if limits.stop(&space) == Some(Stop::TimeLimit) && spacing.stopped == Stop::Interrupted {
+        spacing.stopped = Stop::TimeLimit;
     }
     counts.gradient_evaluations = space.gradient_evaluations();
-    Run {
+    Ok(Run {
         front,
         sampled_front: sampled_front.len(),
         refinement: counts,
@@ -400,8 +660,34 @@ pub fn run<P: Problem>(
         failed,
         reason: None,
         warnings,
-        termination: termination(observer),
+        termination: limits.termination(&space),
+    })
+}
+
+/// Numbers for a message, five significant digits.
+pub(super) fn sig(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
     }
+    let magnitude = v.abs().log10().floor() as i32;
+    if (-3..6).contains(&magnitude) {
+        format!("{:.*}", (4 - magnitude).max(0) as usize, v)
+    } else {
+        format!("{v:.4e}")
+    }
+}
+
+/// Objective values for a message.
+pub(super) fn numbers(f: &[f64]) -> String {
+    f.iter().map(|v| sig(*v)).collect::<Vec<_>>().join(", ")
+}
+
+/// The snake-case name of a stop, as the result spells it.
+pub(super) fn stop_name(stop: Stop) -> String {
+    serde_json::to_value(stop)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
 }
 
 /// Chord passes (re-solving points above their neighbours' chord) at most.

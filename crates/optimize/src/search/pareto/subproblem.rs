@@ -65,6 +65,10 @@ pub(super) struct Scalarised<'s, 'p, P: Problem> {
     pub(super) last: std::sync::Mutex<Option<Cached<P::Payload>>>,
     /// The forward-difference step of the inner Jacobian (scaled units).
     pub(super) fd_step: f64,
+    /// ρ of the augmented objective t + ρ·Σ f̂ⱼ (0: plain t). With ρ > 0
+    /// the solution is Pareto optimal, never only weakly (k ≥ 3, where
+    /// rays and lexicographic ends meet flat pieces of the front).
+    pub(super) augment: f64,
 }
 
 impl<P: Problem> Problem for Scalarised<'_, '_, P> {
@@ -99,8 +103,13 @@ impl<P: Problem> Problem for Scalarised<'_, '_, P> {
         let f = self.scale.norm(&inner.objectives);
         let mut constraints = inner.constraints.clone();
         constraints.extend((0..f.len()).map(|j| f[j] - self.z[j] - t * self.d[j]));
+        let objective = if self.augment == 0.0 {
+            t
+        } else {
+            t + self.augment * f.iter().sum::<f64>()
+        };
         Ok(Evaluation {
-            objectives: vec![t],
+            objectives: vec![objective],
             constraints,
             payload: inner,
         })
@@ -119,6 +128,13 @@ impl<P: Problem> Problem for Scalarised<'_, '_, P> {
         };
         let mut objective = vec![0.0; n + 1];
         objective[n] = 1.0;
+        if self.augment != 0.0 {
+            for (j, row) in inner.objectives.iter().enumerate() {
+                for (o, v) in objective.iter_mut().zip(row) {
+                    *o += self.augment * v / self.scale.range[j];
+                }
+            }
+        }
         let mut constraints: Vec<Vec<f64>> = inner
             .constraints
             .into_iter()
@@ -151,6 +167,11 @@ impl<P: Problem> Scalarised<'_, '_, P> {
     }
 }
 
+/// How far off its ray (normalised units) an augmented subproblem's
+/// solution may end and still count (the SQP's own feasibility tolerance
+/// is looser than [`crate::search::FEASIBILITY_TOL`]).
+pub(super) const RAY_TOL: f64 = 1e-6;
+
 /// One subproblem's outcome.
 pub(super) struct Solved<T> {
     pub(super) best: Option<Point<T>>,
@@ -174,6 +195,25 @@ pub(super) fn solve_at<P: Problem>(
     solve_warm(space, scale, z, d, starts, &warm, settings, observer)
 }
 
+/// [`solve_at`] with the augmented objective t + ρ·Σ f̂ⱼ
+/// ([`Scalarised::augment`]).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn solve_augmented<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    augment: f64,
+    starts: &[&Point<P::Payload>],
+    settings: &sqp::Settings,
+    observer: &dyn Observer,
+) -> Solved<P::Payload> {
+    let warm = vec![None; starts.len()];
+    solve_inner(
+        space, scale, z, d, augment, starts, &warm, settings, observer,
+    )
+}
+
 /// [`solve_at`], each start with the SQP state of the run that found it
 /// (when known): its quasi-Newton matrix, multipliers and trust region.
 /// A start is a known point: it is not evaluated again.
@@ -188,6 +228,21 @@ pub(super) fn solve_warm<P: Problem>(
     settings: &sqp::Settings,
     observer: &dyn Observer,
 ) -> Solved<P::Payload> {
+    solve_inner(space, scale, z, d, 0.0, starts, warm, settings, observer)
+}
+
+#[allow(clippy::too_many_arguments)]
+fn solve_inner<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    augment: f64,
+    starts: &[&Point<P::Payload>],
+    warm: &[Option<&sqp::Warm>],
+    settings: &sqp::Settings,
+    observer: &dyn Observer,
+) -> Solved<P::Payload> {
     let problem = Scalarised {
         space,
         scale,
@@ -195,6 +250,7 @@ pub(super) fn solve_warm<P: Problem>(
         d,
         last: std::sync::Mutex::new(None),
         fd_step: settings.fd_step,
+        augment,
     };
     let outer = Space::new(&problem);
     let target = sqp::Target {
@@ -229,7 +285,14 @@ pub(super) fn solve_warm<P: Problem>(
                 counts.gradients += out.gradients;
                 // Feasible in the original problem and on its ray.
                 let t = out.point.objectives[0];
-                let on_ray = out.point.feasible();
+                // The original problem's feasibility is checked on the
+                // inner point; the ray's rows, with k ≥ 3 (augmented), to
+                // RAY_TOL: a point a hair off its ray is still a front point.
+                let on_ray = if augment == 0.0 {
+                    out.point.feasible()
+                } else {
+                    out.point.constraints.iter().all(|g| *g <= RAY_TOL)
+                };
                 let inner = out.point.payload;
                 if inner.feasible() && on_ray {
                     if best.as_ref().is_none_or(|(bt, _, _)| t < *bt) {

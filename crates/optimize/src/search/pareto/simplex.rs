@@ -1,0 +1,792 @@
+//! k ≥ 3 objectives: lexicographic ends, the ideal–nadir box, an even
+//! (Das–Dennis) lattice of reference points on its simplex, holes split on a
+//! finer lattice, and the patches the lattice missed found from the sample.
+//!
+//! Reference points are integer compositions of the finest resolution
+//! `R = H·2^LEVELS` (so a point of every level has exact integer
+//! coordinates): ẑ = r/R, Σ ẑ = 1, each solved along d = (1, …, 1)/√k. Two
+//! reference points are neighbours at step s when they differ by
+//! s·(eᵢ − eⱼ); the first lattice has step 2^LEVELS, each split halves it.
+
+use super::*;
+use std::collections::{BTreeMap, BTreeSet};
+
+/// ρ of the augmented Chebyshev term t + ρ·Σ f̂ⱼ in every k ≥ 3
+/// subproblem: large enough that a weakly optimal point (an end where one
+/// objective still falls at no cost in the others) loses to a Pareto
+/// optimal one by more than the SQP's tolerance, small enough to move a
+/// ray's solution by a few thousandths of the range at most.
+const AUGMENT: f64 = 1e-3;
+
+/// Splits of the first lattice at most: the finest is 2^LEVELS times finer.
+const LEVELS: u32 = 3;
+
+/// Passes of (solve the lattice, re-estimate the box from its front) at most.
+const PASSES: usize = 3;
+
+/// A box whose ideal or nadir moved by more than this fraction of a range
+/// is solved again.
+const MOVED: f64 = 0.05;
+
+/// Subproblems given to patches of the sample, per round, at most.
+const PATCHES: usize = 32;
+
+/// Rounds of patch subproblems.
+const PATCH_ROUNDS: usize = 2;
+
+/// Subproblems solved at a time in the hole refinement.
+const BATCH: usize = 32;
+
+/// What the k-objective refinement found.
+pub(super) struct Outcome<T> {
+    pub(super) front: Vec<Point<T>>,
+    pub(super) spacing: Spacing,
+    pub(super) warnings: Vec<String>,
+}
+
+/// A lattice point: its integer composition of the finest resolution.
+type Node = Vec<u32>;
+
+/// An edge of the lattice, its ends in order.
+type Edge = (Node, Node);
+
+/// The lattice solved so far: each reference point's solution (an index
+/// into the surface), `None` where its subproblem found no feasible point.
+struct Lattice {
+    nodes: BTreeMap<Node, Option<usize>>,
+    /// Edges known to be discontinuities of the front.
+    jumps: BTreeSet<Edge>,
+}
+
+/// Das–Dennis compositions of `h` into `k` parts, the first part
+/// ascending, then the next (the order the rows are solved in).
+fn das_dennis(h: u32, k: usize) -> Vec<Vec<u32>> {
+    fn fill(left: u32, rest: usize, prefix: &mut Vec<u32>, out: &mut Vec<Vec<u32>>) {
+        if rest == 1 {
+            prefix.push(left);
+            out.push(prefix.clone());
+            prefix.pop();
+            return;
+        }
+        for c in 0..=left {
+            prefix.push(c);
+            fill(left - c, rest - 1, prefix, out);
+            prefix.pop();
+        }
+    }
+    let mut out = Vec::new();
+    fill(h, k, &mut Vec::with_capacity(k), &mut out);
+    out
+}
+
+/// Lattice points C(h + k − 1, k − 1).
+fn lattice_size(h: usize, k: usize) -> usize {
+    (1..k).fold(1usize, |acc, i| acc.saturating_mul(h + i) / i)
+}
+
+/// The smallest division count whose lattice has at least `points` points.
+pub(super) fn divisions(points: usize, k: usize) -> usize {
+    let mut h = 1;
+    while lattice_size(h, k) < points {
+        h += 1;
+    }
+    h
+}
+
+/// The k-objective refinement (see the module's and [`super`]'s docs).
+pub(super) fn refine<P: Problem>(
+    space: &Space<P>,
+    found: &[&Point<P::Payload>],
+    sampled_front: &[Point<P::Payload>],
+    pool: &[&Point<P::Payload>],
+    settings: &Settings,
+    limits: &Limits,
+    counts: &mut RefinementCounts,
+) -> Outcome<P::Payload> {
+    let observer: &dyn Observer = limits;
+    let k = space.problem().objectives();
+    let mut warnings = Vec::new();
+
+    // The ends: every ordered pair (j, i), fⱼ least, then fᵢ.
+    let lex = lexicographic_ends(space, found, k, settings, limits, counts);
+    let end_points: Vec<&Point<P::Payload>> = lex.iter().map(|(_, _, p)| p).collect();
+    let mut scale = Scale::of(&end_points, k);
+    // An objective without range over the ends: the sampled front's.
+    for j in 0..k {
+        let hi = end_points
+            .iter()
+            .map(|p| p.objectives[j])
+            .fold(f64::MIN, f64::max);
+        if hi - scale.ideal[j] <= 1e-9 * scale.ideal[j].abs().max(1e-12) {
+            let sampled_hi = sampled_front
+                .iter()
+                .filter(|p| p.feasible())
+                .map(|p| p.objectives[j])
+                .fold(f64::MIN, f64::max);
+            if sampled_hi > scale.ideal[j] {
+                scale.range[j] = sampled_hi - scale.ideal[j];
+            }
+            warnings.push(format!(
+                "objective {} takes one value ({}) at every lexicographic end: the box uses the sampled front's range for it",
+                j + 1,
+                sig(scale.ideal[j])
+            ));
+        }
+    }
+    for a in 0..k {
+        for b in a + 1..k {
+            let set = |j: usize| -> Vec<Vec<f64>> {
+                lex.iter()
+                    .filter(|(e, _, _)| *e == j)
+                    .map(|(_, _, p)| scale.norm(&p.objectives))
+                    .collect()
+            };
+            let (sa, sb) = (set(a), set(b));
+            let covered =
+                |x: &[Vec<f64>], y: &[Vec<f64>]| x.iter().all(|p| y.iter().any(|q| same(p, q)));
+            if !sa.is_empty() && covered(&sa, &sb) && covered(&sb, &sa) {
+                let p = lex.iter().find(|(e, _, _)| *e == a).map(|(_, _, p)| p);
+                warnings.push(format!(
+                    "the ends minimising objectives {} and {} coincide{}: those two objectives do not conflict on the front",
+                    a + 1,
+                    b + 1,
+                    p.map(|p| format!(" at ({})", numbers(&p.objectives)))
+                        .unwrap_or_default()
+                ));
+            }
+        }
+    }
+
+    let h = divisions(settings.points, k);
+    let fine = 1u32 << LEVELS;
+    let res = (h as u32 * fine) as f64;
+    let threshold = settings.spacing_target(k);
+    let budget = settings.budget * settings.points.max(8);
+    let mut solved = 0usize;
+    let mut stopped: Option<Stop> = None;
+    let mut budget_hit = false;
+    observer.stage("refinement", budget);
+
+    let mut surface: Vec<Point<P::Payload>> = lex.iter().map(|(_, _, p)| p.clone()).collect();
+    let mut lattice = Lattice {
+        nodes: BTreeMap::new(),
+        jumps: BTreeSet::new(),
+    };
+    let rows = das_dennis(h as u32, k);
+    for pass in 0..PASSES {
+        lattice.nodes.clear();
+        lattice.jumps.clear();
+        let mut start = 0;
+        while start < rows.len() {
+            if let Some(s) = limits.stop(space) {
+                stopped = Some(s);
+                break;
+            }
+            let end = rows[start..]
+                .iter()
+                .position(|r| r[0] != rows[start][0])
+                .map_or(rows.len(), |p| start + p);
+            let refs: Vec<Node> = rows[start..end]
+                .iter()
+                .map(|r| r.iter().map(|c| c * fine).collect())
+                .collect();
+            start = end;
+            let results = solve_refs(
+                space, &scale, &refs, res, &lattice, &surface, pool, settings, observer,
+            );
+            solved += refs.len();
+            insert(&mut lattice, &mut surface, refs, results, counts);
+        }
+        if stopped.is_some() || pass + 1 == PASSES {
+            break;
+        }
+        // The box of what the lattice found: solve again if it moved.
+        let front_now = nondominated(&surface, &scale);
+        if front_now.is_empty() {
+            break;
+        }
+        let mut moved: f64 = 0.0;
+        let mut ideal = scale.ideal.clone();
+        let mut range = scale.range.clone();
+        for j in 0..k {
+            let lo = front_now
+                .iter()
+                .map(|p| p.objectives[j])
+                .fold(f64::MAX, f64::min)
+                .min(scale.ideal[j]);
+            let hi = front_now
+                .iter()
+                .map(|p| p.objectives[j])
+                .fold(f64::MIN, f64::max);
+            let old_hi = scale.ideal[j] + scale.range[j];
+            moved = moved
+                .max((lo - scale.ideal[j]).abs() / scale.range[j])
+                .max((hi - old_hi).abs() / scale.range[j]);
+            if hi - lo > 1e-12 * lo.abs().max(1e-300) {
+                ideal[j] = lo;
+                range[j] = hi - lo;
+            }
+        }
+        if moved <= MOVED || solved + rows.len() > budget {
+            break;
+        }
+        scale = Scale { ideal, range };
+    }
+
+    // Patches: clusters of non-dominated samples the front neither
+    // dominates nor comes near.
+    for _ in 0..PATCH_ROUNDS {
+        if stopped.is_some() {
+            break;
+        }
+        if let Some(s) = limits.stop(space) {
+            stopped = Some(s);
+            break;
+        }
+        let norms: Vec<Vec<f64>> = surface
+            .iter()
+            .filter(|p| p.feasible())
+            .map(|p| scale.norm(&p.objectives))
+            .collect();
+        let mut uncovered: Vec<(f64, usize, Vec<f64>)> = sampled_front
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.feasible())
+            .map(|(i, p)| (i, scale.norm(&p.objectives)))
+            .filter(|(_, f)| {
+                !norms.iter().any(|g| dominates_norm(g, f))
+                    && norms.iter().all(|g| chebyshev(g, f) > threshold)
+            })
+            .map(|(i, f)| (f.iter().sum::<f64>(), i, f))
+            .collect();
+        uncovered.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let mut seeds: Vec<(usize, Vec<f64>)> = Vec::new();
+        for (_, i, f) in uncovered {
+            if seeds.len() >= PATCHES || solved + seeds.len() >= budget {
+                break;
+            }
+            if seeds
+                .iter()
+                .all(|(_, g)| chebyshev(g, &f) > 2.0 * threshold)
+            {
+                seeds.push((i, f));
+            }
+        }
+        if seeds.is_empty() {
+            break;
+        }
+        let results: Vec<Solved<P::Payload>> = seeds
+            .par_iter()
+            .map(|(i, f)| {
+                // The ray from the ideal point through the sample.
+                let w: Vec<f64> = f.iter().map(|v| v.max(0.0) + LIFT).collect();
+                let n = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+                let d: Vec<f64> = w.iter().map(|v| v / n).collect();
+                let z = vec![0.0; k];
+                let mut starts: Vec<&Point<P::Payload>> = vec![&sampled_front[*i]];
+                for s in sample_starts(pool, &scale, &z, &d, settings.starts) {
+                    if !starts.iter().any(|q| q.x == s.x) {
+                        starts.push(s);
+                    }
+                }
+                let r = solve_augmented(
+                    space,
+                    &scale,
+                    z,
+                    d,
+                    AUGMENT,
+                    &starts,
+                    &settings.sqp,
+                    observer,
+                );
+                observer.advance(1);
+                r
+            })
+            .collect();
+        solved += seeds.len();
+        let before = surface.len();
+        for r in results {
+            add(counts, r.counts);
+            surface.extend(r.best);
+        }
+        if surface.len() == before {
+            break;
+        }
+    }
+
+    // Holes: split every edge whose solutions lie further apart than the
+    // spacing, level by level.
+    for level in 0..LEVELS {
+        if stopped.is_some() {
+            break;
+        }
+        let step = fine >> level;
+        let norms: Vec<Vec<f64>> = surface.iter().map(|p| scale.norm(&p.objectives)).collect();
+        let mut candidates: Vec<(f64, Node, usize, usize, Edge)> = Vec::new();
+        for (a, b, ia, ib) in edges(&lattice, step, k) {
+            let dist = chebyshev(&norms[ia], &norms[ib]);
+            let m: Node = a.iter().zip(&b).map(|(x, y)| (x + y) / 2).collect();
+            if dist > threshold
+                && !lattice.nodes.contains_key(&m)
+                && !lattice.jumps.contains(&(a.clone(), b.clone()))
+            {
+                candidates.push((dist, m, ia, ib, (a, b)));
+            }
+        }
+        candidates.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
+        candidates.dedup_by(|x, y| x.1 == y.1);
+        for chunk in candidates.chunks(BATCH) {
+            if let Some(s) = limits.stop(space) {
+                stopped = Some(s);
+                break;
+            }
+            if solved >= budget {
+                budget_hit = true;
+                break;
+            }
+            let take = chunk.len().min(budget - solved);
+            let chunk = &chunk[..take];
+            let results: Vec<Solved<P::Payload>> = chunk
+                .par_iter()
+                .map(|(_, m, ia, ib, _)| {
+                    let (z, d) = ray(m, res);
+                    let r = solve_from(
+                        space,
+                        &scale,
+                        z,
+                        d,
+                        &[&surface[*ia], &surface[*ib]],
+                        pool,
+                        settings,
+                        observer,
+                    );
+                    observer.advance(1);
+                    r
+                })
+                .collect();
+            solved += chunk.len();
+            for ((_, m, _, _, edge), r) in chunk.iter().zip(results) {
+                add(counts, r.counts);
+                match r.best {
+                    Some(p) => {
+                        lattice.nodes.insert(m.clone(), Some(surface.len()));
+                        surface.push(p);
+                    }
+                    None => {
+                        // Nothing feasible on the ray between: a jump.
+                        lattice.nodes.insert(m.clone(), None);
+                        lattice.jumps.insert(edge.clone());
+                    }
+                }
+            }
+            if take < BATCH.min(candidates.len()) && solved >= budget {
+                budget_hit = true;
+                break;
+            }
+        }
+    }
+
+    // The front: the surface and any known point that dominates one of it.
+    let surface_norms: Vec<Vec<f64>> = surface
+        .iter()
+        .filter(|c| c.feasible())
+        .map(|c| scale.norm(&c.objectives))
+        .collect();
+    let mut candidates = surface.clone();
+    for q in found {
+        let f = scale.norm(&q.objectives);
+        if surface_norms.iter().any(|c| dominates_norm(&f, c)) {
+            candidates.push((*q).clone());
+        }
+    }
+    let front = nondominated(&candidates, &scale);
+
+    // The spacing reached: the widest leaf edge that is not a jump; the
+    // leaf edges still wider are discontinuities (the finest lattice could
+    // not split them, or their split found nothing).
+    let norms: Vec<Vec<f64>> = surface.iter().map(|p| scale.norm(&p.objectives)).collect();
+    let mut achieved: f64 = 0.0;
+    let mut jumps: Vec<(f64, usize, usize)> = Vec::new();
+    for level in 0..=LEVELS {
+        let step = fine >> level;
+        for (a, b, ia, ib) in edges(&lattice, step, k) {
+            let m: Node = a.iter().zip(&b).map(|(x, y)| (x + y) / 2).collect();
+            let split = step > 1 && matches!(lattice.nodes.get(&m), Some(Some(_)));
+            if split {
+                continue;
+            }
+            let dist = chebyshev(&norms[ia], &norms[ib]);
+            let jump = lattice.jumps.contains(&(a.clone(), b.clone()));
+            if jump || (dist > threshold && (step == 1 || lattice.nodes.contains_key(&m))) {
+                jumps.push((dist, ia, ib));
+            } else {
+                achieved = achieved.max(dist);
+            }
+        }
+    }
+    jumps.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+    let discontinuities: Vec<[f64; 2]> = jumps
+        .iter()
+        .map(|(_, a, b)| [surface[*a].objectives[0], surface[*b].objectives[0]])
+        .collect();
+    let stopped = match stopped {
+        Some(s) => s,
+        // Wider edges left unsplit: the budget ran out before them.
+        None if budget_hit || achieved > threshold => Stop::Budget,
+        None if !jumps.is_empty() => Stop::OnlyDiscontinuities,
+        None => Stop::SpacingMet,
+    };
+    if achieved > threshold {
+        warnings.push(format!(
+            "the widest distance between neighbouring solutions is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
+            100.0 * achieved,
+            100.0 * threshold,
+            stop_name(stopped)
+        ));
+    }
+    if let Some((dist, a, b)) = jumps.first() {
+        warnings.push(format!(
+            "{} edge(s) of the reference lattice are marked discontinuities (solutions further apart than the spacing that no finer reference point joins), the widest {:.2} % of the range, from ({}) to ({})",
+            jumps.len(),
+            100.0 * dist,
+            numbers(&surface[*a].objectives),
+            numbers(&surface[*b].objectives)
+        ));
+    }
+    Outcome {
+        front,
+        spacing: Spacing {
+            target: threshold,
+            achieved,
+            points_target: settings.points,
+            discontinuities,
+            stopped,
+        },
+        warnings,
+    }
+}
+
+/// Every edge at `step` of the solved lattice: both ends solved, their
+/// surface indices.
+fn edges(lattice: &Lattice, step: u32, k: usize) -> Vec<(Node, Node, usize, usize)> {
+    let mut out = Vec::new();
+    for (a, ia) in &lattice.nodes {
+        let Some(ia) = *ia else { continue };
+        if a.iter().any(|c| c % step != 0) {
+            continue;
+        }
+        for i in 0..k {
+            for j in 0..k {
+                if i == j || a[j] < step {
+                    continue;
+                }
+                let mut b = a.clone();
+                b[i] += step;
+                b[j] -= step;
+                if b <= *a {
+                    continue;
+                }
+                if let Some(Some(ib)) = lattice.nodes.get(&b) {
+                    out.push((a.clone(), b, ia, *ib));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Records a batch of solved reference points.
+fn insert<T>(
+    lattice: &mut Lattice,
+    surface: &mut Vec<Point<T>>,
+    refs: Vec<Node>,
+    results: Vec<Solved<T>>,
+    counts: &mut RefinementCounts,
+) {
+    for (r, s) in refs.into_iter().zip(results) {
+        add(counts, s.counts);
+        let slot = s.best.map(|p| {
+            surface.push(p);
+            surface.len() - 1
+        });
+        lattice.nodes.insert(r, slot);
+    }
+}
+
+/// Solves reference points `refs` (compositions of `res`) in parallel, each
+/// from the solutions of its solved neighbours on the lattice (else the
+/// known solution best for its ray), then, when those give no feasible
+/// point, from the samples best for it.
+#[allow(clippy::too_many_arguments)]
+fn solve_refs<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    refs: &[Node],
+    res: f64,
+    lattice: &Lattice,
+    surface: &[Point<P::Payload>],
+    pool: &[&Point<P::Payload>],
+    settings: &Settings,
+    observer: &dyn Observer,
+) -> Vec<Solved<P::Payload>> {
+    let k = scale.ideal.len();
+    let step = 1u32 << LEVELS;
+    refs.par_iter()
+        .map(|r| {
+            let (z, d) = ray(r, res);
+            let mut near: Vec<&Point<P::Payload>> = Vec::new();
+            for i in 0..k {
+                for j in 0..k {
+                    if i == j || r[j] < step {
+                        continue;
+                    }
+                    let mut n = r.clone();
+                    n[i] += step;
+                    n[j] -= step;
+                    if let Some(Some(ix)) = lattice.nodes.get(&n) {
+                        let p = &surface[*ix];
+                        if !near.iter().any(|q| q.x == p.x) {
+                            near.push(p);
+                        }
+                    }
+                }
+            }
+            let out = solve_from(space, scale, z, d, &near, pool, settings, observer);
+            observer.advance(1);
+            out
+        })
+        .collect()
+}
+
+/// Lifts a direction's components off 0 by this much (before
+/// normalising): a ray with dⱼ = 0 would pin fⱼ to its ideal value, a thin
+/// set the SQP reaches only approximately.
+const LIFT: f64 = 0.01;
+
+/// The subproblem of lattice point `r` (a composition of `res`): from the
+/// ideal point (ẑ = 0) along the weight vector w = r/res, lifted by
+/// [`LIFT`] and normalised (Chebyshev decomposition: on a sphere-like
+/// front the solutions are the normalised weights, so an even lattice
+/// gives an even front, its boundary included).
+fn ray(r: &[u32], res: f64) -> (Vec<f64>, Vec<f64>) {
+    let w: Vec<f64> = r.iter().map(|&c| c as f64 / res + LIFT).collect();
+    let n = w.iter().map(|v| v * v).sum::<f64>().sqrt();
+    (vec![0.0; r.len()], w.iter().map(|v| v / n).collect())
+}
+
+/// One reference point's subproblem from the neighbouring solution best
+/// for its ray; from the samples best for it when there is none, when it
+/// gives no feasible point, or when the SQP could not leave it (a start
+/// returned unchanged: at a degenerate point such as a corner of the front
+/// the linearisation does not see the way out). The better of the two by
+/// the subproblem's own value.
+#[allow(clippy::too_many_arguments)]
+fn solve_from<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    z: Vec<f64>,
+    d: Vec<f64>,
+    near: &[&Point<P::Payload>],
+    pool: &[&Point<P::Payload>],
+    settings: &Settings,
+    observer: &dyn Observer,
+) -> Solved<P::Payload> {
+    let first = sample_starts(near, scale, &z, &d, 1);
+    let mut out = Solved {
+        best: None,
+        warm: None,
+        counts: RefinementCounts::default(),
+    };
+    if !first.is_empty() {
+        out = solve_augmented(
+            space,
+            scale,
+            z.clone(),
+            d.clone(),
+            AUGMENT,
+            &first,
+            &settings.sqp,
+            observer,
+        );
+    }
+    // Suspect: no point, the start unchanged, or a point off its ray's
+    // tip (a row with slack: where the ray meets the front every row is
+    // active, so slack means a degenerate stationary point, a boundary
+    // of the front, or a patch's edge).
+    let stuck = out
+        .best
+        .as_ref()
+        .is_none_or(|p| first.iter().any(|q| q.x == p.x) || slack(scale, &z, &d, p) > SLACK);
+    if stuck {
+        let mut starts: Vec<&Point<P::Payload>> = near
+            .iter()
+            .copied()
+            .filter(|q| !first.iter().any(|f| f.x == q.x))
+            .collect();
+        for s in sample_starts(pool, scale, &z, &d, settings.starts.max(1)) {
+            if !starts.iter().any(|q| q.x == s.x) {
+                starts.push(s);
+            }
+        }
+        let again = solve_augmented(
+            space,
+            scale,
+            z.clone(),
+            d.clone(),
+            AUGMENT,
+            &starts,
+            &settings.sqp,
+            observer,
+        );
+        let mut counts = out.counts;
+        add(&mut counts, again.counts);
+        counts.subproblems = 1;
+        let value = |p: &Point<P::Payload>| ray_value(scale, &z, &d, p);
+        let better = match (&out.best, &again.best) {
+            (_, None) => false,
+            (None, Some(_)) => true,
+            (Some(a), Some(b)) => value(b) < value(a),
+        };
+        out = if better {
+            Solved { counts, ..again }
+        } else {
+            Solved { counts, ..out }
+        };
+    }
+    out
+}
+
+/// A solution whose rows leave more slack than this (normalised units)
+/// is solved again from every start.
+const SLACK: f64 = 0.02;
+
+/// The largest slack of a point's rows on the ray (z, d): t·dⱼ − (f̂ⱼ − zⱼ)
+/// at the least t that satisfies every row.
+fn slack<T>(scale: &Scale, z: &[f64], d: &[f64], p: &Point<T>) -> f64 {
+    let f = scale.norm(&p.objectives);
+    let t = (0..f.len())
+        .map(|j| (f[j] - z[j]) / d[j])
+        .fold(f64::MIN, f64::max);
+    (0..f.len())
+        .map(|j| t * d[j] - (f[j] - z[j]))
+        .fold(0.0, f64::max)
+}
+
+/// The augmented subproblem's value at a point: the least t that puts it
+/// on the ray's side, plus the augmented term.
+fn ray_value<T>(scale: &Scale, z: &[f64], d: &[f64], p: &Point<T>) -> f64 {
+    let f = scale.norm(&p.objectives);
+    let t = (0..f.len())
+        .map(|j| (f[j] - z[j]) / d[j])
+        .fold(f64::MIN, f64::max);
+    t + AUGMENT * f.iter().sum::<f64>()
+}
+
+/// The lexicographic ends: for every ordered pair (j, i), j ≠ i, the point
+/// with fⱼ least, then fᵢ least, the others by the augmented term (Pareto
+/// optimal); (j, i, point). An end whose second stage fails keeps the
+/// first stage's point.
+fn lexicographic_ends<P: Problem>(
+    space: &Space<P>,
+    found: &[&Point<P::Payload>],
+    k: usize,
+    settings: &Settings,
+    limits: &Limits,
+    counts: &mut RefinementCounts,
+) -> Vec<(usize, usize, Point<P::Payload>)> {
+    let observer: &dyn Observer = limits;
+    let scale = Scale::of(found, k);
+    let best: Vec<&Point<P::Payload>> = (0..k)
+        .filter_map(|j| {
+            found
+                .iter()
+                .copied()
+                .min_by(|a, b| a.objectives[j].total_cmp(&b.objectives[j]))
+        })
+        .collect();
+    let pairs: Vec<(usize, usize)> = (0..k)
+        .flat_map(|j| (0..k).filter(move |&i| i != j).map(move |i| (j, i)))
+        .collect();
+    if limits.stop(space).is_some() || best.len() < k {
+        return pairs
+            .iter()
+            .filter_map(|&(j, i)| best.get(j).map(|b| (j, i, (*b).clone())))
+            .collect();
+    }
+    let runs: Vec<Solved<P::Payload>> = pairs
+        .par_iter()
+        .map(|&(j, i)| {
+            let b = best[j];
+            let mut z = vec![1e3; k];
+            z[j] = scale.norm(&b.objectives)[j] + 1e-7;
+            z[i] = 0.0;
+            let mut d = vec![0.0; k];
+            d[i] = 1.0;
+            solve_augmented(space, &scale, z, d, AUGMENT, &[b], &settings.sqp, observer)
+        })
+        .collect();
+    let ends: Vec<(usize, usize, Point<P::Payload>)> = pairs
+        .iter()
+        .zip(runs)
+        .map(|(&(j, i), r)| {
+            add(counts, r.counts);
+            let b = best[j];
+            let tol = 1e-6 * scale.range[j];
+            let p = match r.best {
+                Some(p) if p.objectives[j] <= b.objectives[j] + tol => p,
+                _ => b.clone(),
+            };
+            (j, i, p)
+        })
+        .collect();
+    // Then the point that dominates each end with the least sum of the
+    // objectives (Benson's test: the objectives the two stages left to the
+    // augmented term, weak in it, reach their least values).
+    let polished: Vec<Solved<P::Payload>> = ends
+        .par_iter()
+        .map(|(_, _, p)| {
+            solve_augmented(
+                space,
+                &scale,
+                scale.norm(&p.objectives),
+                vec![0.0; k],
+                1.0,
+                &[p],
+                &settings.sqp,
+                observer,
+            )
+        })
+        .collect();
+    ends.into_iter()
+        .zip(polished)
+        .map(|((j, i, p), r)| {
+            add(counts, r.counts);
+            let f = scale.norm(&p.objectives);
+            match r.best {
+                Some(q) if dominates_norm(&scale.norm(&q.objectives), &f) => (j, i, q),
+                _ => (j, i, p),
+            }
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn das_dennis_counts_and_sums() {
+        for (h, k, n) in [(13, 3, 105), (1, 3, 3), (6, 4, 84), (3, 5, 35)] {
+            let l = das_dennis(h, k);
+            assert_eq!(l.len(), n, "h {h} k {k}");
+            assert_eq!(lattice_size(h as usize, k), n);
+            assert!(l.iter().all(|r| r.len() == k && r.iter().sum::<u32>() == h));
+            let mut sorted = l.clone();
+            sorted.dedup();
+            assert_eq!(sorted.len(), n);
+        }
+        assert_eq!(divisions(100, 3), 13);
+        assert_eq!(divisions(91, 3), 12);
+        assert_eq!(divisions(100, 4), 7);
+    }
+}

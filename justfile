@@ -51,12 +51,14 @@ lint:
 # Points, evaluations, wall time and hypervolume against the best front known (the union of
 # every run) of our search (verification included) and moors' NSGA-II (100 x 200 generations) on
 # the same evaluator; peers/moors is its own crate so that CI does not build moors.
-# Seeds 1-5 of the shipped fronts and the same at 1.10 x the traditional car, beside moors' NSGA-II.
+# Seeds 1-5 of the shipped fronts and the same at 1.10 x the traditional car, beside moors' NSGA-II;
+# then the standard benchmarks (2-4 objectives) beside pymoo's NSGA-II (peers/pymoo/benchmarks.py).
 compare:
     cargo build --release --manifest-path peers/moors/Cargo.toml --target-dir target
     mkdir -p results
     python3 -c "import json; [json.dump(dict(v, description=v.get('description', '') + ' (constraints at 1.10 x the traditional car)', constraints=[dict(c, max=1.10) if c.get('relative_to') else c for c in v['constraints']]), open('results/' + s + '-c110.json', 'w'), indent=1) for s in ('pareto', 'shock-absorber') for v in [json.load(open('studies/' + s + '.json'))]]"
     for s in studies/pareto.json studies/shock-absorber.json results/pareto-c110.json results/shock-absorber-c110.json; do ./target/release/peer-moors $s; done
+    cargo build --release -p optimize --example benchmarks && python3 peers/pymoo/benchmarks.py
 
 # Every figure of every shipped study, as SVG and PNG (rsvg-convert, Debian's librsvg2-bin),
 # in results/figures/<study>/: the figures readers see, to be looked at before they are shown.

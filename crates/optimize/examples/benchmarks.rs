@@ -1,44 +1,154 @@
-//! The search engine on standard constrained two-objective test problems
-//! with analytic fronts (BNH, TNK, OSY): each front's hypervolume beside the
-//! analytic front's, the point count and the evaluations.
+//! The search engine on standard test problems with analytic fronts (see
+//! `optimize::search::benchmarks`): two objectives BNH, TNK, OSY, SRN,
+//! CONSTR, ZDT1, Kursawe; three DTLZ2-3 and C2-DTLZ2; four DTLZ2-4. One row
+//! per problem: objectives, the found front's hypervolume beside the
+//! analytic front's (same reference point), their ratio, the point count,
+//! the evaluations and the wall time (the engine's run only). A run that
+//! panics is reported as such.
 //!
-//! `cargo run --release -p optimize --example benchmarks`
+//! `cargo run --release -p optimize --example benchmarks -- [--seed N]
+//! [--points N] [--json]`: `--json` prints one JSON object per line
+//! (problem, objectives, seed, hv, analytic_hv, ratio, reference, points,
+//! evaluations, seconds; hv, ratio, points and evaluations null and
+//! "panicked": true for a run that panicked).
 
-use optimize::search::benchmarks::{Benchmark, Bnh, Osy, Tnk};
+use optimize::search::benchmarks::{
+    Benchmark, Bnh, C2Dtlz2, Constr, Dtlz2, Kursawe, Osy, Srn, Tnk, Zdt1,
+};
 use optimize::search::{Silent, front, pareto};
+use serde_json::json;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::atomic::{AtomicBool, Ordering};
 
-fn report<B: Benchmark>(b: &B, settings: &pareto::Settings) {
-    let started = std::time::Instant::now();
-    let run = pareto::run(b, settings, &Silent);
-    let objs: Vec<Vec<f64>> = run.front.iter().map(|p| p.objectives.clone()).collect();
-    let hv = front::hypervolume(&objs, &b.reference());
+struct Options {
+    seed: u64,
+    points: usize,
+    json: bool,
+}
+
+fn report<B: Benchmark>(b: &B, options: &Options) {
+    let settings = pareto::Settings {
+        samples: 4096,
+        points: options.points,
+        seed: options.seed,
+        ..pareto::Settings::default()
+    };
     let exact = b.analytic_hypervolume();
-    println!(
-        "{:<4} hypervolume {:>12.6} analytic {:>12.6} ratio {:.5}  {:>4} points  {:>7} evaluations  {:.2} s",
-        b.name(),
-        hv,
-        exact,
-        hv / exact,
-        run.front.len(),
-        run.evaluations,
-        started.elapsed().as_secs_f64()
-    );
+    let reference = b.reference();
+    let started = std::time::Instant::now();
+    let run = catch_unwind(AssertUnwindSafe(|| pareto::run(b, &settings, &Silent)));
+    let seconds = started.elapsed().as_secs_f64();
+    let found = run.ok().map(|run| {
+        let objs: Vec<Vec<f64>> = run.front.iter().map(|p| p.objectives.clone()).collect();
+        let feasible = run.front.iter().all(|p| p.feasible());
+        (
+            front::hypervolume(&objs, &reference),
+            run.front.len(),
+            run.evaluations,
+            feasible,
+        )
+    });
+    if options.json {
+        let line = match found {
+            Some((hv, points, evaluations, feasible)) => json!({
+                "problem": b.name(), "objectives": b.objectives(), "seed": options.seed,
+                "hv": hv, "analytic_hv": exact, "ratio": hv / exact, "reference": reference,
+                "points": points, "evaluations": evaluations, "feasible": feasible,
+                "seconds": seconds,
+            }),
+            None => json!({
+                "problem": b.name(), "objectives": b.objectives(), "seed": options.seed,
+                "hv": null, "analytic_hv": exact, "ratio": null, "reference": reference,
+                "points": null, "evaluations": null, "panicked": true, "seconds": seconds,
+            }),
+        };
+        println!("{line}");
+    } else {
+        match found {
+            Some((hv, points, evaluations, feasible)) => println!(
+                "{:<9} {:>2} {:>14.6} {:>14.6} {:>8.5} {:>6} {:>9} {:>8.2}{}",
+                b.name(),
+                b.objectives(),
+                hv,
+                exact,
+                hv / exact,
+                points,
+                evaluations,
+                seconds,
+                if feasible {
+                    ""
+                } else {
+                    "  (infeasible points!)"
+                }
+            ),
+            None => println!(
+                "{:<9} {:>2} {:>14} {:>14.6} {:>8} {:>6} {:>9} {:>8.2}",
+                b.name(),
+                b.objectives(),
+                "panicked",
+                exact,
+                "-",
+                "-",
+                "-",
+                seconds
+            ),
+        }
+    }
 }
 
 fn main() {
-    let settings = pareto::Settings {
-        samples: 4096,
-        points: std::env::args()
-            .nth(1)
-            .and_then(|s| s.parse().ok())
-            .unwrap_or(100),
-        ..pareto::Settings::default()
+    let mut options = Options {
+        seed: 1,
+        points: 100,
+        json: false,
     };
-    println!(
-        "pareto engine, {} Sobol samples, {} points, seed {}; reference points BNH (140, 55), TNK (1.2, 1.2), OSY (0, 80)",
-        settings.samples, settings.points, settings.seed
-    );
-    report(&Bnh, &settings);
-    report(&Tnk, &settings);
-    report(&Osy, &settings);
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--json" => options.json = true,
+            "--seed" | "--points" => {
+                let Some(v) = args.next().and_then(|v| v.parse::<u64>().ok()) else {
+                    eprintln!("{a} needs a non-negative integer");
+                    std::process::exit(2);
+                };
+                if a == "--seed" {
+                    options.seed = v;
+                } else {
+                    options.points = v as usize;
+                }
+            }
+            other => {
+                eprintln!("unknown argument {other}: [--seed N] [--points N] [--json]");
+                std::process::exit(2);
+            }
+        }
+    }
+    // A panicking run is reported in its row; its first panic on stderr in
+    // one line (no backtrace, not once per worker thread).
+    static PANICKED: AtomicBool = AtomicBool::new(false);
+    std::panic::set_hook(Box::new(|info| {
+        if !PANICKED.swap(true, Ordering::Relaxed) {
+            eprintln!("run panicked: {}", info.to_string().replace('\n', " "));
+        }
+    }));
+    if !options.json {
+        println!(
+            "pareto engine, 4096 Sobol samples, {} points, seed {}",
+            options.points, options.seed
+        );
+        println!(
+            "{:<9} {:>2} {:>14} {:>14} {:>8} {:>6} {:>9} {:>8}",
+            "problem", "k", "hypervolume", "analytic", "ratio", "points", "evals", "seconds"
+        );
+    }
+    report(&Bnh, &options);
+    report(&Tnk, &options);
+    report(&Osy, &options);
+    report(&Srn, &options);
+    report(&Constr, &options);
+    report(&Zdt1, &options);
+    report(&Kursawe, &options);
+    report(&Dtlz2::<3>, &options);
+    report(&C2Dtlz2, &options);
+    report(&Dtlz2::<4>, &options);
 }

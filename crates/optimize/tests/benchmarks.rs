@@ -272,6 +272,14 @@ fn closed_forms_match_dense_fronts() {
     let dense3 = front::hypervolume(&Dtlz2::<3>.analytic_front(200), &[1.1; 3]);
     eprintln!("DTLZ2-3: closed {closed3}, 100 divisions {coarse3}, 200 {dense3}");
     assert!(coarse3 < dense3 && dense3 < closed3 && dense3 > 0.99 * closed3);
+    // 100 576 points (447 divisions): the 3-D sweep is O(n log n) (the
+    // quadratic slicing it replaced took minutes here).
+    let big = Dtlz2::<3>.analytic_front(447);
+    let started = std::time::Instant::now();
+    let dense3b = front::hypervolume(&big, &[1.1; 3]);
+    let seconds = started.elapsed().as_secs_f64();
+    eprintln!("DTLZ2-3: {} points, {dense3b} in {seconds:.3} s", big.len());
+    assert!(dense3 < dense3b && dense3b < closed3 && seconds < 5.0);
     let closed4 = Dtlz2::<4>.analytic_hypervolume();
     let pi = std::f64::consts::PI;
     assert!((closed4 - (1.1f64.powi(4) - pi * pi / 32.0)).abs() < 1e-15);
@@ -283,7 +291,19 @@ fn closed_forms_match_dense_fronts() {
 
 #[test]
 fn c2_dtlz2_front_has_four_patches() {
-    let front = C2Dtlz2.analytic_front(C2Dtlz2.density());
+    let started = std::time::Instant::now();
+    let hv = C2Dtlz2.analytic_hypervolume();
+    let hv_half = front::hypervolume(&C2Dtlz2.analytic_front(500), &C2Dtlz2.reference());
+    eprintln!(
+        "C2-DTLZ2: {hv} in {:.2} s, at 500 divisions {hv_half}",
+        started.elapsed().as_secs_f64()
+    );
+    // The lattice's staircase error halves with the step, as for DTLZ2.
+    assert!(
+        hv_half < hv && hv - hv_half < 2e-3 * hv,
+        "{hv} vs {hv_half}"
+    );
+    let front = C2Dtlz2.analytic_front(200);
     assert!(front.iter().all(|f| c2_constraint(f, 0.4) <= 0.0));
     let a = 1.0 / 3f64.sqrt();
     let centres = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [a, a, a]];

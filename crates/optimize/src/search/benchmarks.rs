@@ -764,6 +764,7 @@ impl<const M: usize> Benchmark for Dtlz2<M> {
     fn analytic_front(&self, n: usize) -> Vec<Vec<f64>> {
         sphere_lattice(M, n)
     }
+    /// Unused by the closed-form hypervolume: a dense front's divisions.
     fn density(&self) -> usize {
         if M <= 3 { 300 } else { 40 }
     }
@@ -800,8 +801,12 @@ pub fn c2_constraint(f: &[f64], r: f64) -> f64 {
 /// Front: the parts of the unit sphere's positive orthant within 0.4 of a
 /// corner or of the centre (1, 1, 1)/√3: four separate patches. The dense
 /// front is, as pymoo builds its `pareto_front`, the sphere lattice of
-/// [`Dtlz2`] with `n` divisions kept where the constraint holds.
-/// Reference point (1.1, 1.1, 1.1).
+/// [`Dtlz2`] with `n` divisions kept where the constraint holds; its
+/// hypervolume at the default 1 000 divisions (about 125 000 points,
+/// 0.2 s) is 0.728726, 0.001 above that at 500 divisions: the lattice's
+/// staircase lies under the sphere by an error that halves with the step
+/// (DTLZ2's: 0.5 % at 200 divisions, 0.22 % at 447), so about 0.15 % below
+/// the true value (extrapolated: 0.72979). Reference point (1.1, 1.1, 1.1).
 #[derive(Debug, Clone, Copy, Default)]
 pub struct C2Dtlz2;
 
@@ -838,7 +843,7 @@ impl Benchmark for C2Dtlz2 {
             .collect()
     }
     fn density(&self) -> usize {
-        400
+        1000
     }
     fn pareto_set(&self, n: usize) -> Vec<Vec<f64>> {
         self.analytic_front(n)

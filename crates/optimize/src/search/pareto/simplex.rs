@@ -111,25 +111,27 @@ pub(super) fn refine<P: Problem>(
     let lex = lexicographic_ends(space, found, k, settings, limits, counts);
     let end_points: Vec<&Point<P::Payload>> = lex.iter().map(|(_, _, p)| p).collect();
     let mut scale = Scale::of(&end_points, k);
-    // An objective without range over the ends: the sampled front's.
+    // An objective with (next to) no range over the ends, against the
+    // sampled front's: the sampled front's (the rescale passes then take
+    // the solved front's).
     for j in 0..k {
         let hi = end_points
             .iter()
             .map(|p| p.objectives[j])
             .fold(f64::MIN, f64::max);
-        if hi - scale.ideal[j] <= 1e-9 * scale.ideal[j].abs().max(1e-12) {
-            let sampled_hi = sampled_front
-                .iter()
-                .filter(|p| p.feasible())
-                .map(|p| p.objectives[j])
-                .fold(f64::MIN, f64::max);
-            if sampled_hi > scale.ideal[j] {
-                scale.range[j] = sampled_hi - scale.ideal[j];
-            }
+        let sampled_hi = sampled_front
+            .iter()
+            .filter(|p| p.feasible())
+            .map(|p| p.objectives[j])
+            .fold(f64::MIN, f64::max);
+        let sampled = sampled_hi - scale.ideal[j];
+        if sampled > 0.0 && hi - scale.ideal[j] < 1e-3 * sampled {
+            scale.range[j] = sampled;
             warnings.push(format!(
-                "objective {} takes one value ({}) at every lexicographic end: the box uses the sampled front's range for it",
+                "objective {} spans only {} over the lexicographic ends (the sampled front: {}): the box takes the sampled front's range for it",
                 j + 1,
-                sig(scale.ideal[j])
+                sig(hi - scale.ideal[j]),
+                sig(sampled)
             ));
         }
     }

@@ -433,3 +433,41 @@ fn paper_method_front_follows_the_branch_where_delta_leaves_its_bound() {
         "the branch toward 3637 W is missing"
     );
 }
+
+/// Issue 24: `refinement.max_evaluations` stops a pareto study's search with
+/// its typed reason (the exploration taking at most half, a batch of
+/// subproblems overshooting at most), a warning saying so; an optimise
+/// study, which has no such budget, rejects the key.
+#[test]
+fn an_evaluation_budget_in_the_study_stops_the_search_with_its_reason() {
+    let text = std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["refinement"] = serde_json::json!({"max_evaluations": 6000});
+    v["verify"] = Value::Bool(false);
+    let r = run_text(&v.to_string());
+    assert_eq!(
+        r["spacing"]["stopped"], "evaluation_budget",
+        "{}",
+        r["spacing"]
+    );
+    let evaluations = r["evaluations"].as_u64().unwrap();
+    assert!((6000..12000).contains(&evaluations), "{evaluations}");
+    assert!(!r["front"].as_array().unwrap().is_empty());
+    let warnings = r["warnings"].to_string();
+    assert!(
+        warnings.contains("half the evaluation budget"),
+        "{warnings}"
+    );
+
+    let text = std::fs::read_to_string(repo().join("studies/paper-point.json")).unwrap();
+    let mut v: Value = serde_json::from_str(&text).unwrap();
+    v["refinement"] = serde_json::json!({"max_evaluations": 6000});
+    let e = parse(&v.to_string(), Path::new("test.json"))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("refinement.max_evaluations") && e.contains("pareto studies only"),
+        "{e}"
+    );
+}

@@ -512,7 +512,10 @@ pub fn run<P: Problem>(
             &space,
             &feasible_found,
             &sampled_front,
-            &pool,
+            &simplex::Starts {
+                pool: &pool,
+                all: &sampled,
+            },
             settings,
             &limits,
             &mut counts,

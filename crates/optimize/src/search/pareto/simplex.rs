@@ -37,6 +37,49 @@ const PATCH_ROUNDS: usize = 2;
 /// Subproblems solved at a time in the hole refinement.
 const BATCH: usize = 32;
 
+/// Where a subproblem's sampled starts come from: the start pool (the
+/// feasible samples, or the least violating) and the whole sample.
+pub(super) struct Starts<'a, T> {
+    pub(super) pool: &'a [&'a Point<T>],
+    pub(super) all: &'a [Point<T>],
+}
+
+impl<T> Starts<'_, T> {
+    /// The `n` pool points best for the ray (z, d) ([`sample_starts`]), and
+    /// the sampled point of least elastic merit for it, feasible or not: t
+    /// plus ten times its violation and its excess over the rows with
+    /// dⱼ = 0 (a patch of the front no feasible sample reaches is still
+    /// reached from an infeasible sample near it; the SQP is elastic).
+    fn for_ray(&self, scale: &Scale, z: &[f64], d: &[f64], n: usize) -> Vec<&Point<T>> {
+        let mut out = sample_starts(self.pool, scale, z, d, n);
+        let merit = |p: &Point<T>| {
+            let f = scale.norm(&p.objectives);
+            let mut t = f64::MIN;
+            let mut excess = 0.0;
+            for j in 0..f.len() {
+                if d[j] > 1e-12 {
+                    t = t.max((f[j] - z[j]) / d[j]);
+                } else {
+                    excess += (f[j] - z[j]).max(0.0);
+                }
+            }
+            t + 10.0 * (p.violation() + excess)
+        };
+        let best = self
+            .all
+            .iter()
+            .map(|p| (merit(p), p))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, p)| p);
+        if let Some(b) = best
+            && !out.iter().any(|q| q.x == b.x)
+        {
+            out.push(b);
+        }
+        out
+    }
+}
+
 /// What the k-objective refinement found.
 pub(super) struct Outcome<T> {
     pub(super) front: Vec<Point<T>>,
@@ -98,7 +141,7 @@ pub(super) fn refine<P: Problem>(
     space: &Space<P>,
     found: &[&Point<P::Payload>],
     sampled_front: &[Point<P::Payload>],
-    pool: &[&Point<P::Payload>],
+    pool: &Starts<'_, P::Payload>,
     settings: &Settings,
     limits: &Limits,
     counts: &mut RefinementCounts,
@@ -108,7 +151,7 @@ pub(super) fn refine<P: Problem>(
     let mut warnings = Vec::new();
 
     // The ends: every ordered pair (j, i), fⱼ least, then fᵢ.
-    let lex = lexicographic_ends(space, found, k, settings, limits, counts);
+    let lex = lexicographic_ends(space, found, pool, k, settings, limits, counts);
     let end_points: Vec<&Point<P::Payload>> = lex.iter().map(|(_, _, p)| p).collect();
     let mut scale = Scale::of(&end_points, k);
     // An objective with (next to) no range over the ends, against the
@@ -286,11 +329,7 @@ pub(super) fn refine<P: Problem>(
                 let d: Vec<f64> = w.iter().map(|v| v / n).collect();
                 let z = vec![0.0; k];
                 let mut starts: Vec<&Point<P::Payload>> = vec![&sampled_front[*i]];
-                for s in sample_starts(pool, &scale, &z, &d, settings.starts) {
-                    if !starts.iter().any(|q| q.x == s.x) {
-                        starts.push(s);
-                    }
-                }
+                push_new(&mut starts, pool.for_ray(&scale, &z, &d, settings.starts));
                 let r = solve_augmented(
                     space,
                     &scale,
@@ -527,7 +566,7 @@ fn solve_refs<P: Problem>(
     res: f64,
     lattice: &Lattice,
     surface: &[Point<P::Payload>],
-    pool: &[&Point<P::Payload>],
+    pool: &Starts<'_, P::Payload>,
     settings: &Settings,
     observer: &dyn Observer,
 ) -> Vec<Solved<P::Payload>> {
@@ -560,6 +599,15 @@ fn solve_refs<P: Problem>(
         .collect()
 }
 
+/// Appends the points of `more` not already among `starts` (by variables).
+fn push_new<'a, T>(starts: &mut Vec<&'a Point<T>>, more: impl IntoIterator<Item = &'a Point<T>>) {
+    for s in more {
+        if !starts.iter().any(|q| q.x == s.x) {
+            starts.push(s);
+        }
+    }
+}
+
 /// Lifts a direction's components off 0 by this much (before
 /// normalising): a ray with dⱼ = 0 would pin fⱼ to its ideal value, a thin
 /// set the SQP reaches only approximately.
@@ -589,7 +637,7 @@ fn solve_from<P: Problem>(
     z: Vec<f64>,
     d: Vec<f64>,
     near: &[&Point<P::Payload>],
-    pool: &[&Point<P::Payload>],
+    pool: &Starts<'_, P::Payload>,
     settings: &Settings,
     observer: &dyn Observer,
 ) -> Solved<P::Payload> {
@@ -625,11 +673,10 @@ fn solve_from<P: Problem>(
             .copied()
             .filter(|q| !first.iter().any(|f| f.x == q.x))
             .collect();
-        for s in sample_starts(pool, scale, &z, &d, settings.starts.max(1)) {
-            if !starts.iter().any(|q| q.x == s.x) {
-                starts.push(s);
-            }
-        }
+        push_new(
+            &mut starts,
+            pool.for_ray(scale, &z, &d, settings.starts.max(1)),
+        );
         let again = solve_augmented(
             space,
             scale,
@@ -691,6 +738,7 @@ fn ray_value<T>(scale: &Scale, z: &[f64], d: &[f64], p: &Point<T>) -> f64 {
 fn lexicographic_ends<P: Problem>(
     space: &Space<P>,
     found: &[&Point<P::Payload>],
+    pool: &Starts<'_, P::Payload>,
     k: usize,
     settings: &Settings,
     limits: &Limits,
@@ -724,7 +772,25 @@ fn lexicographic_ends<P: Problem>(
             z[i] = 0.0;
             let mut d = vec![0.0; k];
             d[i] = 1.0;
-            solve_augmented(space, &scale, z, d, AUGMENT, &[b], &settings.sqp, observer)
+            // From fⱼ's best, the known points best for this stage and
+            // the sampled point of least elastic merit: the way along fⱼ's
+            // least values may cross infeasible ground.
+            let mut starts = vec![b];
+            let known = sample_starts(found, &scale, &z, &d, settings.starts.max(1));
+            push_new(
+                &mut starts,
+                known.into_iter().chain(pool.for_ray(&scale, &z, &d, 0)),
+            );
+            solve_augmented(
+                space,
+                &scale,
+                z,
+                d,
+                AUGMENT,
+                &starts,
+                &settings.sqp,
+                observer,
+            )
         })
         .collect();
     let ends: Vec<(usize, usize, Point<P::Payload>)> = pairs

@@ -7,6 +7,12 @@ use crate::search::front::lexicographic;
 /// Bounds of the scalarisation's t, in normalised objective units.
 pub(super) const T_RANGE: (f64, f64) = (-1.5, 1.5);
 
+/// The same for the augmented (k ≥ 3) subproblems: their rays run from
+/// the ideal point with components as small as 0.01, so a start off the
+/// ray needs a t of several units to satisfy its rows (a start clamped to
+/// a smaller t begins infeasible).
+pub(super) const T_RANGE_AUGMENTED: (f64, f64) = (-1.5, 10.0);
+
 /// The normalisation: f̂ⱼ = (fⱼ − idealⱼ)/rangeⱼ.
 #[derive(Debug, Clone)]
 pub(super) struct Scale {
@@ -71,12 +77,23 @@ pub(super) struct Scalarised<'s, 'p, P: Problem> {
     pub(super) augment: f64,
 }
 
+impl<P: Problem> Scalarised<'_, '_, P> {
+    /// The bounds of t: [`T_RANGE`], or [`T_RANGE_AUGMENTED`] when augmented.
+    pub(super) fn t_range(&self) -> (f64, f64) {
+        if self.augment == 0.0 {
+            T_RANGE
+        } else {
+            T_RANGE_AUGMENTED
+        }
+    }
+}
+
 impl<P: Problem> Problem for Scalarised<'_, '_, P> {
     type Payload = Point<P::Payload>;
     type Error = EvaluationError<P::Error>;
     fn bounds(&self) -> Vec<(f64, f64)> {
         let mut b = vec![(0.0, 1.0); self.space.dim()];
-        b.push(T_RANGE);
+        b.push(self.t_range());
         b
     }
     fn objectives(&self) -> usize {
@@ -162,8 +179,8 @@ impl<P: Problem> Scalarised<'_, '_, P> {
         (0..f.len())
             .filter(|&j| self.d[j] > 1e-12)
             .map(|j| (f[j] - self.z[j]) / self.d[j])
-            .fold(T_RANGE.0, f64::max)
-            .min(T_RANGE.1)
+            .fold(self.t_range().0, f64::max)
+            .min(self.t_range().1)
     }
 }
 
@@ -270,7 +287,8 @@ fn solve_inner<P: Problem>(
         }
         let t0 = problem.t_of(&s.objectives);
         let mut x0 = s.x.clone();
-        x0.push((t0 - T_RANGE.0) / (T_RANGE.1 - T_RANGE.0));
+        let (lo, hi) = problem.t_range();
+        x0.push((t0 - lo) / (hi - lo));
         if let Ok(mut c) = problem.last.lock() {
             *c = Some((s.x.clone(), (*s).clone()));
         }

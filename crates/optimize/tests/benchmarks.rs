@@ -40,6 +40,24 @@ fn osy_within_one_percent() {
     assert!((r - 1.0).abs() < 0.01, "OSY hypervolume ratio {r}");
 }
 
+/// Seed 3 followed a dominated local branch near f = (−242, 28.4), up to
+/// 4.7 % of the range above the true front, with the spacing met and no
+/// warning (0.983) until the pass that solves front points again from the
+/// samples (`gaps::sampled_pass`).
+#[test]
+fn osy_seed_3_leaves_its_dominated_local_branch() {
+    let settings = pareto::Settings {
+        samples: 4096,
+        points: 100,
+        seed: 3,
+        ..pareto::Settings::default()
+    };
+    let run = pareto::run(&Osy, &settings, &Silent).expect("two objectives");
+    let objs: Vec<Vec<f64>> = run.front.iter().map(|p| p.objectives.clone()).collect();
+    let r = front::hypervolume(&objs, &Osy.reference()) / Osy.analytic_hypervolume();
+    assert!(r >= 0.99, "OSY seed 3 hypervolume ratio {r}");
+}
+
 #[test]
 fn tnk_within_one_percent() {
     let r = ratio(&Tnk);

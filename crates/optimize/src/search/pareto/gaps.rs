@@ -1,6 +1,7 @@
 //! Two objectives: the widest gap between neighbours gets the next
 //! subproblem (z its middle, d its normal) until the spacing holds; chord
-//! passes re-solve points their neighbours' chord dominates.
+//! passes re-solve points their neighbours' chord dominates; a sampled pass
+//! re-solves every 16th point from the samples (a dominated local branch).
 
 use super::*;
 
@@ -26,6 +27,7 @@ pub(super) fn refine_gaps<P: Problem>(
     let mut front = nondominated(&all, scale);
     let spent = |solved: usize, budget: &mut usize| *budget = budget.saturating_sub(solved);
     let mut chords = 0;
+    let mut sampled_pass_done = false;
     // The SQP state at each point a subproblem found, by its variables.
     let mut warms: Warms = Vec::new();
     let stopped = loop {
@@ -57,6 +59,18 @@ pub(super) fn refine_gaps<P: Problem>(
                     space, scale, &mut all, &mut front, &mut warms, settings, observer, counts,
                 )
             {
+                // Once: front points solved again from the samples, where
+                // a dominated local branch shows (its gaps are then
+                // refined again).
+                if !sampled_pass_done {
+                    sampled_pass_done = true;
+                    if sampled_pass(
+                        space, scale, &mut all, &mut front, pool, settings, observer, counts,
+                    ) {
+                        chords = 0;
+                        continue;
+                    }
+                }
                 break stop;
             }
             continue;
@@ -294,6 +308,59 @@ pub(super) fn chord_pass<P: Problem>(
     *front = new;
     changed
 }
+
+/// Front points solved again at stride [`SAMPLED_STRIDE`]: each along
+/// its neighbours' normal from the samples best for that ray (not from
+/// its neighbours). A solution that dominates the point means the front
+/// there follows a dominated local branch; true when one was found.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn sampled_pass<P: Problem>(
+    space: &Space<P>,
+    scale: &Scale,
+    all: &mut Vec<Point<P::Payload>>,
+    front: &mut Vec<Point<P::Payload>>,
+    pool: &[&Point<P::Payload>],
+    settings: &Settings,
+    observer: &dyn Observer,
+    counts: &mut RefinementCounts,
+) -> bool {
+    let norms: Vec<Vec<f64>> = front.iter().map(|p| scale.norm(&p.objectives)).collect();
+    let picks: Vec<usize> = (1..front.len().saturating_sub(1))
+        .step_by(SAMPLED_STRIDE)
+        .collect();
+    let results: Vec<(usize, Solved<P::Payload>)> = picks
+        .par_iter()
+        .map(|&i| {
+            let (a, b) = (&norms[i - 1], &norms[i + 1]);
+            let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
+            let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
+            let d = vec![d0 / norm, d1 / norm];
+            let z = norms[i].clone();
+            let starts = sample_starts(pool, scale, &z, &d, settings.starts);
+            (
+                i,
+                solve_at(space, scale, z, d, &starts, &settings.sqp, observer),
+            )
+        })
+        .collect();
+    let mut changed = false;
+    for (i, r) in results {
+        add(counts, r.counts);
+        if let Some(p) = r.best
+            && dominates_norm(&scale.norm(&p.objectives), &norms[i])
+        {
+            all.push(p);
+            changed = true;
+        }
+    }
+    if changed {
+        *front = nondominated(all, scale);
+    }
+    changed
+}
+
+/// Every this many front points is solved again from the samples.
+const SAMPLED_STRIDE: usize = 16;
 
 /// The SQP state at points found, by their variables.
 pub(super) type Warms = Vec<(Vec<f64>, sqp::Warm)>;

@@ -17,7 +17,10 @@
 //! sampled points best for that subproblem (other basins, other branches),
 //! and, when no sample is feasible, the least-violating ones (the SQP's
 //! constraints are elastic). A last pass solves again, from its neighbours,
-//! every point that the straight line between its neighbours dominates.
+//! every point that the straight line between its neighbours dominates, and
+//! once, every 16th front point from the samples best for its ray (not its
+//! neighbours): a point that comes out dominated lies on a dominated local
+//! branch, and the refinement goes on around what replaced it.
 //!
 //! With k ≥ 3 objectives ([`simplex`]) the ends are lexicographic optima
 //! (each objective least, then each other one, the rest by an augmented

@@ -14,7 +14,9 @@
 //!   k ≥ 3) → front, within budgets of subproblems, evaluations and time;
 //! - [`minimise`]: a single objective from several starts;
 //! - [`front`]: non-dominated sorting and exact hypervolume (any k);
-//! - [`benchmarks`]: standard test problems with analytic fronts (BNH, TNK, OSY).
+//! - [`benchmarks`]: standard test problems of two to four objectives with
+//!   analytic or densely computed fronts (BNH, TNK, OSY, SRN, CONSTR, ZDT1,
+//!   Kursawe, DTLZ2, C2-DTLZ2).
 //!
 //! ```
 //! use optimize::search::{Evaluation, Problem, Silent, pareto};

@@ -19,7 +19,7 @@ repro:
     cargo run --release -p optimize -- studies/paper.json --markdown docs/reproduction.md
 
 # Benchmarks, each beside its baseline in this one run, logs in results/bench/: the standalone
-# yardsticks (scripts/bench/yardsticks.sh: when $YARDSTICKS, default ../shared/yardsticks, holds
+# yardsticks (scripts/bench/yardsticks.sh: when $YARDSTICKS names a folder that holds
 # them), a 20 000-design evaluate as a whole process beside the batched numpy evaluator
 # (peers/numpy), the pareto study beside pymoo's NSGA-II on that evaluator (peers/pymoo), divan's
 # frequency-domain and time-domain benches (each with its previous or plain baseline) and the

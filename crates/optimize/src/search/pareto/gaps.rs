@@ -85,10 +85,7 @@ pub(super) fn refine_gaps<P: Problem>(
             .map(|&i| {
                 let (a, b) = (&norms[i - 1], &norms[i]);
                 let z: Vec<f64> = a.iter().zip(b).map(|(x, y)| 0.5 * (x + y)).collect();
-                // The normal of the gap, pointing away from the ideal point.
-                let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
-                let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
-                let d = vec![d0 / norm, d1 / norm];
+                let d = normal(a, b);
                 let starts: Vec<&Point<P::Payload>> = vec![&front[i - 1], &front[i]];
                 let warm: Vec<Option<&sqp::Warm>> =
                     starts.iter().map(|p| warm_of(&warms, p)).collect();
@@ -276,15 +273,13 @@ pub(super) fn chord_pass<P: Problem>(
         .map(|&i| {
             let (a, b) = (&norms[i - 1], &norms[i + 1]);
             let z = norms[i].clone();
-            let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
-            let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
             let starts = [&front[i - 1], &front[i + 1], &front[i]];
             let warm: Vec<Option<&sqp::Warm>> = starts.iter().map(|p| warm_of(warms, p)).collect();
             solve_warm(
                 space,
                 scale,
                 z,
-                vec![d0 / norm, d1 / norm],
+                normal(a, b),
                 &starts,
                 &warm,
                 &settings.sqp,
@@ -332,9 +327,7 @@ pub(super) fn sampled_pass<P: Problem>(
         .par_iter()
         .map(|&i| {
             let (a, b) = (&norms[i - 1], &norms[i + 1]);
-            let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
-            let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
-            let d = vec![d0 / norm, d1 / norm];
+            let d = normal(a, b);
             let z = norms[i].clone();
             let starts = sample_starts(pool, scale, &z, &d, settings.starts);
             (
@@ -361,6 +354,14 @@ pub(super) fn sampled_pass<P: Problem>(
 
 /// Every this many front points is solved again from the samples.
 const SAMPLED_STRIDE: usize = 16;
+
+/// The unit normal of the segment between normalised neighbours `a` and
+/// `b`, pointing away from the ideal point.
+fn normal(a: &[f64], b: &[f64]) -> Vec<f64> {
+    let (d0, d1) = ((a[1] - b[1]).abs(), (b[0] - a[0]).abs());
+    let norm = (d0 * d0 + d1 * d1).sqrt().max(1e-300);
+    vec![d0 / norm, d1 / norm]
+}
 
 /// The SQP state at points found, by their variables.
 pub(super) type Warms = Vec<(Vec<f64>, sqp::Warm)>;

@@ -245,13 +245,9 @@ pub fn explore<P: Problem>(
         let keep = super::front::nondominated_exact(&objectives);
         let mut slots: Vec<Option<Point<P::Payload>>> = front.into_iter().map(Some).collect();
         front = keep.into_iter().filter_map(|i| slots[i].take()).collect();
-        if let Some((what, expected, returned)) = space.mismatch() {
+        if let Some(e) = shape_error(&space) {
             observer.finish();
-            return Err(Error::Shape {
-                what,
-                expected,
-                returned,
-            });
+            return Err(e);
         }
     }
     observer.finish();
@@ -285,6 +281,17 @@ pub enum Error {
         /// Returned.
         returned: usize,
     },
+}
+
+/// [`Error::Shape`] when the space has seen an evaluation of the wrong shape.
+fn shape_error<P: Problem>(space: &Space<P>) -> Option<Error> {
+    space
+        .mismatch()
+        .map(|(what, expected, returned)| Error::Shape {
+            what,
+            expected,
+            returned,
+        })
 }
 
 /// The run's limits beside the observer: the wall-time limit interrupts
@@ -409,13 +416,9 @@ pub fn run<P: Problem>(
     };
     let xs = sobol(samples, space.dim(), settings.seed);
     let (sampled, failed) = space.evaluate_all(&xs, observer, "exploration");
-    if let Some((what, expected, returned)) = space.mismatch() {
+    if let Some(e) = shape_error(&space) {
         observer.finish();
-        return Err(Error::Shape {
-            what,
-            expected,
-            returned,
-        });
+        return Err(e);
     }
     let mut counts = RefinementCounts::default();
     let empty = |counts: RefinementCounts, reason, stopped| Run {
@@ -558,7 +561,7 @@ pub fn run<P: Problem>(
     found.extend(ends.iter().cloned());
     let mut budget = settings.budget * settings.points.max(8);
     let mut round = 0;
-    let (front, mut spacing) = loop {
+    let (front, spacing) = loop {
         let end_refs: Vec<&Point<P::Payload>> = ends.iter().collect();
         let scale = Scale::of(&end_refs, k);
         let (front, spacing) = refine_gaps(
@@ -652,9 +655,6 @@ pub fn run<P: Problem>(
             list.join(", "),
             if spacing.discontinuities.len() > 4 { ", …" } else { "" }
         ));
-    }
-    if limits.stop(&space) == Some(Stop::TimeLimit) && spacing.stopped == Stop::Interrupted {
-        spacing.stopped = Stop::TimeLimit;
     }
     counts.gradient_evaluations = space.gradient_evaluations();
     Ok(Run {

@@ -713,21 +713,24 @@ const SLACK: f64 = 0.02;
 /// at the least t that satisfies every row.
 fn slack<T>(scale: &Scale, z: &[f64], d: &[f64], p: &Point<T>) -> f64 {
     let f = scale.norm(&p.objectives);
-    let t = (0..f.len())
-        .map(|j| (f[j] - z[j]) / d[j])
-        .fold(f64::MIN, f64::max);
+    let t = ray_t(&f, z, d);
     (0..f.len())
         .map(|j| t * d[j] - (f[j] - z[j]))
         .fold(0.0, f64::max)
+}
+
+/// The least t with f̂ ≤ z + t·d (every dⱼ > 0: a lattice ray).
+fn ray_t(f: &[f64], z: &[f64], d: &[f64]) -> f64 {
+    (0..f.len())
+        .map(|j| (f[j] - z[j]) / d[j])
+        .fold(f64::MIN, f64::max)
 }
 
 /// The augmented subproblem's value at a point: the least t that puts it
 /// on the ray's side, plus the augmented term.
 fn ray_value<T>(scale: &Scale, z: &[f64], d: &[f64], p: &Point<T>) -> f64 {
     let f = scale.norm(&p.objectives);
-    let t = (0..f.len())
-        .map(|j| (f[j] - z[j]) / d[j])
-        .fold(f64::MIN, f64::max);
+    let t = ray_t(&f, z, d);
     t + AUGMENT * f.iter().sum::<f64>()
 }
 

@@ -58,7 +58,7 @@ compare:
     mkdir -p results
     python3 -c "import json; [json.dump(dict(v, description=v.get('description', '') + ' (constraints at 1.10 x the traditional car)', constraints=[dict(c, max=1.10) if c.get('relative_to') else c for c in v['constraints']]), open('results/' + s + '-c110.json', 'w'), indent=1) for s in ('pareto', 'shock-absorber') for v in [json.load(open('studies/' + s + '.json'))]]"
     for s in studies/pareto.json studies/shock-absorber.json results/pareto-c110.json results/shock-absorber-c110.json; do ./target/release/peer-moors $s; done
-    cargo build --release -p optimize --example benchmarks && python3 peers/pymoo/benchmarks.py
+    cargo build --release -p pareto-search --example benchmarks && python3 peers/pymoo/benchmarks.py
 
 # Every figure of every shipped study, as SVG and PNG (rsvg-convert, Debian's librsvg2-bin),
 # in results/figures/<study>/: the figures readers see, to be looked at before they are shown.

@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """`just compare`'s benchmark table: our search engine beside pymoo 0.6.2's
-NSGA-II on the standard test problems of `optimize::search::benchmarks`.
+NSGA-II on the standard test problems of `pareto_search::benchmarks`.
 
     python3 peers/pymoo/benchmarks.py [--ours target/release/examples/benchmarks]
         [--seeds 1 2 3 4 5] [--generations 200] [--pop 100]
 
 Ours: `benchmarks --json --seed S` for each seed (build it first:
-`cargo build --release -p optimize --example benchmarks`). NSGA-II: pop_size
+`cargo build --release -p pareto-search --example benchmarks`). NSGA-II: pop_size
 100, 200 generations (20 000 evaluations), the same seeds, on pymoo's own
 BNH, TNK, OSY, ZDT1 (30 variables), Kursawe, DTLZ2 (12 variables, 3
 objectives; 13 variables, 4 objectives) and C2DTLZ2 (12 variables, r = 0.4),
@@ -49,7 +49,7 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 
 
 class SRN(Problem):
-    """Srinivas & Deb: as `optimize::search::benchmarks::Srn`."""
+    """Srinivas & Deb: as `pareto_search::benchmarks::Srn`."""
 
     def __init__(self):
         super().__init__(n_var=2, n_obj=2, n_ieq_constr=2, xl=-20.0, xu=20.0)
@@ -61,7 +61,7 @@ class SRN(Problem):
 
 
 class CONSTR(Problem):
-    """Deb 2001: as `optimize::search::benchmarks::Constr`."""
+    """Deb 2001: as `pareto_search::benchmarks::Constr`."""
 
     def __init__(self):
         super().__init__(n_var=2, n_obj=2, n_ieq_constr=2, xl=np.array([0.1, 0.0]), xu=np.array([1.0, 5.0]))

@@ -22,7 +22,6 @@ pub mod problem;
 pub mod progress;
 pub mod report;
 pub mod reproduce;
-pub mod search;
 pub mod shard;
 pub mod study;
 pub mod verdict;

@@ -1,8 +1,7 @@
-//! The suspension as a [`search::Problem`](crate::search::Problem): the five
+//! The suspension as a [`pareto_search::Problem`](pareto_search::Problem): the five
 //! design variables (each a range to search or a fixed value), objectives and
 //! constraints by metric name, evaluated by the frequency-domain model.
 
-use crate::search;
 pub use suspension::frequency::fast::Needs;
 use suspension::{
     Design, FrequencyModel, Metric, Metrics, ModelError, Network, OutputKind, Road, Vehicle,
@@ -189,7 +188,7 @@ pub struct Evaluated {
 }
 
 /// A point of the suspension problem.
-pub type Point = search::Point<Evaluated>;
+pub type Point = pareto_search::Point<Evaluated>;
 
 impl SuspensionProblem {
     /// Indices (into [`VARIABLES`]) of the free variables.
@@ -205,7 +204,7 @@ impl SuspensionProblem {
     }
 
     /// The free variables' values of a design, in order (for
-    /// [`search::Space::scaled`]).
+    /// [`pareto_search::Space::scaled`]).
     pub fn free_values(&self, d: &Design) -> Vec<f64> {
         let v = [d.delta(), d.chi(), d.varsigma(), d.u_h(), d.xi()];
         self.free().into_iter().map(|i| v[i]).collect()
@@ -445,7 +444,7 @@ impl SuspensionProblem {
     }
 }
 
-impl search::Problem for SuspensionProblem {
+impl pareto_search::Problem for SuspensionProblem {
     type Payload = Evaluated;
     type Error = ModelError;
 
@@ -463,10 +462,10 @@ impl search::Problem for SuspensionProblem {
         self.objectives.len()
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<search::Evaluation<Evaluated>, ModelError> {
+    fn evaluate(&self, x: &[f64]) -> Result<pareto_search::Evaluation<Evaluated>, ModelError> {
         let design = self.design(x)?;
         let (objectives, constraints, payload) = self.evaluate_design(&design, self.needs)?;
-        Ok(search::Evaluation {
+        Ok(pareto_search::Evaluation {
             objectives,
             constraints,
             payload,

@@ -1,5 +1,5 @@
 //! Progress on the terminal (indicatif bars, hidden off a terminal and with
-//! `--quiet`) and Ctrl-C, as the engine's [`Observer`](crate::search::Observer).
+//! `--quiet`) and Ctrl-C, as the engine's [`Observer`](pareto_search::Observer).
 
 /// Progress bars and the Ctrl-C flag.
 pub struct Progress {
@@ -19,7 +19,7 @@ impl Progress {
     }
 }
 
-impl crate::search::Observer for Progress {
+impl pareto_search::Observer for Progress {
     fn stage(&self, name: &str, total: usize) {
         self.bar.set_length(total as u64);
         self.bar.set_position(0);

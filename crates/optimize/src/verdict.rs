@@ -6,8 +6,8 @@
 
 use crate::kinds::search::{Named, Space};
 use crate::problem::{Configuration, Evaluated, ModelKind};
-use crate::search::FEASIBILITY_TOL;
 use crate::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck};
+use pareto_search::FEASIBILITY_TOL;
 use serde::Serialize;
 use suspension::{Metric, Metrics, TimeMetric, TimeMetrics};
 

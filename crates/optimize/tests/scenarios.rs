@@ -5,8 +5,8 @@
 
 use optimize::kinds::pareto::Pareto;
 use optimize::problem::Evaluated;
-use optimize::search::Problem;
 use optimize::{RunOptions, run};
+use pareto_search::Problem;
 use serde_json::Value;
 use std::path::Path;
 use suspension::frequency::spectral::{DamperCoefficients, Magnitudes, metrics};

@@ -1,8 +1,8 @@
 //! The optimiser against hand-known answers and independent evidence.
 
-use optimize::search::front::{dominates, hypervolume};
 use optimize::study::parse;
 use optimize::{RunOptions, run};
+use pareto_search::front::{dominates, hypervolume};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 

@@ -5,7 +5,6 @@
 
 use optimize::kinds::pareto::{Pareto, ParetoFile};
 use optimize::problem::Evaluated;
-use optimize::search::{Point, Problem, Space};
 use optimize::study::element::ElementChoice;
 use optimize::study::{Ctx, StudyKind};
 use optimize::verdict::Verdict;
@@ -13,6 +12,7 @@ use optimize::verify::{
     TIME_DOMAIN_TOLERANCE, TimeDomainCheck, VerifySpec, road, time_domain, time_domain_many,
 };
 use optimize::{RunOptions, run};
+use pareto_search::{Point, Problem, Space};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use suspension::{Design, FrequencyModel};

@@ -19,8 +19,8 @@ use moors::{
 };
 use ndarray::{Array1, Array2};
 use optimize::kinds::pareto::Pareto;
-use optimize::search::Problem;
-use optimize::search::front::{dominates, hypervolume};
+use pareto_search::Problem;
+use pareto_search::front::{dominates, hypervolume};
 use optimize::{RunOptions, run};
 use std::collections::HashMap;
 use std::path::Path;

@@ -11,13 +11,13 @@ use crate::plot::{Chart, Look, Mark, Series, road_note, tick_label};
 use crate::problem::ModelKind;
 use crate::problem::Point;
 use crate::report::Conventions;
-use crate::search::pareto::{self, RefinementCounts, derived_reference};
-use crate::search::{Space as SearchSpace, front};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Extras, Figure, Header, Sharding, StudyKind};
 use crate::verdict::{Verdict, Verdicts};
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
+use pareto_search::pareto::{self, RefinementCounts, derived_reference};
+use pareto_search::{Space as SearchSpace, front};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metrics};
@@ -251,7 +251,7 @@ impl Pareto {
         &self,
         settings: &pareto::Settings,
         shard: crate::shard::Shard,
-        obs: &dyn crate::search::Observer,
+        obs: &dyn pareto_search::Observer,
     ) -> Result<pareto::Run<crate::problem::Evaluated>, pareto::Error> {
         let range = shard.range(settings.samples);
         let e = pareto::explore(&self.space.problem, settings, range.clone(), obs)?;
@@ -506,7 +506,7 @@ impl StudyKind for Pareto {
         let mut warnings = run.warnings.clone();
         if obs.interrupted() {
             warnings.push(interrupted_warning(
-                run.termination == crate::search::Termination::Interrupted,
+                run.termination == pareto_search::Termination::Interrupted,
                 verify.is_some(),
                 &checks,
             ));
@@ -873,7 +873,7 @@ impl StudyKind for Pareto {
                 let mut broken: Vec<_> = p
                     .constraint_rows()
                     .zip(&q.constraints)
-                    .filter(|(_, g)| **g > crate::search::FEASIBILITY_TOL)
+                    .filter(|(_, g)| **g > pareto_search::FEASIBILITY_TOL)
                     .map(|(r, g)| (r.constraint.metric, model_words(r.model), r.case, *g))
                     .collect();
                 if let (false, true, true, Some(linear)) = (
@@ -884,7 +884,7 @@ impl StudyKind for Pareto {
                 ) {
                     for c in &p.constraints {
                         let g = c.metric.get(linear) / c.max - 1.0;
-                        if g > crate::search::FEASIBILITY_TOL {
+                        if g > pareto_search::FEASIBILITY_TOL {
                             broken.push((c.metric, model_words(ModelKind::Linear), None, g));
                         }
                     }

@@ -9,13 +9,13 @@ use super::search::{
 use crate::error::StudyError;
 use crate::output::row_text;
 use crate::report::Conventions;
-use crate::search::{Space as SearchSpace, sample};
 use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Header, Sharding, StudyKind};
 use crate::verdict::Verdict;
 use anyhow::Context;
+use pareto_search::{Space as SearchSpace, sample};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metric};

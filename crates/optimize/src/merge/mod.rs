@@ -521,16 +521,16 @@ fn write_front(
         }
     }
     let refs: Vec<&[f64]> = objectives.iter().map(Vec::as_slice).collect();
-    let keep = crate::search::front::nondominated_exact(&refs);
+    let keep = pareto_search::front::nondominated_exact(&refs);
     let front: Vec<&Value> = keep.iter().map(|&i| &points[i]).collect();
     let front_objectives: Vec<Vec<f64>> = keep.iter().map(|&i| objectives[i].clone()).collect();
     let hypervolume = (!front.is_empty()).then(|| {
         let reference = given.clone().unwrap_or_else(|| {
             let r: Vec<&[f64]> = front_objectives.iter().map(Vec::as_slice).collect();
-            crate::search::pareto::derived_reference_of(&r, names.len())
+            pareto_search::pareto::derived_reference_of(&r, names.len())
         });
         json!({
-            "value": crate::search::front::hypervolume(&front_objectives, &reference),
+            "value": pareto_search::front::hypervolume(&front_objectives, &reference),
             "reference_point": reference,
             "reference_given": given.is_some(),
         })

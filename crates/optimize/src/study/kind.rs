@@ -9,8 +9,8 @@ use super::{Ctx, Header};
 use crate::error::{RunError, StudyError};
 use crate::output::Doc;
 use crate::plot::Chart;
-use crate::search::Observer;
 use crate::shard::{Shard, ShardRecord};
+use pareto_search::Observer;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 

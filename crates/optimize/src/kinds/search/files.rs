@@ -113,7 +113,7 @@ impl Default for ExplorationFile {
 impl ExplorationFile {
     /// The validated sample size.
     pub fn resolve(&self, ctx: &Ctx) -> Result<usize, StudyError> {
-        if self.samples == 0 || self.samples > crate::search::sample::SOBOL_MAX {
+        if self.samples == 0 || self.samples > pareto_search::sample::SOBOL_MAX {
             return Err(ctx.value(
                 "exploration.samples",
                 "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
@@ -190,10 +190,10 @@ impl RefinementFile {
     }
 
     /// The SQP settings.
-    pub fn sqp(&self) -> crate::search::sqp::Settings {
-        crate::search::sqp::Settings {
+    pub fn sqp(&self) -> pareto_search::sqp::Settings {
+        pareto_search::sqp::Settings {
             max_iterations: self.max_iterations,
-            ..crate::search::sqp::Settings::default()
+            ..pareto_search::sqp::Settings::default()
         }
     }
 }

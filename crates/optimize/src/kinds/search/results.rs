@@ -65,7 +65,7 @@ impl ConstraintState {
                 model: r.model,
                 value: row_value(e, &r),
                 max: r.constraint.max,
-                satisfied: *g <= crate::search::FEASIBILITY_TOL,
+                satisfied: *g <= pareto_search::FEASIBILITY_TOL,
             })
             .collect()
     }

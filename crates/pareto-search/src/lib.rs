@@ -19,7 +19,7 @@
 //!   Kursawe, DTLZ2, C2-DTLZ2).
 //!
 //! ```
-//! use optimize::search::{Evaluation, Problem, Silent, pareto};
+//! use pareto_search::{Evaluation, Problem, Silent, pareto};
 //!
 //! /// Schaffer's problem N.1 with a constraint: min (x², (x − 2)²) s.t. x ≥ 0.5.
 //! struct Schaffer;

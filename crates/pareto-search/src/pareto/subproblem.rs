@@ -2,7 +2,7 @@
 //! subproblem solved by the SQP from several starts.
 
 use super::*;
-use crate::search::front::lexicographic;
+use crate::front::lexicographic;
 
 /// Bounds of the scalarisation's t, in normalised objective units.
 pub(super) const T_RANGE: (f64, f64) = (-1.5, 1.5);
@@ -186,7 +186,7 @@ impl<P: Problem> Scalarised<'_, '_, P> {
 
 /// How far off its ray (normalised units) an augmented subproblem's
 /// solution may end and still count (the SQP's own feasibility tolerance
-/// is looser than [`crate::search::FEASIBILITY_TOL`]).
+/// is looser than [`crate::FEASIBILITY_TOL`]).
 pub(super) const RAY_TOL: f64 = 1e-6;
 
 /// One subproblem's outcome.

@@ -10,11 +10,11 @@
 //! hypervolumes against dense fronts, Kursawe's computed front against a
 //! denser one.
 
-use optimize::search::benchmarks::{
+use pareto_search::benchmarks::{
     Benchmark, Bnh, C2Dtlz2, Constr, Dtlz2, Kursawe, Osy, Srn, Tnk, Zdt1, c2_constraint,
     kursawe_front_with,
 };
-use optimize::search::{Problem, Silent, front, pareto};
+use pareto_search::{Problem, Silent, front, pareto};
 
 fn ratio<B: Benchmark>(b: &B) -> f64 {
     let settings = pareto::Settings {

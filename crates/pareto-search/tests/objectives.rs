@@ -4,7 +4,7 @@
 //! fronts (DTLZ2, defined here independently of `search::benchmarks`) that
 //! cover the true front (hypervolume against the closed form).
 
-use optimize::search::{Evaluation, Problem, Silent, Termination, front, pareto};
+use pareto_search::{Evaluation, Problem, Silent, Termination, front, pareto};
 use std::convert::Infallible;
 use std::f64::consts::FRAC_PI_2;
 

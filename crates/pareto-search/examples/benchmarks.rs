@@ -1,5 +1,5 @@
 //! The search engine on standard test problems with analytic fronts (see
-//! `optimize::search::benchmarks`): two objectives BNH, TNK, OSY, SRN,
+//! `pareto_search::benchmarks`): two objectives BNH, TNK, OSY, SRN,
 //! CONSTR, ZDT1, Kursawe; three DTLZ2-3 and C2-DTLZ2; four DTLZ2-4. One row
 //! per problem: objectives, the found front's hypervolume beside the
 //! analytic front's (same reference point), their ratio, the point count,
@@ -12,10 +12,10 @@
 //! evaluations, seconds; hv, ratio, points and evaluations null and
 //! "failed": true for a run the engine refused).
 
-use optimize::search::benchmarks::{
+use pareto_search::benchmarks::{
     Benchmark, Bnh, C2Dtlz2, Constr, Dtlz2, Kursawe, Osy, Srn, Tnk, Zdt1,
 };
-use optimize::search::{Silent, front, pareto};
+use pareto_search::{Silent, front, pareto};
 use serde_json::json;
 
 struct Options {

@@ -6,7 +6,7 @@
 //! `cargo bench -p optimize --bench front` (or `just bench`).
 
 use divan::Bencher;
-use optimize::study::parse;
+use optimize::kinds::parse;
 use optimize::{RunOptions, run};
 use serde_json::{Value, json};
 use std::path::Path;

@@ -16,6 +16,7 @@ pub mod error;
 pub mod interrupt;
 pub mod kinds;
 pub mod merge;
+pub mod named;
 pub mod output;
 pub mod plot;
 pub mod problem;
@@ -242,6 +243,6 @@ pub fn load(path: &Path) -> Result<(String, Box<dyn Study>), error::StudyError> 
         path: path.to_path_buf(),
         source,
     })?;
-    let study = study::parse(&text, path)?;
+    let study = kinds::parse(&text, path)?;
     Ok((text, study))
 }

@@ -44,7 +44,7 @@ fn main() -> ExitCode {
 fn run(args: &Args) -> anyhow::Result<()> {
     match &args.command {
         Some(optimize::cli::Command::Schema) => {
-            let schema = serde_json::to_string_pretty(&optimize::study::schema())?;
+            let schema = serde_json::to_string_pretty(&optimize::kinds::schema())?;
             return say(&format!("{schema}\n"));
         }
         Some(optimize::cli::Command::Merge { shards, out, quiet }) => {

@@ -13,7 +13,6 @@
 //! colour per configuration in every figure ([`Look`]).
 
 use crate::output::write_atomic;
-use crate::study::Figure;
 use anyhow::Context;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -21,6 +20,14 @@ use std::path::{Path, PathBuf};
 use suspension::frequency::Magnitudes;
 use suspension::frequency::blend::blend_magnitudes;
 use suspension::{Blend, Design, FrequencyGrid, FrequencyModel, Metric, OutputKind, Road};
+
+/// A figure: its file name in the plot directory and the chart.
+pub struct Figure {
+    /// File name, e.g. `front.svg`.
+    pub file: String,
+    /// The chart.
+    pub chart: Chart,
+}
 
 /// The Okabe–Ito palette (Okabe & Ito 2008), safe for every common colour
 /// vision deficiency: black, orange, sky blue, bluish green, yellow, blue,

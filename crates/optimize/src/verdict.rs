@@ -4,11 +4,12 @@
 //! values each model gives. A result that holds only under the blend says so
 //! here, in the summary, the CSV and the front figure.
 
-use crate::kinds::search::{Named, Space};
+use crate::kinds::search::Space;
+use crate::named::Named;
 use crate::problem::{Configuration, Evaluated, ModelKind};
 use crate::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck};
 use pareto_search::FEASIBILITY_TOL;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use suspension::{Metric, Metrics, TimeMetric, TimeMetrics};
 
 /// A constraint broken in one model.
@@ -27,7 +28,7 @@ pub struct Violation {
     pub ratio: f64,
 }
 
-/// The judgement of one result in one model.
+/// The judgement of one result in one model (read back by `optimize merge`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModelVerdict {
     /// Every constraint holds (to 1e-9, or to `tolerance` in the time domain).
@@ -50,15 +51,87 @@ pub struct ModelVerdict {
     pub error: Option<String>,
 }
 
+/// A [`Violation`] as a result spells it.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ViolationRead {
+    metric: String,
+    #[serde(default)]
+    scenario: Option<String>,
+    value: f64,
+    limit: f64,
+    ratio: f64,
+}
+
+impl TryFrom<ViolationRead> for Violation {
+    type Error = String;
+    fn try_from(v: ViolationRead) -> Result<Self, String> {
+        Ok(Self {
+            metric: crate::named::known_metric(&v.metric)?,
+            scenario: v.scenario,
+            value: v.value,
+            limit: v.limit,
+            ratio: v.ratio,
+        })
+    }
+}
+
+/// A [`ModelVerdict`] as a result spells it.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ModelVerdictRead {
+    feasible: bool,
+    violations: Vec<Violation>,
+    #[serde(default)]
+    objectives: Option<Named>,
+    #[serde(default)]
+    tolerance: Option<f64>,
+    #[serde(default)]
+    not_checked: Vec<String>,
+    #[serde(default)]
+    error: Option<String>,
+}
+
+impl TryFrom<ModelVerdictRead> for ModelVerdict {
+    type Error = String;
+    fn try_from(v: ModelVerdictRead) -> Result<Self, String> {
+        Ok(Self {
+            feasible: v.feasible,
+            violations: v.violations,
+            objectives: v.objectives,
+            tolerance: v.tolerance,
+            not_checked: v
+                .not_checked
+                .iter()
+                .map(|m| crate::named::known_metric(m))
+                .collect::<Result<_, _>>()?,
+            error: v.error,
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for Violation {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Self::try_from(ViolationRead::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+}
+
+impl<'de> Deserialize<'de> for ModelVerdict {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        Self::try_from(ModelVerdictRead::deserialize(d)?).map_err(serde::de::Error::custom)
+    }
+}
+
 /// A result judged in every model.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Verdict {
     /// The study's own model.
     pub model: ModelVerdict,
     /// The unblended linear model.
     pub linear: ModelVerdict,
     /// The time-domain simulation (when verification is on).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub time_domain: Option<ModelVerdict>,
 }
 
@@ -540,4 +613,67 @@ pub fn objective_ranges<'a>(
         );
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn verdict() -> Verdict {
+        let broken = ModelVerdict {
+            feasible: false,
+            violations: vec![Violation {
+                metric: "dyn_load_rms",
+                scenario: Some("laden".into()),
+                value: 1280.0,
+                limit: 1000.0,
+                ratio: 1.28,
+            }],
+            objectives: Some(Named(vec![("power_total", 3057.2), ("accel_rms", 2.86)])),
+            tolerance: Some(0.05),
+            not_checked: vec!["accel_avg"],
+            error: None,
+        };
+        Verdict {
+            model: ModelVerdict {
+                feasible: true,
+                violations: Vec::new(),
+                objectives: None,
+                tolerance: None,
+                not_checked: Vec::new(),
+                error: None,
+            },
+            linear: broken.clone(),
+            time_domain: Some(ModelVerdict {
+                error: Some("interrupted".into()),
+                ..broken
+            }),
+        }
+    }
+
+    #[test]
+    fn a_verdict_reads_back_as_it_was_written() {
+        let v = verdict();
+        let text = serde_json::to_string(&v).unwrap();
+        let back: Verdict = serde_json::from_str(&text).unwrap();
+        assert_eq!(back, v);
+        // And its counts are the counts of the verdict written.
+        assert_eq!(Verdicts::of(&[back]), Verdicts::of(&[v]));
+    }
+
+    #[test]
+    fn an_unknown_metric_or_field_is_refused() {
+        let text = serde_json::to_string(&verdict()).unwrap();
+        for bad in [
+            text.replace("\"dyn_load_rms\"", "\"dyn_load_rmss\""),
+            text.replace("\"accel_avg\"", "\"accel_avgg\""),
+            text.replace("\"power_total\"", "\"power_totall\""),
+            text.replace("\"ratio\"", "\"ratios\""),
+        ] {
+            let e = serde_json::from_str::<Verdict>(&bad)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("unknown"), "{e}");
+        }
+    }
 }

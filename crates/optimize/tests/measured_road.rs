@@ -51,7 +51,7 @@ fn run_study(dir: &Path, road: &str) -> Result<Value, String> {
             "designs": [{{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}}]}}"#
     );
     let path = dir.join("study.json");
-    let study = optimize::study::parse(&text, &path).map_err(|e| e.to_string())?;
+    let study = optimize::kinds::parse(&text, &path).map_err(|e| e.to_string())?;
     let out = run(
         study.as_ref(),
         &text,
@@ -204,7 +204,7 @@ fn bad_profiles_are_one_line_errors() {
     // with the integrator's own sampling.
     let text = r#"{"kind": "simulate", "road": {"profile": "good.csv", "warmup_s": 12},
         "designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}]}"#;
-    let err = optimize::study::parse(text, &d.join("study.json"))
+    let err = optimize::kinds::parse(text, &d.join("study.json"))
         .err()
         .map(|e| e.to_string());
     assert!(

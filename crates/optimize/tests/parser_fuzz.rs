@@ -1,6 +1,6 @@
 //! Arbitrary input into the study parser: an error or a study, never a panic.
 
-use optimize::study::parse;
+use optimize::kinds::parse;
 use proptest::prelude::*;
 use std::path::Path;
 

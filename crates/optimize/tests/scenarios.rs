@@ -19,7 +19,7 @@ fn run_text(text: &str) -> Value {
 /// A study's JSON result, CSV table and summary, run whole with `--format csv`.
 fn run_csv(text: &str) -> (Value, String, String) {
     let path = Path::new("scenario-test.json");
-    let study = optimize::study::parse(text, path).unwrap();
+    let study = optimize::kinds::parse(text, path).unwrap();
     let out = run(
         study.as_ref(),
         text,
@@ -41,7 +41,7 @@ fn run_csv(text: &str) -> (Value, String, String) {
 /// A study's JSON result, run whole or as one shard ("I/N").
 fn run_shard(text: &str, shard: Option<&str>) -> Value {
     let path = Path::new("scenario-test.json");
-    let study = optimize::study::parse(text, path).unwrap();
+    let study = optimize::kinds::parse(text, path).unwrap();
     run(
         study.as_ref(),
         text,
@@ -269,7 +269,7 @@ fn a_sweep_reports_every_scenario() {
 fn bad_scenarios_name_the_field() {
     let err = |extra: &str| {
         let text = study("pareto", extra);
-        optimize::study::parse(&text, Path::new("t.json"))
+        optimize::kinds::parse(&text, Path::new("t.json"))
             .err()
             .map(|e| e.to_string())
             .unwrap_or_default()

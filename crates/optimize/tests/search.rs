@@ -1,6 +1,6 @@
 //! The optimiser against hand-known answers and independent evidence.
 
-use optimize::study::parse;
+use optimize::kinds::parse;
 use optimize::{RunOptions, run};
 use pareto_search::front::{dominates, hypervolume};
 use serde_json::Value;

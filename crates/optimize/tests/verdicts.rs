@@ -24,7 +24,7 @@ fn repo() -> PathBuf {
 fn run_study(name: &str) -> (Value, String) {
     let path = repo().join("studies").join(name);
     let text = std::fs::read_to_string(&path).unwrap();
-    let study = optimize::study::parse(&text, &path).unwrap();
+    let study = optimize::kinds::parse(&text, &path).unwrap();
     let out = run(
         study.as_ref(),
         &text,

@@ -8,7 +8,10 @@
 //!
 //! - [`sample`]: Sobol and grid samples of the unit box;
 //! - [`qp`]: the QP subproblem, solved with Clarabel;
-//! - [`sqp`]: one SQP run (optionally with ε-constraints), its [`sqp::Status`];
+//! - [`sqp`]: one SQP run (optionally with ε-constraints);
+//! - [`settings`]: settings that validate ([`SettingsError`]), each solver's
+//!   `Settings::builder()`;
+//! - [`reason`]: why a run, a refinement or an SQP run stopped: one [`Reason`];
 //! - [`pareto`]: exploration → ends → gap refinement and chord passes (two
 //!   objectives) or a reference lattice with hole and patch refinement (any
 //!   k ≥ 3) → front, within budgets of subproblems, evaluations and time;
@@ -45,7 +48,7 @@
 //! let f1: Vec<f64> = run.front.iter().map(|p| p.objectives[0]).collect();
 //! assert!((f1[0] - 0.25).abs() < 1e-6 && (f1[f1.len() - 1] - 4.0).abs() < 1e-2);
 //! assert!(run.front.len() >= 20 && run.front.iter().all(|p| p.feasible()));
-//! assert_eq!(run.spacing.stopped, pareto::Stop::SpacingMet);
+//! assert_eq!(run.spacing.stopped, pareto_search::Reason::SpacingMet);
 //! ```
 
 pub mod benchmarks;
@@ -53,8 +56,13 @@ pub mod front;
 pub mod minimise;
 pub mod pareto;
 pub mod qp;
+pub mod reason;
 pub mod sample;
+pub mod settings;
 pub mod sqp;
+
+pub use reason::Reason;
+pub use settings::SettingsError;
 
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -134,6 +142,37 @@ pub enum EvaluationError<E: std::error::Error + 'static> {
         /// The value.
         value: f64,
     },
+}
+
+/// Evaluations the problem refused: how many, and the first few with their
+/// variables, so that a report can say which designs failed and why.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Refused {
+    /// How many evaluations were refused.
+    pub count: usize,
+    /// The first [`Refused::KEPT`] of them, in the order of their inputs.
+    pub first: Vec<Failure>,
+}
+
+/// One refused evaluation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// The physical variables evaluated.
+    pub x: Vec<f64>,
+    /// Why the evaluation failed, in the error's words.
+    pub error: String,
+}
+
+impl Refused {
+    /// Failures kept with their variables.
+    pub const KEPT: usize = 3;
+
+    /// Adds another batch's refusals (its failures after this one's).
+    pub fn add(&mut self, other: Refused) {
+        self.count += other.count;
+        let room = Self::KEPT.saturating_sub(self.first.len());
+        self.first.extend(other.first.into_iter().take(room));
+    }
 }
 
 /// Tolerance on gᵢ for feasibility.
@@ -367,25 +406,26 @@ impl<'a, P: Problem> Space<'a, P> {
     }
 
     /// Evaluates scaled points in parallel, results in input order (whatever
-    /// the thread count); points the problem cannot evaluate are dropped and
-    /// counted. Stops taking work when the observer interrupts.
+    /// the thread count); points the problem cannot evaluate are dropped,
+    /// counted and the first few kept ([`Refused`]). Stops taking work when
+    /// the observer interrupts.
     pub fn evaluate_all(
         &self,
         xs: &[Vec<f64>],
         observer: &dyn Observer,
         stage: &str,
-    ) -> (Vec<Point<P::Payload>>, usize) {
+    ) -> (Vec<Point<P::Payload>>, Refused) {
         observer.stage(stage, xs.len());
         self.evaluate_many(xs, observer)
     }
 
     /// [`Space::evaluate_all`] within the observer's current stage: the
-    /// points evaluated, in input order, and how many the problem refused.
+    /// points evaluated, in input order, and those the problem refused.
     pub fn evaluate_many(
         &self,
         xs: &[Vec<f64>],
         observer: &dyn Observer,
-    ) -> (Vec<Point<P::Payload>>, usize) {
+    ) -> (Vec<Point<P::Payload>>, Refused) {
         type Outcome<P> =
             Option<Result<Point<<P as Problem>::Payload>, EvaluationError<<P as Problem>::Error>>>;
         let results: Vec<Outcome<P>> = xs
@@ -399,23 +439,23 @@ impl<'a, P: Problem> Space<'a, P> {
                 Some(r)
             })
             .collect();
-        let failed = results.iter().filter(|r| matches!(r, Some(Err(_)))).count();
-        (results.into_iter().flatten().flatten().collect(), failed)
+        let mut points = Vec::with_capacity(results.len());
+        let mut refused = Refused::default();
+        for (x, r) in xs.iter().zip(results) {
+            match r {
+                Some(Ok(p)) => points.push(p),
+                Some(Err(e)) => {
+                    refused.count += 1;
+                    if refused.first.len() < Refused::KEPT {
+                        refused.first.push(Failure {
+                            x: self.physical(x),
+                            error: e.to_string(),
+                        });
+                    }
+                }
+                None => {}
+            }
+        }
+        (points, refused)
     }
-}
-
-/// How a search ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Termination {
-    /// Every stage ran to its end.
-    Completed,
-    /// The observer asked to stop; the result holds what was found so far.
-    Interrupted,
-    /// The evaluation budget (`max_evaluations`) was spent; the result holds
-    /// what was found so far.
-    EvaluationBudget,
-    /// The wall-time limit (`max_seconds`) passed; the result holds what was
-    /// found so far.
-    TimeLimit,
 }

@@ -1,8 +1,9 @@
 //! One objective under constraints: the SQP from the best points of a Sobol
 //! exploration (and from a given start), the best result kept.
 
-use super::sample::sobol;
-use super::{EvaluationError, Observer, Point, Problem, Space, Termination, sqp};
+use super::sample::{SOBOL_MAX, sobol};
+use super::settings::{SettingsError, require, setters};
+use super::{EvaluationError, Observer, Point, Problem, Reason, Refused, Space, sqp};
 use rayon::prelude::*;
 
 /// How a minimum is searched.
@@ -20,6 +21,73 @@ pub struct Settings {
     pub sqp: sqp::Settings,
 }
 
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            samples: 4096,
+            seed: 1,
+            starts: 4,
+            start: None,
+            sqp: sqp::Settings::default(),
+        }
+    }
+}
+
+impl Settings {
+    /// The defaults, to change and [`SettingsBuilder::build`].
+    pub fn builder() -> SettingsBuilder {
+        SettingsBuilder(Self::default())
+    }
+
+    /// Checks every value ([`run`] calls it first): 1 ≤ `samples` ≤ 2³²,
+    /// `starts` ≥ 1, a `start` of finite values in [0, 1], and the SQP's
+    /// (as `sqp.…`). The start's length is the problem's to check.
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        require(
+            self.samples >= 1 && self.samples <= SOBOL_MAX,
+            "samples",
+            self.samples,
+            "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
+        )?;
+        require(
+            self.starts >= 1,
+            "starts",
+            self.starts,
+            "must be at least 1",
+        )?;
+        if let Some(x) = &self.start
+            && let Some(v) = x.iter().find(|v| !(0.0..=1.0).contains(*v))
+        {
+            return Err(SettingsError {
+                field: "start",
+                value: (*v).into(),
+                allowed: "must lie in the unit box (every value from 0 to 1)",
+            });
+        }
+        self.sqp.validate().map_err(|e| e.within("sqp"))
+    }
+}
+
+/// Builds validated [`Settings`]: `minimise::Settings::builder().samples(1024).build()?`.
+#[derive(Debug, Clone)]
+pub struct SettingsBuilder(Settings);
+
+setters!(SettingsBuilder {
+    samples: usize,
+    seed: u64,
+    starts: usize,
+    start: Option<Vec<f64>>,
+    sqp: sqp::Settings,
+});
+
+impl SettingsBuilder {
+    /// The settings, when every value is allowed ([`Settings::validate`]).
+    pub fn build(self) -> Result<Settings, SettingsError> {
+        self.0.validate()?;
+        Ok(self.0)
+    }
+}
+
 /// The result of a minimisation.
 #[derive(Debug, Clone)]
 pub struct Minimum<T> {
@@ -31,21 +99,23 @@ pub struct Minimum<T> {
     pub start: Option<Result<Point<T>, String>>,
     /// Evaluations of the problem.
     pub evaluations: usize,
-    /// Evaluations the problem refused.
-    pub failed: usize,
+    /// Evaluations the problem refused: how many, the first few.
+    pub refused: Refused,
     /// Whether every stage ran.
-    pub termination: Termination,
+    pub termination: Reason,
 }
 
-/// Minimises objective 0 of `problem` under its constraints.
+/// Minimises objective 0 of `problem` under its constraints
+/// ([`SettingsError`] when a setting is not allowed).
 pub fn run<P: Problem>(
     problem: &P,
     settings: &Settings,
     observer: &dyn Observer,
-) -> Minimum<P::Payload> {
+) -> Result<Minimum<P::Payload>, SettingsError> {
+    settings.validate()?;
     let space = Space::new(problem);
     let xs = sobol(settings.samples, space.dim(), settings.seed);
-    let (sampled, failed) = space.evaluate_all(&xs, observer, "exploration");
+    let (sampled, refused) = space.evaluate_all(&xs, observer, "exploration");
     let mut ranked: Vec<&Point<P::Payload>> = sampled.iter().collect();
     ranked.sort_by(|a, b| {
         (a.violation(), a.objectives[0])
@@ -86,16 +156,16 @@ pub fn run<P: Problem>(
             .partial_cmp(&(b.point.violation(), b.point.objectives[0]))
             .unwrap_or(std::cmp::Ordering::Equal)
     });
-    Minimum {
+    Ok(Minimum {
         best,
         scale,
         start,
         evaluations: space.evaluations(),
-        failed,
+        refused,
         termination: if observer.interrupted() {
-            Termination::Interrupted
+            Reason::Interrupted
         } else {
-            Termination::Completed
+            Reason::Completed
         },
-    }
+    })
 }

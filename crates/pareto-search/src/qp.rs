@@ -9,7 +9,7 @@
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus,
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverError, SolverStatus,
 };
 use thiserror::Error;
 
@@ -44,17 +44,88 @@ pub struct QpSolution {
 }
 
 /// Why a QP could not be solved.
-#[derive(Debug, Clone, PartialEq, Error)]
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
 pub enum QpError {
-    /// The data's dimensions disagree.
-    #[error("QP dimensions: {0}")]
-    Dimensions(String),
-    /// A value is NaN or infinite, or a lower bound exceeds its upper bound.
-    #[error("QP data: {0}")]
-    Data(String),
-    /// Clarabel did not reach a solution.
+    /// The data's dimensions disagree: n variables and m rows want h n×n,
+    /// a m×n, lo and hi n.
+    #[error("QP dimensions: n = {n}, m = {m}: h has {h}, a {a}, lo {lo}, hi {hi}")]
+    Dimensions {
+        /// Variables (the length of g).
+        n: usize,
+        /// Rows (the length of b).
+        m: usize,
+        /// Entries of h.
+        h: usize,
+        /// Entries of a.
+        a: usize,
+        /// Entries of lo.
+        lo: usize,
+        /// Entries of hi.
+        hi: usize,
+    },
+    /// A value is NaN or infinite.
+    #[error("QP data: non-finite value {0}")]
+    NotFinite(f64),
+    /// A lower bound exceeds its upper bound.
+    #[error("QP data: bound {index}: lower {lower} above upper {upper}")]
+    Bounds {
+        /// The variable.
+        index: usize,
+        /// Its lower bound.
+        lower: f64,
+        /// Its upper bound.
+        upper: f64,
+    },
+    /// Clarabel refused the problem before solving (its words).
+    #[error("QP solver set-up: {0}")]
+    Setup(&'static str),
+    /// Clarabel ended without a solution.
     #[error("QP solver: {0}")]
-    Solver(String),
+    NotSolved(SolverOutcome),
+}
+
+/// How Clarabel ended without a solution (its status, by its name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolverOutcome {
+    /// A certificate that the QP has no feasible point.
+    PrimalInfeasible,
+    /// A certificate that the QP is unbounded below.
+    DualInfeasible,
+    /// Either certificate at reduced accuracy.
+    AlmostInfeasible,
+    /// The iteration limit (200) was reached.
+    MaxIterations,
+    /// Clarabel's time limit (none is set) passed.
+    MaxTime,
+    /// A numerical error.
+    NumericalError,
+    /// No progress.
+    InsufficientProgress,
+    /// Any other status (not run, stopped by a callback).
+    Other,
+}
+
+impl std::fmt::Display for SolverOutcome {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        std::fmt::Debug::fmt(self, f)
+    }
+}
+
+impl From<SolverStatus> for SolverOutcome {
+    fn from(s: SolverStatus) -> Self {
+        match s {
+            SolverStatus::PrimalInfeasible => Self::PrimalInfeasible,
+            SolverStatus::DualInfeasible => Self::DualInfeasible,
+            SolverStatus::AlmostPrimalInfeasible | SolverStatus::AlmostDualInfeasible => {
+                Self::AlmostInfeasible
+            }
+            SolverStatus::MaxIterations => Self::MaxIterations,
+            SolverStatus::MaxTime => Self::MaxTime,
+            SolverStatus::NumericalError => Self::NumericalError,
+            SolverStatus::InsufficientProgress => Self::InsufficientProgress,
+            _ => Self::Other,
+        }
+    }
 }
 
 impl Qp {
@@ -72,13 +143,14 @@ impl Qp {
             || self.lo.len() != n
             || self.hi.len() != n
         {
-            return Err(QpError::Dimensions(format!(
-                "n = {n}, m = {m}: h has {}, a {}, lo {}, hi {}",
-                self.h.len(),
-                self.a.len(),
-                self.lo.len(),
-                self.hi.len()
-            )));
+            return Err(QpError::Dimensions {
+                n,
+                m,
+                h: self.h.len(),
+                a: self.a.len(),
+                lo: self.lo.len(),
+                hi: self.hi.len(),
+            });
         }
         let all = self
             .h
@@ -89,13 +161,14 @@ impl Qp {
             .chain(&self.lo)
             .chain(&self.hi);
         if let Some(v) = all.into_iter().find(|v| !v.is_finite()) {
-            return Err(QpError::Data(format!("non-finite value {v}")));
+            return Err(QpError::NotFinite(*v));
         }
         if let Some(i) = (0..n).find(|&i| self.lo[i] > self.hi[i]) {
-            return Err(QpError::Data(format!(
-                "bound {i}: lower {} above upper {}",
-                self.lo[i], self.hi[i]
-            )));
+            return Err(QpError::Bounds {
+                index: i,
+                lower: self.lo[i],
+                upper: self.hi[i],
+            });
         }
         Ok(())
     }
@@ -145,15 +218,18 @@ impl Qp {
             .verbose(false)
             .max_iter(200)
             .build()
-            .map_err(|e| QpError::Solver(format!("settings: {e:?}")))?;
+            .map_err(|_| QpError::Setup("settings"))?;
         let cones = [NonnegativeConeT(rows)];
-        let mut solver = DefaultSolver::new(&p, &self.g, &a, &rhs, &cones, settings)
-            .map_err(|e| QpError::Solver(format!("{e:?}")))?;
+        let mut solver =
+            DefaultSolver::new(&p, &self.g, &a, &rhs, &cones, settings).map_err(|e| match e {
+                SolverError::BadInputData(why) => QpError::Setup(why),
+                _ => QpError::Setup("settings"),
+            })?;
         solver.solve();
         let sol = &solver.solution;
         match sol.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-            other => return Err(QpError::Solver(format!("{other:?}"))),
+            other => return Err(QpError::NotSolved(other.into())),
         }
         let x = sol.x.clone();
         let objective = 0.5 * quad(&self.h, &x) + dot(&self.g, &x);
@@ -260,11 +336,40 @@ mod tests {
             lo: vec![1.0],
             hi: vec![0.0],
         };
-        assert!(matches!(qp.solve(), Err(QpError::Data(_))));
+        assert_eq!(
+            qp.solve(),
+            Err(QpError::Bounds {
+                index: 0,
+                lower: 1.0,
+                upper: 0.0
+            })
+        );
         qp.hi = vec![2.0];
         qp.g = vec![f64::NAN];
-        assert!(matches!(qp.solve(), Err(QpError::Data(_))));
+        assert!(matches!(qp.solve(), Err(QpError::NotFinite(v)) if v.is_nan()));
         qp.g = vec![0.0, 1.0];
-        assert!(matches!(qp.solve(), Err(QpError::Dimensions(_))));
+        assert!(matches!(
+            qp.solve(),
+            Err(QpError::Dimensions { n: 2, m: 0, .. })
+        ));
+    }
+
+    #[test]
+    fn an_infeasible_qp_is_a_typed_failure() {
+        // p ≤ −1 and p ≥ 1 (as rows of A): no feasible point.
+        let qp = Qp {
+            h: vec![1.0],
+            g: vec![0.0],
+            a: vec![1.0, -1.0],
+            b: vec![-1.0, -1.0],
+            lo: vec![-10.0],
+            hi: vec![10.0],
+        };
+        assert!(matches!(
+            qp.solve(),
+            Err(QpError::NotSolved(
+                SolverOutcome::PrimalInfeasible | SolverOutcome::AlmostInfeasible
+            ))
+        ));
     }
 }

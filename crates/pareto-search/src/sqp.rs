@@ -9,8 +9,9 @@
 // Dense small matrices indexed as in the formulas (gⱼ, ∂gⱼ/∂xₖ).
 #![allow(clippy::needless_range_loop)]
 
-use super::qp::{Qp, QpError, dot, quad};
-use super::{EvaluationError, Observer, Point, Problem, Space};
+use super::qp::{Qp, dot, quad};
+use super::settings::{SettingsError, require, setters};
+use super::{EvaluationError, Observer, Point, Problem, Reason, Space};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use thiserror::Error;
@@ -66,26 +67,76 @@ impl Default for Settings {
     }
 }
 
-/// How a run ended.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-#[serde(rename_all = "snake_case", tag = "status", content = "detail")]
-pub enum Status {
-    /// The step length fell below the tolerance.
-    Converged,
-    /// The iteration limit was reached.
-    IterationLimit,
-    /// Rejected steps shrank the trust region below its minimum (a kink).
-    TrustRegionCollapsed,
-    /// A QP subproblem could not be solved.
-    QpFailed(String),
-    /// The gradient could not be evaluated at an accepted point.
-    GradientFailed,
-    /// The observer asked to stop.
-    Interrupted,
-    /// Feasible, and the last accepted steps together lowered the objective
-    /// by less than [`Settings::reduction_tolerance`]·10³ (relative): a
-    /// kink or a flat valley the quasi-Newton model crawls along.
-    Stalled,
+impl Settings {
+    /// The defaults, to change and [`SettingsBuilder::build`].
+    pub fn builder() -> SettingsBuilder {
+        SettingsBuilder(Self::default())
+    }
+
+    /// Checks every value: at least one iteration; 0 < `min_radius` <
+    /// `radius` ≤ 1; 0 < `fd_step` ≤ 0.1; `step_tolerance` > 0;
+    /// `reduction_tolerance` ≥ 0 (all in scaled units, finite).
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        require(
+            self.max_iterations >= 1,
+            "max_iterations",
+            self.max_iterations,
+            "must be at least 1",
+        )?;
+        require(
+            self.radius > 0.0 && self.radius <= 1.0,
+            "radius",
+            self.radius,
+            "must be above 0 and at most 1 (the unit box's width)",
+        )?;
+        require(
+            self.min_radius > 0.0 && self.min_radius < self.radius,
+            "min_radius",
+            self.min_radius,
+            "must be above 0 and below radius",
+        )?;
+        require(
+            self.fd_step > 0.0 && self.fd_step <= 0.1,
+            "fd_step",
+            self.fd_step,
+            "must be above 0 and at most 0.1 (scaled units)",
+        )?;
+        require(
+            self.step_tolerance > 0.0 && self.step_tolerance.is_finite(),
+            "step_tolerance",
+            self.step_tolerance,
+            "must be a finite number above 0",
+        )?;
+        require(
+            self.reduction_tolerance >= 0.0 && self.reduction_tolerance.is_finite(),
+            "reduction_tolerance",
+            self.reduction_tolerance,
+            "must be a finite number of at least 0",
+        )
+    }
+}
+
+/// Builds validated [`Settings`]:
+/// `sqp::Settings::builder().max_iterations(60).build()?`.
+#[derive(Debug, Clone, Copy)]
+pub struct SettingsBuilder(Settings);
+
+setters!(SettingsBuilder {
+    max_iterations: usize,
+    radius: f64,
+    min_radius: f64,
+    fd_step: f64,
+    step_tolerance: f64,
+    polish_iterations: u64,
+    reduction_tolerance: f64,
+});
+
+impl SettingsBuilder {
+    /// The settings, when every value is allowed ([`Settings::validate`]).
+    pub fn build(self) -> Result<Settings, SettingsError> {
+        self.0.validate()?;
+        Ok(self.0)
+    }
 }
 
 /// Why a run could not start.
@@ -94,6 +145,9 @@ pub enum SqpError<E: std::error::Error + 'static> {
     /// The start, or the gradient there, could not be evaluated.
     #[error("the start cannot be evaluated: {0}")]
     Start(#[source] EvaluationError<E>),
+    /// A setting is outside what the SQP accepts.
+    #[error("SQP settings: {0}")]
+    Settings(#[from] SettingsError),
 }
 
 /// What a run hands on to a run nearby (a neighbouring subproblem): its
@@ -132,7 +186,7 @@ pub struct Outcome<T> {
     /// The state a neighbouring run may start from.
     pub warm: Warm,
     /// How the SQP iterations ended.
-    pub status: Status,
+    pub status: Reason,
     /// True when the Nelder–Mead polish replaced the SQP's last iterate.
     pub polished: bool,
 }
@@ -141,7 +195,7 @@ impl<T> Outcome<T> {
     /// The SQP converged on its own (no polish was needed), or stalled at
     /// a feasible point.
     pub fn converged(&self) -> bool {
-        matches!(self.status, Status::Converged | Status::Stalled)
+        self.status.converged()
     }
 }
 
@@ -208,6 +262,7 @@ impl<P: Problem> Target<'_, '_, P> {
         s: &Settings,
         observer: &dyn Observer,
     ) -> Result<Outcome<P::Payload>, SqpError<P::Error>> {
+        s.validate()?;
         let n = x0.len();
         let mut x = x0.to_vec();
         let mut e = self.eval(&x).map_err(SqpError::Start)?;
@@ -220,17 +275,17 @@ impl<P: Problem> Target<'_, '_, P> {
         let mut radius = warm.map_or(s.radius, |w| w.radius.clamp(1e-3, s.radius));
         let mut mu = warm.map_or(10.0, |w| w.penalty);
         let mut lambda = warm.map_or_else(|| vec![0.0; m], |w| w.multipliers.clone());
-        let status: Status;
+        let status: Reason;
         let mut iterations = 0;
         // F at the last accepted points (feasible ones), for the stall test.
         let mut history: Vec<f64> = Vec::new();
         loop {
             if iterations >= s.max_iterations {
-                status = Status::IterationLimit;
+                status = Reason::IterationLimit;
                 break;
             }
             if observer.interrupted() {
-                status = Status::Interrupted;
+                status = Reason::Interrupted;
                 break;
             }
             iterations += 1;
@@ -239,7 +294,7 @@ impl<P: Problem> Target<'_, '_, P> {
             let sol = match qp.solve() {
                 Ok(sol) => sol,
                 Err(e) => {
-                    status = Status::QpFailed(qp_error(&e));
+                    status = Reason::QpFailed(e);
                     break;
                 }
             };
@@ -256,7 +311,7 @@ impl<P: Problem> Target<'_, '_, P> {
             }
             if step < s.step_tolerance {
                 lambda = qp_lambda;
-                status = Status::Converged;
+                status = Reason::Converged;
                 break;
             }
             let model = |p: &[f64]| {
@@ -275,7 +330,7 @@ impl<P: Problem> Target<'_, '_, P> {
                 && predicted <= s.reduction_tolerance * (1.0 + e.f.abs())
             {
                 lambda = qp_lambda;
-                status = Status::Converged;
+                status = Reason::Converged;
                 break;
             }
             let xn: Vec<f64> = x
@@ -293,7 +348,7 @@ impl<P: Problem> Target<'_, '_, P> {
             {
                 gradients += 1;
                 let Ok((dfn, dgn)) = self.gradients(&t, s.fd_step) else {
-                    status = Status::GradientFailed;
+                    status = Reason::GradientFailed;
                     break;
                 };
                 // Damped BFGS on the Lagrangian's gradient.
@@ -319,7 +374,7 @@ impl<P: Problem> Target<'_, '_, P> {
                 {
                     df = dfn;
                     lambda = qp_lambda;
-                    status = Status::Stalled;
+                    status = Reason::Stalled;
                     break;
                 }
                 df = dfn;
@@ -333,12 +388,12 @@ impl<P: Problem> Target<'_, '_, P> {
             } else {
                 radius = 0.25 * step;
                 if radius < s.min_radius {
-                    status = Status::TrustRegionCollapsed;
+                    status = Reason::TrustRegionCollapsed;
                     break;
                 }
             }
         }
-        let converged = matches!(status, Status::Converged | Status::Stalled);
+        let converged = status.converged();
         let mut out = Outcome {
             values: (e.f, e.g.clone()),
             point: e.point.clone(),
@@ -357,7 +412,7 @@ impl<P: Problem> Target<'_, '_, P> {
             polished: false,
         };
         if !converged
-            && out.status != Status::Interrupted
+            && out.status != Reason::Interrupted
             && let Some(better) = self.polish(&x, mu, s)
         {
             let current = Self::merit(&e, mu);
@@ -420,10 +475,6 @@ impl<P: Problem> Target<'_, '_, P> {
             .collect();
         self.eval(&best).ok()
     }
-}
-
-fn qp_error(e: &QpError) -> String {
-    e.to_string()
 }
 
 /// Accepted steps over which a stall is judged.

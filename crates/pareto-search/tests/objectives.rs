@@ -4,7 +4,7 @@
 //! fronts (DTLZ2, defined here independently of `search::benchmarks`) that
 //! cover the true front (hypervolume against the closed form).
 
-use pareto_search::{Evaluation, Problem, Silent, Termination, front, pareto};
+use pareto_search::{Evaluation, Problem, Reason, Silent, front, pareto};
 use std::convert::Infallible;
 use std::f64::consts::FRAC_PI_2;
 
@@ -177,8 +177,8 @@ fn an_evaluation_budget_stops_every_stage_with_its_reason() {
             run.spacing.stopped,
             run.front.len()
         );
-        assert_eq!(run.termination, Termination::EvaluationBudget);
-        assert_eq!(run.spacing.stopped, pareto::Stop::EvaluationBudget);
+        assert_eq!(run.termination, Reason::EvaluationBudget);
+        assert_eq!(run.spacing.stopped, Reason::EvaluationBudget);
         // The exploration took half; a batch of subproblems may overshoot.
         assert!(run.evaluations < 3 * budget, "{}", run.evaluations);
         assert!(!run.front.is_empty());

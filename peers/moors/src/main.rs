@@ -87,7 +87,7 @@ struct RunResult {
 }
 
 fn ours(text: &str, path: &Path, seed: u64) -> Result<RunResult> {
-    let study = optimize::study::parse(text, path)?;
+    let study = optimize::kinds::parse(text, path)?;
     let t = Instant::now();
     let outcome = run(
         study.as_ref(),

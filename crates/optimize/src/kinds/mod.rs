@@ -4,7 +4,10 @@
 pub mod evaluate;
 pub mod optimise;
 pub mod pareto;
+mod registry;
 pub mod reproduce;
 pub mod search;
 pub mod simulate;
 pub mod sweep;
+
+pub use registry::{KINDS, parse, schema};

@@ -16,7 +16,6 @@ use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Header, StudyKind};
 use crate::verdict::Verdict;
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
-use pareto_search::sqp::Status;
 use pareto_search::{Space as SearchSpace, minimise};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -81,10 +80,9 @@ pub struct Optimise {
     pub space: Space,
     /// Seed of the Sobol scrambling.
     pub seed: u64,
-    /// Exploration sample size.
-    pub samples: usize,
-    /// The refinement's starts and iterations.
-    pub refinement: RefinementFile,
+    /// The search's settings (validated; the seed and start are set per
+    /// run).
+    pub settings: minimise::Settings,
     /// Start design.
     pub start: Option<Design>,
     /// Time-domain verification (None: off).
@@ -118,9 +116,11 @@ pub struct SqpReport {
     pub iterations: usize,
     /// True when the SQP converged on its own.
     pub converged: bool,
-    /// How the SQP iterations ended.
-    #[serde(flatten)]
-    pub status: Status,
+    /// How the SQP iterations ended ([`pareto_search::Reason::code`]).
+    pub status: pareto_search::Reason,
+    /// The QP's failure, when the iterations ended on one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub detail: Option<String>,
     /// True when the Nelder–Mead polish replaced its last iterate.
     pub polished: bool,
 }
@@ -222,6 +222,9 @@ pub struct OptimiseOutput {
     pub seed: u64,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
+    /// The first refused designs, in words (the summary's).
+    #[serde(skip)]
+    refused: Option<String>,
 }
 
 impl StudyKind for Optimise {
@@ -258,8 +261,6 @@ impl StudyKind for Optimise {
                 &serde_json::Value::Null,
             ));
         }
-        let samples = f.exploration.resolve(ctx)?;
-        f.refinement.check(ctx)?;
         for (field, set) in [
             (
                 "refinement.max_evaluations",
@@ -275,6 +276,13 @@ impl StudyKind for Optimise {
                 ));
             }
         }
+        let settings = minimise::Settings::builder()
+            .samples(f.exploration.samples)
+            .seed(f.seed)
+            .starts(f.refinement.starts)
+            .sqp(f.refinement.sqp())
+            .build()
+            .map_err(|e| super::search::settings_error(ctx, e))?;
         let verify = f.verify.resolve(ctx)?;
         Ok(Self {
             verify,
@@ -282,8 +290,7 @@ impl StudyKind for Optimise {
             start: f.start.map(|d| d.resolve("start", ctx)).transpose()?,
             space,
             seed: f.seed,
-            samples,
-            refinement: f.refinement,
+            settings,
         })
     }
 
@@ -304,13 +311,11 @@ impl StudyKind for Optimise {
         let p = &self.space.problem;
         let scaled = SearchSpace::new(p);
         let settings = minimise::Settings {
-            samples: self.samples,
             seed,
-            starts: self.refinement.starts,
             start: self.start.map(|d| scaled.scaled(&p.free_values(&d))),
-            sqp: self.refinement.sqp(),
+            ..self.settings.clone()
         };
-        let mut m = minimise::run(p, &settings, env.observer);
+        let mut m = minimise::run(p, &settings, env.observer)?;
         if let Some(b) = &mut m.best {
             b.point.payload = p.evaluated(&b.point.payload);
         }
@@ -402,7 +407,8 @@ impl StudyKind for Optimise {
                 sqp: SqpReport {
                     iterations: best.iterations,
                     converged: best.converged(),
-                    status: best.status.clone(),
+                    status: best.status,
+                    detail: best.status.qp_error().map(|e| e.to_string()),
                     polished: best.polished,
                 },
                 verdict: j.verdict,
@@ -422,7 +428,8 @@ impl StudyKind for Optimise {
             aggregate: self.space.aggregate_report(),
             inert_variables: self.space.inert.clone(),
             evaluations: m.evaluations,
-            failed_evaluations: m.failed,
+            failed_evaluations: m.refused.count,
+            refused: super::search::refused_warning(&self.space, &m.refused),
             seed,
             conventions: self.space.conventions(),
         })
@@ -439,8 +446,12 @@ impl StudyKind for Optimise {
     }
 
     fn summary(&self, out: &OptimiseOutput) -> String {
+        let refused = out
+            .refused
+            .as_ref()
+            .map_or(String::new(), |w| format!("warning: {w}\n"));
         let Some(o) = &out.optimum else {
-            return "no optimum: every start failed\n".into();
+            return format!("no optimum: every start failed\n{refused}");
         };
         let metric = self.space.problem.objectives[0];
         let (name, unit) = (metric.name(), crate::report::unit_words(metric.unit()));
@@ -515,6 +526,7 @@ impl StudyKind for Optimise {
             s.push_str(&verdict.lines("  start"));
         }
         s.push_str(&format!("{} evaluations\n", out.evaluations));
+        s.push_str(&refused);
         s
     }
 }

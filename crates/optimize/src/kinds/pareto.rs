@@ -16,8 +16,8 @@ use crate::study::vehicle::VehicleFile;
 use crate::study::{Ctx, Env, Extras, Figure, Header, Sharding, StudyKind};
 use crate::verdict::{Verdict, Verdicts};
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
-use pareto_search::pareto::{self, RefinementCounts, derived_reference};
-use pareto_search::{Space as SearchSpace, front};
+use pareto_search::pareto::{self, RefinementCounts};
+use pareto_search::{Reason, Space as SearchSpace, front};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, Metrics};
@@ -99,7 +99,7 @@ impl Pareto {
     /// file in errors and resolves relative paths): the problem, settings and
     /// reference a peer optimiser needs to run on the same evaluator.
     pub fn from_text(text: &str, path: &std::path::Path) -> Result<Self, StudyError> {
-        let ctx = Ctx::new(path);
+        let ctx = Ctx::new(path).with_schema(super::schema);
         let file: ParetoFile = ctx.typed(text)?;
         if file.kind != Self::NAME {
             return Err(ctx.value(
@@ -156,6 +156,28 @@ pub struct Hypervolume {
     pub reference_point: Vec<f64>,
     /// True when the study gave it, false when derived from the front.
     pub reference_given: bool,
+}
+
+impl Hypervolume {
+    /// The hypervolume of a front's objective vectors (none for an empty
+    /// front): against `given`, or the reference derived from the front
+    /// ([`pareto_search::pareto::derived_reference_of`]). A run and the merge
+    /// of its shards both take it from here.
+    pub fn of(front: &[Vec<f64>], given: Option<&[f64]>) -> Option<Self> {
+        let k = front.first()?.len();
+        let reference = given.map_or_else(
+            || {
+                let r: Vec<&[f64]> = front.iter().map(Vec::as_slice).collect();
+                pareto_search::pareto::derived_reference_of(&r, k)
+            },
+            <[f64]>::to_vec,
+        );
+        Some(Self {
+            value: front::hypervolume(front, &reference),
+            reference_point: reference,
+            reference_given: given.is_some(),
+        })
+    }
 }
 
 /// The search's work divided by the front's points (0 for an empty front).
@@ -226,7 +248,7 @@ pub struct ParetoOutput {
     /// Evaluations, gradient evaluations, SQP iterations and QPs per front point.
     pub per_point: PerPoint,
     /// The spacing reached, and why the refinement stopped.
-    pub spacing: pareto::Spacing,
+    pub spacing: SpacingReport,
     /// Things the user should know about this front.
     pub warnings: Vec<String>,
     /// The seed used.
@@ -238,7 +260,89 @@ pub struct ParetoOutput {
     /// Points of the sampled front (feasible, non-dominated samples).
     pub sampled_front: usize,
     #[serde(skip)]
-    reason: Option<&'static str>,
+    reason: Option<String>,
+}
+
+/// Why a front's refinement stopped: the engine's reason, or not refined
+/// at all (a shard's piece of the sample). Serialised as its code.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Stopped {
+    /// The engine's refinement stopped for this reason.
+    Refinement(Reason),
+    /// A piece of the sample, explored alone: no refinement.
+    ExplorationOnly,
+}
+
+impl Stopped {
+    /// The snake-case name the result spells.
+    pub fn code(&self) -> &'static str {
+        match self {
+            Stopped::Refinement(r) => r.code(),
+            Stopped::ExplorationOnly => "exploration_only",
+        }
+    }
+}
+
+impl Serialize for Stopped {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.code())
+    }
+}
+
+/// The spacing of a front ([`pareto::Spacing`], or none for a piece).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpacingReport {
+    /// The spacing asked for (fraction of each objective's range).
+    pub target: f64,
+    /// The widest gap between neighbours, discontinuities aside (NaN for a
+    /// piece or an empty front).
+    pub achieved: f64,
+    /// The points asked for.
+    pub points_target: usize,
+    /// Discontinuities of the front (first objective at the gap's ends).
+    pub discontinuities: Vec<[f64; 2]>,
+    /// Why the refinement stopped.
+    pub stopped: Stopped,
+}
+
+/// What a search hands to its report: a whole run's front, or a shard's
+/// piece of the sample.
+struct Searched {
+    front: Vec<Point>,
+    sampled_front: usize,
+    refinement: RefinementCounts,
+    spacing: SpacingReport,
+    evaluations: usize,
+    refused: pareto_search::Refused,
+    warnings: Vec<String>,
+    termination: Reason,
+    /// Why the front is empty, when it is.
+    reason: Option<String>,
+}
+
+impl Searched {
+    fn of_run(run: pareto::Run<crate::problem::Evaluated>) -> Self {
+        let stopped = run.spacing.stopped;
+        Self {
+            reason: (run.front.is_empty()
+                && matches!(stopped, Reason::NothingEvaluated | Reason::NoFeasiblePoint))
+            .then(|| stopped.text().to_string()),
+            front: run.front,
+            sampled_front: run.sampled_front,
+            refinement: run.refinement,
+            spacing: SpacingReport {
+                target: run.spacing.target,
+                achieved: run.spacing.achieved,
+                points_target: run.spacing.points_target,
+                discontinuities: run.spacing.discontinuities,
+                stopped: Stopped::Refinement(stopped),
+            },
+            evaluations: run.evaluations,
+            refused: run.refused,
+            warnings: run.warnings,
+            termination: run.termination,
+        }
+    }
 }
 
 /// The words every explored piece and every merged front carries.
@@ -252,26 +356,26 @@ impl Pareto {
         settings: &pareto::Settings,
         shard: crate::shard::Shard,
         obs: &dyn pareto_search::Observer,
-    ) -> Result<pareto::Run<crate::problem::Evaluated>, pareto::Error> {
+    ) -> Result<Searched, pareto::Error> {
         let range = shard.range(settings.samples);
         let e = pareto::explore(&self.space.problem, settings, range.clone(), obs)?;
-        Ok(pareto::Run {
+        Ok(Searched {
             sampled_front: e.front.len(),
             reason: e
                 .front
                 .is_empty()
-                .then_some("no feasible design in this piece of the sample"),
+                .then(|| "no feasible design in this piece of the sample".to_string()),
             front: e.front,
             refinement: Default::default(),
-            spacing: pareto::Spacing {
+            spacing: SpacingReport {
                 target: settings.spacing_target(self.space.problem.objectives.len()),
                 achieved: f64::NAN,
                 points_target: settings.points,
                 discontinuities: Vec::new(),
-                stopped: pareto::Stop::ExplorationOnly,
+                stopped: Stopped::ExplorationOnly,
             },
             evaluations: e.evaluations,
-            failed: e.failed,
+            refused: e.refused,
             warnings: vec![format!(
                 "{EXPLORATION_ONLY}; samples {}..{} of {} (shard {shard}): `optimize merge` joins \
                  the shards' fronts into the whole sample's",
@@ -358,9 +462,19 @@ impl StudyKind for Pareto {
                 &serde_json::Value::Null,
             ));
         }
-        let samples = f.exploration.resolve(ctx)?;
-        f.refinement.check(ctx)?;
         f.front.check(ctx)?;
+        let settings = pareto::Settings::builder()
+            .samples(f.exploration.samples)
+            .seed(f.seed)
+            .starts(f.refinement.starts)
+            .points(f.front.points)
+            .spacing(f.front.spacing)
+            .budget(f.refinement.budget)
+            .max_evaluations(f.refinement.max_evaluations)
+            .max_seconds(f.refinement.max_seconds)
+            .sqp(f.refinement.sqp())
+            .build()
+            .map_err(|e| super::search::settings_error(ctx, e))?;
         if let Some(r) = &f.hypervolume_reference
             && (r.len() != space.problem.objectives.len() || r.iter().any(|v| !v.is_finite()))
         {
@@ -375,17 +489,7 @@ impl StudyKind for Pareto {
         }
         Ok(Self {
             header: Header::new(f.description, f.plots),
-            settings: pareto::Settings {
-                samples,
-                seed: f.seed,
-                starts: f.refinement.starts,
-                points: f.front.points,
-                spacing: f.front.spacing,
-                budget: f.refinement.budget,
-                max_evaluations: f.refinement.max_evaluations,
-                max_seconds: f.refinement.max_seconds,
-                sqp: f.refinement.sqp(),
-            },
+            settings,
             seed: f.seed,
             verify: f.verify.resolve(ctx)?,
             reference_point: f.hypervolume_reference,
@@ -415,7 +519,7 @@ impl StudyKind for Pareto {
         let obs = env.observer;
         let (mut run, verify) = match env.shard {
             None => (
-                pareto::run(&self.space.problem, &settings, obs)?,
+                Searched::of_run(pareto::run(&self.space.problem, &settings, obs)?),
                 &self.verify,
             ),
             // A shard explores its piece of the sample only; the merge of
@@ -426,19 +530,8 @@ impl StudyKind for Pareto {
         for q in &mut run.front {
             q.payload = self.space.problem.evaluated(&q.payload);
         }
-        let k = self.space.problem.objectives.len();
-        let hypervolume = (!run.front.is_empty()).then(|| {
-            let reference = self
-                .reference_point
-                .clone()
-                .unwrap_or_else(|| derived_reference(&run.front, k));
-            let objs: Vec<Vec<f64>> = run.front.iter().map(|q| q.objectives.clone()).collect();
-            Hypervolume {
-                value: front::hypervolume(&objs, &reference),
-                reference_point: reference,
-                reference_given: self.reference_point.is_some(),
-            }
-        });
+        let objectives: Vec<Vec<f64>> = run.front.iter().map(|q| q.objectives.clone()).collect();
+        let hypervolume = Hypervolume::of(&objectives, self.reference_point.as_deref());
         // The models a point is simulated in: the study's, or each scenario's.
         let models = self.space.verification_models();
         let checks: Vec<Vec<Option<TimeDomainCheck>>> = match verify {
@@ -504,9 +597,10 @@ impl StudyKind for Pareto {
             }
         };
         let mut warnings = run.warnings.clone();
+        warnings.extend(super::search::refused_warning(&self.space, &run.refused));
         if obs.interrupted() {
             warnings.push(interrupted_warning(
-                run.termination == pareto_search::Termination::Interrupted,
+                run.termination == Reason::Interrupted,
                 verify.is_some(),
                 &checks,
             ));
@@ -545,10 +639,10 @@ impl StudyKind for Pareto {
             aggregate: self.space.aggregate_report(),
             inert_variables: self.space.inert.clone(),
             evaluations: run.evaluations,
-            failed_evaluations: run.failed,
+            failed_evaluations: run.refused.count,
             refinement: run.refinement,
             per_point: PerPoint::of(run.evaluations, &run.refinement, run.front.len()),
-            spacing: run.spacing.clone(),
+            spacing: run.spacing,
             warnings,
             seed,
             conventions: self.space.conventions(),
@@ -563,7 +657,7 @@ impl StudyKind for Pareto {
     }
 
     fn reason(&self, out: &ParetoOutput) -> Option<String> {
-        out.reason.map(str::to_string)
+        out.reason.clone()
     }
 
     fn work_len(&self) -> usize {
@@ -601,11 +695,8 @@ impl StudyKind for Pareto {
             pp.qps
         ));
         let sp = &out.spacing;
-        let stopped = serde_json::to_value(sp.stopped)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default();
-        if sp.stopped == pareto::Stop::ExplorationOnly {
+        let stopped = sp.stopped.code();
+        if sp.stopped == Stopped::ExplorationOnly {
             s.push_str("spacing: not refined (exploration only)\n");
         } else if names.len() == 2 {
             s.push_str(&format!(
@@ -844,7 +935,7 @@ impl StudyKind for Pareto {
             ));
         }
         // A shard's piece of the sample: say so on the figure.
-        let sampled = out.spacing.stopped == pareto::Stop::ExplorationOnly;
+        let sampled = out.spacing.stopped == Stopped::ExplorationOnly;
         if sampled {
             notes.push(
                 "exploration only: the feasible samples no other sample dominates, not refined \

@@ -471,7 +471,7 @@ impl StudyKind for Sweep {
                     tally.add(&self.metrics, q);
                 }
                 written += rows.len();
-                failed += refused;
+                failed += refused.count;
                 run += len;
                 Ok(())
             },

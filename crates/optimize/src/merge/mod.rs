@@ -40,7 +40,7 @@ const FRONT_FIELDS: &[&str] = &[
 
 /// How the shards' kind merges.
 fn sharding(kind: &str) -> Sharding {
-    crate::study::KINDS
+    crate::kinds::KINDS
         .iter()
         .find(|k| k.name == kind)
         .map_or(Sharding::None, |k| k.sharding)
@@ -504,6 +504,7 @@ fn write_front(
     let names: Vec<String> = serde_json::from_value(parse(first, "objectives")?)
         .map_err(|_| bad(&first.path, "\"objectives\" is not a list of names"))?;
     let mut points: Vec<Value> = Vec::new();
+    let mut sources: Vec<&Path> = Vec::new();
     let mut objectives: Vec<Vec<f64>> = Vec::new();
     let mut given: Option<Vec<f64>> = None;
     for d in order {
@@ -514,6 +515,7 @@ fn write_front(
             let o: Option<Vec<f64>> = names.iter().map(|n| p["objectives"][n].as_f64()).collect();
             objectives.push(o.ok_or_else(|| bad(&d.path, "a front point without its objectives"))?);
             points.push(p);
+            sources.push(&d.path);
         }
         let hv = parse(d, "hypervolume")?;
         if hv["reference_given"] == true {
@@ -524,53 +526,21 @@ fn write_front(
     let keep = pareto_search::front::nondominated_exact(&refs);
     let front: Vec<&Value> = keep.iter().map(|&i| &points[i]).collect();
     let front_objectives: Vec<Vec<f64>> = keep.iter().map(|&i| objectives[i].clone()).collect();
-    let hypervolume = (!front.is_empty()).then(|| {
-        let reference = given.clone().unwrap_or_else(|| {
-            let r: Vec<&[f64]> = front_objectives.iter().map(Vec::as_slice).collect();
-            pareto_search::pareto::derived_reference_of(&r, names.len())
-        });
-        json!({
-            "value": pareto_search::front::hypervolume(&front_objectives, &reference),
-            "reference_point": reference,
-            "reference_given": given.is_some(),
+    // The hypervolume and the verdict counts as a run computes them: the
+    // front points' verdicts read back typed, counted by `Verdicts::of`.
+    let hypervolume = crate::kinds::pareto::Hypervolume::of(&front_objectives, given.as_deref());
+    let judged: Vec<crate::verdict::Verdict> = keep
+        .iter()
+        .map(|&i| {
+            serde_json::from_value(points[i]["verdict"].clone()).map_err(|e| {
+                bad(
+                    sources[i],
+                    format!("a front point's verdict cannot be read: {e}"),
+                )
+            })
         })
-    });
-    // Verdict counts per model, as `Verdicts::of` counts them.
-    let mut verdicts = serde_json::Map::new();
-    for model in ["model", "linear", "time_domain"] {
-        let judged: Vec<&Value> = front
-            .iter()
-            .map(|p| &p["verdict"][model])
-            .filter(|v| v.is_object())
-            .collect();
-        if judged.is_empty() && model == "time_domain" {
-            continue;
-        }
-        let mut worst: Option<(String, f64)> = None;
-        for v in &judged {
-            for x in v["violations"].as_array().into_iter().flatten() {
-                if let (Some(m), Some(r)) = (x["metric"].as_str(), x["ratio"].as_f64())
-                    && worst.as_ref().is_none_or(|w| r > w.1)
-                {
-                    worst = Some((m.to_string(), r));
-                }
-            }
-        }
-        let mut c = serde_json::Map::new();
-        c.insert(
-            "feasible".into(),
-            json!(judged.iter().filter(|v| v["feasible"] == true).count()),
-        );
-        c.insert("points".into(), json!(judged.len()));
-        if let Some((m, r)) = worst {
-            c.insert("worst".into(), json!({"metric": m, "ratio": r}));
-        }
-        let unchecked = judged.iter().filter(|v| !v["error"].is_null()).count();
-        if unchecked > 0 {
-            c.insert("unchecked".into(), json!(unchecked));
-        }
-        verdicts.insert(model.into(), Value::Object(c));
-    }
+        .collect::<Result<_, _>>()?;
+    let verdicts = crate::verdict::Verdicts::of(&judged);
     let of = first.record.of;
     let warnings = json!([format!(
         "{}; the fronts of {} shards merged: samples 0..{of} of {of}",

@@ -11,12 +11,28 @@ pub struct Ctx<'a> {
     path: &'a Path,
     /// Put before every field named (`scenarios[2].`), empty at the top.
     prefix: &'a str,
+    /// The JSON Schema of study files, when the caller has it: a message
+    /// about an object then names its keys.
+    schema: Option<fn() -> serde_json::Value>,
 }
 
 impl<'a> Ctx<'a> {
     /// A context for the study at `path` (used in messages only).
     pub fn new(path: &'a Path) -> Self {
-        Self { path, prefix: "" }
+        Self {
+            path,
+            prefix: "",
+            schema: None,
+        }
+    }
+
+    /// The same context, naming an object's allowed keys in messages from
+    /// `schema` (the registry's: [`crate::kinds::schema`]).
+    pub fn with_schema(self, schema: fn() -> serde_json::Value) -> Self {
+        Self {
+            schema: Some(schema),
+            ..self
+        }
     }
 
     /// The same file, with every field named under `prefix` (which ends in a
@@ -25,6 +41,7 @@ impl<'a> Ctx<'a> {
         Self {
             path: self.path,
             prefix,
+            schema: self.schema,
         }
     }
 
@@ -57,7 +74,7 @@ impl<'a> Ctx<'a> {
         let message = msg
             .rsplit_once(" at line ")
             .map_or(msg.clone(), |(m, _)| m.to_string());
-        let message = in_words(&message);
+        let message = in_words(&message, self.schema);
         StudyError::Syntax {
             path: self.file(),
             field: if field.is_empty() {
@@ -192,14 +209,14 @@ all_for_tuples!(
 /// serde's message in the words of a study file rather than of Rust types:
 /// `invalid type: string "x", expected f64` becomes `expected a number, got
 /// the string "x"`; a struct is named by its keys.
-pub fn in_words(message: &str) -> String {
+pub fn in_words(message: &str, schema: Option<fn() -> serde_json::Value>) -> String {
     let body = message
         .strip_prefix("invalid type: ")
         .or_else(|| message.strip_prefix("invalid value: "));
     if let Some((got, expected)) = body.and_then(|b| b.rsplit_once(", expected ")) {
         return format!(
             "expected {}, got {}",
-            expected_words(expected),
+            expected_words(expected, schema),
             got_words(got)
         );
     }
@@ -212,7 +229,7 @@ pub fn in_words(message: &str) -> String {
     message.to_string()
 }
 
-fn expected_words(e: &str) -> String {
+fn expected_words(e: &str, schema: Option<fn() -> serde_json::Value>) -> String {
     match e {
         "f64" | "f32" => "a number".into(),
         "usize" | "u64" | "u32" | "u16" | "u8" => "a whole number ≥ 0".into(),
@@ -221,7 +238,7 @@ fn expected_words(e: &str) -> String {
         "a boolean" => "true or false".into(),
         "unit" => "null".into(),
         _ => match e.strip_prefix("struct ") {
-            Some(name) => match keys_of(name) {
+            Some(name) => match schema.and_then(|s| keys_of(name, &s())) {
                 Some(keys) if !keys.is_empty() => {
                     format!("an object with keys {}", keys.join(", "))
                 }
@@ -255,8 +272,7 @@ fn got_words(g: &str) -> String {
 }
 
 /// The keys of a study-file struct, from the JSON Schema of every kind.
-fn keys_of(name: &str) -> Option<Vec<String>> {
-    let schema = super::schema();
+fn keys_of(name: &str, schema: &serde_json::Value) -> Option<Vec<String>> {
     let props = schema
         .get("$defs")?
         .get(name)?

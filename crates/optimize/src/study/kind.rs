@@ -1,6 +1,6 @@
 //! The study-kind trait: each kind owns its file type (with its JSON
 //! Schema), its validation, its run, its typed result, its summary and its
-//! figures. The registry ([`super::KINDS`]) holds one line per kind; the rest
+//! figures. The registry ([`crate::kinds::KINDS`]) holds one line per kind; the rest
 //! of the tool sees kinds only through the object-safe [`Study`] and
 //! [`Finished`] traits below (after ripgrep's `Flag` trait: each part parses
 //! and validates itself).
@@ -8,7 +8,7 @@
 use super::{Ctx, Header};
 use crate::error::{RunError, StudyError};
 use crate::output::Doc;
-use crate::plot::Chart;
+use crate::plot::Figure;
 use crate::shard::{Shard, ShardRecord};
 use pareto_search::Observer;
 use serde::Serialize;
@@ -72,14 +72,6 @@ pub struct Work {
     pub rows: &'static str,
     /// Items in the whole list (designs, sample points).
     pub len: usize,
-}
-
-/// A figure: its file name in the plot directory and the chart.
-pub struct Figure {
-    /// File name, e.g. `front.svg`.
-    pub file: String,
-    /// The chart.
-    pub chart: Chart,
 }
 
 /// Files written beside the JSON result.

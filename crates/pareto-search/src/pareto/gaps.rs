@@ -46,9 +46,9 @@ pub(super) fn refine_gaps<P: Problem>(
         gaps.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         let widest = gaps.first().map_or(0.0, |g| g.0);
         let done = if widest <= spacing && front.len() >= settings.points {
-            Some(Stop::SpacingMet)
+            Some(Reason::SpacingMet)
         } else if gaps.is_empty() || widest <= DUPLICATE * 10.0 {
-            Some(Stop::OnlyDiscontinuities)
+            Some(Reason::OnlyDiscontinuities)
         } else {
             None
         };
@@ -76,7 +76,7 @@ pub(super) fn refine_gaps<P: Problem>(
             continue;
         }
         if solved >= *budget {
-            break Stop::Budget;
+            break Reason::SubproblemBudget;
         }
         let take = batch.min(*budget - solved).min(gaps.len());
         let tasks: Vec<usize> = gaps[..take].iter().map(|g| g.1).collect();

@@ -25,9 +25,10 @@
 //! With k ≥ 3 objectives ([`simplex`]) the ends are lexicographic optima
 //! (each objective least, then each other one, the rest by an augmented
 //! Chebyshev term: Pareto optimal, never weakly dominated), the box is the
-//! ideal and the nadir of those k(k − 1) points, and z runs over an even
-//! (Das–Dennis) lattice of the simplex Σ ẑ = 1 of that box with
-//! d = (1, …, 1)/√k; the box is re-estimated from the solved front and the
+//! ideal and the nadir of those k(k − 1) points, and each point w of an even
+//! (Das–Dennis) lattice of the simplex Σ w = 1 gives a ray from the ideal
+//! (z = 0) along d = (w + 0.01)/|w + 0.01| (the Chebyshev decomposition);
+//! the box is re-estimated from the solved front and the
 //! lattice solved again when it moved. Then the lattice's edges whose
 //! solutions lie further apart than the spacing are split (a finer lattice
 //! there, up to 8 × finer), an edge whose split lands on one of its ends
@@ -48,12 +49,12 @@
 //! `gaps.rs` the two-objective gap refinement and chord passes;
 //! `simplex.rs` the k-objective ends, lattice, holes and patches.
 
-use super::sample::{sobol, sobol_range};
+use super::sample::{SOBOL_MAX, sobol, sobol_range};
+use super::settings::{SettingsError, require, setters};
 use super::{
-    Evaluation, EvaluationError, Jacobian, Observer, Point, Problem, Space, Termination, sqp,
+    Evaluation, EvaluationError, Jacobian, Observer, Point, Problem, Reason, Refused, Space, sqp,
 };
 use rayon::prelude::*;
-use serde::Serialize;
 
 mod gaps;
 mod simplex;
@@ -106,31 +107,9 @@ impl Default for Settings {
     }
 }
 
-/// How the refinement ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Stop {
-    /// Every gap within the spacing and at least the points asked for.
-    SpacingMet,
-    /// The remaining gaps are discontinuities of the front (their
-    /// subproblems return nothing between their ends).
-    OnlyDiscontinuities,
-    /// The subproblem budget ran out first.
-    Budget,
-    /// The evaluation budget (`max_evaluations`) ran out first.
-    EvaluationBudget,
-    /// The wall-time limit (`max_seconds`) passed first.
-    TimeLimit,
-    /// Interrupted by the observer.
-    Interrupted,
-    /// No feasible point was found.
-    NoFeasiblePoint,
-    /// Only a piece of the sample was explored (a shard): no refinement.
-    ExplorationOnly,
-}
-
 /// What the refinement did.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RefinementCounts {
     /// Subproblems solved (the ends included).
     pub subproblems: usize,
@@ -156,7 +135,8 @@ pub struct RefinementCounts {
 }
 
 /// The spacing of a front.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Spacing {
     /// The spacing asked for (fraction of each objective's range).
     pub target: f64,
@@ -169,7 +149,7 @@ pub struct Spacing {
     /// k ≥ 3: at the ends of each lattice edge that is one).
     pub discontinuities: Vec<[f64; 2]>,
     /// Why the refinement stopped.
-    pub stopped: Stop,
+    pub stopped: Reason,
 }
 
 /// A searched front.
@@ -185,14 +165,12 @@ pub struct Run<T> {
     pub spacing: Spacing,
     /// Evaluations of the problem.
     pub evaluations: usize,
-    /// Evaluations the problem refused (dropped).
-    pub failed: usize,
-    /// Why the front is empty, when it is.
-    pub reason: Option<&'static str>,
+    /// Evaluations the problem refused (dropped): how many, the first few.
+    pub refused: Refused,
     /// Things the user should know (a tiny front, coinciding ends).
     pub warnings: Vec<String>,
     /// Whether every stage ran.
-    pub termination: Termination,
+    pub termination: Reason,
 }
 
 /// A piece of the exploration sample, explored alone (a shard).
@@ -203,10 +181,10 @@ pub struct Explored<T> {
     pub front: Vec<Point<T>>,
     /// Evaluations of the problem.
     pub evaluations: usize,
-    /// Evaluations the problem refused (dropped).
-    pub failed: usize,
+    /// Evaluations the problem refused (dropped): how many, the first few.
+    pub refused: Refused,
     /// Whether every point was evaluated.
-    pub termination: Termination,
+    pub termination: Reason,
 }
 
 /// Sample points evaluated at a time by [`explore`] (memory holds one
@@ -224,22 +202,30 @@ pub fn explore<P: Problem>(
     range: std::ops::Range<usize>,
     observer: &dyn Observer,
 ) -> Result<Explored<P::Payload>, Error> {
+    settings.validate()?;
     let k = problem.objectives();
     if k < 2 {
         return Err(Error::TooFewObjectives { objectives: k });
     }
+    if range.start >= range.end || range.end > settings.samples {
+        return Err(Error::Range {
+            start: range.start,
+            end: range.end,
+            samples: settings.samples,
+        });
+    }
     let space = Space::new(problem);
     observer.stage("exploration", range.len());
     let mut front: Vec<Point<P::Payload>> = Vec::new();
-    let mut failed = 0;
+    let mut refused = Refused::default();
     for start in range.clone().step_by(EXPLORE_CHUNK) {
         if observer.interrupted() {
             break;
         }
         let end = (start + EXPLORE_CHUNK).min(range.end);
         let xs = sobol_range(start..end, space.dim(), settings.seed);
-        let (points, refused) = space.evaluate_many(&xs, observer);
-        failed += refused;
+        let (points, more) = space.evaluate_many(&xs, observer);
+        refused.add(more);
         front.extend(points.into_iter().filter(|p| p.feasible()));
         let objectives: Vec<&[f64]> = front.iter().map(|p| p.objectives.as_slice()).collect();
         let keep = super::front::nondominated_exact(&objectives);
@@ -254,7 +240,7 @@ pub fn explore<P: Problem>(
     Ok(Explored {
         front,
         evaluations: space.evaluations(),
-        failed,
+        refused,
         termination: termination(observer),
     })
 }
@@ -263,7 +249,7 @@ pub fn explore<P: Problem>(
 pub const DUPLICATE: f64 = 1e-6;
 
 /// Why a front cannot be searched at all.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum Error {
     /// A front needs at least two objectives ([`super::minimise`] takes one).
     #[error("a Pareto front needs at least 2 objectives; the problem declares {objectives}")]
@@ -280,6 +266,19 @@ pub enum Error {
         expected: usize,
         /// Returned.
         returned: usize,
+    },
+    /// A setting is outside what the search accepts.
+    #[error("settings: {0}")]
+    Settings(#[from] SettingsError),
+    /// [`explore`]'s range is empty or reaches beyond the sample.
+    #[error("sample points {start}..{end} are not a piece of a sample of {samples}")]
+    Range {
+        /// The range's start.
+        start: usize,
+        /// Its end.
+        end: usize,
+        /// The sample's size (`samples`).
+        samples: usize,
     },
 }
 
@@ -325,34 +324,34 @@ impl<'a> Limits<'a> {
 
     /// Why a stage stops taking work, if it must: a budget, a limit or
     /// the observer.
-    pub(super) fn stop<P: Problem>(&self, space: &Space<P>) -> Option<Stop> {
+    pub(super) fn stop<P: Problem>(&self, space: &Space<P>) -> Option<Reason> {
         if self.interrupted() {
             Some(self.interrupted_stop())
         } else if self.spent(space) {
-            Some(Stop::EvaluationBudget)
+            Some(Reason::EvaluationBudget)
         } else {
             None
         }
     }
 
     /// The stop an interruption means: the time limit or the observer.
-    pub(super) fn interrupted_stop(&self) -> Stop {
+    pub(super) fn interrupted_stop(&self) -> Reason {
         if self.timed_out.load(std::sync::atomic::Ordering::Relaxed) {
-            Stop::TimeLimit
+            Reason::TimeLimit
         } else {
-            Stop::Interrupted
+            Reason::Interrupted
         }
     }
 
-    fn termination<P: Problem>(&self, space: &Space<P>) -> Termination {
+    fn termination<P: Problem>(&self, space: &Space<P>) -> Reason {
         if self.timed_out.load(std::sync::atomic::Ordering::Relaxed) {
-            Termination::TimeLimit
+            Reason::TimeLimit
         } else if self.inner.interrupted() {
-            Termination::Interrupted
+            Reason::Interrupted
         } else if self.spent(space) {
-            Termination::EvaluationBudget
+            Reason::EvaluationBudget
         } else {
-            Termination::Completed
+            Reason::Completed
         }
     }
 }
@@ -393,6 +392,83 @@ impl Settings {
             2.0 / simplex::divisions(self.points, k) as f64
         })
     }
+
+    /// The defaults, to change and [`SettingsBuilder::build`].
+    pub fn builder() -> SettingsBuilder {
+        SettingsBuilder(Self::default())
+    }
+
+    /// Checks every value ([`run`] and [`explore`] call it first): 1 ≤
+    /// `samples` ≤ 2³² (the Sobol index's range), `starts`, `budget` ≥ 1,
+    /// `points` ≥ 2, 0 < `spacing` < 1, `max_evaluations` ≥ 2, `max_seconds`
+    /// > 0, and the SQP's ([`sqp::Settings::validate`], as `sqp.…`).
+    pub fn validate(&self) -> Result<(), SettingsError> {
+        require(
+            self.samples >= 1 && self.samples <= SOBOL_MAX,
+            "samples",
+            self.samples,
+            "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
+        )?;
+        for (field, v) in [("starts", self.starts), ("budget", self.budget)] {
+            require(v >= 1, field, v, "must be at least 1")?;
+        }
+        require(
+            self.points >= 2,
+            "points",
+            self.points,
+            "must be at least 2 (the front's ends)",
+        )?;
+        if let Some(v) = self.spacing {
+            require(
+                v > 0.0 && v < 1.0,
+                "spacing",
+                v,
+                "must be above 0 and below 1 (a fraction of each objective's range)",
+            )?;
+        }
+        if let Some(v) = self.max_evaluations {
+            require(
+                v >= 2,
+                "max_evaluations",
+                v,
+                "must be at least 2 (the exploration takes at most half)",
+            )?;
+        }
+        if let Some(v) = self.max_seconds {
+            require(
+                v.is_finite() && v > 0.0,
+                "max_seconds",
+                v,
+                "must be a number of seconds above 0",
+            )?;
+        }
+        self.sqp.validate().map_err(|e| e.within("sqp"))
+    }
+}
+
+/// Builds validated [`Settings`]:
+/// `pareto::Settings::builder().samples(4096).points(50).build()?`.
+#[derive(Debug, Clone, Copy)]
+pub struct SettingsBuilder(Settings);
+
+setters!(SettingsBuilder {
+    samples: usize,
+    seed: u64,
+    starts: usize,
+    points: usize,
+    spacing: Option<f64>,
+    budget: usize,
+    max_evaluations: Option<usize>,
+    max_seconds: Option<f64>,
+    sqp: sqp::Settings,
+});
+
+impl SettingsBuilder {
+    /// The settings, when every value is allowed ([`Settings::validate`]).
+    pub fn build(self) -> Result<Settings, SettingsError> {
+        self.0.validate()?;
+        Ok(self.0)
+    }
 }
 
 /// Searches the front of `problem`: [`Error`] when it has fewer than two
@@ -402,6 +478,7 @@ pub fn run<P: Problem>(
     settings: &Settings,
     observer: &dyn Observer,
 ) -> Result<Run<P::Payload>, Error> {
+    settings.validate()?;
     let k = problem.objectives();
     if k < 2 {
         return Err(Error::TooFewObjectives { objectives: k });
@@ -415,13 +492,13 @@ pub fn run<P: Problem>(
         None => settings.samples,
     };
     let xs = sobol(samples, space.dim(), settings.seed);
-    let (sampled, failed) = space.evaluate_all(&xs, observer, "exploration");
+    let (sampled, refused) = space.evaluate_all(&xs, observer, "exploration");
     if let Some(e) = shape_error(&space) {
         observer.finish();
         return Err(e);
     }
     let mut counts = RefinementCounts::default();
-    let empty = |counts: RefinementCounts, reason, stopped| Run {
+    let empty = |counts: RefinementCounts, stopped| Run {
         front: Vec::new(),
         sampled_front: 0,
         refinement: RefinementCounts {
@@ -436,18 +513,13 @@ pub fn run<P: Problem>(
             stopped,
         },
         evaluations: space.evaluations(),
-        failed,
-        reason: Some(reason),
+        refused: refused.clone(),
         warnings: Vec::new(),
         termination: limits.termination(&space),
     };
     if sampled.is_empty() {
         observer.finish();
-        return Ok(empty(
-            counts,
-            "no sampled design could be evaluated",
-            Stop::NoFeasiblePoint,
-        ));
+        return Ok(empty(counts, Reason::NothingEvaluated));
     }
     let mut warnings = Vec::new();
     if samples < settings.samples {
@@ -507,11 +579,7 @@ pub fn run<P: Problem>(
     let feasible_found: Vec<&Point<P::Payload>> = found.iter().filter(|p| p.feasible()).collect();
     if feasible_found.is_empty() {
         observer.finish();
-        return Ok(empty(
-            counts,
-            "no feasible design found (samples and SQP from the least-violating samples)",
-            Stop::NoFeasiblePoint,
-        ));
+        return Ok(empty(counts, Reason::NoFeasiblePoint));
     }
     if k > 2 {
         let out = simplex::refine(
@@ -544,8 +612,7 @@ pub fn run<P: Problem>(
             refinement: counts,
             spacing: out.spacing,
             evaluations: space.evaluations(),
-            failed,
-            reason: None,
+            refused,
             warnings,
             termination: limits.termination(&space),
         });
@@ -620,14 +687,17 @@ pub fn run<P: Problem>(
     }
     if matches!(
         spacing.stopped,
-        Stop::Budget | Stop::EvaluationBudget | Stop::TimeLimit | Stop::Interrupted
+        Reason::SubproblemBudget
+            | Reason::EvaluationBudget
+            | Reason::TimeLimit
+            | Reason::Interrupted
     ) && spacing.achieved > spacing.target
     {
         warnings.push(format!(
             "the widest gap is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
             100.0 * spacing.achieved,
             100.0 * spacing.target,
-            stop_name(spacing.stopped)
+            spacing.stopped.code()
         ));
     }
     if !spacing.discontinuities.is_empty() {
@@ -663,8 +733,7 @@ pub fn run<P: Problem>(
         refinement: counts,
         spacing,
         evaluations: space.evaluations(),
-        failed,
-        reason: None,
+        refused,
         warnings,
         termination: limits.termination(&space),
     })
@@ -686,14 +755,6 @@ pub(super) fn sig(v: f64) -> String {
 /// Objective values for a message.
 pub(super) fn numbers(f: &[f64]) -> String {
     f.iter().map(|v| sig(*v)).collect::<Vec<_>>().join(", ")
-}
-
-/// The snake-case name of a stop, as the result spells it.
-pub(super) fn stop_name(stop: Stop) -> String {
-    serde_json::to_value(stop)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
 }
 
 /// Chord passes (re-solving points above their neighbours' chord) at most.
@@ -758,7 +819,7 @@ fn improve_ends<P: Problem>(
             let mut near: Vec<&Point<P::Payload>> = front.iter().collect();
             near.sort_by(|a, b| a.objectives[j].total_cmp(&b.objectives[j]));
             near.truncate(3);
-            // Every tenth front point too: an end on another branch.
+            // Every 25th front point too: an end on another branch.
             near.extend(front.iter().step_by(25));
             solve_at(space, scale, z, d, &near, sqp, observer)
         })
@@ -781,11 +842,11 @@ fn improve_ends<P: Problem>(
     improved
 }
 
-fn termination(observer: &dyn Observer) -> Termination {
+fn termination(observer: &dyn Observer) -> Reason {
     if observer.interrupted() {
-        Termination::Interrupted
+        Reason::Interrupted
     } else {
-        Termination::Completed
+        Reason::Completed
     }
 }
 

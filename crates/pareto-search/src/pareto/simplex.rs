@@ -4,7 +4,8 @@
 //!
 //! Reference points are integer compositions of the finest resolution
 //! `R = H·2^LEVELS` (so a point of every level has exact integer
-//! coordinates): ẑ = r/R, Σ ẑ = 1, each solved along d = (1, …, 1)/√k. Two
+//! coordinates): w = r/R, Σ w = 1, each solved along the ray from the ideal
+//! point along w lifted by [`LIFT`] and normalised ([`ray`]). Two
 //! reference points are neighbours at step s when they differ by
 //! s·(eᵢ − eⱼ); the first lattice has step 2^LEVELS, each split halves it.
 
@@ -208,7 +209,7 @@ pub(super) fn refine<P: Problem>(
     let threshold = settings.spacing_target(k);
     let budget = settings.budget * settings.points.max(8);
     let mut solved = 0usize;
-    let mut stopped: Option<Stop> = None;
+    let mut stopped: Option<Reason> = None;
     let mut budget_hit = false;
     observer.stage("refinement", budget);
 
@@ -473,16 +474,16 @@ pub(super) fn refine<P: Problem>(
     let stopped = match stopped {
         Some(s) => s,
         // Wider edges left unsplit: the budget ran out before them.
-        None if budget_hit || achieved > threshold => Stop::Budget,
-        None if !jumps.is_empty() => Stop::OnlyDiscontinuities,
-        None => Stop::SpacingMet,
+        None if budget_hit || achieved > threshold => Reason::SubproblemBudget,
+        None if !jumps.is_empty() => Reason::OnlyDiscontinuities,
+        None => Reason::SpacingMet,
     };
     if achieved > threshold {
         warnings.push(format!(
             "the widest distance between neighbouring solutions is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
             100.0 * achieved,
             100.0 * threshold,
-            stop_name(stopped)
+            stopped.code()
         ));
     }
     if let Some((dist, a, b)) = jumps.first() {

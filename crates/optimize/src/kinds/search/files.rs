@@ -110,18 +110,26 @@ impl Default for ExplorationFile {
     }
 }
 
-impl ExplorationFile {
-    /// The validated sample size.
-    pub fn resolve(&self, ctx: &Ctx) -> Result<usize, StudyError> {
-        if self.samples == 0 || self.samples > pareto_search::sample::SOBOL_MAX {
-            return Err(ctx.value(
-                "exploration.samples",
-                "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
-                &serde_json::json!(self.samples),
-            ));
-        }
-        Ok(self.samples)
-    }
+/// The study's error for a setting the engine refuses: its key in the
+/// study file (`exploration.samples` for the engine's `samples`), the value
+/// and the engine's words.
+pub fn settings_error(ctx: &Ctx, e: pareto_search::SettingsError) -> StudyError {
+    let key = match e.field {
+        "samples" => "exploration.samples",
+        "starts" => "refinement.starts",
+        "budget" => "refinement.budget",
+        "max_evaluations" => "refinement.max_evaluations",
+        "max_seconds" => "refinement.max_seconds",
+        "sqp.max_iterations" => "refinement.max_iterations",
+        "points" => "front.points",
+        "spacing" => "front.spacing",
+        other => other,
+    };
+    let got = match e.value {
+        pareto_search::settings::Value::Count(n) => serde_json::json!(n),
+        pareto_search::settings::Value::Number(x) => serde_json::json!(x),
+    };
+    ctx.value(key, e.allowed, &got)
 }
 
 /// `"refinement"`: the subproblems' starts and the SQP.
@@ -157,38 +165,6 @@ impl Default for RefinementFile {
 }
 
 impl RefinementFile {
-    /// Checks the values.
-    pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
-        for (field, v) in [
-            ("refinement.starts", self.starts),
-            ("refinement.max_iterations", self.max_iterations),
-            ("refinement.budget", self.budget),
-        ] {
-            if v == 0 {
-                return Err(ctx.value(field, "must be at least 1", &serde_json::json!(v)));
-            }
-        }
-        if let Some(v) = self.max_evaluations
-            && v < 2
-        {
-            return Err(ctx.value(
-                "refinement.max_evaluations",
-                "must be at least 2 (the exploration takes at most half)",
-                &serde_json::json!(v),
-            ));
-        }
-        if let Some(v) = self.max_seconds
-            && !(v.is_finite() && v > 0.0)
-        {
-            return Err(ctx.value(
-                "refinement.max_seconds",
-                "must be a number of seconds above 0",
-                &serde_json::json!(v),
-            ));
-        }
-        Ok(())
-    }
-
     /// The SQP settings.
     pub fn sqp(&self) -> pareto_search::sqp::Settings {
         pareto_search::sqp::Settings {
@@ -222,22 +198,13 @@ impl Default for FrontFile {
 }
 
 impl FrontFile {
-    /// Checks the values.
+    /// Checks the study's own range of `points` (the engine checks the rest).
     pub fn check(&self, ctx: &Ctx) -> Result<(), StudyError> {
         if self.points < 3 || self.points > 100_000 {
             return Err(ctx.value(
                 "front.points",
                 "must be a whole number from 3 to 100000",
                 &serde_json::json!(self.points),
-            ));
-        }
-        if let Some(spacing) = self.spacing
-            && !(spacing > 0.0 && spacing < 1.0)
-        {
-            return Err(ctx.value(
-                "front.spacing",
-                "must be above 0 and below 1 (a fraction of each objective's range)",
-                &serde_json::json!(spacing),
             ));
         }
         Ok(())

@@ -16,13 +16,13 @@ use crate::study::model::{BlendFile, GridFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::scenario::ScenarioFile;
 use crate::study::vehicle::VehicleFile;
-use serde::ser::SerializeMap;
 use serde::{Deserialize, Serialize};
 use suspension::{Design, FrequencyModel, Metric, Metrics};
 
 mod files;
 mod results;
 mod robust;
+pub use crate::named::Named;
 pub use files::*;
 pub use results::*;
 pub use robust::*;

@@ -3,21 +3,6 @@
 
 use super::*;
 
-/// Named values serialised as a JSON object in their order
-/// (`{"power_total": 3057.2, "accel_rms": 2.86}`).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Named<T = f64>(pub Vec<(&'static str, T)>);
-
-impl<T: Serialize> Serialize for Named<T> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut m = s.serialize_map(Some(self.0.len()))?;
-        for (k, v) in &self.0 {
-            m.serialize_entry(k, v)?;
-        }
-        m.end()
-    }
-}
-
 impl Named {
     /// The objectives of a point by name.
     pub fn objectives(space: &Space, values: &[f64]) -> Self {
@@ -31,6 +16,39 @@ impl Named {
                 .collect(),
         )
     }
+}
+
+/// The warning of a search whose model refused designs: how many, and the
+/// first few with their free variables and the model's words (none when
+/// every design was evaluated).
+pub fn refused_warning(space: &Space, refused: &pareto_search::Refused) -> Option<String> {
+    if refused.count == 0 {
+        return None;
+    }
+    let names: Vec<&'static str> = space
+        .problem
+        .free()
+        .into_iter()
+        .map(|i| crate::problem::VARIABLES[i])
+        .collect();
+    let first: Vec<String> = refused
+        .first
+        .iter()
+        .map(|f| {
+            let at: Vec<String> = names
+                .iter()
+                .zip(&f.x)
+                .map(|(k, v)| format!("{k} {v}"))
+                .collect();
+            format!("({}): {}", at.join(", "), f.error)
+        })
+        .collect();
+    Some(format!(
+        "the model refused {} design(s), left out of the search; the first {}: {}",
+        refused.count,
+        first.len(),
+        first.join("; ")
+    ))
 }
 
 /// A constraint's state at a point.

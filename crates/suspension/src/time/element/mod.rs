@@ -9,6 +9,8 @@
 //! implementations; a new element (a second HVRS type, a nonlinear shock
 //! absorber) is one file implementing [`ForceElement`].
 
+#[cfg(test)]
+mod contract;
 mod endstop;
 mod gas;
 mod gas_table;

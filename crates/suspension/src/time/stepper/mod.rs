@@ -7,6 +7,8 @@
 // equations they implement; iterator chains would hide that.
 #![allow(clippy::needless_range_loop)]
 
+#[cfg(test)]
+mod contract;
 mod dopri;
 mod rk4;
 mod rk4_linear;

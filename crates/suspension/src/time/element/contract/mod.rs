@@ -59,8 +59,15 @@
 //!   spring from rest: what the road puts in equals what is dissipated plus
 //!   the change of what is stored, within [`ENERGY_TOLERANCE`] (1e-5 of the
 //!   input), the crate's own threshold for a balance that closes (the
-//!   shipped models give 1e-9 to 3e-7). The run must cross every switch of
-//!   the law (its peak stroke beyond each one listed for the element).
+//!   shipped models give 1e-9 to 3e-7; these runs 2e-10 to 1.5e-6). The run
+//!   must cross every switch of the law (its peak stroke beyond each one
+//!   listed for the element). The balance sees the dissipated power at
+//!   every step but the stored energy only at the run's two ends, so it
+//!   catches a wrong power (of the element, or of the inner loop's
+//!   inlined copy of a shipped law, which the other contracts do not call)
+//!   and a wrong integration, not a stored energy off by a factor (1 % on
+//!   the gas spring's moves the residual by 3e-7): that is the conservative
+//!   contract's to catch.
 //!
 //! A contract that an element is known to break is listed with it
 //! ([`Case::known`]): its test then asserts that the contract still fails

@@ -19,7 +19,7 @@
 //!   error at t = 1024·h against the closed form, in each oscillator's
 //!   energy norm relative to its exact state. Between h, h/2 and h/4 each
 //!   halving's log₂ error ratio must be p ± 0.3: the ratio is 2ᵖ·(1 + O(ωh)²)
-//!   (within 0.03 of p at ωh ≤ 0.2), and the finest error (RK4 about 1e-5,
+//!   (the measured orders are within 0.015 of p), and the finest error (RK4 about 1e-5,
 //!   Dormand–Prince about 1e-8) is far above the rounding of 4096 steps
 //!   (about 1e-13), so the band leaves no room for a method of the wrong
 //!   order. The run must end at t = 1024·h exactly (the times are exact sums).
@@ -27,7 +27,8 @@
 //!   and 0.1 at h = 2⁻¹⁴ s) over 3200 steps, a hundred periods of the faster.
 //!   Each step multiplies an oscillator's energy by exactly |R(iωh)|², so the
 //!   method's bound on the drift is attained: |R|²ⁿ − 1 (RK4 ≈ −n(ωh)⁶/72,
-//!   −2.8e-3 and −4.4e-5 here; Dormand–Prince ≈ −n(ωh)⁶/1800). The measured
+//!   −2.8e-3 and −4.4e-5 here; Dormand–Prince ≈ −n(ωh)⁶/1800, −1.1e-4 and
+//!   −1.8e-6). The measured
 //!   drift must be that within 1e-3 of it (the prediction is exact; the
 //!   thousandth is far above the rounding, allowed for separately at 16 ε
 //!   per step): more drift, or a different one, is a different method.

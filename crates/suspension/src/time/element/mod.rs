@@ -7,7 +7,8 @@
 //! b the wheel, and s > 0 in compression). The linear springs and dampers of
 //! a network, the paper's gas spring, the one-way valve and the end-stop are
 //! implementations; a new element (a second HVRS type, a nonlinear shock
-//! absorber) is one file implementing [`ForceElement`].
+//! absorber) is one file implementing [`ForceElement`], tested by one line in
+//! the contract suite (`contract/mod.rs`).
 
 #[cfg(test)]
 mod contract;

@@ -1,7 +1,8 @@
 //! Steppers: one accepted step of an ODE method at a time, after diffsol's
 //! `OdeSolverMethod` (step towards a stop time, say when it is reached).
 //! The measuring loop ([`super::measure`]) drives them; adding a method is one
-//! file here plus one arm in [`super::simulate::simulate`].
+//! file here plus one arm in [`super::simulate::simulate`], and one line in
+//! the contract suite (`contract/mod.rs`) to test it.
 
 // Index loops over the masses of fixed-size state arrays read as the
 // equations they implement; iterator chains would hide that.

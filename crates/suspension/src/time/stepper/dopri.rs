@@ -57,7 +57,10 @@ const E: [f64; 7] = [
 ];
 
 /// Adaptive Dormand–Prince 5(4): relative and absolute tolerances on every
-/// displacement (m) and velocity (m/s), steps at most `dt_max` s.
+/// displacement (m) and velocity (m/s), steps at most `dt_max` s. A step
+/// that would leave less than the floor, [`min_step`], before its stop is
+/// stretched to land on it; a step the error control shrinks below the
+/// floor is [`ModelError::StepTooSmall`].
 #[derive(Debug, Clone)]
 pub(crate) struct Dopri5<const N: usize> {
     rtol: f64,
@@ -96,6 +99,11 @@ impl<const N: usize> Dopri5<N> {
             switches: 0,
         }
     }
+}
+
+/// The shortest step the error control may ask for at time `t`, s.
+fn min_step(t: f64) -> f64 {
+    1e-12 * (1.0 + t.abs())
 }
 
 /// The point at time `t` and state `x`, the laws held in `held`.
@@ -175,9 +183,19 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
         let p = self.current;
         let (t, x) = (p.t, p.x);
         loop {
-            let h = match self.to_switch {
-                Some((h, _)) => h,
-                None => self.dt.min(stop - t).min(self.dt_max),
+            let (h, to_stop) = match self.to_switch {
+                Some((h, _)) => (h, false),
+                None => {
+                    let (h, left) = (self.dt.min(self.dt_max), stop - t);
+                    // To the stop if it is within the step, or if the step
+                    // would leave less than the floor before it (a step of
+                    // dt_max from t ≈ stop − dt_max, t off by its rounding).
+                    if left <= h || left - h < min_step(stop) {
+                        (left, true)
+                    } else {
+                        (h, false)
+                    }
+                }
             };
             let mut kq = [[0.0; N]; 7];
             let mut kv = [[0.0; N]; 7];
@@ -242,12 +260,22 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
             } else {
                 (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
             };
+            let t_new = match (accepted, to_stop) {
+                // On the stop, not an ulp short of it.
+                (true, true) => (t + h).max(stop),
+                (true, false) => t + h,
+                (false, _) => t,
+            };
             if !(accepted && switching.is_some()) {
                 // (A step cut at a switch leaves the next step's length be.)
-                self.dt = (h * factor).min(self.dt_max);
+                let next = (h * factor).min(self.dt_max);
+                // Nor does a step shortened below the floor to meet the
+                // stop: its error tells nothing of the step after it.
+                if !(accepted && to_stop && next < min_step(t_new)) {
+                    self.dt = next;
+                }
             }
-            let t_new = if accepted { t + h } else { t };
-            if self.dt < 1e-12 * (1.0 + t_new.abs()) {
+            if self.dt < min_step(t_new) {
                 return Err(ModelError::StepTooSmall { time: t_new });
             }
             if accepted {

@@ -164,9 +164,5 @@ macro_rules! stepper_contracts {
 stepper_contracts! {
     rk4: |_, h| Rk4::new(h), order 4.0, stability RK4, any_model, known [];
     rk4_linear: |sys, h| Rk4Linear::new(sys, h, 1), order 4.0, stability RK4, linear_models, known [];
-    // Known: a step that leaves under 2e-13 s to its stop makes the next
-    // step's length (5 times it) fall below Dopri5's floor, 1e-12·(1 + |t|)
-    // s, and `step` fails with `StepTooSmall` although the stop was reached.
-    dopri5: |_, h| Dopri5::new(1e30, 1e30, h), order 5.0, stability DOPRI5, any_model,
-        known [stop_times_are_met];
+    dopri5: |_, h| Dopri5::new(1e30, 1e30, h), order 5.0, stability DOPRI5, any_model, known [];
 }

@@ -54,14 +54,19 @@ impl ForceElement for OneWayDamper {
             engaged: false,
         }
     }
-    /// The valve open (full damping): the stiffest case for the step limit.
     fn builtin(&self) -> Option<super::Builtin> {
         Some(super::Builtin::Valve(*self))
     }
+    /// The most damped piece, the stiffest case for the step limit: the
+    /// valve open (c), or the return stroke (r·c) with a return ratio above 1.
     fn linearised(&self) -> Linearised {
         Linearised {
             stiffness: 0.0,
-            damping: self.damping,
+            damping: if self.return_ratio > 1.0 {
+                self.damping * self.return_ratio
+            } else {
+                self.damping
+            },
         }
     }
 }

@@ -104,10 +104,8 @@ fn cases() -> Vec<Case> {
         Case::new(OneWayDamper::new(900.0, 0.1).unwrap(), 0.02, 1.0).edges(&[0.0]),
         Case::new(OneWayDamper::new(900.0, 1.0).unwrap(), 0.02, 1.0),
         // Return ratio above 1 (study files accept it): the return stroke is
-        // the more damped, the linearisation is the open valve's c.
-        Case::new(OneWayDamper::new(900.0, 2.0).unwrap(), 0.02, 1.0)
-            .edges(&[0.0])
-            .known(&[Contract::Linearised]),
+        // the more damped, the linearisation its r·c.
+        Case::new(OneWayDamper::new(900.0, 2.0).unwrap(), 0.02, 1.0).edges(&[0.0]),
         Case::new(EndStop::new(0.004, 2e6).unwrap(), 0.012, 1.0).edges(&[-0.004, 0.004]),
     ]
 }

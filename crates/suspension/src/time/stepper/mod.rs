@@ -1,12 +1,15 @@
 //! Steppers: one accepted step of an ODE method at a time, after diffsol's
 //! `OdeSolverMethod` (step towards a stop time, say when it is reached).
 //! The measuring loop ([`super::measure`]) drives them; adding a method is one
-//! file here plus one arm in [`super::simulate::simulate`].
+//! file here plus one arm in [`super::simulate::simulate`], and one line in
+//! the contract suite (`contract/mod.rs`) to test it.
 
 // Index loops over the masses of fixed-size state arrays read as the
 // equations they implement; iterator chains would hide that.
 #![allow(clippy::needless_range_loop)]
 
+#[cfg(test)]
+mod contract;
 mod dopri;
 mod rk4;
 mod rk4_linear;

@@ -510,3 +510,37 @@ fn exploration_shards_of_a_pareto_study_merge_to_the_whole_sample_front() {
         .sum();
     assert!(pieces > m["front"].as_array().unwrap().len());
 }
+
+#[test]
+fn a_shard_of_a_simulation_with_scenarios_draws_its_figures() {
+    // Rows run design by design within each scenario: a shard that starts
+    // in the second scenario draws its first row's design (it panicked,
+    // indexing the designs by the row).
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("s.json"), with_scenarios(SIMULATE)).unwrap();
+    let v: serde_json::Value = serde_json::from_str(SIMULATE).unwrap();
+    let n = v["designs"].as_array().unwrap().len();
+    let last = format!("{}/{}", 2 * n - 1, 2 * n);
+    let o = optimize(
+        &[
+            "s.json", "--quiet", "--shard", &last, "--out", "p.json", "--plots", "figs",
+        ],
+        d,
+        &[],
+    );
+    ok(&o);
+    let svgs = std::fs::read_dir(d.join("figs")).unwrap().count();
+    assert!(svgs > 0, "no figure drawn");
+    // Its one row is the last design, {"delta": 1, "chi": 3, ...}, in the
+    // second scenario.
+    assert_eq!(v["designs"][n - 1]["chi"], 3);
+    let figures = std::fs::read_dir(d.join("figs"))
+        .unwrap()
+        .map(|e| read(&e.unwrap().path()))
+        .collect::<String>();
+    assert!(
+        figures.contains("first design: δ\u{a0}1, χ\u{a0}3,"),
+        "the figures do not name the shard's design"
+    );
+}

@@ -99,7 +99,12 @@ impl Simulate {
     /// estimated and drawn.
     fn psd_notes(&self, out: &SimulateOutput) -> Vec<String> {
         vec![
-            design_note("first design", &self.designs[out.start]),
+            // Rows run design by design within each case: row i is design
+            // i mod n of case i div n.
+            design_note(
+                "first design",
+                &self.designs[out.start % self.designs.len().max(1)],
+            ),
             match &self.measured {
                 None => format!(
                     "{}, {} s periodic profile (Welch PSD)",

@@ -233,13 +233,40 @@ impl SuspensionProblem {
     }
 
     /// Every metric of a point, for reporting it (the search may have left
-    /// out the average amplitudes).
-    pub fn evaluated(&self, e: &Evaluated) -> Evaluated {
+    /// out the average amplitudes); the model's error when it cannot (the
+    /// caller keeps the search's metrics and says so).
+    pub fn evaluated(&self, e: &Evaluated) -> Result<Evaluated, ModelError> {
         if self.needs == Needs::ALL {
-            return e.clone();
+            return Ok(e.clone());
         }
         self.evaluate_design(&e.design, Needs::ALL)
-            .map_or_else(|_| e.clone(), |(_, _, full)| full)
+            .map(|(_, _, full)| full)
+    }
+
+    /// [`SuspensionProblem::evaluated`] for each payload in place: those
+    /// the model cannot evaluate again keep the search's metrics, and the
+    /// warning says how many and why (none when every one was).
+    pub fn evaluate_fully<'a>(
+        &self,
+        payloads: impl Iterator<Item = &'a mut Evaluated>,
+    ) -> Option<String> {
+        let (mut failed, mut first) = (0usize, None);
+        for p in payloads {
+            match self.evaluated(p) {
+                Ok(full) => *p = full,
+                Err(e) => {
+                    failed += 1;
+                    first.get_or_insert_with(|| e.to_string());
+                }
+            }
+        }
+        first.map(|e| {
+            format!(
+                "{failed} reported design(s) could not be evaluated again with every metric \
+                 (the first: {e}): they carry the metrics the search computed, the average \
+                 amplitudes missing (null)"
+            )
+        })
     }
 
     /// Objectives, constraint values and what to keep of a design, computing

@@ -39,10 +39,15 @@
 //!         })
 //!     }
 //! }
-//! // 20 points, no gap wider than 10 % of each objective's range.
-//! let settings = pareto::Settings {
-//!     samples: 256, points: 20, spacing: Some(0.1), ..pareto::Settings::default()
-//! };
+//! // 20 points, no gap wider than 10 % of each objective's range: settings
+//! // are checked when built (and again by `run`).
+//! let settings = pareto::Settings::builder()
+//!     .samples(256)
+//!     .points(20)
+//!     .spacing(Some(0.1))
+//!     .build()
+//!     .expect("valid settings");
+//! assert!(pareto::Settings::builder().samples(0).build().is_err());
 //! let run = pareto::run(&Schaffer, &settings, &Silent).expect("two objectives");
 //! // The front is x ∈ [0.5, 2]: f1 from 0.25 to 4, f2 from 2.25 to 0.
 //! let f1: Vec<f64> = run.front.iter().map(|p| p.objectives[0]).collect();

@@ -222,9 +222,10 @@ pub struct OptimiseOutput {
     pub seed: u64,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
-    /// The first refused designs, in words (the summary's).
+    /// What the summary warns of: the first refused designs, reported
+    /// designs that kept the search's metrics.
     #[serde(skip)]
-    refused: Option<String>,
+    notes: Vec<String>,
 }
 
 impl StudyKind for Optimise {
@@ -316,12 +317,12 @@ impl StudyKind for Optimise {
             ..self.settings.clone()
         };
         let mut m = minimise::run(p, &settings, env.observer)?;
-        if let Some(b) = &mut m.best {
-            b.point.payload = p.evaluated(&b.point.payload);
-        }
-        if let Some(Ok(s)) = &mut m.start {
-            s.payload = p.evaluated(&s.payload);
-        }
+        let partial = p.evaluate_fully(
+            m.best
+                .iter_mut()
+                .map(|b| &mut b.point.payload)
+                .chain(m.start.iter_mut().flatten().map(|s| &mut s.payload)),
+        );
         // The time-domain checks of a result, when verification is on: in
         // the study's model, or in each scenario's.
         let models = self.space.verification_models();
@@ -429,7 +430,10 @@ impl StudyKind for Optimise {
             inert_variables: self.space.inert.clone(),
             evaluations: m.evaluations,
             failed_evaluations: m.refused.count,
-            refused: super::search::refused_warning(&self.space, &m.refused),
+            notes: super::search::refused_warning(&self.space, &m.refused)
+                .into_iter()
+                .chain(partial)
+                .collect(),
             seed,
             conventions: self.space.conventions(),
         })
@@ -446,10 +450,11 @@ impl StudyKind for Optimise {
     }
 
     fn summary(&self, out: &OptimiseOutput) -> String {
-        let refused = out
-            .refused
-            .as_ref()
-            .map_or(String::new(), |w| format!("warning: {w}\n"));
+        let refused: String = out
+            .notes
+            .iter()
+            .map(|w| format!("warning: {w}\n"))
+            .collect();
         let Some(o) = &out.optimum else {
             return format!("no optimum: every start failed\n{refused}");
         };

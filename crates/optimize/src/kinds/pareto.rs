@@ -527,9 +527,11 @@ impl StudyKind for Pareto {
             // not verified either).
             Some(shard) => (self.explore_piece(&settings, shard, obs)?, &None),
         };
-        for q in &mut run.front {
-            q.payload = self.space.problem.evaluated(&q.payload);
-        }
+        let partial = self
+            .space
+            .problem
+            .evaluate_fully(run.front.iter_mut().map(|q| &mut q.payload));
+        run.warnings.extend(partial);
         let objectives: Vec<Vec<f64>> = run.front.iter().map(|q| q.objectives.clone()).collect();
         let hypervolume = Hypervolume::of(&objectives, self.reference_point.as_deref());
         // The models a point is simulated in: the study's, or each scenario's.

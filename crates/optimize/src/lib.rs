@@ -177,8 +177,9 @@ pub fn run_into<'a>(
                 path: path.to_path_buf(),
                 field: "--shard".into(),
                 message: format!(
-                    "{} studies run whole; sweep, evaluate, simulate and pareto studies can be sharded",
-                    study.kind()
+                    "{} studies run whole; {} studies can be sharded",
+                    study.kind(),
+                    kinds::kinds_where(|k| k.sharding != study::Sharding::None)
                 ),
                 got: format!("{s}"),
             }

@@ -85,7 +85,10 @@ fn run(args: &Args) -> anyhow::Result<()> {
     if args.markdown.is_some() && !study.markdown() {
         return Err(value_error(
             "--markdown",
-            "only reproduce studies have a Markdown table".into(),
+            format!(
+                "only {} studies have a Markdown table",
+                optimize::kinds::kinds_where(|k| k.markdown)
+            ),
             format!("{:?}", study.kind()),
         )
         .into());

@@ -836,3 +836,38 @@ fn an_inert_variable_is_reported_and_fixed() {
     );
     assert!(o.status.success() && o.stderr.is_empty(), "{}", stderr(&o));
 }
+
+#[test]
+fn messages_name_the_kinds_the_registry_knows() {
+    let dir = tempfile::tempdir().unwrap();
+    let studies = repo().join("studies");
+    let paper = studies.join("paper.json");
+    let evaluate = studies.join("evaluate.json");
+    let md = dir.path().join("t.md");
+    // Markdown: the kinds that write one (reproduce), not a list of the CLI's own.
+    let o = optimize(
+        &[
+            evaluate.to_str().unwrap(),
+            "--markdown",
+            md.to_str().unwrap(),
+        ],
+        dir.path(),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("only reproduce studies have a Markdown table"),
+        "{}",
+        stderr(&o)
+    );
+    // Shards: every kind with a work list, in the registry's order.
+    let o = optimize(&[paper.to_str().unwrap(), "--shard", "0/2"], dir.path());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains(
+            "reproduce studies run whole; evaluate, simulate, pareto and sweep studies can be sharded"
+        ),
+        "{}",
+        stderr(&o)
+    );
+    assert!(!md.exists());
+}

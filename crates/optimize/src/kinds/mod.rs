@@ -10,4 +10,4 @@ pub mod search;
 pub mod simulate;
 pub mod sweep;
 
-pub use registry::{KINDS, parse, schema};
+pub use registry::{KINDS, kinds_where, parse, schema};

@@ -21,6 +21,18 @@ fn names() -> String {
     KINDS.iter().map(|k| k.name).collect::<Vec<_>>().join(", ")
 }
 
+/// The names of the kinds `which` selects, in words: "a", "a and b",
+/// "a, b and c" (the CLI's messages name kinds from here, never by a list
+/// of their own).
+pub fn kinds_where(which: impl Fn(&Entry) -> bool) -> String {
+    let names: Vec<&str> = KINDS.iter().filter(|k| which(k)).map(|k| k.name).collect();
+    match names.as_slice() {
+        [] => "no".into(),
+        [one] => (*one).into(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
+}
+
 #[derive(serde::Deserialize)]
 struct KindOnly {
     kind: Option<serde_json::Value>,

@@ -345,6 +345,8 @@ pub struct Entry {
     pub schema: fn() -> serde_json::Value,
     /// How its shards merge ([`StudyKind::SHARDING`]).
     pub sharding: Sharding,
+    /// Whether it writes a Markdown page ([`StudyKind::MARKDOWN`]).
+    pub markdown: bool,
 }
 
 /// The registry entry of kind K.
@@ -354,6 +356,7 @@ pub const fn entry<K: StudyKind>() -> Entry {
         parse: parse_kind::<K>,
         schema: schema_of::<K>,
         sharding: K::SHARDING,
+        markdown: K::MARKDOWN,
     }
 }
 

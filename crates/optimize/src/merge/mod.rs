@@ -6,7 +6,7 @@
 //! every field but the counts equal to the first shard's), once to copy its
 //! rows as they stand.
 //! The merged document is the first shard's with the rows of every shard in
-//! order, the counts (`evaluations`, `failed_evaluations`) summed and a new
+//! order, the counts the kind names (`StudyKind::SUMMED`) summed and a new
 //! provenance, so it is byte for byte the unsharded run's apart from the
 //! provenance (tested). A CSV table beside the shards is merged likewise.
 //! Shards of a Pareto study's exploration ([`Sharding::Front`]) merge into
@@ -20,10 +20,6 @@ use crate::study::Sharding;
 use serde::{Deserialize, Serialize};
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
-
-/// Fields after the rows that count work: summed over the shards. Every
-/// other field of the kind's must be the same in every shard.
-pub const SUMMED: &[&str] = &["evaluations", "failed_evaluations"];
 
 /// The envelope's own fields, made anew for the merged result.
 const ENVELOPE: &[&str] = &["complete", "reason", "provenance"];
@@ -44,6 +40,15 @@ fn sharding(kind: &str) -> Sharding {
         .iter()
         .find(|k| k.name == kind)
         .map_or(Sharding::None, |k| k.sharding)
+}
+
+/// The fields of the shards' kind that count work, summed by the merge
+/// ([`crate::study::StudyKind::SUMMED`]).
+fn summed(kind: &str) -> &'static [&'static str] {
+    crate::kinds::KINDS
+        .iter()
+        .find(|k| k.name == kind)
+        .map_or(&[], |k| k.summed)
 }
 
 /// Why shards cannot be merged.
@@ -261,7 +266,7 @@ fn same_study(first: &ShardDoc, doc: &ShardDoc) -> Result<(), MergeError> {
     };
     for (key, raw) in &first.fields {
         let key_ = key.as_str();
-        if SUMMED.contains(&key_) || ENVELOPE.contains(&key_) || own.contains(&key_) {
+        if summed(&a.kind).contains(&key_) || ENVELOPE.contains(&key_) || own.contains(&key_) {
             continue;
         }
         if let Some(raw) = raw
@@ -368,7 +373,7 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
     let csvs = csv_paths(&order)?;
 
     let mut sums = Vec::new();
-    for key in SUMMED {
+    for key in summed(&first.provenance.kind) {
         let mut total: Option<u64> = None;
         for d in &order {
             if let Some(raw) = d.raw(key) {

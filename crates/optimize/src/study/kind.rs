@@ -99,6 +99,9 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
     const MARKDOWN: bool = false;
     /// How its runs split into shards (`--shard`) and merge back.
     const SHARDING: Sharding = Sharding::None;
+    /// Fields of its output that count work: summed over the shards by
+    /// `optimize merge` (every other field must be equal in every shard).
+    const SUMMED: &'static [&'static str] = &["evaluations", "failed_evaluations"];
 
     /// Validates a parsed file into the study (errors name the field).
     fn validate(file: Self::File, ctx: &Ctx) -> Result<Self, StudyError>;
@@ -347,6 +350,8 @@ pub struct Entry {
     pub sharding: Sharding,
     /// Whether it writes a Markdown page ([`StudyKind::MARKDOWN`]).
     pub markdown: bool,
+    /// Its fields summed by a merge ([`StudyKind::SUMMED`]).
+    pub summed: &'static [&'static str],
 }
 
 /// The registry entry of kind K.
@@ -357,6 +362,7 @@ pub const fn entry<K: StudyKind>() -> Entry {
         schema: schema_of::<K>,
         sharding: K::SHARDING,
         markdown: K::MARKDOWN,
+        summed: K::SUMMED,
     }
 }
 

@@ -470,4 +470,14 @@ fn an_evaluation_budget_in_the_study_stops_the_search_with_its_reason() {
         e.contains("refinement.max_evaluations") && e.contains("pareto studies only"),
         "{e}"
     );
+    // Nor does a subproblem budget, which an optimise study has no use for.
+    v["refinement"] = serde_json::json!({"budget": 8});
+    let e = parse(&v.to_string(), Path::new("test.json"))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("refinement.budget") && e.contains("pareto studies only"),
+        "{e}"
+    );
 }

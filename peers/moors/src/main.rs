@@ -97,6 +97,7 @@ fn ours(text: &str, path: &Path, seed: u64) -> Result<RunResult> {
             quiet: true,
             seed: Some(seed),
             csv: false,
+            shard: None,
         },
     )?;
     let wall_s = t.elapsed().as_secs_f64();

@@ -62,7 +62,8 @@ pub struct OptimiseFile {
     seed: u64,
     #[serde(default)]
     exploration: ExplorationFile,
-    /// `starts` and `max_iterations` (`budget` is not used).
+    /// `starts` and `max_iterations` (`budget`, `max_evaluations` and
+    /// `max_seconds` are pareto's: refused here).
     #[serde(default)]
     refinement: RefinementFile,
     /// Time-domain verification of the optimum and the start (as in `pareto`).
@@ -263,6 +264,7 @@ impl StudyKind for Optimise {
             ));
         }
         for (field, set) in [
+            ("refinement.budget", f.refinement.budget.is_some()),
             (
                 "refinement.max_evaluations",
                 f.refinement.max_evaluations.is_some(),

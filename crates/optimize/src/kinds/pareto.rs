@@ -469,7 +469,11 @@ impl StudyKind for Pareto {
             .starts(f.refinement.starts)
             .points(f.front.points)
             .spacing(f.front.spacing)
-            .budget(f.refinement.budget)
+            .budget(
+                f.refinement
+                    .budget
+                    .unwrap_or(pareto::Settings::default().budget),
+            )
             .max_evaluations(f.refinement.max_evaluations)
             .max_seconds(f.refinement.max_seconds)
             .sqp(f.refinement.sqp())

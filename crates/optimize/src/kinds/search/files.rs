@@ -140,8 +140,9 @@ pub struct RefinementFile {
     pub starts: usize,
     /// SQP iterations (≥ 1).
     pub max_iterations: usize,
-    /// Most subproblems, as a multiple of `front.points` (≥ 1).
-    pub budget: usize,
+    /// Most subproblems, as a multiple of `front.points` (≥ 1; pareto
+    /// studies, default 4).
+    pub budget: Option<usize>,
     /// Most evaluations of the model, the exploration's included (≥ 2;
     /// pareto studies). Checked between batches of subproblems, so that the
     /// run stays the same whatever the thread count; the exploration takes
@@ -157,7 +158,7 @@ impl Default for RefinementFile {
         Self {
             starts: 2,
             max_iterations: 40,
-            budget: 4,
+            budget: None,
             max_evaluations: None,
             max_seconds: None,
         }

@@ -479,8 +479,9 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
     })
 }
 
-/// A value's text as it stands in a document at depth 1.
-fn depth1(value: &impl Serialize) -> String {
+/// The text of a top-level field's value as the document writes it (pretty,
+/// indented as at depth 1).
+fn field_text(value: &impl Serialize) -> String {
     serde_json::to_string_pretty(value)
         .unwrap_or_else(|_| "null".into())
         .replace('\n', "\n  ")
@@ -560,9 +561,9 @@ fn write_front(
     };
     for (key, raw) in &first.fields {
         let text = match key.as_str() {
-            "front" => depth1(&front),
-            "hypervolume" => depth1(&hypervolume),
-            "verdicts" => depth1(&verdicts),
+            "front" => field_text(&front),
+            "hypervolume" => field_text(&hypervolume),
+            "verdicts" => field_text(&verdicts),
             "sampled_front" => front.len().to_string(),
             "per_point" => {
                 // Exploration only: evaluations, and no SQP work.
@@ -575,18 +576,18 @@ fn write_front(
                 } else {
                     evaluations as f64 / front.len() as f64
                 };
-                depth1(&json!({
+                field_text(&json!({
                     "evaluations": per,
                     "gradient_evaluations": 0.0,
                     "iterations": 0.0,
                     "qps": 0.0
                 }))
             }
-            "warnings" => depth1(&warnings),
+            "warnings" => field_text(&warnings),
             "complete" => "true".into(),
             "reason" if !front.is_empty() => continue,
-            "reason" => depth1(&"no feasible design in the whole sample"),
-            "provenance" => depth1(provenance),
+            "reason" => field_text(&"no feasible design in the whole sample"),
+            "provenance" => field_text(provenance),
             k => match sums.iter().find(|(s, _)| *s == k) {
                 Some((_, total)) => total.to_string(),
                 None => raw.as_deref().unwrap_or("null").to_string(),

@@ -1,0 +1,319 @@
+//! The front's figures: one for two objectives (`front.svg`), the three
+//! pairwise projections for three, with each scenario at the front's
+//! designs, the paper's design (and the limits it breaks) and the
+//! traditional reference.
+
+use super::Pareto;
+use super::notes::{excess_note, paper_name};
+use super::report::{ParetoOutput, Stopped};
+use crate::kinds::search::ScenarioReport;
+use crate::plot::{Chart, Look, Mark, Over, Series, metric_axis, metric_short};
+use crate::problem::{ModelKind, Point, SuspensionProblem};
+use crate::study::Figure;
+use pareto_search::Space as SearchSpace;
+use suspension::{Blend, Design};
+
+/// What every figure of a front shares.
+struct Parts {
+    /// The number of objectives.
+    k: usize,
+    scenarios: Vec<ScenarioReport>,
+    /// The traditional car's objectives, aggregated as the front's are.
+    reference: Vec<f64>,
+    /// The paper's design, evaluated.
+    paper: Option<Point>,
+    /// Its legend entry (with the limits it breaks).
+    paper_name: String,
+    notes: Vec<String>,
+    /// A shard's piece of the sample.
+    sampled: bool,
+    front_words: &'static str,
+    problem: &'static str,
+    blend: Blend,
+    /// The front's points in the first objective's order.
+    order: Vec<usize>,
+}
+
+/// How objective `i` is taken over `n_scenarios` scenarios.
+fn over(p: &SuspensionProblem, n_scenarios: usize, i: usize) -> Over {
+    match (n_scenarios, p.aggregate.get(i)) {
+        (0, _) | (_, None) => Over::One,
+        (n, Some(crate::problem::Aggregate::Worst)) => Over::Worst(n),
+        (n, Some(crate::problem::Aggregate::Mean)) => Over::Mean(n),
+    }
+}
+
+impl Pareto {
+    /// The front with the paper's design and the traditional reference: one
+    /// figure for two objectives (`front.svg`), the three pairwise
+    /// projections for three (`front-<i>-<j>.svg`, objectives numbered from 1).
+    pub(super) fn front_charts(&self, out: &ParetoOutput) -> anyhow::Result<Vec<Figure>> {
+        let p = &self.space.problem;
+        if out.points.is_empty() {
+            return Ok(Vec::new());
+        }
+        let k = p.objectives.len();
+        let pairs: Vec<(usize, usize)> = if k == 2 {
+            vec![(0, 1)]
+        } else {
+            vec![(0, 1), (0, 2), (1, 2)]
+        };
+        let parts = self.parts(out);
+        let figures = pairs
+            .into_iter()
+            .map(|(i, j)| self.figure(out, &parts, i, j))
+            .collect();
+        Ok(figures)
+    }
+
+    /// What every figure shares: the reference, the paper's design, the
+    /// notes, the problem's words and the front's order.
+    fn parts(&self, out: &ParetoOutput) -> Parts {
+        let p = &self.space.problem;
+        let k = p.objectives.len();
+        let space = SearchSpace::new(p);
+        let paper = space
+            .evaluate(&space.scaled(&p.free_values(&Design::paper())))
+            .ok();
+        let r = &self.space.reference;
+        let scenarios = self.space.scenario_reports();
+        // The traditional car's objectives, aggregated as the front's are.
+        let reference: Vec<f64> = if scenarios.is_empty() {
+            p.objectives.iter().map(|o| o.get(&r.metrics)).collect()
+        } else {
+            p.objectives
+                .iter()
+                .zip(&p.aggregate)
+                .map(|(o, a)| p.aggregated(*a, |s| o.get(&scenarios[s].reference)))
+                .collect()
+        };
+        let blend = self.space.model.blend();
+        let blended = blend != Blend::None;
+        let problem = match (blended, p.feasible_in.contains(&ModelKind::Linear)) {
+            (true, false) => "the paper's method (P(H)-blended model, limits held in it only)",
+            (true, true) => {
+                "the paper's problem held physically (P(H)-blended objectives, limits also in the linear model)"
+            }
+            (false, _) => "the physical problem (linear model)",
+        };
+        // A shard's piece of the sample: say so on the figure.
+        let sampled = out.spacing.stopped == Stopped::ExplorationOnly;
+        let mut notes = self.notes(&scenarios, sampled);
+        let breaks = self.paper_breaks(paper.as_ref(), scenarios.is_empty());
+        if !breaks.is_empty() {
+            notes.push(excess_note(&breaks, &scenarios));
+        }
+        // The front's points in the first objective's order.
+        let mut order: Vec<usize> = (0..out.points.len()).collect();
+        order.sort_by(|&a, &b| out.points[a].objectives[0].total_cmp(&out.points[b].objectives[0]));
+        Parts {
+            k,
+            paper_name: paper_name(&breaks),
+            scenarios,
+            reference,
+            paper,
+            notes,
+            sampled,
+            front_words: if sampled { "sampled front" } else { "front" },
+            problem,
+            blend,
+            order,
+        }
+    }
+
+    /// One figure: objective `j` against objective `i` (the third as
+    /// colour with three).
+    fn figure(&self, out: &ParetoOutput, parts: &Parts, i: usize, j: usize) -> Figure {
+        let p = &self.space.problem;
+        let k = parts.k;
+        let n_scenarios = parts.scenarios.len();
+        // Each scenario is drawn on the axes beside the aggregate.
+        let axis = |i: usize| {
+            metric_axis(
+                p.objectives[i],
+                parts.blend,
+                over(p, n_scenarios, i),
+                n_scenarios > 0,
+            )
+        };
+        // Three objectives: the third as colour.
+        let third = (k == 3).then(|| 3 - i - j);
+        let front = if parts.sampled {
+            "Sampled Pareto front (a piece of the exploration sample)".to_string()
+        } else if !parts.scenarios.is_empty() {
+            format!(
+                "Robust Pareto front over {} scenarios",
+                parts.scenarios.len()
+            )
+        } else {
+            "Pareto front".to_string()
+        };
+        let of = if k == 3 { " of 3 objectives" } else { "" };
+        let shown = format!(
+            "{} against {}",
+            metric_short(p.objectives[j]),
+            metric_short(p.objectives[i])
+        );
+        let shown = match third {
+            Some(c) => format!("{shown}, colour: {}", metric_short(p.objectives[c])),
+            None => shown,
+        };
+        Figure {
+            file: if k == 2 {
+                "front.svg".into()
+            } else {
+                format!("front-{}-{}.svg", i + 1, j + 1)
+            },
+            chart: Chart {
+                notes: parts.notes.clone(),
+                title: format!("{front}{of}, {}: {shown}", parts.problem),
+                x_label: axis(i),
+                y_label: axis(j),
+                x_log: false,
+                y_log: false,
+                series: self.series(out, parts, i, j, third),
+                lower: None,
+                colour_bar: third.map(|c| {
+                    metric_axis(p.objectives[c], parts.blend, over(p, n_scenarios, c), false)
+                }),
+            },
+        }
+    }
+
+    /// A figure's series: the front by verdict, each scenario, the paper's
+    /// design and the traditional reference.
+    fn series(
+        &self,
+        out: &ParetoOutput,
+        parts: &Parts,
+        i: usize,
+        j: usize,
+        third: Option<usize>,
+    ) -> Vec<Series> {
+        let split = |holds: bool| -> (Vec<(f64, f64)>, Vec<f64>) {
+            out.points
+                .iter()
+                .zip(&out.front)
+                .filter(|(_, f)| f.verdict.holds_physically() == holds)
+                .map(|(q, _)| {
+                    (
+                        (q.objectives[i], q.objectives[j]),
+                        third.map_or(f64::NAN, |c| q.objectives[c]),
+                    )
+                })
+                .unzip()
+        };
+        let colour = |s: Series, values: Vec<f64>| match third {
+            Some(_) => s.coloured(values),
+            None => s,
+        };
+        let front_words = parts.front_words;
+        // A series per verdict, only where it has points (a front
+        // that fails everywhere shows no empty "front" entry).
+        let mut list = Vec::new();
+        let (holding, values) = split(true);
+        if !holding.is_empty() {
+            list.push(colour(
+                Series::new(
+                    Look::Front,
+                    Mark::Circle,
+                    &format!("{front_words}, holds physically"),
+                    holding,
+                ),
+                values,
+            ));
+        }
+        let (failing, values) = split(false);
+        if !failing.is_empty() {
+            list.push(colour(
+                Series::new(
+                    Look::FrontFails,
+                    Mark::Ring,
+                    &format!("{front_words}, fails physically"),
+                    failing,
+                ),
+                values,
+            ));
+        }
+        // Each scenario at the front's designs: the spread the
+        // aggregate hides.
+        for (s, sc) in parts.scenarios.iter().enumerate() {
+            list.push(self.scenario_series(out, parts, s, sc, i, j));
+        }
+        if let Some(q) = &parts.paper {
+            list.push(Series::new(
+                Look::Paper,
+                Mark::Triangle,
+                &parts.paper_name,
+                vec![(q.objectives[i], q.objectives[j])],
+            ));
+        }
+        list.push(Series::new(
+            Look::Traditional,
+            Mark::Square,
+            if parts.scenarios.is_empty() {
+                "traditional reference (ξ\u{a0}0.25)"
+            } else {
+                "traditional reference (ξ\u{a0}0.25), aggregated as the front"
+            },
+            vec![(parts.reference[i], parts.reference[j])],
+        ));
+        list
+    }
+
+    /// Scenario `s` at the front's designs.
+    fn scenario_series(
+        &self,
+        out: &ParetoOutput,
+        parts: &Parts,
+        s: usize,
+        sc: &ScenarioReport,
+        i: usize,
+        j: usize,
+    ) -> Series {
+        let p = &self.space.problem;
+        let k = parts.k;
+        let order = &parts.order;
+        let at = |q: &Point| {
+            let m = &q.payload.scenarios.get(s)?.metrics;
+            Some((p.objectives[i].get(m), p.objectives[j].get(m)))
+        };
+        // Two objectives: a line along the front (in the first
+        // objective's order), broken where the front jumps; a
+        // projection of three would zigzag, so rings.
+        let pts: Vec<(f64, f64)> = if k == 2 {
+            let mut pts = Vec::new();
+            for (n, &o) in order.iter().enumerate() {
+                if n > 0 {
+                    let prev = &out.points[order[n - 1]];
+                    if jump(
+                        &out.spacing.discontinuities,
+                        prev.objectives[0],
+                        out.points[o].objectives[0],
+                    ) {
+                        pts.push((f64::NAN, f64::NAN));
+                    }
+                }
+                pts.extend(at(&out.points[o]));
+            }
+            pts
+        } else {
+            out.points.iter().filter_map(at).collect()
+        };
+        let mark = match (k, s % 2) {
+            (2, 0) => Mark::Solid(2),
+            (2, _) => Mark::Dashed,
+            _ => Mark::Ring,
+        };
+        Series::new(Look::Scenario(s), mark, &sc.name, pts)
+    }
+}
+
+/// Where the front jumps (two objectives): no line across `a`–`b` when
+/// they are a discontinuity's ends.
+fn jump(jumps: &[[f64; 2]], a: f64, b: f64) -> bool {
+    let near = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300);
+    jumps
+        .iter()
+        .any(|d| (near(d[0], a) && near(d[1], b)) || (near(d[0], b) && near(d[1], a)))
+}

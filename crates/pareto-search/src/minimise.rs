@@ -1,8 +1,8 @@
 //! One objective under constraints: the SQP from the best points of a Sobol
 //! exploration (and from a given start), the best result kept.
 
-use super::sample::{SOBOL_MAX, sobol};
-use super::settings::{SettingsError, require, setters};
+use super::sample::sobol;
+use super::settings::{SettingsError, builder, require, sample_count};
 use super::{EvaluationError, Observer, Point, Problem, Reason, Refused, Space, sqp};
 use rayon::prelude::*;
 
@@ -34,21 +34,11 @@ impl Default for Settings {
 }
 
 impl Settings {
-    /// The defaults, to change and [`SettingsBuilder::build`].
-    pub fn builder() -> SettingsBuilder {
-        SettingsBuilder(Self::default())
-    }
-
     /// Checks every value ([`run`] calls it first): 1 ≤ `samples` ≤ 2³²,
     /// `starts` ≥ 1, a `start` of finite values in [0, 1], and the SQP's
     /// (as `sqp.…`). The start's length is the problem's to check.
     pub fn validate(&self) -> Result<(), SettingsError> {
-        require(
-            self.samples >= 1 && self.samples <= SOBOL_MAX,
-            "samples",
-            self.samples,
-            "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
-        )?;
+        sample_count(self.samples)?;
         require(
             self.starts >= 1,
             "starts",
@@ -68,25 +58,16 @@ impl Settings {
     }
 }
 
-/// Builds validated [`Settings`]: `minimise::Settings::builder().samples(1024).build()?`.
-#[derive(Debug, Clone)]
-pub struct SettingsBuilder(Settings);
-
-setters!(SettingsBuilder {
-    samples: usize,
-    seed: u64,
-    starts: usize,
-    start: Option<Vec<f64>>,
-    sqp: sqp::Settings,
-});
-
-impl SettingsBuilder {
-    /// The settings, when every value is allowed ([`Settings::validate`]).
-    pub fn build(self) -> Result<Settings, SettingsError> {
-        self.0.validate()?;
-        Ok(self.0)
+builder!(
+    /// Builds validated [`Settings`]: `minimise::Settings::builder().samples(1024).build()?`.
+    Settings => SettingsBuilder {
+        samples: usize,
+        seed: u64,
+        starts: usize,
+        start: Option<Vec<f64>>,
+        sqp: sqp::Settings,
     }
-}
+);
 
 /// The result of a minimisation.
 #[derive(Debug, Clone)]

@@ -89,10 +89,33 @@ pub(crate) fn require(
     }
 }
 
-/// A builder's setter for each named field: `name(value)` sets it (an
-/// `Option` field takes `Some(value)` or `None`).
-macro_rules! setters {
-    ($builder:ident { $($field:ident: $ty:ty),* $(,)? }) => {
+/// `samples` within a Sobol sample's range (1 to 2³², its index's width).
+pub(crate) fn sample_count(samples: usize) -> Result<(), SettingsError> {
+    require(
+        (1..=crate::sample::SOBOL_MAX).contains(&samples),
+        "samples",
+        samples,
+        "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
+    )
+}
+
+/// A validating builder for a solver's `Settings` (which must have
+/// `Default` and `validate`): `Settings::builder()`, a setter per named
+/// field (`name(value)`; an `Option` field takes `Some(value)` or `None`)
+/// and `build()`, which returns the settings when `validate` allows them.
+macro_rules! builder {
+    ($(#[$doc:meta])* $settings:ident => $builder:ident { $($field:ident: $ty:ty),* $(,)? }) => {
+        impl $settings {
+            /// The defaults, to change and build ([`SettingsBuilder::build`]).
+            pub fn builder() -> $builder {
+                $builder(Self::default())
+            }
+        }
+
+        $(#[$doc])*
+        #[derive(Debug, Clone)]
+        pub struct $builder($settings);
+
         impl $builder {
             $(
                 #[doc = concat!("Sets `", stringify!($field), "` (see the field's documentation).")]
@@ -101,7 +124,13 @@ macro_rules! setters {
                     self
                 }
             )*
+
+            /// The settings, when every value is allowed (`Settings::validate`).
+            pub fn build(self) -> Result<$settings, SettingsError> {
+                self.0.validate()?;
+                Ok(self.0)
+            }
         }
     };
 }
-pub(crate) use setters;
+pub(crate) use builder;

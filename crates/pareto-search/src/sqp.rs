@@ -10,7 +10,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::qp::{Qp, dot, quad};
-use super::settings::{SettingsError, require, setters};
+use super::settings::{SettingsError, builder, require};
 use super::{EvaluationError, Observer, Point, Problem, Reason, Space};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
@@ -68,11 +68,6 @@ impl Default for Settings {
 }
 
 impl Settings {
-    /// The defaults, to change and [`SettingsBuilder::build`].
-    pub fn builder() -> SettingsBuilder {
-        SettingsBuilder(Self::default())
-    }
-
     /// Checks every value: at least one iteration; 0 < `min_radius` <
     /// `radius` ≤ 1; 0 < `fd_step` ≤ 0.1; `step_tolerance` > 0;
     /// `reduction_tolerance` ≥ 0 (all in scaled units, finite).
@@ -116,28 +111,19 @@ impl Settings {
     }
 }
 
-/// Builds validated [`Settings`]:
-/// `sqp::Settings::builder().max_iterations(60).build()?`.
-#[derive(Debug, Clone, Copy)]
-pub struct SettingsBuilder(Settings);
-
-setters!(SettingsBuilder {
-    max_iterations: usize,
-    radius: f64,
-    min_radius: f64,
-    fd_step: f64,
-    step_tolerance: f64,
-    polish_iterations: u64,
-    reduction_tolerance: f64,
-});
-
-impl SettingsBuilder {
-    /// The settings, when every value is allowed ([`Settings::validate`]).
-    pub fn build(self) -> Result<Settings, SettingsError> {
-        self.0.validate()?;
-        Ok(self.0)
+builder!(
+    /// Builds validated [`Settings`]:
+    /// `sqp::Settings::builder().max_iterations(60).build()?`.
+    Settings => SettingsBuilder {
+        max_iterations: usize,
+        radius: f64,
+        min_radius: f64,
+        fd_step: f64,
+        step_tolerance: f64,
+        polish_iterations: u64,
+        reduction_tolerance: f64,
     }
-}
+);
 
 /// Why a run could not start.
 #[derive(Debug, Error)]

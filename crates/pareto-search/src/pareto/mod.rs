@@ -49,8 +49,8 @@
 //! `gaps.rs` the two-objective gap refinement and chord passes;
 //! `simplex.rs` the k-objective ends, lattice, holes and patches.
 
-use super::sample::{SOBOL_MAX, sobol, sobol_range};
-use super::settings::{SettingsError, require, setters};
+use super::sample::{sobol, sobol_range};
+use super::settings::{SettingsError, builder, require, sample_count};
 use super::{
     Evaluation, EvaluationError, Jacobian, Observer, Point, Problem, Reason, Refused, Space, sqp,
 };
@@ -393,22 +393,12 @@ impl Settings {
         })
     }
 
-    /// The defaults, to change and [`SettingsBuilder::build`].
-    pub fn builder() -> SettingsBuilder {
-        SettingsBuilder(Self::default())
-    }
-
     /// Checks every value ([`run`] and [`explore`] call it first): 1 ≤
     /// `samples` ≤ 2³² (the Sobol index's range), `starts`, `budget` ≥ 1,
     /// `points` ≥ 2, 0 < `spacing` < 1, `max_evaluations` ≥ 2, `max_seconds`
     /// > 0, and the SQP's ([`sqp::Settings::validate`], as `sqp.…`).
     pub fn validate(&self) -> Result<(), SettingsError> {
-        require(
-            self.samples >= 1 && self.samples <= SOBOL_MAX,
-            "samples",
-            self.samples,
-            "must be at least 1 and at most 4294967296 (2^32, the Sobol index's range)",
-        )?;
+        sample_count(self.samples)?;
         for (field, v) in [("starts", self.starts), ("budget", self.budget)] {
             require(v >= 1, field, v, "must be at least 1")?;
         }
@@ -446,30 +436,21 @@ impl Settings {
     }
 }
 
-/// Builds validated [`Settings`]:
-/// `pareto::Settings::builder().samples(4096).points(50).build()?`.
-#[derive(Debug, Clone, Copy)]
-pub struct SettingsBuilder(Settings);
-
-setters!(SettingsBuilder {
-    samples: usize,
-    seed: u64,
-    starts: usize,
-    points: usize,
-    spacing: Option<f64>,
-    budget: usize,
-    max_evaluations: Option<usize>,
-    max_seconds: Option<f64>,
-    sqp: sqp::Settings,
-});
-
-impl SettingsBuilder {
-    /// The settings, when every value is allowed ([`Settings::validate`]).
-    pub fn build(self) -> Result<Settings, SettingsError> {
-        self.0.validate()?;
-        Ok(self.0)
+builder!(
+    /// Builds validated [`Settings`]:
+    /// `pareto::Settings::builder().samples(4096).points(50).build()?`.
+    Settings => SettingsBuilder {
+        samples: usize,
+        seed: u64,
+        starts: usize,
+        points: usize,
+        spacing: Option<f64>,
+        budget: usize,
+        max_evaluations: Option<usize>,
+        max_seconds: Option<f64>,
+        sqp: sqp::Settings,
     }
-}
+);
 
 /// Searches the front of `problem`: [`Error`] when it has fewer than two
 /// objectives or its evaluations do not have the shape it declares.

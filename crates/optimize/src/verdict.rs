@@ -4,9 +4,8 @@
 //! values each model gives. A result that holds only under the blend says so
 //! here, in the summary, the CSV and the front figure.
 
-use crate::kinds::search::Space;
 use crate::named::Named;
-use crate::problem::{Configuration, Evaluated, ModelKind};
+use crate::problem::{Configuration, Evaluated, ModelKind, SuspensionProblem};
 use crate::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck};
 use pareto_search::FEASIBILITY_TOL;
 use serde::{Deserialize, Serialize};
@@ -154,14 +153,14 @@ impl ModelVerdict {
 }
 
 fn judge(
-    space: &Space,
+    problem: &SuspensionProblem,
     get: impl Fn(Metric) -> Option<f64>,
     tolerance: f64,
     with_objectives: bool,
 ) -> ModelVerdict {
     judge_in(
-        space,
-        &space.problem.constraints,
+        problem,
+        &problem.constraints,
         None,
         get,
         tolerance,
@@ -171,7 +170,7 @@ fn judge(
 
 /// Judges against `constraints` (a scenario's limits), naming `scenario`.
 fn judge_in(
-    space: &Space,
+    problem: &SuspensionProblem,
     constraints: &[crate::problem::Constraint],
     scenario: Option<&str>,
     get: impl Fn(Metric) -> Option<f64>,
@@ -201,8 +200,7 @@ fn judge_in(
     }
     let objectives = with_objectives.then(|| {
         Named(
-            space
-                .problem
+            problem
                 .objectives
                 .iter()
                 .map(|m| (m.name(), get(*m).unwrap_or(f64::NAN)))
@@ -223,7 +221,7 @@ fn judge_in(
 /// scenario's, named `scenario`): the searched configuration's metrics
 /// within the time domain's tolerance, or why it could not be simulated.
 fn time_verdict(
-    space: &Space,
+    problem: &SuspensionProblem,
     constraints: &[crate::problem::Constraint],
     scenario: Option<&str>,
     t: &TimeDomainCheck,
@@ -232,14 +230,14 @@ fn time_verdict(
         TimeDomainCheck::Simulated {
             traditional, hvrs, ..
         } => {
-            let sim = match space.problem.configuration {
+            let sim = match problem.configuration {
                 Configuration::Hvrs => hvrs,
                 Configuration::Traditional => traditional,
             };
             ModelVerdict {
                 tolerance: Some(TIME_DOMAIN_TOLERANCE),
                 ..judge_in(
-                    space,
+                    problem,
                     constraints,
                     scenario,
                     |m| time_metric(sim, m),
@@ -267,12 +265,12 @@ fn time_metric(m: &TimeMetrics, metric: Metric) -> Option<f64> {
 impl Verdict {
     /// Judges a result: its metrics in the study's model and the linear
     /// model, and its simulation when there is one.
-    pub fn of(space: &Space, e: &Evaluated, time: Option<&TimeDomainCheck>) -> Self {
+    pub fn of(problem: &SuspensionProblem, e: &Evaluated, time: Option<&TimeDomainCheck>) -> Self {
         let linear: &Metrics = e.linear.as_ref().unwrap_or(&e.metrics);
-        let time_domain = time.map(|t| time_verdict(space, &space.problem.constraints, None, t));
+        let time_domain = time.map(|t| time_verdict(problem, &problem.constraints, None, t));
         Self {
-            model: judge(space, |m| Some(m.get(&e.metrics)), FEASIBILITY_TOL, false),
-            linear: judge(space, |m| Some(m.get(linear)), FEASIBILITY_TOL, true),
+            model: judge(problem, |m| Some(m.get(&e.metrics)), FEASIBILITY_TOL, false),
+            linear: judge(problem, |m| Some(m.get(linear)), FEASIBILITY_TOL, true),
             time_domain,
         }
     }
@@ -283,11 +281,11 @@ impl Verdict {
     /// lists every scenario's violations and gives the objectives aggregated
     /// over the scenarios in the linear model and the time domain.
     pub fn over_scenarios(
-        space: &Space,
+        problem: &SuspensionProblem,
         e: &Evaluated,
         times: &[Option<TimeDomainCheck>],
     ) -> (Self, Vec<Self>) {
-        let p = &space.problem;
+        let p = problem;
         let each: Vec<Verdict> = p
             .scenarios
             .iter()
@@ -299,10 +297,10 @@ impl Verdict {
                 let time_domain = times
                     .get(i)
                     .and_then(Option::as_ref)
-                    .map(|t| time_verdict(space, &case.constraints, name, t));
+                    .map(|t| time_verdict(problem, &case.constraints, name, t));
                 Verdict {
                     model: judge_in(
-                        space,
+                        problem,
                         &case.constraints,
                         name,
                         |k| Some(k.get(&m.metrics)),
@@ -310,7 +308,7 @@ impl Verdict {
                         true,
                     ),
                     linear: judge_in(
-                        space,
+                        problem,
                         &case.constraints,
                         name,
                         |k| Some(k.get(linear)),
@@ -362,7 +360,7 @@ impl Verdict {
         let model = combine(&|v| Some(&v.model), false);
         let linear = combine(&|v| Some(&v.linear), true);
         let time_domain = combine(&|v| v.time_domain.as_ref(), true);
-        let fallback = || judge(space, |k| Some(k.get(&e.metrics)), FEASIBILITY_TOL, false);
+        let fallback = || judge(problem, |k| Some(k.get(&e.metrics)), FEASIBILITY_TOL, false);
         (
             Verdict {
                 model: model.unwrap_or_else(fallback),
@@ -567,7 +565,7 @@ pub fn sig(v: f64, digits: usize) -> String {
 /// One line per objective: its range over the results in each model, so
 /// the user sees what the blend promised beside what the physics gives.
 pub fn objective_ranges<'a>(
-    space: &Space,
+    problem: &SuspensionProblem,
     results: impl Iterator<Item = (&'a Named, &'a Verdict)>,
 ) -> String {
     let results: Vec<(&Named, &Verdict)> = results.collect();
@@ -581,7 +579,7 @@ pub fn objective_ranges<'a>(
         (lo <= hi).then(|| format!("{}–{}", sig(lo, 5), sig(hi, 5)))
     };
     let mut s = String::new();
-    for (j, m) in space.problem.objectives.iter().enumerate() {
+    for (j, m) in problem.objectives.iter().enumerate() {
         let model = range(results.iter().map(|(o, _)| o.0[j].1).collect());
         let of = |kind: ModelKind| {
             range(
@@ -597,7 +595,7 @@ pub fn objective_ranges<'a>(
             crate::report::unit_words(m.unit()),
             model.unwrap_or_default()
         ));
-        if space.problem.has_separate_linear_model()
+        if problem.has_separate_linear_model()
             && let Some(r) = of(ModelKind::Linear)
         {
             s.push_str(&format!(", linear model {r}"));
@@ -607,7 +605,7 @@ pub fn objective_ranges<'a>(
         }
         s.push('\n');
     }
-    if space.problem.has_separate_linear_model() {
+    if problem.has_separate_linear_model() {
         s.push_str(
             "note: the study model applies the paper's P(H) blend of two systems' magnitudes; the linear model and the time domain are the physical figures (docs/model.md)\n",
         );

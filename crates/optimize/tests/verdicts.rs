@@ -168,7 +168,7 @@ fn a_constraint_at_its_limit_holds_and_one_a_millionth_over_does_not() {
         let study = pareto_with_limit("dyn_load_rms", limit);
         let space = Space::new(&study.space.problem);
         let p: Point<Evaluated> = space.evaluate(&space.scaled(&x)).unwrap();
-        (Verdict::of(&study.space, &e, None), p.feasible())
+        (Verdict::of(&study.space.problem, &e, None), p.feasible())
     };
     // At the blended value: the study model holds, the linear model does not.
     let (v, search) = judge(blended);

@@ -412,9 +412,12 @@ impl StudyKind for Sweep {
                     .par_iter()
                     .map(|q| {
                         let (v, each) = if self.space.scenarios.is_empty() {
-                            (Verdict::of(&self.space, &q.payload, None), Vec::new())
+                            (
+                                Verdict::of(&self.space.problem, &q.payload, None),
+                                Vec::new(),
+                            )
                         } else {
-                            Verdict::over_scenarios(&self.space, &q.payload, &[])
+                            Verdict::over_scenarios(&self.space.problem, &q.payload, &[])
                         };
                         let scenarios = self
                             .space

@@ -28,7 +28,7 @@ impl Pareto {
         self.push_heading(&mut s);
         push_rows(&mut s, out);
         s.push_str(&crate::verdict::objective_ranges(
-            &self.space,
+            &self.space.problem,
             out.front.iter().map(|p| (&p.objectives, &p.verdict)),
         ));
         s.push_str(

@@ -125,7 +125,7 @@ pub fn judge(space: &Space, e: &Evaluated, mut times: Vec<Option<TimeDomainCheck
     if space.scenarios.is_empty() {
         let time_domain = times.pop().flatten();
         return Judged {
-            verdict: Verdict::of(space, e, time_domain.as_ref()),
+            verdict: Verdict::of(&space.problem, e, time_domain.as_ref()),
             time_domain,
             scenarios: Vec::new(),
             binding_scenario: None,
@@ -148,7 +148,7 @@ pub fn scenario_results(
     times: Vec<Option<TimeDomainCheck>>,
 ) -> (Verdict, Vec<ScenarioPoint>, Binding) {
     let p = &space.problem;
-    let (verdict, each) = Verdict::over_scenarios(space, e, &times);
+    let (verdict, each) = Verdict::over_scenarios(&space.problem, e, &times);
     let objective = |j: usize, i: usize| p.objectives[j].get(&e.scenarios[i].metrics);
     let points = p
         .scenarios

@@ -23,16 +23,13 @@ impl<T: Serialize> Serialize for Named<T> {
 }
 
 /// A metric's name read back from a result: the name of the metric (or
-/// time-domain metric) it spells, as the registry holds it.
-pub fn metric_name(name: &str) -> Option<&'static str> {
+/// time-domain metric) it spells, as the registry holds it, or the words of
+/// an unknown name.
+pub fn known_metric(name: &str) -> Result<&'static str, String> {
     suspension::Metric::from_name(name)
         .map(suspension::Metric::name)
         .or_else(|| suspension::TimeMetric::from_name(name).map(suspension::TimeMetric::name))
-}
-
-/// [`metric_name`], or the words of an unknown name.
-pub fn known_metric(name: &str) -> Result<&'static str, String> {
-    metric_name(name).ok_or_else(|| format!("unknown metric {name:?}"))
+        .ok_or_else(|| format!("unknown metric {name:?}"))
 }
 
 /// Named values read back in their order, each name a metric's.

@@ -49,6 +49,7 @@ impl Settings {
             && let Some(v) = x.iter().find(|v| !(0.0..=1.0).contains(*v))
         {
             return Err(SettingsError {
+                within: None,
                 field: "start",
                 value: (*v).into(),
                 allowed: "must lie in the unit box (every value from 0 to 1)",

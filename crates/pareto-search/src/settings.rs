@@ -7,10 +7,12 @@ use thiserror::Error;
 
 /// A setting outside what the engine accepts.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{field} = {value}: {allowed}")]
+#[error("{} = {value}: {allowed}", self.path())]
 pub struct SettingsError {
-    /// The field, as the settings struct names it (`"samples"`,
-    /// `"sqp.radius"`).
+    /// The settings the field belongs to when they sit inside others
+    /// (`Some("sqp")` for a front's SQP settings), else `None`.
+    pub within: Option<&'static str>,
+    /// The field, as its settings struct names it (`"samples"`, `"radius"`).
     pub field: &'static str,
     /// The value given.
     pub value: Value,
@@ -19,19 +21,21 @@ pub struct SettingsError {
 }
 
 impl SettingsError {
-    /// The same error under a nested name: `sqp` + `radius` → `sqp.radius`.
+    /// The same error inside the settings named `parent` (`sqp`).
     pub(crate) fn within(self, parent: &'static str) -> Self {
-        // The nested names are few and fixed: spelled out, not allocated.
-        let field = match (parent, self.field) {
-            ("sqp", "max_iterations") => "sqp.max_iterations",
-            ("sqp", "radius") => "sqp.radius",
-            ("sqp", "min_radius") => "sqp.min_radius",
-            ("sqp", "fd_step") => "sqp.fd_step",
-            ("sqp", "step_tolerance") => "sqp.step_tolerance",
-            ("sqp", "reduction_tolerance") => "sqp.reduction_tolerance",
-            (_, f) => f,
-        };
-        Self { field, ..self }
+        Self {
+            within: Some(parent),
+            ..self
+        }
+    }
+
+    /// The field's full name: `sqp.radius` inside a front's settings,
+    /// `samples` at the top.
+    pub fn path(&self) -> String {
+        match self.within {
+            Some(parent) => format!("{parent}.{}", self.field),
+            None => self.field.to_string(),
+        }
     }
 }
 
@@ -82,6 +86,7 @@ pub(crate) fn require(
         Ok(())
     } else {
         Err(SettingsError {
+            within: None,
             field,
             value: value.into(),
             allowed,

@@ -35,64 +35,70 @@ impl Problem for Refusing {
     }
 }
 
-fn field(e: SettingsError) -> &'static str {
-    e.field
+fn field(e: SettingsError) -> String {
+    e.path()
 }
 
 #[test]
 fn the_builders_refuse_each_bad_value_by_its_name() {
     let b = pareto::Settings::builder;
-    assert_eq!(b().samples(0).build().map_err(field), Err("samples"));
-    assert_eq!(b().starts(0).build().map_err(field), Err("starts"));
-    assert_eq!(b().budget(0).build().map_err(field), Err("budget"));
-    assert_eq!(b().points(1).build().map_err(field), Err("points"));
+    assert_eq!(b().samples(0).build().map_err(field), Err("samples".into()));
+    assert_eq!(b().starts(0).build().map_err(field), Err("starts".into()));
+    assert_eq!(b().budget(0).build().map_err(field), Err("budget".into()));
+    assert_eq!(b().points(1).build().map_err(field), Err("points".into()));
     assert_eq!(
         b().spacing(Some(0.0)).build().map_err(field),
-        Err("spacing")
+        Err("spacing".into())
     );
     assert_eq!(
         b().spacing(Some(1.0)).build().map_err(field),
-        Err("spacing")
+        Err("spacing".into())
     );
     assert_eq!(
         b().max_evaluations(Some(1)).build().map_err(field),
-        Err("max_evaluations")
+        Err("max_evaluations".into())
     );
     assert_eq!(
         b().max_seconds(Some(f64::NAN)).build().map_err(field),
-        Err("max_seconds")
+        Err("max_seconds".into())
     );
     let s = sqp::Settings::builder;
     assert_eq!(
         s().max_iterations(0).build().map_err(field),
-        Err("max_iterations")
+        Err("max_iterations".into())
     );
-    assert_eq!(s().radius(1.5).build().map_err(field), Err("radius"));
+    assert_eq!(s().radius(1.5).build().map_err(field), Err("radius".into()));
     assert_eq!(
         s().min_radius(0.2).build().map_err(field),
-        Err("min_radius")
+        Err("min_radius".into())
     );
-    assert_eq!(s().fd_step(0.0).build().map_err(field), Err("fd_step"));
+    assert_eq!(
+        s().fd_step(0.0).build().map_err(field),
+        Err("fd_step".into())
+    );
     assert_eq!(
         s().step_tolerance(-1.0).build().map_err(field),
-        Err("step_tolerance")
+        Err("step_tolerance".into())
     );
     assert_eq!(
         s().reduction_tolerance(f64::INFINITY)
             .build()
             .map_err(field),
-        Err("reduction_tolerance")
+        Err("reduction_tolerance".into())
     );
     // Nested: the SQP's settings inside a front's are named `sqp.…`.
     let bad_sqp = sqp::Settings {
         radius: 0.0,
         ..sqp::Settings::default()
     };
-    assert_eq!(b().sqp(bad_sqp).build().map_err(field), Err("sqp.radius"));
+    assert_eq!(
+        b().sqp(bad_sqp).build().map_err(field),
+        Err("sqp.radius".into())
+    );
     let m = minimise::Settings::builder;
     assert_eq!(
         m().start(Some(vec![1.5])).build().map_err(field),
-        Err("start")
+        Err("start".into())
     );
     // The value and the words come with the name.
     let e = b().samples(0).build().unwrap_err();
@@ -144,7 +150,10 @@ fn a_struct_literal_is_held_to_the_same_rules() {
         ..minimise::Settings::default()
     };
     assert_eq!(
-        minimise::run(&Refusing, &bad, &Silent).err().map(field),
+        minimise::run(&Refusing, &bad, &Silent)
+            .err()
+            .map(field)
+            .as_deref(),
         Some("samples")
     );
 }

@@ -666,14 +666,7 @@ pub fn run<P: Problem>(
             numbers(&front[0].objectives)
         ));
     }
-    if matches!(
-        spacing.stopped,
-        Reason::SubproblemBudget
-            | Reason::EvaluationBudget
-            | Reason::TimeLimit
-            | Reason::Interrupted
-    ) && spacing.achieved > spacing.target
-    {
+    if spacing.stopped.cut_short() && spacing.achieved > spacing.target {
         warnings.push(format!(
             "the widest gap is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
             100.0 * spacing.achieved,

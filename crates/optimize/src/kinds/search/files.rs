@@ -114,7 +114,8 @@ impl Default for ExplorationFile {
 /// study file (`exploration.samples` for the engine's `samples`), the value
 /// and the engine's words.
 pub fn settings_error(ctx: &Ctx, e: pareto_search::SettingsError) -> StudyError {
-    let key = match e.field {
+    let path = e.path();
+    let key = match path.as_str() {
         "samples" => "exploration.samples",
         "starts" => "refinement.starts",
         "budget" => "refinement.budget",

@@ -2,6 +2,7 @@
 //! closed-form energy input of a pure-spring tyre.
 
 use suspension::frequency::reference::output_response;
+use suspension::lyapunov::exact_metrics;
 use suspension::samples::random_designs;
 use suspension::{Design, ModelError, Network, OutputKind, Road, Vehicle, WhiteNoiseResponse};
 
@@ -62,6 +63,66 @@ fn mean_squares_equal_wide_band_quadrature() {
             }
         }
     }
+}
+
+#[test]
+fn exact_metrics_read_each_metric_off_the_exact_spectrum() {
+    // `exact_metrics` evaluates each metric's `Measure`: checked here against
+    // the formulas written out by hand on the quadrature above (1e-7, its
+    // bound; a square root halves it).
+    let gv = Road::paper().velocity_psd();
+    let vehicle = Vehicle::paper();
+    let d = &random_designs(1, 5)[0];
+    let e = d.physical(&vehicle);
+    let [trad, hvrs] = networks(&vehicle, d);
+    let close = |a: f64, b: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-7 * b.abs(),
+            "{what}: exact {a} vs quadrature {b}"
+        );
+    };
+    let m = exact_metrics(&hvrs, gv).unwrap();
+    let q = |k| quadrature(&hvrs, k, gv);
+    close(
+        m.accel_rms,
+        q(OutputKind::SprungAcceleration).sqrt(),
+        "accel_rms",
+    );
+    close(
+        m.deflection_rms,
+        q(OutputKind::Deflection).sqrt(),
+        "deflection_rms",
+    );
+    close(
+        m.hvrs_stroke_rms,
+        q(OutputKind::HvrsDeformation).sqrt(),
+        "hvrs_stroke_rms",
+    );
+    close(
+        m.power_damper,
+        e.cs * q(OutputKind::ShockAbsorberVelocity),
+        "power_damper",
+    );
+    close(
+        m.power_hvrs,
+        e.ch * q(OutputKind::HvrsVelocity),
+        "power_hvrs",
+    );
+    // The tyre's damping feeds road velocity through: infinite over an
+    // infinite band, and so is the total.
+    assert!(vehicle.cu() > 0.0);
+    assert_eq!(m.power_tyre, f64::INFINITY);
+    assert_eq!(m.dyn_load_rms, f64::INFINITY);
+    assert_eq!(m.power_total, f64::INFINITY);
+    assert!(m.accel_avg.is_nan() && m.dyn_load_avg.is_nan() && m.deflection_avg.is_nan());
+    // The traditional car has no HVRS: its stroke and HVRS power are zero.
+    let t = exact_metrics(&trad, gv).unwrap();
+    assert_eq!((t.hvrs_stroke_rms, t.power_hvrs), (0.0, 0.0));
+    close(
+        t.power_damper,
+        e.cs * quadrature(&trad, OutputKind::ShockAbsorberVelocity, gv),
+        "traditional power_damper",
+    );
 }
 
 #[test]

@@ -159,11 +159,15 @@ def main():
     if a.no_compare:
         return
     worst = {}
+    unknown = set()
     for i, r in enumerate(ours["results"]):
         if "infeasible" in r:
             continue
         for k in ("traditional", "hvrs", "hvrs_linear"):
             for m, v in r[k].items():
+                if m not in res[k]:
+                    unknown.add(m)
+                    continue
                 n = res[k][m][i]
                 rel = abs(n - v) / max(abs(v), 1e-300) if v != 0 else abs(n)
                 if rel > worst.get(m, (0.0,))[0]:
@@ -172,6 +176,10 @@ def main():
         if m in worst:
             rel, k, i = worst[m]
             print(f"  {m:<16} largest relative difference {rel:.1e} ({k}, design {i})")
+    if unknown:
+        # A metric optimize reports that this peer does not compute: the
+        # comparison is incomplete, and says so (the Rust test names it).
+        print(f"  not compared (not in this peer): {', '.join(sorted(unknown))}")
     print(f"  overall largest: {max(v[0] for v in worst.values()):.1e}")
 
 

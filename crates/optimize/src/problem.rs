@@ -3,10 +3,8 @@
 //! constraints by metric name, evaluated by the frequency-domain model.
 
 pub use suspension::frequency::fast::Needs;
-use suspension::{
-    Design, FrequencyModel, Metric, Metrics, ModelError, Network, OutputKind, Road, Vehicle,
-    WhiteNoiseResponse,
-};
+use suspension::lyapunov::exact_metrics;
+use suspension::{Design, FrequencyModel, Metric, Metrics, ModelError, Network, Road, Vehicle};
 
 /// The design variables, in this order everywhere.
 pub const VARIABLES: [&str; 5] = ["delta", "chi", "varsigma", "u_h", "xi"];
@@ -517,44 +515,4 @@ fn worst_of(all: &[Metrics]) -> Metrics {
         }
     }
     out
-}
-
-/// Infinite-band white-noise metrics of a network (Lyapunov). Outputs with a
-/// road-velocity feed-through (tyre load and power when cu > 0) are infinite;
-/// the averages of |H| have no infinite-band meaning and are NaN.
-pub fn exact_metrics(net: &Network, gv: f64) -> suspension::Result<Metrics> {
-    let w = WhiteNoiseResponse::new(net, gv)?;
-    let ms = |k: OutputKind| -> f64 {
-        match net.output(k) {
-            Ok(o) => w.mean_square(&o).unwrap_or(f64::INFINITY),
-            Err(_) => 0.0,
-        }
-    };
-    let power = |role: suspension::network::Role| -> f64 {
-        net.dampers()
-            .iter()
-            .enumerate()
-            .filter(|(_, l)| l.role == role)
-            .map(|(i, _)| w.damper_power(i).unwrap_or(f64::INFINITY))
-            .sum()
-    };
-    use suspension::network::Role;
-    let (pd, pt, ph) = (
-        power(Role::Suspension),
-        power(Role::Tyre),
-        power(Role::Hvrs),
-    );
-    Ok(Metrics {
-        power_total: pd + pt + ph,
-        power_damper: pd,
-        power_tyre: pt,
-        power_hvrs: ph,
-        accel_rms: ms(OutputKind::SprungAcceleration).sqrt(),
-        dyn_load_rms: ms(OutputKind::RelativeDynamicLoad).sqrt(),
-        deflection_rms: ms(OutputKind::Deflection).sqrt(),
-        accel_avg: f64::NAN,
-        dyn_load_avg: f64::NAN,
-        deflection_avg: f64::NAN,
-        hvrs_stroke_rms: ms(OutputKind::HvrsDeformation).sqrt(),
-    })
 }

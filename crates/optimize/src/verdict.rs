@@ -9,7 +9,7 @@ use crate::problem::{Configuration, Evaluated, ModelKind, SuspensionProblem};
 use crate::verify::{TIME_DOMAIN_TOLERANCE, TimeDomainCheck};
 use pareto_search::FEASIBILITY_TOL;
 use serde::{Deserialize, Serialize};
-use suspension::{Metric, Metrics, TimeMetric, TimeMetrics};
+use suspension::{Metric, Metrics, TimeMetrics};
 
 /// A constraint broken in one model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -257,9 +257,10 @@ fn time_verdict(
     }
 }
 
-/// The time-domain metric of the same name, if the time domain has it.
+/// The time-domain metric measuring the same quantity, if the time domain
+/// has one (`Metric::in_time_domain`, declared with the metric).
 fn time_metric(m: &TimeMetrics, metric: Metric) -> Option<f64> {
-    TimeMetric::from_name(metric.name()).map(|t| t.get(m))
+    metric.in_time_domain().map(|t| t.get(m))
 }
 
 impl Verdict {

@@ -79,10 +79,16 @@ fn evaluate_matches_the_numpy_peer() {
         .parse()
         .unwrap();
     assert!(largest < 1e-12, "{text}");
-    // Every metric of every model was compared (11 lines).
+    // Every metric optimize defines was compared: a metric added to
+    // `define_metrics!` must also be computed by the peer.
+    let compared: Vec<&str> = text
+        .lines()
+        .filter(|l| l.contains("largest relative difference"))
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    let ours: Vec<&str> = suspension::Metric::ALL.iter().map(|m| m.name()).collect();
     assert_eq!(
-        text.matches("largest relative difference").count(),
-        11,
-        "{text}"
+        compared, ours,
+        "the numpy peer must compare every metric (peers/numpy/evaluate.py, METRICS):\n{text}"
     );
 }

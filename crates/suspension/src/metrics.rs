@@ -1,6 +1,54 @@
 //! The one set of named metrics used everywhere (JSON, CSV, studies, docs).
+//!
+//! A frequency-domain metric is defined by one line of `define_metrics!`:
+//! its name, unit, description, the [`Measure`] that reads it off a response
+//! (which every frequency path evaluates: the band model's two kernels and the
+//! exact white-noise spectrum) and the time-domain metric that measures the
+//! same quantity, if any (what the verdicts compare it with).
+
+use crate::network::{OutputKind, Role};
+
+/// How a frequency-domain metric is read off a response: the one definition
+/// the band model (`frequency::spectral::assemble`, both its paths) and the
+/// exact spectrum ([`crate::lyapunov::exact_metrics`]) evaluate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Mean power dissipated by the dampers of these roles, W: per damper
+    /// c·Gv∫|H_v|² df, summed in the order given.
+    Power(&'static [Role]),
+    /// RMS of an output: √(Gv∫|H|² df).
+    Rms(OutputKind),
+    /// Arithmetic mean of |H| per unit road velocity on the grid (the paper's
+    /// Table 3 "average amplitude"; no meaning over an infinite band).
+    MeanAmplitude(OutputKind),
+}
 
 macro_rules! define_metrics {
+    // A frequency-domain set: every line also names its measure and its
+    // time-domain counterpart.
+    ($(#[doc = $sdoc:literal])+ $Metrics:ident, $(#[doc = $edoc:literal])+ $Metric:ident;
+     $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal,
+        $measure:expr, time: $time:expr; )+) => {
+        define_metrics! {
+            $(#[doc = $sdoc])+ $Metrics, $(#[doc = $edoc])+ $Metric;
+            $( $(#[doc = $doc])+ $field => $variant, $unit; )+
+        }
+
+        impl $Metric {
+            /// How this metric is read off a frequency response.
+            pub const fn measure(self) -> Measure {
+                use Measure::*;
+                use OutputKind::*;
+                match self { $( $Metric::$variant => $measure, )+ }
+            }
+
+            /// The time-domain metric measuring the same quantity, if any:
+            /// what a result's time-domain verdict compares this one with.
+            pub const fn in_time_domain(self) -> Option<TimeMetric> {
+                match self { $( $Metric::$variant => $time, )+ }
+            }
+        }
+    };
     ($(#[doc = $sdoc:literal])+ $Metrics:ident, $(#[doc = $edoc:literal])+ $Metric:ident;
      $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal; )+) => {
         $(#[doc = $sdoc])+
@@ -59,27 +107,38 @@ define_metrics! {
     /// The name of one field of [`Metrics`].
     Metric;
     /// Total mean power dissipated by every damper (shock absorber + tyre + HVRS).
-    power_total => PowerTotal, "W";
+    power_total => PowerTotal, "W",
+        Power(&[Role::Suspension, Role::Tyre, Role::Hvrs]), time: Some(TimeMetric::PowerTotal);
     /// Mean power dissipated by the shock absorber cs.
-    power_damper => PowerDamper, "W";
+    power_damper => PowerDamper, "W",
+        Power(&[Role::Suspension]), time: Some(TimeMetric::PowerDamper);
     /// Mean power dissipated by the tyre damping cu.
-    power_tyre => PowerTyre, "W";
+    power_tyre => PowerTyre, "W",
+        Power(&[Role::Tyre]), time: Some(TimeMetric::PowerTyre);
     /// Mean power dissipated by the HVRS damper ch (zero without HVRS).
-    power_hvrs => PowerHvrs, "W";
+    power_hvrs => PowerHvrs, "W",
+        Power(&[Role::Hvrs]), time: Some(TimeMetric::PowerHvrs);
     /// RMS sprung-mass acceleration.
-    accel_rms => AccelRms, "m/s^2";
+    accel_rms => AccelRms, "m/s^2",
+        Rms(SprungAcceleration), time: Some(TimeMetric::AccelRms);
     /// RMS relative dynamic tyre load Fd/G.
-    dyn_load_rms => DynLoadRms, "1";
+    dyn_load_rms => DynLoadRms, "1",
+        Rms(RelativeDynamicLoad), time: Some(TimeMetric::DynLoadRms);
     /// RMS suspension dynamic deflection zs - zu.
-    deflection_rms => DeflectionRms, "m";
+    deflection_rms => DeflectionRms, "m",
+        Rms(Deflection), time: Some(TimeMetric::DeflectionRms);
     /// Arithmetic mean of |zs''/zr'| on the grid (the paper's Table 3 "average amplitude").
-    accel_avg => AccelAvg, "1/s";
+    accel_avg => AccelAvg, "1/s",
+        MeanAmplitude(SprungAcceleration), time: None;
     /// Arithmetic mean of |(Fd/G)/zr'| on the grid.
-    dyn_load_avg => DynLoadAvg, "s/m";
+    dyn_load_avg => DynLoadAvg, "s/m",
+        MeanAmplitude(RelativeDynamicLoad), time: None;
     /// Arithmetic mean of |sd/zr'| on the grid.
-    deflection_avg => DeflectionAvg, "s";
+    deflection_avg => DeflectionAvg, "s",
+        MeanAmplitude(Deflection), time: None;
     /// RMS HVRS stroke zh - zu (zero without HVRS).
-    hvrs_stroke_rms => HvrsStrokeRms, "m";
+    hvrs_stroke_rms => HvrsStrokeRms, "m",
+        Rms(HvrsDeformation), time: Some(TimeMetric::HvrsStrokeRms);
 }
 
 define_metrics! {
@@ -118,15 +177,22 @@ impl Metric {
     /// Whether this is one of the paper's average amplitudes (`*_avg`): a
     /// mean of |H| on the grid, which costs a square root per frequency and
     /// has no meaning over an infinite band or in the time domain.
-    pub fn is_average(self) -> bool {
-        matches!(
-            self,
-            Metric::AccelAvg | Metric::DynLoadAvg | Metric::DeflectionAvg
-        )
+    pub const fn is_average(self) -> bool {
+        matches!(self.measure(), Measure::MeanAmplitude(_))
     }
 }
 
 impl Metrics {
+    /// Every metric from its measure's value (`value` is called once per
+    /// metric, in the order of [`Metric::ALL`]).
+    pub fn from_measures(mut value: impl FnMut(Measure) -> f64) -> Self {
+        let mut m = Metrics::default();
+        for &metric in Metric::ALL {
+            metric.set(&mut m, value(metric.measure()));
+        }
+        m
+    }
+
     /// The first metric that is not finite, if any.
     pub fn first_non_finite(&self) -> Option<Metric> {
         Metric::ALL
@@ -154,5 +220,46 @@ mod tests {
         for m in Metric::ALL {
             assert_eq!(m.is_average(), m.name().ends_with("_avg"), "{}", m.name());
         }
+    }
+
+    #[test]
+    fn a_metric_and_its_time_domain_counterpart_are_the_same_quantity() {
+        // Paired metrics share name and unit, and a time metric that shares a
+        // frequency metric's name is that metric's declared counterpart.
+        for m in Metric::ALL {
+            if let Some(t) = m.in_time_domain() {
+                assert_eq!((t.name(), t.unit()), (m.name(), m.unit()));
+            }
+        }
+        for t in TimeMetric::ALL {
+            if let Some(m) = Metric::from_name(t.name()) {
+                assert_eq!(m.in_time_domain(), Some(*t), "{}", t.name());
+            }
+        }
+        // The averages of |H| have no time-domain meaning.
+        assert_eq!(Metric::AccelAvg.in_time_domain(), None);
+    }
+
+    #[test]
+    fn a_metric_is_built_from_its_measure() {
+        let m = Metrics::from_measures(|measure| match measure {
+            Measure::Power(roles) => roles.len() as f64,
+            Measure::Rms(k) => 10.0 + k.index() as f64,
+            Measure::MeanAmplitude(k) => 100.0 + k.index() as f64,
+        });
+        assert_eq!(m.power_total, 3.0);
+        assert_eq!(m.power_damper, 1.0);
+        assert_eq!(
+            m.accel_rms,
+            10.0 + OutputKind::SprungAcceleration.index() as f64
+        );
+        assert_eq!(
+            m.deflection_avg,
+            100.0 + OutputKind::Deflection.index() as f64
+        );
+        assert_eq!(
+            m.hvrs_stroke_rms,
+            10.0 + OutputKind::HvrsDeformation.index() as f64
+        );
     }
 }

@@ -4,7 +4,7 @@
 use super::grid::FrequencyGrid;
 use super::reference::{apply, node_response};
 use crate::error::Result;
-use crate::metrics::Metrics;
+use crate::metrics::{Measure, Metrics};
 use crate::network::{Network, OutputKind, PerOutput, Role};
 
 /// |H| per unit road velocity on a grid, for every output a network has.
@@ -91,26 +91,35 @@ pub fn metrics(m: &Magnitudes, c: DamperCoefficients, grid: &FrequencyGrid, gv: 
 }
 
 /// Metrics from per-output band integrals Gv ∫|H|² df (`integral`) and
-/// average amplitudes (`mean`): the one mapping both frequency paths use.
+/// average amplitudes (`mean`): each metric's [`Measure`] evaluated, the one
+/// mapping both frequency paths use. A damper's power is c·Gv∫|H_v|² df of the
+/// velocity across it ([`velocity_across`]).
 pub(crate) fn assemble(
     integral: impl Fn(OutputKind) -> f64,
     mean: impl Fn(OutputKind) -> f64,
     c: DamperCoefficients,
 ) -> Metrics {
-    let power_damper = c.cs * integral(OutputKind::ShockAbsorberVelocity);
-    let power_tyre = c.cu * integral(OutputKind::WheelDeformationVelocity);
-    let power_hvrs = c.ch * integral(OutputKind::HvrsVelocity);
-    Metrics {
-        power_total: power_damper + power_tyre + power_hvrs,
-        power_damper,
-        power_tyre,
-        power_hvrs,
-        accel_rms: integral(OutputKind::SprungAcceleration).sqrt(),
-        dyn_load_rms: integral(OutputKind::RelativeDynamicLoad).sqrt(),
-        deflection_rms: integral(OutputKind::Deflection).sqrt(),
-        accel_avg: mean(OutputKind::SprungAcceleration),
-        dyn_load_avg: mean(OutputKind::RelativeDynamicLoad),
-        deflection_avg: mean(OutputKind::Deflection),
-        hvrs_stroke_rms: integral(OutputKind::HvrsDeformation).sqrt(),
+    let power = |role: Role| {
+        let coefficient = match role {
+            Role::Suspension => c.cs,
+            Role::Tyre => c.cu,
+            Role::Hvrs => c.ch,
+        };
+        coefficient * integral(velocity_across(role))
+    };
+    Metrics::from_measures(|measure| match measure {
+        Measure::Power(roles) => roles.iter().fold(0.0, |sum, &r| sum + power(r)),
+        Measure::Rms(k) => integral(k).sqrt(),
+        Measure::MeanAmplitude(k) => mean(k),
+    })
+}
+
+/// The output whose band integral gives the power of a role's damper: the
+/// velocity across it.
+pub const fn velocity_across(role: Role) -> OutputKind {
+    match role {
+        Role::Suspension => OutputKind::ShockAbsorberVelocity,
+        Role::Tyre => OutputKind::WheelDeformationVelocity,
+        Role::Hvrs => OutputKind::HvrsVelocity,
     }
 }

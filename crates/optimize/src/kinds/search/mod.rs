@@ -8,7 +8,7 @@
 use crate::error::StudyError;
 use crate::problem::{
     Aggregate, Case, Configuration, Constraint, Evaluator, ModelKind, SuspensionProblem, VARIABLES,
-    Variable, exact_metrics,
+    Variable,
 };
 use crate::report::Conventions;
 use crate::study::Ctx;
@@ -17,6 +17,7 @@ use crate::study::road::RoadFile;
 use crate::study::scenario::ScenarioFile;
 use crate::study::vehicle::VehicleFile;
 use serde::{Deserialize, Serialize};
+use suspension::lyapunov::exact_metrics;
 use suspension::{Design, FrequencyModel, Metric, Metrics};
 
 mod files;

@@ -1012,19 +1012,7 @@ pub fn unit_words(unit: &str) -> String {
 /// What a metric is, in words (no identifier): the one place a figure takes
 /// a metric's name from.
 pub fn metric_words(m: Metric) -> &'static str {
-    match m {
-        Metric::PowerTotal => "suspension power",
-        Metric::PowerDamper => "shock-absorber power",
-        Metric::PowerTyre => "tyre damping power",
-        Metric::PowerHvrs => "HVRS damper power",
-        Metric::AccelRms => "sprung-mass acceleration, RMS",
-        Metric::DynLoadRms => "relative dynamic tyre load Fd/G, RMS",
-        Metric::DeflectionRms => "suspension deflection, RMS",
-        Metric::AccelAvg => "sprung-mass acceleration, paper's average amplitude",
-        Metric::DynLoadAvg => "relative dynamic load, paper's average amplitude",
-        Metric::DeflectionAvg => "suspension deflection, paper's average amplitude",
-        Metric::HvrsStrokeRms => "HVRS stroke, RMS",
-    }
+    m.words()
 }
 
 /// How the value on an axis was taken over a study's scenarios.
@@ -1070,19 +1058,7 @@ pub fn metric_axis(m: Metric, blend: Blend, over: Over, each: bool) -> String {
 /// A metric in a few words, for titles and notes: `shock-absorber power`,
 /// `RMS acceleration`.
 pub fn metric_short(m: Metric) -> &'static str {
-    match m {
-        Metric::PowerTotal => "suspension power",
-        Metric::PowerDamper => "shock-absorber power",
-        Metric::PowerTyre => "tyre damping power",
-        Metric::PowerHvrs => "HVRS damper power",
-        Metric::AccelRms => "RMS acceleration",
-        Metric::DynLoadRms => "RMS dynamic load",
-        Metric::DeflectionRms => "RMS deflection",
-        Metric::AccelAvg => "average acceleration amplitude",
-        Metric::DynLoadAvg => "average dynamic-load amplitude",
-        Metric::DeflectionAvg => "average deflection amplitude",
-        Metric::HvrsStrokeRms => "RMS HVRS stroke",
-    }
+    m.short()
 }
 
 /// A limit in words with its unit: `relative dynamic tyre load Fd/G, RMS ≤

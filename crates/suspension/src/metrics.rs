@@ -24,11 +24,12 @@ pub enum Measure {
 }
 
 macro_rules! define_metrics {
-    // A frequency-domain set: every line also names its measure and its
-    // time-domain counterpart.
+    // A frequency-domain set: every line also names its measure, its
+    // time-domain counterpart and its words on a figure.
     ($(#[doc = $sdoc:literal])+ $Metrics:ident, $(#[doc = $edoc:literal])+ $Metric:ident;
-     $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal,
-        $measure:expr, time: $time:expr; )+) => {
+     $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal {
+        measure: $measure:expr, time: $time:expr, words: $words:literal, short: $short:literal $(,)?
+     } )+) => {
         define_metrics! {
             $(#[doc = $sdoc])+ $Metrics, $(#[doc = $edoc])+ $Metric;
             $( $(#[doc = $doc])+ $field => $variant, $unit; )+
@@ -46,6 +47,17 @@ macro_rules! define_metrics {
             /// what a result's time-domain verdict compares this one with.
             pub const fn in_time_domain(self) -> Option<TimeMetric> {
                 match self { $( $Metric::$variant => $time, )+ }
+            }
+
+            /// What the metric is, in words (no identifier), for an axis:
+            /// `sprung-mass acceleration, RMS`.
+            pub const fn words(self) -> &'static str {
+                match self { $( $Metric::$variant => $words, )+ }
+            }
+
+            /// The metric in a few words, for titles and notes: `RMS acceleration`.
+            pub const fn short(self) -> &'static str {
+                match self { $( $Metric::$variant => $short, )+ }
             }
         }
     };
@@ -107,38 +119,82 @@ define_metrics! {
     /// The name of one field of [`Metrics`].
     Metric;
     /// Total mean power dissipated by every damper (shock absorber + tyre + HVRS).
-    power_total => PowerTotal, "W",
-        Power(&[Role::Suspension, Role::Tyre, Role::Hvrs]), time: Some(TimeMetric::PowerTotal);
+    power_total => PowerTotal, "W" {
+        measure: Power(&[Role::Suspension, Role::Tyre, Role::Hvrs]),
+        time: Some(TimeMetric::PowerTotal),
+        words: "suspension power",
+        short: "suspension power",
+    }
     /// Mean power dissipated by the shock absorber cs.
-    power_damper => PowerDamper, "W",
-        Power(&[Role::Suspension]), time: Some(TimeMetric::PowerDamper);
+    power_damper => PowerDamper, "W" {
+        measure: Power(&[Role::Suspension]),
+        time: Some(TimeMetric::PowerDamper),
+        words: "shock-absorber power",
+        short: "shock-absorber power",
+    }
     /// Mean power dissipated by the tyre damping cu.
-    power_tyre => PowerTyre, "W",
-        Power(&[Role::Tyre]), time: Some(TimeMetric::PowerTyre);
+    power_tyre => PowerTyre, "W" {
+        measure: Power(&[Role::Tyre]),
+        time: Some(TimeMetric::PowerTyre),
+        words: "tyre damping power",
+        short: "tyre damping power",
+    }
     /// Mean power dissipated by the HVRS damper ch (zero without HVRS).
-    power_hvrs => PowerHvrs, "W",
-        Power(&[Role::Hvrs]), time: Some(TimeMetric::PowerHvrs);
+    power_hvrs => PowerHvrs, "W" {
+        measure: Power(&[Role::Hvrs]),
+        time: Some(TimeMetric::PowerHvrs),
+        words: "HVRS damper power",
+        short: "HVRS damper power",
+    }
     /// RMS sprung-mass acceleration.
-    accel_rms => AccelRms, "m/s^2",
-        Rms(SprungAcceleration), time: Some(TimeMetric::AccelRms);
+    accel_rms => AccelRms, "m/s^2" {
+        measure: Rms(SprungAcceleration),
+        time: Some(TimeMetric::AccelRms),
+        words: "sprung-mass acceleration, RMS",
+        short: "RMS acceleration",
+    }
     /// RMS relative dynamic tyre load Fd/G.
-    dyn_load_rms => DynLoadRms, "1",
-        Rms(RelativeDynamicLoad), time: Some(TimeMetric::DynLoadRms);
+    dyn_load_rms => DynLoadRms, "1" {
+        measure: Rms(RelativeDynamicLoad),
+        time: Some(TimeMetric::DynLoadRms),
+        words: "relative dynamic tyre load Fd/G, RMS",
+        short: "RMS dynamic load",
+    }
     /// RMS suspension dynamic deflection zs - zu.
-    deflection_rms => DeflectionRms, "m",
-        Rms(Deflection), time: Some(TimeMetric::DeflectionRms);
+    deflection_rms => DeflectionRms, "m" {
+        measure: Rms(Deflection),
+        time: Some(TimeMetric::DeflectionRms),
+        words: "suspension deflection, RMS",
+        short: "RMS deflection",
+    }
     /// Arithmetic mean of |zs''/zr'| on the grid (the paper's Table 3 "average amplitude").
-    accel_avg => AccelAvg, "1/s",
-        MeanAmplitude(SprungAcceleration), time: None;
+    accel_avg => AccelAvg, "1/s" {
+        measure: MeanAmplitude(SprungAcceleration),
+        time: None,
+        words: "sprung-mass acceleration, paper's average amplitude",
+        short: "average acceleration amplitude",
+    }
     /// Arithmetic mean of |(Fd/G)/zr'| on the grid.
-    dyn_load_avg => DynLoadAvg, "s/m",
-        MeanAmplitude(RelativeDynamicLoad), time: None;
+    dyn_load_avg => DynLoadAvg, "s/m" {
+        measure: MeanAmplitude(RelativeDynamicLoad),
+        time: None,
+        words: "relative dynamic load, paper's average amplitude",
+        short: "average dynamic-load amplitude",
+    }
     /// Arithmetic mean of |sd/zr'| on the grid.
-    deflection_avg => DeflectionAvg, "s",
-        MeanAmplitude(Deflection), time: None;
+    deflection_avg => DeflectionAvg, "s" {
+        measure: MeanAmplitude(Deflection),
+        time: None,
+        words: "suspension deflection, paper's average amplitude",
+        short: "average deflection amplitude",
+    }
     /// RMS HVRS stroke zh - zu (zero without HVRS).
-    hvrs_stroke_rms => HvrsStrokeRms, "m",
-        Rms(HvrsDeformation), time: Some(TimeMetric::HvrsStrokeRms);
+    hvrs_stroke_rms => HvrsStrokeRms, "m" {
+        measure: Rms(HvrsDeformation),
+        time: Some(TimeMetric::HvrsStrokeRms),
+        words: "HVRS stroke, RMS",
+        short: "RMS HVRS stroke",
+    }
 }
 
 define_metrics! {

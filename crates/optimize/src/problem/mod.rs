@@ -2,6 +2,9 @@
 //! design variables (each a range to search or a fixed value), objectives and
 //! constraints by metric name, evaluated by the frequency-domain model.
 
+mod scenarios;
+
+pub use scenarios::{Aggregate, Case, CaseMetrics};
 pub use suspension::frequency::fast::Needs;
 use suspension::lyapunov::exact_metrics;
 use suspension::{Design, FrequencyModel, Metric, Metrics, ModelError, Network, Road, Vehicle};
@@ -95,40 +98,6 @@ impl ModelKind {
             ModelKind::TimeDomain => "time domain",
         }
     }
-}
-
-/// How an objective is taken over the scenarios.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Aggregate {
-    /// The largest value over the scenarios (every objective is minimised).
-    Worst,
-    /// The weighted mean Σ wᵢvᵢ / Σ wᵢ.
-    Mean,
-}
-
-/// One scenario of a robust problem: its model (the vehicle driven and the
-/// road; the hardware designed on the nominal vehicle) and its constraint
-/// limits (relative ones taken on the traditional car of this scenario).
-#[derive(Debug, Clone)]
-pub struct Case {
-    /// The scenario's name.
-    pub name: String,
-    /// How its metrics are computed.
-    pub evaluator: Evaluator,
-    /// The constraints with this scenario's limits, in the problem's order.
-    pub constraints: Vec<Constraint>,
-    /// Weight in a mean (–).
-    pub weight: f64,
-}
-
-/// A scenario's metrics at one design.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CaseMetrics {
-    /// Every metric in the study's model.
-    pub metrics: Metrics,
-    /// The unblended linear model's (band evaluator only).
-    pub linear: Option<Metrics>,
 }
 
 /// One row of the constraint vector.
@@ -287,75 +256,7 @@ impl SuspensionProblem {
                 },
             ));
         }
-        let cases = self
-            .scenarios
-            .iter()
-            .map(|c| {
-                let (metrics, linear) = self.metrics_in(&c.evaluator, design, needs)?;
-                Ok(CaseMetrics { metrics, linear })
-            })
-            .collect::<Result<Vec<_>, ModelError>>()?;
-        let objectives = self
-            .objectives
-            .iter()
-            .zip(&self.aggregate)
-            .map(|(m, a)| self.aggregated(*a, |i| m.get(&cases[i].metrics)))
-            .collect();
-        let constraints = self
-            .constraint_rows()
-            .map(|r| {
-                let c = &cases[r.case.unwrap_or(0)];
-                let src = match r.model {
-                    ModelKind::Linear => c.linear.as_ref().unwrap_or(&c.metrics),
-                    _ => &c.metrics,
-                };
-                r.constraint.metric.get(src) / r.constraint.max - 1.0
-            })
-            .collect();
-        let worst = |get: &dyn Fn(&CaseMetrics) -> Option<Metrics>| -> Option<Metrics> {
-            let all: Vec<Metrics> = cases.iter().filter_map(get).collect();
-            (all.len() == cases.len()).then(|| worst_of(&all))
-        };
-        let metrics = worst(&|c| Some(c.metrics)).unwrap_or(cases[0].metrics);
-        let linear = worst(&|c| c.linear);
-        Ok((
-            objectives,
-            constraints,
-            Evaluated {
-                design: *design,
-                metrics,
-                linear,
-                scenarios: cases,
-            },
-        ))
-    }
-
-    /// An objective's aggregate over the scenarios from each one's value.
-    pub fn aggregated(&self, a: Aggregate, value: impl Fn(usize) -> f64) -> f64 {
-        let n = self.scenarios.len();
-        match a {
-            Aggregate::Worst => (0..n).map(&value).fold(f64::NEG_INFINITY, |m, v| {
-                // NaN wins: a scenario the model cannot judge is the worst.
-                if v.is_nan() || m.is_nan() {
-                    f64::NAN
-                } else {
-                    m.max(v)
-                }
-            }),
-            Aggregate::Mean => {
-                let total: f64 = self.scenarios.iter().map(|c| c.weight).sum();
-                (0..n)
-                    .map(|i| self.scenarios[i].weight * value(i))
-                    .sum::<f64>()
-                    / total
-            }
-        }
-    }
-
-    /// The scenario that sets an aggregated objective: the one with the
-    /// largest value (for a mean, the one that raises it most).
-    pub fn binding(&self, value: impl Fn(usize) -> f64) -> Option<usize> {
-        (0..self.scenarios.len()).max_by(|&a, &b| value(a).total_cmp(&value(b)))
+        self.evaluate_in_scenarios(design, needs)
     }
 
     /// The needs of a search of `configuration` with these objectives and
@@ -498,21 +399,106 @@ impl pareto_search::Problem for SuspensionProblem {
     }
 }
 
-/// Every metric's largest value over a set (NaN where any is NaN).
-fn worst_of(all: &[Metrics]) -> Metrics {
-    let mut out = all[0];
-    for m in &all[1..] {
-        for k in Metric::ALL {
-            let (a, b) = (k.get(&out), k.get(m));
-            k.set(
-                &mut out,
-                if a.is_nan() || b.is_nan() {
-                    f64::NAN
-                } else {
-                    a.max(b)
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use pareto_search::Problem;
+
+    /// A problem on the paper's band model, searching δ and u_h.
+    pub(crate) fn problem(feasible_in: Vec<ModelKind>, scenarios: Vec<Case>) -> SuspensionProblem {
+        let d = Design::paper();
+        SuspensionProblem {
+            variables: [
+                Variable::Range(0.5, 5.0),
+                Variable::Fixed(d.chi()),
+                Variable::Fixed(d.varsigma()),
+                Variable::Range(0.05, 0.5),
+                Variable::Fixed(d.xi()),
+            ],
+            objectives: vec![Metric::PowerDamper, Metric::AccelRms],
+            constraints: vec![
+                Constraint {
+                    metric: Metric::DynLoadRms,
+                    max: 0.5,
                 },
-            );
+                Constraint {
+                    metric: Metric::DeflectionRms,
+                    max: 0.01,
+                },
+            ],
+            feasible_in,
+            configuration: Configuration::Hvrs,
+            evaluator: Evaluator::Band(FrequencyModel::paper().unwrap()),
+            needs: Needs::ALL,
+            aggregate: vec![Aggregate::Worst, Aggregate::Mean],
+            scenarios,
         }
     }
-    out
+
+    #[test]
+    fn the_free_variables_fill_the_design_in_order() {
+        let p = problem(vec![ModelKind::Model], Vec::new());
+        assert_eq!(p.free(), vec![0, 3]);
+        assert_eq!(p.bounds(), vec![(0.5, 5.0), (0.05, 0.5)]);
+        let d = p.design(&[2.5, 0.3]).unwrap();
+        let paper = Design::paper();
+        assert_eq!(
+            [d.delta(), d.chi(), d.varsigma(), d.u_h(), d.xi()],
+            [2.5, paper.chi(), paper.varsigma(), 0.3, paper.xi()]
+        );
+        assert_eq!(p.free_values(&d), vec![2.5, 0.3]);
+        // A value the design refuses is the model's error, not a panic.
+        assert!(p.design(&[-1.0, 0.3]).is_err());
+    }
+
+    #[test]
+    fn the_engine_sees_the_configuration_searched_and_every_row() {
+        let p = problem(vec![ModelKind::Model, ModelKind::Linear], Vec::new());
+        let e = p.evaluate(&[2.5, 0.06]).unwrap();
+        let d = p.design(&[2.5, 0.06]).unwrap();
+        let m = FrequencyModel::paper().unwrap().evaluate(&d).unwrap();
+        // A small u_h: the blend acts, so the two models differ.
+        assert_ne!(m.hvrs.dyn_load_rms, m.hvrs_linear.dyn_load_rms);
+        // The HVRS under the blend for the objectives and the study model's
+        // rows, the unblended HVRS for the linear model's rows.
+        assert_eq!(e.objectives, vec![m.hvrs.power_damper, m.hvrs.accel_rms]);
+        assert_eq!(
+            e.constraints,
+            vec![
+                m.hvrs.dyn_load_rms / 0.5 - 1.0,
+                m.hvrs.deflection_rms / 0.01 - 1.0,
+                m.hvrs_linear.dyn_load_rms / 0.5 - 1.0,
+                m.hvrs_linear.deflection_rms / 0.01 - 1.0,
+            ]
+        );
+        assert_eq!(e.payload.linear, Some(m.hvrs_linear));
+        assert!(p.has_separate_linear_model());
+        let t = SuspensionProblem {
+            configuration: Configuration::Traditional,
+            ..p
+        };
+        let e = t.evaluate(&[2.5, 0.06]).unwrap();
+        assert_eq!(
+            e.objectives,
+            vec![m.traditional.power_damper, m.traditional.accel_rms]
+        );
+        assert!(!t.has_separate_linear_model());
+    }
+
+    #[test]
+    fn averages_are_computed_only_when_a_study_uses_one() {
+        let c = |metric| Constraint { metric, max: 1.0 };
+        let needs = SuspensionProblem::needs_for(
+            Configuration::Hvrs,
+            &[Metric::PowerDamper],
+            &[c(Metric::AccelRms)],
+        );
+        assert!(!needs.means && !needs.traditional);
+        let needs = SuspensionProblem::needs_for(
+            Configuration::Traditional,
+            &[Metric::PowerDamper],
+            &[c(Metric::DeflectionAvg)],
+        );
+        assert!(needs.means && needs.traditional);
+    }
 }

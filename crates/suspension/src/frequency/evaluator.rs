@@ -273,8 +273,10 @@ fn shaped(grid: &FrequencyGrid, road: &Road) -> FrequencyGrid {
 }
 
 fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
-    // Averages exist for the first outputs only (acceleration, load, deflection).
-    let mean = |k: OutputKind| s.means.get(k.index()).copied().unwrap_or(0.0);
+    // The kernels accumulate averages for the first outputs only
+    // (acceleration, load, deflection): a metric asking for another's is NaN,
+    // refused as not finite, never a silent zero.
+    let mean = |k: OutputKind| s.means.get(k.index()).copied().unwrap_or(f64::NAN);
     assemble(|k| gv * s.squares[k], mean, c)
 }
 

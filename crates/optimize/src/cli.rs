@@ -52,11 +52,20 @@ pub struct Args {
     /// Seed of the search's sampling, overriding the study's "seed".
     #[arg(long, value_name = "S")]
     pub seed: Option<u64>,
-    /// Run only piece I (from 0) of N of the study's designs or sample
-    /// points (sweep, evaluate, simulate, pareto); `optimize merge` joins the pieces.
-    /// In a Slurm array job the task's index and count are used without it.
-    #[arg(long, value_name = "I/N")]
+    // Its help names the kinds that shard, from the registry.
+    #[arg(long, value_name = "I/N", help = shard_help())]
     pub shard: Option<Shard>,
+}
+
+/// `--shard`'s help: the kinds that shard named from the registry
+/// ([`crate::kinds::KINDS`]), never by a list of its own.
+fn shard_help() -> String {
+    format!(
+        "Run only piece I (from 0) of N of the study's designs or sample points \
+         ({} studies); `optimize merge` joins the pieces. In a Slurm array job the task's \
+         index and count are used without it",
+        crate::kinds::kinds_where(|k| !k.sharding.is_none())
+    )
 }
 
 /// Subcommands.

@@ -870,4 +870,15 @@ fn messages_name_the_kinds_the_registry_knows() {
         stderr(&o)
     );
     assert!(!md.exists());
+    // The help names the same kinds, from the registry.
+    let o = optimize(&["--help"], dir.path());
+    let help = String::from_utf8_lossy(&o.stdout)
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
+    let sharding = optimize::kinds::kinds_where(|k| !k.sharding.is_none());
+    assert!(
+        help.contains(&format!("points ({sharding} studies);")),
+        "{help}"
+    );
 }

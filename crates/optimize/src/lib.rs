@@ -179,7 +179,7 @@ pub fn run_into<'a>(
                 message: format!(
                     "{} studies run whole; {} studies can be sharded",
                     study.kind(),
-                    kinds::kinds_where(|k| k.sharding != study::Sharding::None)
+                    kinds::kinds_where(|k| !k.sharding.is_none())
                 ),
                 got: format!("{s}"),
             }

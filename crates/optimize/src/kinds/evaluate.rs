@@ -13,7 +13,7 @@ use crate::study::metrics::MetricSet;
 use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Figure, Header, Sharding, StudyKind};
+use crate::study::{Ctx, Env, Figure, Sharding, StudyKind};
 use anyhow::Context;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -24,12 +24,6 @@ use suspension::{Design, FrequencyModel, Metrics};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EvaluateFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
     /// The quarter car (default: the paper's Table 1).
     #[serde(default)]
     vehicle: VehicleFile,
@@ -53,7 +47,6 @@ pub struct EvaluateFile {
 /// The study.
 #[derive(Debug)]
 pub struct Evaluate {
-    header: Header,
     /// The frequency-domain model (vehicle, road, grid, blend).
     pub model: FrequencyModel,
     /// The designs to evaluate, in file order.
@@ -277,12 +270,7 @@ impl StudyKind for Evaluate {
             models: crate::study::scenario::models(&model, &scenarios),
             scenarios,
             model,
-            header: Header::new(f.description, f.plots),
         })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn work_len(&self) -> usize {

@@ -13,7 +13,7 @@ use crate::report::Conventions;
 use crate::study::designs::DesignFile;
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Header, StudyKind};
+use crate::study::{Ctx, Env, StudyKind};
 use crate::verdict::Verdict;
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
 use pareto_search::{Space as SearchSpace, minimise};
@@ -25,12 +25,6 @@ use suspension::{Design, Metrics};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimiseFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -76,7 +70,6 @@ pub struct OptimiseFile {
 /// The study.
 #[derive(Debug)]
 pub struct Optimise {
-    header: Header,
     /// The design space.
     pub space: Space,
     /// Seed of the Sobol scrambling.
@@ -289,16 +282,11 @@ impl StudyKind for Optimise {
         let verify = f.verify.resolve(ctx)?;
         Ok(Self {
             verify,
-            header: Header::new(f.description, f.plots),
             start: f.start.map(|d| d.resolve("start", ctx)).transpose()?,
             space,
             seed: f.seed,
             settings,
         })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn warnings(&self) -> Vec<String> {

@@ -107,3 +107,57 @@ pub fn schema() -> serde_json::Value {
         "$defs": defs,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn error(text: &str) -> String {
+        match parse(text, Path::new("s.json")) {
+            Ok(_) => panic!("{text} parsed"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn an_unknown_key_of_any_kind_is_one_line_naming_it_and_the_allowed_keys() {
+        for k in KINDS {
+            let e = error(&format!(r#"{{"kind": "{}", "zzz": 1}}"#, k.name));
+            assert!(!e.contains('\n'), "{e}");
+            assert!(
+                e.contains(
+                    "zzz: unknown field `zzz`, expected one of `kind`, `description`, `plots`"
+                ),
+                "{}: {e}",
+                k.name
+            );
+        }
+    }
+
+    #[test]
+    fn the_shared_keys_reach_every_kind_s_header() {
+        let s = parse(
+            r#"{"plots": "figs", "kind": "reproduce", "description": "d"}"#,
+            Path::new("s.json"),
+        )
+        .unwrap();
+        assert_eq!(s.kind(), "reproduce");
+        assert_eq!(s.header().description.as_deref(), Some("d"));
+        assert_eq!(s.header().plots(), Some(Path::new("figs")));
+        assert!(error(r#"{"kind": "reproduce", "plots": 1}"#).contains("plots: expected a string"));
+    }
+
+    #[test]
+    fn every_kind_s_schema_lists_the_shared_keys_then_its_own() {
+        let schema = schema();
+        let alternatives = schema["oneOf"].as_array().unwrap();
+        assert_eq!(alternatives.len(), KINDS.len());
+        for (a, k) in alternatives.iter().zip(KINDS) {
+            let keys: Vec<&String> = a["properties"].as_object().unwrap().keys().collect();
+            assert_eq!(keys[..3], ["kind", "description", "plots"], "{}", k.name);
+            assert_eq!(a["properties"]["kind"]["const"], k.name);
+            assert_eq!(a["required"][0], "kind");
+            assert_eq!(a["additionalProperties"], false);
+        }
+    }
+}

@@ -4,27 +4,18 @@
 use crate::error::StudyError;
 use crate::plot::design_charts;
 use crate::reproduce::{Reproduction, Row, reproduce};
-use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
+use crate::study::{Ctx, Env, Extras, Figure, StudyKind};
 use serde::{Deserialize, Serialize};
 use suspension::{Design, FrequencyModel};
 
 /// The file: no keys besides the common ones.
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ReproduceFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
-}
+pub struct ReproduceFile {}
 
 /// The study.
 #[derive(Debug)]
-pub struct Reproduce {
-    header: Header,
-}
+pub struct Reproduce {}
 
 /// The result.
 #[derive(Debug, Serialize)]
@@ -45,14 +36,8 @@ impl StudyKind for Reproduce {
     type File = ReproduceFile;
     type Output = ReproduceOutput;
 
-    fn validate(f: ReproduceFile, _ctx: &Ctx) -> Result<Self, StudyError> {
-        Ok(Self {
-            header: Header::new(f.description, f.plots),
-        })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
+    fn validate(_file: ReproduceFile, _ctx: &Ctx) -> Result<Self, StudyError> {
+        Ok(Self {})
     }
 
     fn run(&self, _env: &Env) -> anyhow::Result<ReproduceOutput> {

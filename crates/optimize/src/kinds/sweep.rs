@@ -12,7 +12,7 @@ use crate::report::Conventions;
 use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Header, Sharding, StudyKind};
+use crate::study::{Ctx, Env, Sharding, StudyKind};
 use crate::verdict::Verdict;
 use anyhow::Context;
 use pareto_search::{Space as SearchSpace, sample};
@@ -24,12 +24,6 @@ use suspension::{Design, Metric};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -106,7 +100,6 @@ pub enum SweepMethod {
 /// The study.
 #[derive(Debug)]
 pub struct Sweep {
-    header: Header,
     /// The design space.
     pub space: Space,
     /// Seed of the Sobol scrambling.
@@ -332,17 +325,12 @@ impl StudyKind for Sweep {
         let metrics = MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx);
         let (space, method, metrics) = (space, method, metrics).all()?;
         Ok(Self {
-            header: Header::new(f.description, f.plots),
             space,
             seed: f.seed,
             method,
             metrics,
             ignored_objectives: f.objectives.len(),
         })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn warnings(&self) -> Vec<String> {

@@ -9,30 +9,18 @@
 //! order, the counts the kind names (`StudyKind::SUMMED`) summed and a new
 //! provenance, so it is byte for byte the unsharded run's apart from the
 //! provenance (tested). A CSV table beside the shards is merged likewise.
-//! Shards of a Pareto study's exploration ([`Sharding::Front`]) merge into
-//! the non-dominated union of their fronts, with its hypervolume and
-//! verdict counts recomputed: the front of the whole sample.
+//! Shards that each keep a piece of one result ([`Sharding::Front`], a
+//! pareto study's exploration) are joined by their kind's own merge
+//! ([`crate::study::FrontMerge`]): this module knows no kind, only the
+//! registry's entries.
 
 use crate::error::RunError;
-use crate::output::{AtomicFile, JsonStream};
-use crate::shard::{Shard, ShardRecord};
+use crate::output::{AtomicFile, JsonStream, field_text};
 use crate::study::Sharding;
-use serde::{Deserialize, Serialize};
+use crate::study::sharding::{Joined, Piece, PieceError, Pieces};
+use serde::Serialize;
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
-
-/// The envelope's own fields, made anew for the merged result.
-const ENVELOPE: &[&str] = &["complete", "reason", "provenance"];
-
-/// A front shard's fields that are its piece's own, made anew for the merge.
-const FRONT_FIELDS: &[&str] = &[
-    "front",
-    "hypervolume",
-    "verdicts",
-    "sampled_front",
-    "per_point",
-    "warnings",
-];
 
 /// How the shards' kind merges.
 fn sharding(kind: &str) -> Sharding {
@@ -71,6 +59,15 @@ pub enum MergeError {
     Write(#[from] RunError),
 }
 
+impl From<PieceError> for MergeError {
+    fn from(e: PieceError) -> Self {
+        MergeError::Shard {
+            path: e.path,
+            message: e.message,
+        }
+    }
+}
+
 fn bad(path: &Path, message: impl Into<String>) -> MergeError {
     MergeError::Shard {
         path: path.to_path_buf(),
@@ -79,22 +76,9 @@ fn bad(path: &Path, message: impl Into<String>) -> MergeError {
 }
 
 mod scan;
+mod shards;
 
-/// A field of a result as it stands in the file; `None` at the rows' place.
-type Fields = Vec<(String, Option<String>)>;
-
-/// The provenance a shard's result carries.
-#[derive(Debug, Deserialize)]
-struct ProvenanceIn {
-    tool: String,
-    version: String,
-    kind: String,
-    study_fnv1a64: String,
-    seed: Option<u64>,
-    threads: usize,
-    wall_time_s: f64,
-    shard: Option<ShardRecord>,
-}
+use shards::{ShardDoc, check, in_order, read, same_study};
 
 /// The merged result's provenance (the keys of an unsharded run's, the
 /// shard's record replaced by their number).
@@ -115,175 +99,6 @@ struct MergedProvenance<'a> {
     merged_shards: usize,
 }
 
-/// One checked shard.
-struct ShardDoc {
-    path: PathBuf,
-    fields: Fields,
-    rows: usize,
-    record: ShardRecord,
-    provenance: ProvenanceIn,
-}
-
-impl ShardDoc {
-    fn raw(&self, key: &str) -> Option<&str> {
-        self.fields
-            .iter()
-            .find(|(k, _)| k == key)
-            .and_then(|(_, v)| v.as_deref())
-    }
-}
-
-/// Reads a result document as a stream ([`scan`]): every field's text but
-/// the rows', which go one by one to `on_row` (or are only checked and
-/// counted). The
-/// rows' field is the one the document's kind streams
-/// ([`crate::study::Sharding::Rows`]).
-fn read(path: &Path, on_row: Option<OnRow>) -> Result<(Fields, usize), MergeError> {
-    let file = std::fs::File::open(path).map_err(|e| bad(path, format!("cannot read: {e}")))?;
-    let rows_key = |kind: &str| match sharding(kind) {
-        Sharding::Rows(field) => Some(field),
-        _ => None,
-    };
-    // The first pass checks every row and counts them; the second, over
-    // files already checked, copies them.
-    let mut count = |_: &[u8]| Ok(());
-    let (check, on_row): (bool, OnRow) = match on_row {
-        Some(f) => (false, f),
-        None => (true, &mut count),
-    };
-    scan::scan(file, rows_key, check, on_row).map_err(|e| bad(path, e))
-}
-
-/// What is done with each row's text.
-type OnRow<'a> = &'a mut dyn FnMut(&[u8]) -> std::io::Result<()>;
-
-/// Reads and checks one shard's result on its own.
-fn check(path: &Path) -> Result<ShardDoc, MergeError> {
-    let (fields, rows) = read(path, None)?;
-    let get = |key: &str| {
-        fields
-            .iter()
-            .find(|(k, _)| k == key)
-            .and_then(|(_, v)| v.as_deref())
-    };
-    let provenance: ProvenanceIn = get("provenance")
-        .and_then(|p| serde_json::from_str(p).ok())
-        .ok_or_else(|| bad(path, "not a result of optimize (no provenance)"))?;
-    let Some(record) = provenance.shard.clone() else {
-        return Err(bad(
-            path,
-            "not a shard's result (its provenance has no \"shard\"): \
-             only results of runs with --shard I/N are merged",
-        ));
-    };
-    if !fields.iter().any(|(k, _)| *k == record.rows) {
-        return Err(bad(
-            path,
-            format!("has no list \"{}\" of rows to merge", record.rows),
-        ));
-    }
-    let shard = Shard::new(record.index, record.count).map_err(|e| bad(path, e))?;
-    let range = shard.range(record.of);
-    if [range.start, range.end] != record.range {
-        return Err(bad(
-            path,
-            format!(
-                "shard {shard} of {} items should hold items {}..{}, it says {}..{}",
-                record.of, range.start, range.end, record.range[0], record.range[1]
-            ),
-        ));
-    }
-    let complete: bool = get("complete")
-        .and_then(|c| serde_json::from_str(c).ok())
-        .unwrap_or(false);
-    if !complete {
-        let reason: String = get("reason")
-            .and_then(|r| serde_json::from_str(r).ok())
-            .unwrap_or_else(|| "no reason given".into());
-        return Err(bad(
-            path,
-            format!(
-                "shard {shard} is partial ({reason}): rerun it with --shard {shard} and merge again"
-            ),
-        ));
-    }
-    Ok(ShardDoc {
-        path: path.to_path_buf(),
-        fields,
-        rows,
-        record,
-        provenance,
-    })
-}
-
-/// Checks that `doc` comes from the same study and run as `first`.
-fn same_study(first: &ShardDoc, doc: &ShardDoc) -> Result<(), MergeError> {
-    let (a, b) = (&first.provenance, &doc.provenance);
-    let differs = |what: &str, x: &dyn std::fmt::Display, y: &dyn std::fmt::Display| {
-        bad(
-            &doc.path,
-            format!(
-                "from another run: its {what} is {y}, {}'s is {x}",
-                first.path.display()
-            ),
-        )
-    };
-    if a.kind != b.kind || a.study_fnv1a64 != b.study_fnv1a64 {
-        return Err(differs(
-            "study (kind, study_fnv1a64)",
-            &format!("{} {}", a.kind, a.study_fnv1a64),
-            &format!("{} {}", b.kind, b.study_fnv1a64),
-        ));
-    }
-    if a.tool != b.tool || a.version != b.version {
-        return Err(differs("tool version", &a.version, &b.version));
-    }
-    if first.record.count != doc.record.count || first.record.of != doc.record.of {
-        return Err(bad(
-            &doc.path,
-            format!(
-                "a piece of {} items split into {} shards, {}'s of {} items into {} \
-                 (merge the shards of one split)",
-                doc.record.of,
-                doc.record.count,
-                first.path.display(),
-                first.record.of,
-                first.record.count
-            ),
-        ));
-    }
-    let keys = |d: &ShardDoc| d.fields.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>();
-    if keys(first) != keys(doc) {
-        return Err(differs(
-            "list of fields",
-            &keys(first).join(", "),
-            &keys(doc).join(", "),
-        ));
-    }
-    let own: &[&str] = match sharding(&a.kind) {
-        Sharding::Front => FRONT_FIELDS,
-        _ => &[],
-    };
-    for (key, raw) in &first.fields {
-        let key_ = key.as_str();
-        if summed(&a.kind).contains(&key_) || ENVELOPE.contains(&key_) || own.contains(&key_) {
-            continue;
-        }
-        if let Some(raw) = raw
-            && doc.raw(key) != Some(raw.as_str())
-        {
-            return Err(bad(
-                &doc.path,
-                format!(
-                    "from another run: its \"{key}\" differs from {}'s (another --seed?)",
-                    first.path.display()
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// What [`merge`] wrote.
 #[derive(Debug)]
 pub struct Merged {
@@ -299,7 +114,74 @@ pub struct Merged {
 /// `<shard>.csv`, into `out` with `.csv`). Every check runs before anything
 /// is written; an error leaves nothing at `out`.
 pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
-    // The merged result must not replace a shard (or a shard's table).
+    not_onto_a_shard(paths, out)?;
+    let docs = paths
+        .iter()
+        .map(|p| check(p))
+        .collect::<Result<Vec<_>, _>>()?;
+    let Some(first) = docs.first() else {
+        return Err(MergeError::Missing("no shard results given".into()));
+    };
+    for d in &docs[1..] {
+        same_study(first, d)?;
+    }
+    let order = in_order(&docs)?;
+    let csvs = csv_paths(&order)?;
+    let sums = sum_counts(&order)?;
+    let provenance = merged_provenance(&order, &sums);
+    // A kind whose shards keep pieces of one result joins them itself.
+    let joined = match sharding(&first.provenance.kind) {
+        Sharding::Front(m) => {
+            let shards: Vec<Piece> = order.iter().map(|d| d.piece()).collect();
+            Some((m.merge)(&Pieces {
+                shards: &shards,
+                of: first.record.of,
+                evaluations: provenance.evaluations,
+            })?)
+        }
+        Sharding::None | Sharding::Rows(_) => None,
+    };
+    let file = AtomicFile::create(out)?;
+    let mut json = JsonStream::new(file).map_err(io(out))?;
+    let rows = write_fields(&order, &sums, &provenance, joined.as_ref(), &mut json, out)?;
+    let file = json.finish().map_err(io(out))?;
+    // A piece of one result has no table to merge.
+    let csv = match csvs.filter(|_| joined.is_none()) {
+        Some(paths) => {
+            let target = out.with_extension("csv");
+            let mut csv = AtomicFile::create(&target)?;
+            copy_csv(&paths, &mut csv).map_err(|(p, e)| bad(&p, e))?;
+            Some((csv, target))
+        }
+        None => None,
+    };
+    let csv = match csv {
+        Some((f, target)) => {
+            f.commit()?;
+            Some(target)
+        }
+        None => None,
+    };
+    file.commit()?;
+    Ok(Merged {
+        shards: order.len(),
+        rows,
+        csv,
+    })
+}
+
+/// A write error at `path`.
+fn io(path: &Path) -> impl Fn(std::io::Error) -> MergeError + '_ {
+    move |source| {
+        MergeError::Write(RunError::Write {
+            path: path.to_path_buf(),
+            source,
+        })
+    }
+}
+
+/// Refuses an `out` that would replace a shard (or a shard's table).
+fn not_onto_a_shard(paths: &[PathBuf], out: &Path) -> Result<(), MergeError> {
     let same = |a: &Path, b: &Path| match (std::fs::canonicalize(a), b.parent()) {
         (Ok(a), Some(dir)) => std::fs::canonicalize(if dir.as_os_str().is_empty() {
             Path::new(".")
@@ -320,62 +202,16 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
             ));
         }
     }
-    let mut docs = Vec::new();
-    for p in paths {
-        docs.push(check(p)?);
-    }
-    let Some(first) = docs.first() else {
-        return Err(MergeError::Missing("no shard results given".into()));
-    };
-    for d in &docs[1..] {
-        same_study(first, d)?;
-    }
-    let count = first.record.count;
-    let mut by_index: Vec<Option<usize>> = vec![None; count];
-    for (i, d) in docs.iter().enumerate() {
-        if let Some(j) = by_index[d.record.index] {
-            return Err(bad(
-                &d.path,
-                format!(
-                    "shard {}/{count} again ({} holds it too; give each shard once)",
-                    d.record.index,
-                    docs[j].path.display()
-                ),
-            ));
-        }
-        by_index[d.record.index] = Some(i);
-    }
-    let missing: Vec<String> = (0..count)
-        .filter(|&i| by_index[i].is_none())
-        .map(|i| format!("{i}/{count}"))
-        .collect();
-    if !missing.is_empty() {
-        let many = missing.len() > 1;
-        let rerun = if many {
-            "run them with --shard I/N".to_string()
-        } else {
-            format!("run it with --shard {}", missing[0])
-        };
-        return Err(MergeError::Missing(format!(
-            "shard{} {} {} missing (the {} study of {}, study_fnv1a64 {}): none of the {} \
-             files given holds {}; {rerun} and merge again",
-            if many { "s" } else { "" },
-            missing.join(", "),
-            if many { "are" } else { "is" },
-            first.provenance.kind,
-            first.path.display(),
-            first.provenance.study_fnv1a64,
-            docs.len(),
-            if many { "them" } else { "it" },
-        )));
-    }
-    let order: Vec<&ShardDoc> = by_index.iter().flatten().map(|&i| &docs[i]).collect();
-    let csvs = csv_paths(&order)?;
+    Ok(())
+}
 
+/// The counts the kind sums ([`crate::study::StudyKind::SUMMED`]), over the
+/// shards that have them.
+fn sum_counts(order: &[&ShardDoc]) -> Result<Vec<(&'static str, u64)>, MergeError> {
     let mut sums = Vec::new();
-    for key in summed(&first.provenance.kind) {
+    for key in summed(&order[0].provenance.kind) {
         let mut total: Option<u64> = None;
-        for d in &order {
+        for d in order {
             if let Some(raw) = d.raw(key) {
                 let n: u64 = raw
                     .parse()
@@ -387,12 +223,18 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
             sums.push((*key, t));
         }
     }
-    let provenance = MergedProvenance {
-        tool: &first.provenance.tool,
-        version: &first.provenance.version,
-        kind: &first.provenance.kind,
-        study_fnv1a64: &first.provenance.study_fnv1a64,
-        seed: first.provenance.seed,
+    Ok(sums)
+}
+
+/// The merged result's provenance.
+fn merged_provenance<'a>(order: &[&'a ShardDoc], sums: &[(&str, u64)]) -> MergedProvenance<'a> {
+    let first = &order[0].provenance;
+    MergedProvenance {
+        tool: &first.tool,
+        version: &first.version,
+        kind: &first.kind,
+        study_fnv1a64: &first.study_fnv1a64,
+        seed: first.seed,
         threads: order
             .iter()
             .map(|d| d.provenance.threads)
@@ -403,199 +245,68 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
             .find(|(k, _)| *k == "evaluations")
             .map_or(0, |s| s.1),
         wall_time_s: order.iter().map(|d| d.provenance.wall_time_s).sum(),
-        merged_shards: count,
-    };
-
-    let io = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| MergeError::Write(RunError::Write { path, source })
-    };
-    let file = AtomicFile::create(out)?;
-    let mut json = JsonStream::new(file).map_err(io(out))?;
-    if sharding(&first.provenance.kind) == Sharding::Front {
-        let rows = write_front(&order, &sums, &provenance, &mut json, out)?;
-        json.finish().map_err(io(out))?.commit()?;
-        return Ok(Merged {
-            shards: count,
-            rows,
-            csv: None,
-        });
+        merged_shards: order.len(),
     }
-    let mut rows = 0;
-    for (key, raw) in &order[0].fields {
-        match raw {
-            None => {
-                json.begin_rows(key).map_err(io(out))?;
-                for d in &order {
-                    let (_, n) = read(
-                        &d.path,
-                        Some(&mut |row| {
-                            let text = std::str::from_utf8(row).map_err(std::io::Error::other)?;
-                            json.row_raw(text)
-                        }),
-                    )?;
-                    if n != d.rows {
-                        return Err(bad(&d.path, "changed while being merged"));
-                    }
-                    rows += n;
-                }
-                json.end_rows().map_err(io(out))?;
-            }
-            Some(_) if key == "complete" => json.field_raw(key, "true").map_err(io(out))?,
-            Some(_) if key == "provenance" => {
-                let text = serde_json::to_string_pretty(&provenance)
-                    .map_err(|e| io(out)(e.into()))?
-                    .replace('\n', "\n  ");
-                json.field_raw(key, &text).map_err(io(out))?
-            }
-            Some(raw) => match sums.iter().find(|(k, _)| k == key) {
-                Some((_, total)) => json.field_raw(key, &total.to_string()).map_err(io(out))?,
-                None => json.field_raw(key, raw).map_err(io(out))?,
-            },
-        }
-    }
-    let file = json.finish().map_err(io(out))?;
-    let csv = match csvs {
-        Some(paths) => {
-            let target = out.with_extension("csv");
-            let mut csv = AtomicFile::create(&target)?;
-            copy_csv(&paths, &mut csv).map_err(|(p, e)| bad(&p, e))?;
-            Some((csv, target))
-        }
-        None => None,
-    };
-    let csv = match csv {
-        Some((f, target)) => {
-            f.commit()?;
-            Some(target)
-        }
-        None => None,
-    };
-    file.commit()?;
-    Ok(Merged {
-        shards: count,
-        rows,
-        csv,
-    })
 }
 
-/// The text of a top-level field's value as the document writes it (pretty,
-/// indented as at depth 1).
-fn field_text(value: &impl Serialize) -> String {
-    serde_json::to_string_pretty(value)
-        .unwrap_or_else(|_| "null".into())
-        .replace('\n', "\n  ")
-}
-
-/// Writes the merged front of exploration shards: every field of the first
-/// shard's, the front the non-dominated union of the shards' (exact
-/// dominance, lexicographic order, as one exploration of the whole sample
-/// keeps it), its hypervolume (the study's reference point, or one derived
-/// from the merged front as a single run derives it), verdict counts,
-/// `sampled_front` and the counts recomputed. Returns the front's size.
-fn write_front(
+/// Writes the merged document: every field of the first shard's in its
+/// order, the fields the kind made anew (`joined`) as it made them, the
+/// rows of every shard in order, the counts summed and the provenance new.
+/// Returns the rows written (or the merged list's length).
+fn write_fields(
     order: &[&ShardDoc],
     sums: &[(&str, u64)],
     provenance: &MergedProvenance,
+    joined: Option<&Joined>,
     json: &mut JsonStream<AtomicFile>,
     out: &Path,
 ) -> Result<usize, MergeError> {
-    use serde_json::{Value, json};
-    let first = order[0];
-    let parse = |d: &ShardDoc, key: &str| -> Result<Value, MergeError> {
-        d.raw(key)
-            .and_then(|r| serde_json::from_str(r).ok())
-            .ok_or_else(|| bad(&d.path, format!("has no \"{key}\"")))
-    };
-    let names: Vec<String> = serde_json::from_value(parse(first, "objectives")?)
-        .map_err(|_| bad(&first.path, "\"objectives\" is not a list of names"))?;
-    let mut points: Vec<Value> = Vec::new();
-    let mut sources: Vec<&Path> = Vec::new();
-    let mut objectives: Vec<Vec<f64>> = Vec::new();
-    let mut given: Option<Vec<f64>> = None;
-    for d in order {
-        let Value::Array(front) = parse(d, "front")? else {
-            return Err(bad(&d.path, "\"front\" is not a list"));
-        };
-        for p in front {
-            let o: Option<Vec<f64>> = names.iter().map(|n| p["objectives"][n].as_f64()).collect();
-            objectives.push(o.ok_or_else(|| bad(&d.path, "a front point without its objectives"))?);
-            points.push(p);
-            sources.push(&d.path);
-        }
-        let hv = parse(d, "hypervolume")?;
-        if hv["reference_given"] == true {
-            given = serde_json::from_value(hv["reference_point"].clone()).ok();
-        }
-    }
-    let refs: Vec<&[f64]> = objectives.iter().map(Vec::as_slice).collect();
-    let keep = pareto_search::front::nondominated_exact(&refs);
-    let front: Vec<&Value> = keep.iter().map(|&i| &points[i]).collect();
-    let front_objectives: Vec<Vec<f64>> = keep.iter().map(|&i| objectives[i].clone()).collect();
-    // The hypervolume and the verdict counts as a run computes them: the
-    // front points' verdicts read back typed, counted by `Verdicts::of`.
-    let hypervolume = crate::kinds::pareto::Hypervolume::of(&front_objectives, given.as_deref());
-    let judged: Vec<crate::verdict::Verdict> = keep
-        .iter()
-        .map(|&i| {
-            serde_json::from_value(points[i]["verdict"].clone()).map_err(|e| {
-                bad(
-                    sources[i],
-                    format!("a front point's verdict cannot be read: {e}"),
-                )
-            })
-        })
-        .collect::<Result<_, _>>()?;
-    let verdicts = crate::verdict::Verdicts::of(&judged);
-    let of = first.record.of;
-    let warnings = json!([format!(
-        "{}; the fronts of {} shards merged: samples 0..{of} of {of}",
-        crate::kinds::pareto::EXPLORATION_ONLY,
-        order.len()
-    )]);
-    let io = |source: std::io::Error| {
-        MergeError::Write(RunError::Write {
-            path: out.to_path_buf(),
-            source,
-        })
-    };
-    for (key, raw) in &first.fields {
-        let text = match key.as_str() {
-            "front" => field_text(&front),
-            "hypervolume" => field_text(&hypervolume),
-            "verdicts" => field_text(&verdicts),
-            "sampled_front" => front.len().to_string(),
-            "per_point" => {
-                // Exploration only: evaluations, and no SQP work.
-                let evaluations = sums
-                    .iter()
-                    .find(|(s, _)| *s == "evaluations")
-                    .map_or(0, |(_, t)| *t);
-                let per = if front.is_empty() {
-                    0.0
-                } else {
-                    evaluations as f64 / front.len() as f64
-                };
-                field_text(&json!({
-                    "evaluations": per,
-                    "gradient_evaluations": 0.0,
-                    "iterations": 0.0,
-                    "qps": 0.0
-                }))
+    let mut rows = joined.map_or(0, |j| j.rows);
+    for (key, raw) in &order[0].fields {
+        let made = joined.and_then(|j| j.fields.iter().find(|(k, _)| k == key));
+        let text = match (made, raw) {
+            (Some((_, Some(text))), _) => text.clone(),
+            (Some((_, None)), _) => continue,
+            (None, None) => {
+                rows += copy_rows(key, order, json, out)?;
+                continue;
             }
-            "warnings" => field_text(&warnings),
-            "complete" => "true".into(),
-            "reason" if !front.is_empty() => continue,
-            "reason" => field_text(&"no feasible design in the whole sample"),
-            "provenance" => field_text(provenance),
-            k => match sums.iter().find(|(s, _)| *s == k) {
+            (None, Some(_)) if key == "complete" => "true".into(),
+            (None, Some(_)) if key == "provenance" => field_text(provenance),
+            (None, Some(raw)) => match sums.iter().find(|(k, _)| k == key) {
                 Some((_, total)) => total.to_string(),
-                None => raw.as_deref().unwrap_or("null").to_string(),
+                None => raw.clone(),
             },
         };
-        json.field_raw(key, &text).map_err(io)?;
+        json.field_raw(key, &text).map_err(io(out))?;
     }
-    Ok(front.len())
+    Ok(rows)
+}
+
+/// Copies the rows of list `key` of every shard, in order, as they stand.
+fn copy_rows(
+    key: &str,
+    order: &[&ShardDoc],
+    json: &mut JsonStream<AtomicFile>,
+    out: &Path,
+) -> Result<usize, MergeError> {
+    json.begin_rows(key).map_err(io(out))?;
+    let mut rows = 0;
+    for d in order {
+        let (_, n) = read(
+            &d.path,
+            Some(&mut |row| {
+                let text = std::str::from_utf8(row).map_err(std::io::Error::other)?;
+                json.row_raw(text)
+            }),
+        )?;
+        if n != d.rows {
+            return Err(bad(&d.path, "changed while being merged"));
+        }
+        rows += n;
+    }
+    json.end_rows().map_err(io(out))?;
+    Ok(rows)
 }
 
 /// The shards' CSV tables (`<shard>.csv`), if any shard has one: then

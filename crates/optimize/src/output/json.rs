@@ -128,6 +128,15 @@ pub fn row_text<T: Serialize + ?Sized>(value: &T) -> io::Result<String> {
     String::from_utf8(out).map_err(io::Error::other)
 }
 
+/// The text of a top-level field's value as the document writes it
+/// (serde_json's pretty layout, indented as at depth 1), for
+/// [`JsonStream::field_raw`]; `null` for a value that cannot be serialised.
+pub fn field_text(value: &impl Serialize) -> String {
+    serde_json::to_string_pretty(value)
+        .unwrap_or_else(|_| "null".into())
+        .replace('\n', "\n  ")
+}
+
 /// serde_json's `PrettyFormatter` (two spaces a level) starting at the
 /// depth of a row: its lines indented as [`ROW_INDENT`] indents them.
 struct RowFormatter {

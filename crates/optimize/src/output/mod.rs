@@ -15,7 +15,7 @@ pub use atomic::{
     target_kind,
 };
 pub use doc::{Doc, Target};
-pub use json::{JsonStream, row_text};
+pub use json::{JsonStream, field_text, row_text};
 
 use crate::error::RunError;
 use std::io::Write;

@@ -5,6 +5,8 @@
 //! [`Finished`] traits below (after ripgrep's `Flag` trait: each part parses
 //! and validates itself).
 
+use super::header::{Keyed, with_shared_keys};
+use super::sharding::{Sharding, Work};
 use super::{Ctx, Header};
 use crate::error::{RunError, StudyError};
 use crate::output::Doc;
@@ -40,40 +42,6 @@ impl Env<'_> {
     }
 }
 
-/// How a kind's runs split into shards and merge back.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Sharding {
-    /// The kind runs whole.
-    None,
-    /// One row per item of the work list under this field, written as
-    /// computed in bounded memory; a merge concatenates the shards' rows.
-    Rows(&'static str),
-    /// A shard explores its piece of the sample and keeps its non-dominated
-    /// feasible points under `"front"`; a merge keeps the non-dominated
-    /// union and recomputes its hypervolume.
-    Front,
-}
-
-impl Sharding {
-    /// The result's field that a merge joins.
-    pub fn field(self) -> Option<&'static str> {
-        match self {
-            Sharding::None => None,
-            Sharding::Rows(f) => Some(f),
-            Sharding::Front => Some("front"),
-        }
-    }
-}
-
-/// A study's work list, which shards split.
-#[derive(Debug, Clone, Copy)]
-pub struct Work {
-    /// The result's field a merge joins (`"designs"`, `"front"`).
-    pub rows: &'static str,
-    /// Items in the whole list (designs, sample points).
-    pub len: usize,
-}
-
 /// Files written beside the JSON result.
 #[derive(Debug, Clone, Default)]
 pub struct Extras {
@@ -87,7 +55,9 @@ pub struct Extras {
 pub trait StudyKind: Sized + Send + Sync + 'static {
     /// The `"kind"` value of its files.
     const NAME: &'static str;
-    /// Its file type: serde with unknown keys denied, and its JSON Schema.
+    /// Its file type: its own keys only (the shared `kind`, `description`
+    /// and `plots` are read by the registry, [`super::header::SharedKeys`]),
+    /// serde with unknown keys denied, and its JSON Schema.
     type File: DeserializeOwned + schemars::JsonSchema;
     /// Its result, serialised once into the result document (after what
     /// the run wrote into [`Env::doc`] itself, if anything).
@@ -105,8 +75,6 @@ pub trait StudyKind: Sized + Send + Sync + 'static {
 
     /// Validates a parsed file into the study (errors name the field).
     fn validate(file: Self::File, ctx: &Ctx) -> Result<Self, StudyError>;
-    /// Description and figures directory.
-    fn header(&self) -> &Header;
     /// Runs the study.
     fn run(&self, env: &Env) -> anyhow::Result<Self::Output>;
     /// Model evaluations the run made (for the provenance).
@@ -258,8 +226,11 @@ pub(crate) struct Tail<'a> {
     pub(crate) provenance: &'a Provenance,
 }
 
-/// A validated study of kind K.
-pub(crate) struct Parsed<K: StudyKind>(pub(crate) K);
+/// A validated study of kind K, with the file's shared keys.
+pub(crate) struct Parsed<K: StudyKind> {
+    pub(crate) header: Header,
+    pub(crate) study: K,
+}
 
 struct Ran<'a, K: StudyKind> {
     study: &'a K,
@@ -273,7 +244,7 @@ impl<K: StudyKind> Study for Parsed<K> {
         K::NAME
     }
     fn header(&self) -> &Header {
-        self.0.header()
+        &self.header
     }
     fn seeded(&self) -> bool {
         K::SEEDED
@@ -284,21 +255,21 @@ impl<K: StudyKind> Study for Parsed<K> {
     fn work(&self) -> Option<Work> {
         K::SHARDING.field().map(|rows| Work {
             rows,
-            len: self.0.work_len(),
+            len: self.study.work_len(),
         })
     }
     fn warnings(&self) -> Vec<String> {
-        self.0.warnings()
+        self.study.warnings()
     }
     fn inputs(&self) -> Vec<String> {
-        self.0.inputs()
+        self.study.inputs()
     }
     fn run<'a>(&'a self, env: &Env) -> anyhow::Result<Box<dyn Finished + 'a>> {
-        let output = self.0.run(env)?;
-        let extras = self.0.extras(&output, env);
+        let output = self.study.run(env)?;
+        let extras = self.study.extras(&output, env);
         Ok(Box::new(Ran {
-            study: &self.0,
-            seed: self.0.seed(env),
+            study: &self.study,
+            seed: self.study.seed(env),
             output,
             extras,
         }))
@@ -367,12 +338,14 @@ pub const fn entry<K: StudyKind>() -> Entry {
 }
 
 fn parse_kind<K: StudyKind>(text: &str, ctx: &Ctx) -> Result<Box<dyn Study>, StudyError> {
-    let file: K::File = ctx.typed(text)?;
-    Ok(Box::new(Parsed(K::validate(file, ctx)?)))
+    let keyed: Keyed<K::File> = ctx.typed(text)?;
+    Ok(Box::new(Parsed {
+        header: keyed.header,
+        study: K::validate(keyed.file, ctx)?,
+    }))
 }
 
 fn schema_of<K: StudyKind>() -> serde_json::Value {
-    let mut v = serde_json::to_value(schemars::schema_for!(K::File)).unwrap_or_default();
-    v["properties"]["kind"] = serde_json::json!({"const": K::NAME});
-    v
+    let own = serde_json::to_value(schemars::schema_for!(K::File)).unwrap_or_default();
+    with_shared_keys(own, K::NAME)
 }

@@ -7,16 +7,18 @@
 pub mod ctx;
 pub mod designs;
 pub mod element;
-mod header;
+pub mod header;
 pub mod kind;
 pub mod metrics;
 pub mod model;
 pub mod plausible;
 pub mod road;
 pub mod scenario;
+pub mod sharding;
 pub mod vehicle;
 
 pub use crate::plot::Figure;
 pub use ctx::{All, Ctx, each};
-pub use header::Header;
-pub use kind::{Entry, Env, Extras, Sharding, Study, StudyKind, Work};
+pub use header::{Header, Keyed, SharedKeys};
+pub use kind::{Entry, Env, Extras, Study, StudyKind};
+pub use sharding::{FrontMerge, Sharding, Work};

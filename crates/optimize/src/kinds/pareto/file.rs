@@ -13,11 +13,6 @@ use serde::Deserialize;
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ParetoFile {
-    pub(super) kind: String,
-    /// Free text, copied to the result.
-    pub(super) description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    pub(super) plots: Option<String>,
     #[serde(default)]
     pub(super) vehicle: VehicleFile,
     #[serde(default)]

@@ -5,11 +5,13 @@
 //! `validate.rs` its validation into [`Pareto`], `run.rs` the search and
 //! the verification of its front, `report.rs` the result's types, `csv.rs`
 //! the CSV beside it, `summary.rs` the terminal summary, `charts.rs` the
-//! front's figures, `notes.rs` the words on them; here the study and its [`StudyKind`] impl.
+//! front's figures, `notes.rs` the words on them, `merge.rs` how its
+//! shards' fronts merge; here the study and its [`StudyKind`] impl.
 
 mod charts;
 mod csv;
 mod file;
+mod merge;
 mod notes;
 mod report;
 mod run;
@@ -24,14 +26,13 @@ pub use run::EXPLORATION_ONLY;
 
 use super::search::Space;
 use crate::error::StudyError;
-use crate::study::{Ctx, Env, Extras, Figure, Header, Sharding, StudyKind};
+use crate::study::{Ctx, Env, Extras, Figure, Keyed, Sharding, StudyKind};
 use crate::verify::VerifySpec;
 use pareto_search::pareto;
 
 /// The study.
 #[derive(Debug)]
 pub struct Pareto {
-    header: Header,
     /// The design space.
     pub space: Space,
     /// Seed of the Sobol scrambling.
@@ -52,31 +53,29 @@ impl Pareto {
     /// reference a peer optimiser needs to run on the same evaluator.
     pub fn from_text(text: &str, path: &std::path::Path) -> Result<Self, StudyError> {
         let ctx = Ctx::new(path).with_schema(super::schema);
-        let file: ParetoFile = ctx.typed(text)?;
-        if file.kind != Self::NAME {
+        let keyed: Keyed<ParetoFile> = ctx.typed(text)?;
+        if keyed.kind.as_deref() != Some(Self::NAME) {
             return Err(ctx.value(
                 "kind",
                 "must be \"pareto\" here",
-                &serde_json::Value::String(file.kind.clone()),
+                &keyed
+                    .kind
+                    .map_or(serde_json::Value::Null, serde_json::Value::String),
             ));
         }
-        <Self as StudyKind>::validate(file, &ctx)
+        <Self as StudyKind>::validate(keyed.file, &ctx)
     }
 }
 
 impl StudyKind for Pareto {
     const NAME: &'static str = "pareto";
-    const SHARDING: Sharding = Sharding::Front;
+    const SHARDING: Sharding = Sharding::Front(&merge::FRONT);
     const SEEDED: bool = true;
     type File = ParetoFile;
     type Output = ParetoOutput;
 
     fn validate(f: ParetoFile, ctx: &Ctx) -> Result<Self, StudyError> {
         validate::validate(f, ctx)
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn warnings(&self) -> Vec<String> {

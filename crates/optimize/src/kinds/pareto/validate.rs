@@ -6,7 +6,7 @@ use super::Pareto;
 use super::file::ParetoFile;
 use crate::error::StudyError;
 use crate::kinds::search::{FormatFile, ObjectiveCount, SpaceFile};
-use crate::study::{Ctx, Header};
+use crate::study::Ctx;
 use pareto_search::pareto;
 
 /// The study from its file (errors name the key at fault, in the order the
@@ -69,7 +69,6 @@ pub(super) fn validate(f: ParetoFile, ctx: &Ctx) -> Result<Pareto, StudyError> {
         ));
     }
     Ok(Pareto {
-        header: Header::new(f.description, f.plots),
         settings,
         seed: f.seed,
         verify: f.verify.resolve(ctx)?,

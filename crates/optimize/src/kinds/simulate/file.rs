@@ -10,12 +10,6 @@ use serde::Deserialize;
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SimulateFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    pub(super) description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    pub(super) plots: Option<String>,
     /// The quarter car (default: the paper's Table 1).
     #[serde(default)]
     pub(super) vehicle: VehicleFile,

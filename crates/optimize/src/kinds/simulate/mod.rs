@@ -25,14 +25,13 @@ pub use road::ADAPTIVE_ROAD_SPACING;
 
 use crate::error::StudyError;
 use crate::study::element::{ElementChoice, EndstopChoice};
-use crate::study::{Ctx, Env, Figure, Header, Sharding, StudyKind};
+use crate::study::{Ctx, Env, Figure, Sharding, StudyKind};
 use suspension::time::{ProfileSpec, SimulationConfig};
 use suspension::{Design, FrequencyModel};
 
 /// The study.
 #[derive(Debug, Clone)]
 pub struct Simulate {
-    header: Header,
     /// Vehicle and road (the road's frequency-domain model gives defaults such
     /// as the suspension stroke).
     pub model: FrequencyModel,
@@ -76,10 +75,6 @@ impl StudyKind for Simulate {
 
     fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Self, StudyError> {
         validate::validate(f, ctx)
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn inputs(&self) -> Vec<String> {

@@ -6,12 +6,12 @@ use super::file::{IntegratorFile, RecordFile, SimulateFile};
 use super::road::road_spacing;
 use super::{Case, Simulate};
 use crate::error::StudyError;
+use crate::study::Ctx;
 use crate::study::designs::resolve_list;
 use crate::study::element::{ElementChoice, time_models};
 use crate::study::model::{ModelFile, frequency_model};
 use crate::study::road::Profile;
 use crate::study::scenario::Scenario;
-use crate::study::{Ctx, Header};
 use suspension::time::{Integrator, ProfileSpec, RoadSamples, SimulationConfig};
 use suspension::{FrequencyModel, ModelError};
 
@@ -56,7 +56,6 @@ pub(super) fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Simulate, StudyErro
     )?;
     let cases = cases(&scenarios, &model, &profile, element, integrator, ctx)?;
     Ok(Simulate {
-        header: Header::new(f.description, f.plots),
         designs: resolve_list(&f.designs, ctx)?,
         scenarios,
         cases,

@@ -258,7 +258,7 @@ fn write_fields(
     sums: &[(&str, u64)],
     provenance: &MergedProvenance,
     joined: Option<&Joined>,
-    json: &mut JsonStream<AtomicFile>,
+    json: &mut JsonStream<impl Write>,
     out: &Path,
 ) -> Result<usize, MergeError> {
     let mut rows = joined.map_or(0, |j| j.rows);
@@ -287,7 +287,7 @@ fn write_fields(
 fn copy_rows(
     key: &str,
     order: &[&ShardDoc],
-    json: &mut JsonStream<AtomicFile>,
+    json: &mut JsonStream<impl Write>,
     out: &Path,
 ) -> Result<usize, MergeError> {
     json.begin_rows(key).map_err(io(out))?;
@@ -352,4 +352,106 @@ fn copy_csv(paths: &[PathBuf], out: &mut dyn Write) -> Result<(), (PathBuf, Stri
         std::io::copy(&mut r, out).map_err(err)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::shards::ProvenanceIn;
+    use super::*;
+    use crate::shard::ShardRecord;
+
+    fn shard(fields: &[(&str, &str)]) -> ShardDoc {
+        ShardDoc {
+            path: "s0.json".into(),
+            fields: fields
+                .iter()
+                .map(|(k, v)| (k.to_string(), Some(v.to_string())))
+                .collect(),
+            rows: 0,
+            record: ShardRecord {
+                index: 0,
+                count: 2,
+                rows: "front".into(),
+                range: [0, 2],
+                of: 4,
+            },
+            provenance: ProvenanceIn {
+                tool: "optimize".into(),
+                version: "0".into(),
+                kind: "x".into(),
+                study_fnv1a64: "f".into(),
+                seed: None,
+                threads: 3,
+                wall_time_s: 1.5,
+                shard: None,
+            },
+        }
+    }
+
+    #[test]
+    fn the_fields_a_kind_makes_anew_replace_the_first_shard_s() {
+        let doc = shard(&[
+            ("kind", "\"x\""),
+            ("front", "[1]"),
+            ("evaluations", "3"),
+            ("note", "\"kept\""),
+            ("complete", "false"),
+            ("reason", "\"r\""),
+            ("provenance", "{}"),
+        ]);
+        let order = [&doc];
+        let sums = [("evaluations", 7)];
+        let provenance = merged_provenance(&order, &sums);
+        let joined = Joined {
+            fields: vec![("front", Some("[2]".into())), ("reason", None)],
+            rows: 1,
+        };
+        let mut json = JsonStream::new(Vec::new()).unwrap();
+        let rows = write_fields(
+            &order,
+            &sums,
+            &provenance,
+            Some(&joined),
+            &mut json,
+            Path::new("m.json"),
+        )
+        .unwrap();
+        let text = String::from_utf8(json.finish().unwrap()).unwrap();
+        assert_eq!(rows, 1);
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let keys: Vec<&String> = v.as_object().unwrap().keys().collect();
+        // The made field in the first shard's place, the one left out gone.
+        assert_eq!(
+            keys,
+            [
+                "kind",
+                "front",
+                "evaluations",
+                "note",
+                "complete",
+                "provenance"
+            ]
+        );
+        assert_eq!(v["front"], serde_json::json!([2]));
+        assert_eq!(v["evaluations"], 7);
+        assert_eq!(v["note"], "kept");
+        assert_eq!(v["complete"], true);
+        assert_eq!(v["provenance"]["evaluations"], 7);
+        assert_eq!(v["provenance"]["merged_shards"], 1);
+        assert_eq!(v["provenance"]["threads"], 3);
+    }
+
+    #[test]
+    fn a_piece_error_is_the_shard_s_one_line() {
+        let e: MergeError = doc_error();
+        assert_eq!(e.to_string(), "s0.json: has no \"front\"");
+    }
+
+    fn doc_error() -> MergeError {
+        let doc = shard(&[("kind", "\"x\"")]);
+        doc.piece()
+            .read::<serde_json::Value>("front")
+            .unwrap_err()
+            .into()
+    }
 }

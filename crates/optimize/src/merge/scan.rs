@@ -102,7 +102,7 @@ impl<R: Read> Bytes<R> {
 
     /// Appends one JSON value's exact text to `out`, a buffer at a time.
     fn value(&mut self, out: &mut Vec<u8>) -> Result<(), String> {
-        let (mut depth, mut in_string, mut escaped, mut scalar) = (0usize, false, false, false);
+        let mut lexer = Lexer::default();
         loop {
             if self.peek()?.is_none() {
                 return Err(format!(
@@ -111,77 +111,7 @@ impl<R: Read> Bytes<R> {
                 ));
             }
             let buf = &self.buf[self.at..self.len];
-            let mut i = 0;
-            let mut done = false;
-            while i < buf.len() {
-                if in_string {
-                    // Straight to the next quote or backslash.
-                    if escaped {
-                        escaped = false;
-                        i += 1;
-                        continue;
-                    }
-                    while i < buf.len() && buf[i] != b'"' && buf[i] != b'\\' {
-                        i += 1;
-                    }
-                    if i == buf.len() {
-                        break;
-                    }
-                    if buf[i] == b'\\' {
-                        escaped = true;
-                    } else {
-                        in_string = false;
-                        if depth == 0 {
-                            i += 1;
-                            done = true;
-                            break;
-                        }
-                    }
-                    i += 1;
-                    continue;
-                }
-                if scalar {
-                    while i < buf.len() && !DELIMITER[usize::from(buf[i])] {
-                        i += 1;
-                    }
-                    if i < buf.len() {
-                        done = true;
-                    }
-                    break;
-                }
-                if depth > 0 {
-                    // Straight to the next quote or bracket.
-                    while i < buf.len() && !STRUCTURAL[usize::from(buf[i])] {
-                        i += 1;
-                    }
-                    if i == buf.len() {
-                        break;
-                    }
-                }
-                let b = buf[i];
-                match b {
-                    b'"' => in_string = true,
-                    b'{' | b'[' => depth += 1,
-                    b'}' | b']' => {
-                        if depth == 0 {
-                            let at = self.offset + i as u64;
-                            return Err(format!(
-                                "not a result document: {:?} at byte {at} where a value belongs",
-                                b as char
-                            ));
-                        }
-                        depth -= 1;
-                        if depth == 0 {
-                            i += 1;
-                            done = true;
-                            break;
-                        }
-                    }
-                    _ if depth == 0 => scalar = true,
-                    _ => {}
-                }
-                i += 1;
-            }
+            let (i, done) = lexer.advance(buf, self.offset)?;
             out.extend_from_slice(&buf[..i]);
             self.at += i;
             self.offset += i as u64;
@@ -300,6 +230,87 @@ pub fn scan<R: Read>(
     Ok((fields, rows))
 }
 
+/// Where [`Bytes::value`] is inside a value, from one buffer to the next.
+#[derive(Default)]
+struct Lexer {
+    depth: usize,
+    in_string: bool,
+    escaped: bool,
+    scalar: bool,
+}
+
+impl Lexer {
+    /// Goes through `buf` (which starts at byte `offset` of the document)
+    /// until the value ends: the bytes of the value in `buf`, and whether
+    /// it ended there.
+    fn advance(&mut self, buf: &[u8], offset: u64) -> Result<(usize, bool), String> {
+        let mut i = 0;
+        while i < buf.len() {
+            if self.in_string {
+                // Straight to the next quote or backslash.
+                if self.escaped {
+                    self.escaped = false;
+                    i += 1;
+                    continue;
+                }
+                while i < buf.len() && buf[i] != b'"' && buf[i] != b'\\' {
+                    i += 1;
+                }
+                if i == buf.len() {
+                    break;
+                }
+                if buf[i] == b'\\' {
+                    self.escaped = true;
+                } else {
+                    self.in_string = false;
+                    if self.depth == 0 {
+                        return Ok((i + 1, true));
+                    }
+                }
+                i += 1;
+                continue;
+            }
+            if self.scalar {
+                while i < buf.len() && !DELIMITER[usize::from(buf[i])] {
+                    i += 1;
+                }
+                return Ok((i, i < buf.len()));
+            }
+            if self.depth > 0 {
+                // Straight to the next quote or bracket.
+                while i < buf.len() && !STRUCTURAL[usize::from(buf[i])] {
+                    i += 1;
+                }
+                if i == buf.len() {
+                    break;
+                }
+            }
+            let b = buf[i];
+            match b {
+                b'"' => self.in_string = true,
+                b'{' | b'[' => self.depth += 1,
+                b'}' | b']' => {
+                    if self.depth == 0 {
+                        let at = offset + i as u64;
+                        return Err(format!(
+                            "not a result document: {:?} at byte {at} where a value belongs",
+                            b as char
+                        ));
+                    }
+                    self.depth -= 1;
+                    if self.depth == 0 {
+                        return Ok((i + 1, true));
+                    }
+                }
+                _ if self.depth == 0 => self.scalar = true,
+                _ => {}
+            }
+            i += 1;
+        }
+        Ok((i, false))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -354,5 +365,28 @@ mod tests {
         ] {
             assert!(rows_of(bad).is_err(), "{bad:?}");
         }
+    }
+
+    #[test]
+    fn a_value_ends_where_it_ends_whatever_the_buffers() {
+        let text = b"{\"s\": \"a \\\" } [\", \"x\": [1, 2]}, 7";
+        // The object ends at the first '}' outside a string, before ", 7".
+        let object = text.len() - 3;
+        for cut in 1..object {
+            let mut lexer = Lexer::default();
+            let (i, done) = lexer.advance(&text[..cut], 0).unwrap();
+            assert_eq!((i, done), (cut, false), "first buffer of {cut}");
+            let (j, done) = lexer.advance(&text[cut..], cut as u64).unwrap();
+            assert_eq!((cut + j, done), (object, true), "cut at {cut}");
+        }
+        // A scalar ends at its delimiter, a stray bracket is an error.
+        assert_eq!(Lexer::default().advance(b"12.5e3, ", 0).unwrap(), (6, true));
+        assert_eq!(Lexer::default().advance(b"12", 0).unwrap(), (2, false));
+        assert!(
+            Lexer::default()
+                .advance(b"]", 4)
+                .unwrap_err()
+                .contains("at byte 4")
+        );
     }
 }

@@ -261,24 +261,25 @@ pub fn with_shared_keys(mut own: serde_json::Value, name: &str) -> serde_json::V
         required.extend(r.iter().filter(|k| *k != "kind").cloned());
     }
     if let Some(o) = own.as_object_mut() {
-        // Keep the file type's key order: `required` first, as schemars writes it.
-        let mut out = serde_json::Map::new();
-        out.insert("required".into(), required.into());
-        for (k, v) in std::mem::take(o) {
-            match k.as_str() {
-                "required" => {}
-                "properties" => {
-                    out.insert(k, properties.clone().into());
-                }
-                _ => {
-                    out.insert(k, v);
-                }
+        o.insert("required".into(), required.into());
+        o.insert("properties".into(), properties.into());
+        // The keys in the order a file type with the shared keys among its
+        // own had them (schemars' order), the rest after.
+        let mut rest = std::mem::take(o);
+        for k in [
+            "$schema",
+            "required",
+            "title",
+            "description",
+            "type",
+            "properties",
+            "additionalProperties",
+        ] {
+            if let Some(v) = rest.shift_remove(k) {
+                o.insert(k.into(), v);
             }
         }
-        if !out.contains_key("properties") {
-            out.insert("properties".into(), properties.into());
-        }
-        *o = out;
+        o.extend(rest);
     }
     own
 }
@@ -363,6 +364,19 @@ mod tests {
         assert_eq!(s["properties"]["kind"], serde_json::json!({"const": "x"}));
         assert_eq!(s["required"], serde_json::json!(["kind", "b"]));
         assert_eq!(s["additionalProperties"], false);
+        let order: Vec<&String> = s.as_object().unwrap().keys().collect();
+        assert_eq!(
+            order,
+            [
+                "$schema",
+                "required",
+                "title",
+                "description",
+                "type",
+                "properties",
+                "additionalProperties"
+            ]
+        );
         assert_eq!(
             s["properties"]["plots"]["description"],
             "Directory for SVG figures (as `--plots`, which wins)."

@@ -544,13 +544,3 @@ fn a_shard_of_a_simulation_with_scenarios_draws_its_figures() {
         "the figures do not name the shard's design"
     );
 }
-
-#[test]
-fn scratch_hello_in_shards_merges_to_the_whole_run() {
-    let designs: Vec<String> = (1..40)
-        .map(|i| format!(r#"{{"delta": {}, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}}"#, 0.1 * i as f64))
-        .collect();
-    let hello = format!(r#"{{"kind": "hello", "description": "d", "designs": [{}]}}"#, designs.join(", "));
-    shards_merge_to_the_whole_run("hello", &hello, 2, false);
-    shards_merge_to_the_whole_run("hello", &hello, 5, false);
-}

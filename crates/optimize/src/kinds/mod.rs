@@ -2,7 +2,6 @@
 //! result, summary and figures (see [`crate::study::StudyKind`]).
 
 pub mod evaluate;
-pub mod hello;
 pub mod optimise;
 pub mod pareto;
 mod registry;

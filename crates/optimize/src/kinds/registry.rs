@@ -15,7 +15,6 @@ pub const KINDS: &[Entry] = &[
     entry::<super::pareto::Pareto>(),
     entry::<super::optimise::Optimise>(),
     entry::<super::sweep::Sweep>(),
-    entry::<super::hello::Hello>(),
 ];
 
 fn names() -> String {

@@ -89,13 +89,14 @@ pub fn schema() -> serde_json::Value {
     let mut one_of = Vec::new();
     for k in KINDS {
         let mut a = (k.schema)();
+        // shift_remove: each alternative keeps its keys' order.
         if let Some(serde_json::Value::Object(d)) =
-            a.as_object_mut().and_then(|o| o.remove("$defs"))
+            a.as_object_mut().and_then(|o| o.shift_remove("$defs"))
         {
             defs.extend(d);
         }
         if let Some(o) = a.as_object_mut() {
-            o.remove("$schema");
+            o.shift_remove("$schema");
         }
         one_of.push(a);
     }
@@ -158,6 +159,20 @@ mod tests {
             assert_eq!(a["properties"]["kind"]["const"], k.name);
             assert_eq!(a["required"][0], "kind");
             assert_eq!(a["additionalProperties"], false);
+            let order: Vec<&String> = a.as_object().unwrap().keys().collect();
+            assert_eq!(
+                order,
+                [
+                    "required",
+                    "title",
+                    "description",
+                    "type",
+                    "properties",
+                    "additionalProperties"
+                ],
+                "{}",
+                k.name
+            );
         }
     }
 }

@@ -3,8 +3,8 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, ConstraintState, ExplorationFile,
-    FeasibleInFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile,
-    VariablesFile, default_feasible_in, default_seed,
+    FeasibleInFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, VariablesFile,
+    default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::problem::{Evaluated, ModelKind};
@@ -229,19 +229,7 @@ impl StudyKind for Optimise {
     type Output = OptimiseOutput;
 
     fn validate(f: OptimiseFile, ctx: &Ctx) -> Result<Self, StudyError> {
-        let space = SpaceFile {
-            vehicle: &f.vehicle,
-            road: &f.road,
-            model: &f.model,
-            configuration: f.configuration,
-            variables: &f.variables,
-            objectives: &f.objectives,
-            constraints: &f.constraints,
-            feasible_in: &f.feasible_in,
-            scenarios: &f.scenarios,
-            aggregate: f.aggregate.as_ref(),
-        }
-        .resolve(
+        let space = super::search::space_file!(f, f.aggregate.as_ref()).resolve(
             ObjectiveCount {
                 min: 1,
                 max: 1,

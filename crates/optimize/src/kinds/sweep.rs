@@ -3,8 +3,7 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, CsvColumns, FeasibleInFile, ObjectiveCount,
-    SearchModelFile, Space, SpaceFile, VariablesFile, csv_header, csv_row, default_feasible_in,
-    default_seed,
+    SearchModelFile, Space, VariablesFile, csv_header, csv_row, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::output::row_text;
@@ -263,19 +262,7 @@ impl StudyKind for Sweep {
 
     fn validate(f: SweepFile, ctx: &Ctx) -> Result<Self, StudyError> {
         use crate::study::All;
-        let space = SpaceFile {
-            vehicle: &f.vehicle,
-            road: &f.road,
-            model: &f.model,
-            configuration: f.configuration,
-            variables: &f.variables,
-            objectives: &f.objectives,
-            constraints: &f.constraints,
-            feasible_in: &f.feasible_in,
-            scenarios: &f.scenarios,
-            aggregate: None,
-        }
-        .resolve(
+        let space = super::search::space_file!(f, None).resolve(
             ObjectiveCount {
                 min: 0,
                 max: usize::MAX,

@@ -5,26 +5,14 @@
 use super::Pareto;
 use super::file::ParetoFile;
 use crate::error::StudyError;
-use crate::kinds::search::{FormatFile, ObjectiveCount, SpaceFile};
+use crate::kinds::search::{FormatFile, ObjectiveCount};
 use crate::study::Ctx;
 use pareto_search::pareto;
 
 /// The study from its file (errors name the key at fault, in the order the
 /// keys are checked).
 pub(super) fn validate(f: ParetoFile, ctx: &Ctx) -> Result<Pareto, StudyError> {
-    let space = SpaceFile {
-        vehicle: &f.vehicle,
-        road: &f.road,
-        model: &f.model,
-        configuration: f.configuration,
-        variables: &f.variables,
-        objectives: &f.objectives,
-        constraints: &f.constraints,
-        feasible_in: &f.feasible_in,
-        scenarios: &f.scenarios,
-        aggregate: f.aggregate.as_ref(),
-    }
-    .resolve(
+    let space = crate::kinds::search::space_file!(f, f.aggregate.as_ref()).resolve(
         ObjectiveCount {
             min: 2,
             max: 3,

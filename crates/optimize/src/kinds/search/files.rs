@@ -349,3 +349,25 @@ pub(super) fn aggregates(
         )),
     }
 }
+
+/// The design-space keys of search file `f` as a [`super::SpaceFile`] (`f` has
+/// its fields by the same names; `aggregate` is an
+/// `Option<&AggregateFile>`, `None` for a kind without the key): the one way
+/// the search kinds build theirs.
+macro_rules! space_file {
+    ($f:expr, $aggregate:expr) => {
+        $crate::kinds::search::SpaceFile {
+            vehicle: &$f.vehicle,
+            road: &$f.road,
+            model: &$f.model,
+            configuration: $f.configuration,
+            variables: &$f.variables,
+            objectives: &$f.objectives,
+            constraints: &$f.constraints,
+            feasible_in: &$f.feasible_in,
+            scenarios: &$f.scenarios,
+            aggregate: $aggregate,
+        }
+    };
+}
+pub(crate) use space_file;

@@ -3,8 +3,8 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, ConstraintState, ExplorationFile,
-    FeasibleInFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, SpaceFile,
-    VariablesFile, default_feasible_in, default_seed,
+    FeasibleInFile, Named, ObjectiveCount, RefinementFile, SearchModelFile, Space, VariablesFile,
+    default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::problem::{Evaluated, ModelKind};
@@ -13,7 +13,7 @@ use crate::report::Conventions;
 use crate::study::designs::DesignFile;
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Header, StudyKind};
+use crate::study::{Ctx, Env, StudyKind};
 use crate::verdict::Verdict;
 use crate::verify::{TimeDomainCheck, VerifyFile, VerifySpec};
 use pareto_search::{Space as SearchSpace, minimise};
@@ -25,12 +25,6 @@ use suspension::{Design, Metrics};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct OptimiseFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -76,7 +70,6 @@ pub struct OptimiseFile {
 /// The study.
 #[derive(Debug)]
 pub struct Optimise {
-    header: Header,
     /// The design space.
     pub space: Space,
     /// Seed of the Sobol scrambling.
@@ -236,19 +229,7 @@ impl StudyKind for Optimise {
     type Output = OptimiseOutput;
 
     fn validate(f: OptimiseFile, ctx: &Ctx) -> Result<Self, StudyError> {
-        let space = SpaceFile {
-            vehicle: &f.vehicle,
-            road: &f.road,
-            model: &f.model,
-            configuration: f.configuration,
-            variables: &f.variables,
-            objectives: &f.objectives,
-            constraints: &f.constraints,
-            feasible_in: &f.feasible_in,
-            scenarios: &f.scenarios,
-            aggregate: f.aggregate.as_ref(),
-        }
-        .resolve(
+        let space = super::search::space_file!(f, f.aggregate.as_ref()).resolve(
             ObjectiveCount {
                 min: 1,
                 max: 1,
@@ -289,16 +270,11 @@ impl StudyKind for Optimise {
         let verify = f.verify.resolve(ctx)?;
         Ok(Self {
             verify,
-            header: Header::new(f.description, f.plots),
             start: f.start.map(|d| d.resolve("start", ctx)).transpose()?,
             space,
             seed: f.seed,
             settings,
         })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn warnings(&self) -> Vec<String> {

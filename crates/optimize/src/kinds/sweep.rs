@@ -3,8 +3,7 @@
 
 use super::search::{
     ConfigurationFile, ConstraintFile, ConstraintSpec, CsvColumns, FeasibleInFile, ObjectiveCount,
-    SearchModelFile, Space, SpaceFile, VariablesFile, csv_header, csv_row, default_feasible_in,
-    default_seed,
+    SearchModelFile, Space, VariablesFile, csv_header, csv_row, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::output::row_text;
@@ -12,7 +11,7 @@ use crate::report::Conventions;
 use crate::study::metrics::{MetricSet, Selected};
 use crate::study::road::RoadFile;
 use crate::study::vehicle::VehicleFile;
-use crate::study::{Ctx, Env, Header, Sharding, StudyKind};
+use crate::study::{Ctx, Env, Sharding, StudyKind};
 use crate::verdict::Verdict;
 use anyhow::Context;
 use pareto_search::{Space as SearchSpace, sample};
@@ -24,12 +23,6 @@ use suspension::{Design, Metric};
 #[derive(schemars::JsonSchema, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepFile {
-    #[allow(dead_code)]
-    kind: String,
-    /// Free text, copied to the result.
-    description: Option<String>,
-    /// Directory for SVG figures (as `--plots`, which wins).
-    plots: Option<String>,
     #[serde(default)]
     vehicle: VehicleFile,
     #[serde(default)]
@@ -106,7 +99,6 @@ pub enum SweepMethod {
 /// The study.
 #[derive(Debug)]
 pub struct Sweep {
-    header: Header,
     /// The design space.
     pub space: Space,
     /// Seed of the Sobol scrambling.
@@ -270,19 +262,7 @@ impl StudyKind for Sweep {
 
     fn validate(f: SweepFile, ctx: &Ctx) -> Result<Self, StudyError> {
         use crate::study::All;
-        let space = SpaceFile {
-            vehicle: &f.vehicle,
-            road: &f.road,
-            model: &f.model,
-            configuration: f.configuration,
-            variables: &f.variables,
-            objectives: &f.objectives,
-            constraints: &f.constraints,
-            feasible_in: &f.feasible_in,
-            scenarios: &f.scenarios,
-            aggregate: None,
-        }
-        .resolve(
+        let space = super::search::space_file!(f, None).resolve(
             ObjectiveCount {
                 min: 0,
                 max: usize::MAX,
@@ -332,17 +312,12 @@ impl StudyKind for Sweep {
         let metrics = MetricSet::resolve(f.metrics.as_deref(), "metrics", ctx);
         let (space, method, metrics) = (space, method, metrics).all()?;
         Ok(Self {
-            header: Header::new(f.description, f.plots),
             space,
             seed: f.seed,
             method,
             metrics,
             ignored_objectives: f.objectives.len(),
         })
-    }
-
-    fn header(&self) -> &Header {
-        &self.header
     }
 
     fn warnings(&self) -> Vec<String> {

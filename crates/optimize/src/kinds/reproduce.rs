@@ -1,8 +1,9 @@
 //! `"kind": "reproduce"`: every number of the paper beside ours (the table
 //! itself is [`crate::reproduce`]).
 
+use super::evaluate::charts::design_figures;
+use super::evaluate::responses::Responses;
 use crate::error::StudyError;
-use crate::plot::design_charts;
 use crate::reproduce::{Reproduction, Row, reproduce};
 use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
 use serde::{Deserialize, Serialize};
@@ -74,7 +75,8 @@ impl StudyKind for Reproduce {
     }
 
     fn charts(&self, _out: &ReproduceOutput) -> anyhow::Result<Vec<Figure>> {
-        design_charts(&FrequencyModel::paper()?, &Design::paper(), "")
+        let responses = Responses::of(&FrequencyModel::paper()?, &Design::paper())?;
+        Ok(design_figures(&responses, ""))
     }
 
     fn extras(&self, out: &ReproduceOutput, _env: &Env) -> Extras {

@@ -15,7 +15,7 @@ pub fn repo_path(rel: &str) -> PathBuf {
 
 /// Agreement "to the printed digits": the reproduction table's own rule
 /// (ours rounded to the printed decimals equals the printed value).
-pub use optimize::reproduce::matches_printed;
+pub use optimize::paper::matches_printed;
 
 /// Panics with a readable message unless [`matches_printed`] holds.
 #[track_caller]

@@ -2,7 +2,7 @@
 //! the statuses say what the paper's numbers are.
 
 use hvrs_explorer::repo_path;
-use optimize::reproduce::{Status, reproduce};
+use optimize::paper::{Status, reproduce};
 
 #[test]
 fn committed_reproduction_page_is_current() {

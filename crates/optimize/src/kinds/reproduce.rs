@@ -1,10 +1,10 @@
 //! `"kind": "reproduce"`: every number of the paper beside ours (the table
-//! itself is [`crate::reproduce`]).
+//! itself is [`crate::paper`]).
 
 use super::evaluate::charts::design_figures;
 use super::evaluate::responses::Responses;
 use crate::error::StudyError;
-use crate::reproduce::{Reproduction, Row, reproduce};
+use crate::paper::{Reproduction, Row, reproduce};
 use crate::study::{Ctx, Env, Extras, Figure, Header, StudyKind};
 use serde::{Deserialize, Serialize};
 use suspension::{Design, FrequencyModel};

@@ -8,7 +8,7 @@ use suspension::time::road::periodic_mean_square;
 use suspension::time::{
     GasSpring, HvrsElement, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
 };
-use suspension::{Design, FrequencyModel, OutputKind, TimeMetrics};
+use suspension::{Design, FrequencyModel, Metrics, Network, OutputKind, TimeMetrics};
 
 /// One line of the time-domain against frequency-domain comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -34,14 +34,18 @@ pub(super) struct TimeDomain {
     pub(super) agreement: Vec<Agreement>,
 }
 
+/// A model error in `context`, as a run error.
+fn err(context: &str) -> impl Fn(suspension::ModelError) -> RunError + '_ {
+    move |source| RunError::Model {
+        context: context.to_string(),
+        source,
+    }
+}
+
+/// Section 4's runs at the paper's design under `model` (its road and
+/// networks): the traditional car and the gas-spring HVRS in the time
+/// domain, and the linear models' time domain beside the frequency domain.
 pub(super) fn time_domain(model: &FrequencyModel) -> Result<TimeDomain, RunError> {
-    let err = |context: &str| {
-        let context = context.to_string();
-        move |source| RunError::Model {
-            context: context.clone(),
-            source,
-        }
-    };
     let design = Design::paper();
     let road = RoadSamples::generate(&ProfileSpec::paper(), 5e-5).map_err(err("road profile"))?;
     let cfg = SimulationConfig::default();
@@ -64,60 +68,9 @@ pub(super) fn time_domain(model: &FrequencyModel) -> Result<TimeDomain, RunError
         ("traditional", &trad, &traditional, &band.traditional),
         ("HVRS (linear)", &hvrs, &linear, &band.hvrs_linear),
     ] {
-        let c = DamperCoefficients::of(net);
-        let ms = |k: OutputKind| -> Result<f64, RunError> {
-            let out = net.output(k).map_err(err("output"))?;
-            periodic_mean_square(net, &out, &road).map_err(err("harmonic sums"))
-        };
-        let lines: [(&'static str, &'static str, f64, f64, f64); 6] = [
-            (
-                "accel_rms",
-                "m/s²",
-                tm.accel_rms,
-                ms(OutputKind::SprungAcceleration)?.sqrt(),
-                fm.accel_rms,
-            ),
-            (
-                "dyn_load_rms",
-                "–",
-                tm.dyn_load_rms,
-                ms(OutputKind::RelativeDynamicLoad)?.sqrt(),
-                fm.dyn_load_rms,
-            ),
-            (
-                "deflection_rms",
-                "m",
-                tm.deflection_rms,
-                ms(OutputKind::Deflection)?.sqrt(),
-                fm.deflection_rms,
-            ),
-            (
-                "power_damper",
-                "W",
-                tm.power_damper,
-                c.cs * ms(OutputKind::ShockAbsorberVelocity)?,
-                fm.power_damper,
-            ),
-            (
-                "power_tyre",
-                "W",
-                tm.power_tyre,
-                c.cu * ms(OutputKind::WheelDeformationVelocity)?,
-                fm.power_tyre,
-            ),
-            (
-                "power_hvrs",
-                "W",
-                tm.power_hvrs,
-                if c.ch > 0.0 {
-                    c.ch * ms(OutputKind::HvrsVelocity)?
-                } else {
-                    0.0
-                },
-                fm.power_hvrs,
-            ),
-        ];
-        for (metric, unit, time_domain, same_harmonics, paper_grid) in lines {
+        for (metric, unit, time_domain, same_harmonics, paper_grid) in
+            agreement_lines(net, &road, tm, fm)?
+        {
             if configuration == "traditional" && metric == "power_hvrs" {
                 continue;
             }
@@ -136,4 +89,72 @@ pub(super) fn time_domain(model: &FrequencyModel) -> Result<TimeDomain, RunError
         gas,
         agreement,
     })
+}
+
+/// One line of [`Agreement`] before its configuration: the metric, its
+/// unit, and the time domain, same-harmonics and paper-grid values.
+type Line = (&'static str, &'static str, f64, f64, f64);
+
+/// The six metrics of one linear network on `road`: its time-domain
+/// metrics `tm`, the frequency domain over the road's own harmonics, and
+/// its paper-grid metrics `fm`.
+fn agreement_lines(
+    net: &Network,
+    road: &RoadSamples,
+    tm: &TimeMetrics,
+    fm: &Metrics,
+) -> Result<[Line; 6], RunError> {
+    let c = DamperCoefficients::of(net);
+    let ms = |k: OutputKind| -> Result<f64, RunError> {
+        let out = net.output(k).map_err(err("output"))?;
+        periodic_mean_square(net, &out, road).map_err(err("harmonic sums"))
+    };
+    Ok([
+        (
+            "accel_rms",
+            "m/s²",
+            tm.accel_rms,
+            ms(OutputKind::SprungAcceleration)?.sqrt(),
+            fm.accel_rms,
+        ),
+        (
+            "dyn_load_rms",
+            "–",
+            tm.dyn_load_rms,
+            ms(OutputKind::RelativeDynamicLoad)?.sqrt(),
+            fm.dyn_load_rms,
+        ),
+        (
+            "deflection_rms",
+            "m",
+            tm.deflection_rms,
+            ms(OutputKind::Deflection)?.sqrt(),
+            fm.deflection_rms,
+        ),
+        (
+            "power_damper",
+            "W",
+            tm.power_damper,
+            c.cs * ms(OutputKind::ShockAbsorberVelocity)?,
+            fm.power_damper,
+        ),
+        (
+            "power_tyre",
+            "W",
+            tm.power_tyre,
+            c.cu * ms(OutputKind::WheelDeformationVelocity)?,
+            fm.power_tyre,
+        ),
+        (
+            "power_hvrs",
+            "W",
+            tm.power_hvrs,
+            if c.ch > 0.0 {
+                c.ch * ms(OutputKind::HvrsVelocity)?
+            } else {
+                0.0
+            },
+            fm.power_hvrs,
+        ),
+    ])
 }

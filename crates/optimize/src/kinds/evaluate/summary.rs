@@ -142,3 +142,43 @@ fn footer(study: &Evaluate, out: &EvaluateOutput, reported: usize, shown: usize)
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use suspension::{Design, Metrics};
+
+    #[test]
+    fn a_row_is_a_line_per_metric_with_its_scenario_cut_to_the_left_part() {
+        let shown = [Metric::PowerTotal, Metric::AccelRms];
+        let metrics = Metrics {
+            power_total: 3743.6,
+            accel_rms: 3.6023,
+            ..Metrics::default()
+        };
+        let r = DesignResult::Evaluated {
+            scenario: Some("a long scenario name cut short in tables".into()),
+            design: Design::paper(),
+            traditional: metrics,
+            hvrs: metrics,
+            hvrs_linear: metrics,
+        };
+        let lines = row_lines(7, &r, &shown);
+        assert_eq!(lines.len(), 2);
+        // The scenario's line is cut to the left part's 48 characters.
+        let (left, right) = lines[1].split_once(" |").unwrap();
+        assert_eq!(left, "    in scenario a long scenario name cut short …");
+        assert_eq!(left.chars().count(), LEFT);
+        assert!(right.starts_with(" accel_rms (m/s^2)"), "{right}");
+        assert!(lines[0].starts_with("  7    1.500"), "{}", lines[0]);
+        // A refused design: its reason on the design's line.
+        let refused = DesignResult::Infeasible {
+            scenario: None,
+            design: Design::paper(),
+            infeasible: "no".into(),
+        };
+        let lines = row_lines(0, &refused, &shown);
+        assert_eq!(lines.len(), 1);
+        assert!(lines[0].ends_with(" | infeasible: no"), "{}", lines[0]);
+    }
+}

@@ -1,9 +1,10 @@
 //! `"kind": "reproduce"`: every number of the paper beside ours (the table
-//! itself is [`crate::reproduce`]).
+//! itself is [`crate::paper`]).
 
+use super::evaluate::charts::design_figures;
+use super::evaluate::responses::Responses;
 use crate::error::StudyError;
-use crate::plot::design_charts;
-use crate::reproduce::{Reproduction, Row, reproduce};
+use crate::paper::{Reproduction, Row, reproduce};
 use crate::study::{Ctx, Env, Extras, Figure, StudyKind};
 use serde::{Deserialize, Serialize};
 use suspension::{Design, FrequencyModel};
@@ -59,7 +60,8 @@ impl StudyKind for Reproduce {
     }
 
     fn charts(&self, _out: &ReproduceOutput) -> anyhow::Result<Vec<Figure>> {
-        design_charts(&FrequencyModel::paper()?, &Design::paper(), "")
+        let responses = Responses::of(&FrequencyModel::paper()?, &Design::paper())?;
+        Ok(design_figures(&responses, ""))
     }
 
     fn extras(&self, out: &ReproduceOutput, _env: &Env) -> Extras {

@@ -485,6 +485,9 @@ impl suspension::time::ForceElement for ExactGas {
             damping: 0.0,
         }
     }
+    fn stiffest(&self, stroke: f64) -> suspension::time::Linearised {
+        self.0.stiffest(stroke)
+    }
 }
 
 /// The tabulated gas spring of the inner loop against the exact law on the

@@ -112,6 +112,19 @@ pub enum ModelError {
         /// The largest stable step, s.
         limit: f64,
     },
+    /// The fixed time step was too long for the stiffest state the run
+    /// reached (a stiffening element, an end-stop engaged).
+    #[error(
+        "dt_s: too long for this design at the stroke it reached ({stroke:.3e} m): RK4 needs dt < {limit:.3e} s there (got {dt})"
+    )]
+    StepTooLongAtStroke {
+        /// The step given, s.
+        dt: f64,
+        /// The largest stable step at that stroke, s.
+        limit: f64,
+        /// The HVRS stroke's peak, m.
+        stroke: f64,
+    },
     /// The adaptive integrator's step collapsed.
     #[error("the adaptive step became too small at t = {time} s")]
     StepTooSmall {

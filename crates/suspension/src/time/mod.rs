@@ -1,6 +1,6 @@
 //! Time domain: random ISO 8608 road profiles, the quarter car as masses and
 //! force elements (linear links, the paper's gas spring, a one-way valve, an
-//! end-stop, or any [`ForceElement`]), fixed-step RK4 and adaptive
+//! end-stop, a progressive spring, or any [`ForceElement`]), fixed-step RK4 and adaptive
 //! Dormand–Prince steppers, one measuring loop with an energy balance, Welch
 //! PSDs.
 //!
@@ -25,7 +25,7 @@ pub mod welch;
 
 pub use element::{
     ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
-    LinearSpring, Linearised, MAX_PIECE, OneWayDamper,
+    LinearSpring, Linearised, MAX_PIECE, OneWayDamper, ProgressiveSpring,
 };
 pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};

@@ -190,11 +190,28 @@ impl TimeModel {
             .all(|c| c.element.as_linear().is_some())
     }
 
-    /// Eigenvalue magnitudes of the model linearised at rest (every element
-    /// at its [`ForceElement::linearised`] stiffness and damping), 1/s: the
-    /// integrators' step limits.
+    /// The largest eigenvalue magnitude of the model linearised at rest
+    /// (every element at its [`ForceElement::linearised`] stiffness and
+    /// damping), 1/s: a linear model's step limit.
     pub fn fastest_mode(&self) -> f64 {
-        self.stamped(|c| Some(c.element.linearised()))
+        self.fastest_of(|c| c.element.linearised())
+    }
+
+    /// The step limit of a nonlinear model whose elements stay within the
+    /// strokes `stroke` gives each connection (m): the larger of the
+    /// fastest mode at rest and with every element at its
+    /// [`ForceElement::stiffest`] over that stroke, 1/s. (A damped mode's
+    /// magnitude is not monotone in the stiffness, √(k/m) once under-damped
+    /// but c/m falling towards it before, so both ends are taken; for one
+    /// mass on a spring and a damper the largest over the range is at one of
+    /// them.)
+    pub fn fastest_mode_within(&self, stroke: impl Fn(&Connection) -> f64) -> f64 {
+        self.fastest_mode()
+            .max(self.fastest_of(|c| c.element.stiffest(stroke(c))))
+    }
+
+    fn fastest_of(&self, part: impl Fn(&Connection) -> Linearised) -> f64 {
+        self.stamped(|c| Some(part(c)))
             .state_matrix()
             .complex_eigenvalues()
             .iter()

@@ -187,7 +187,9 @@ pub fn validate(model: &TimeModel, road: &RoadSamples, cfg: &SimulationConfig) -
                     ),
                 });
             }
-            let fastest = model.fastest_mode();
+            // Every element at its stiffest at rest (a valve's most damped
+            // side); the stroke the run reaches is checked after it.
+            let fastest = model.fastest_mode_within(|_| 0.0);
             if fastest * dt > RK4_STABILITY && !(cfg.linear_substeps && model.is_linear()) {
                 return Err(ModelError::StepTooLong {
                     dt,
@@ -229,7 +231,9 @@ fn run<const N: usize>(
             cfg.record_dt,
         )?,
         Integrator::Rk4 { dt } => {
-            measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?
+            let m = measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?;
+            step_held(model, dt, m.metrics.hvrs_stroke_peak)?;
+            m
         }
         Integrator::Adaptive { rtol, atol, dt_max } => measure(
             &sys,
@@ -240,6 +244,29 @@ fn run<const N: usize>(
         )?,
     };
     finish(measured, cfg, substeps)
+}
+
+/// Checks a fixed step `dt` (s) against the stiffest state a nonlinear
+/// model's HVRS elements reach within the measured period's peak stroke
+/// `peak` (m), [`TimeModel::fastest_mode_within`]; the check before the run
+/// takes every element at rest. Elements elsewhere, whose strokes the run
+/// does not measure, stay checked at rest.
+fn step_held(model: &TimeModel, dt: f64, peak: f64) -> Result<()> {
+    let fastest = model.fastest_mode_within(|c| {
+        if c.role == crate::network::Role::Hvrs {
+            peak
+        } else {
+            0.0
+        }
+    });
+    if fastest * dt > RK4_STABILITY {
+        return Err(ModelError::StepTooLongAtStroke {
+            dt,
+            limit: RK4_STABILITY / fastest,
+            stroke: peak,
+        });
+    }
+    Ok(())
 }
 
 /// RK4 substeps per step of a linear model's map (1 unless
@@ -384,6 +411,50 @@ fn batches<const N: usize>(
             for ((m, &k), (substeps, _)) in measured.into_iter().zip(chunk).zip(&maps) {
                 out[ready[k].0] = Some(finish(m, cfg, *substeps));
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::time::{EndStop, GasSpring, HvrsElement, ProfileSpec};
+    use crate::{Design, FrequencyModel, Vehicle};
+
+    /// A stop that engages (limit 0.5 mm, far inside the run's stroke) and
+    /// is too stiff for RK4 at 1e-4 s: free at rest, so the check before
+    /// the run passes; the one after it, at the stroke reached, refuses the
+    /// run. A stop of 10·kh at the same limit runs.
+    #[test]
+    fn a_step_too_long_at_the_stroke_reached_is_refused() {
+        let (_, hvrs) = FrequencyModel::paper()
+            .unwrap()
+            .networks(&Design::paper())
+            .unwrap();
+        let e = Design::paper().physical(&Vehicle::paper());
+        let spec = ProfileSpec {
+            duration_s: 2.0,
+            ..ProfileSpec::paper()
+        };
+        let road = RoadSamples::generate(&spec, 5e-5).unwrap();
+        let cfg = SimulationConfig {
+            warmup_s: 0.0,
+            ..SimulationConfig::default()
+        };
+        let with_stop = |k: f64| {
+            let element = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1)
+                .unwrap()
+                .with_endstop(EndStop::new(5e-4, k).unwrap());
+            TimeModel::with_element(&hvrs, element).unwrap()
+        };
+        assert!(simulate(&with_stop(10.0 * e.kh), &road, &cfg).is_ok());
+        let stiff = with_stop(1e10);
+        validate(&stiff, &road, &cfg).unwrap();
+        match simulate(&stiff, &road, &cfg) {
+            Err(ModelError::StepTooLongAtStroke { dt, limit, stroke }) => {
+                assert!(limit < dt && stroke > 5e-4, "{limit} {dt} {stroke}")
+            }
+            other => panic!("{other:?}"),
         }
     }
 }

@@ -57,13 +57,19 @@ impl ForceElement for EndStop {
             engaged: true,
         }
     }
-    /// Engaged: the stiffest case for the step limit.
-    fn builtin(&self) -> Option<super::Builtin> {
-        Some(super::Builtin::EndStop(*self))
-    }
+    /// Free at rest: no stiffness, no damping.
     fn linearised(&self) -> Linearised {
+        Linearised::default()
+    }
+    /// The stop's stiffness once `stroke` reaches beyond the limit, else
+    /// nothing.
+    fn stiffest(&self, stroke: f64) -> Linearised {
         Linearised {
-            stiffness: self.stiffness,
+            stiffness: if stroke.abs() > self.limit {
+                self.stiffness
+            } else {
+                0.0
+            },
             damping: 0.0,
         }
     }

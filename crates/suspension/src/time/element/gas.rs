@@ -113,12 +113,21 @@ impl ForceElement for GasSpring {
             engaged: false,
         }
     }
-    fn builtin(&self) -> Option<super::Builtin> {
-        Some(super::Builtin::Gas(*self))
-    }
+    /// The small-stroke stiffness A·p0·m/L0, its softest state.
     fn linearised(&self) -> Linearised {
         Linearised {
             stiffness: self.stiffness_at_rest(),
+            damping: 0.0,
+        }
+    }
+    /// dF/d|s| = A·p0·m/L0·(L0/(L0 − |s|))^(m+1) grows with the stroke, so
+    /// the bound is its value at `stroke`, capped at the guard (beyond it the
+    /// tangent's slope holds): 31 times the stiffness at rest at the paper's
+    /// 11.7 mm peak, 7190 times at the guard.
+    fn stiffest(&self, stroke: f64) -> Linearised {
+        let a = stroke.abs().min(GAS_GUARD * self.l0);
+        Linearised {
+            stiffness: self.exact_law(a).2.max(self.stiffness_at_rest()),
             damping: 0.0,
         }
     }

@@ -37,6 +37,9 @@ impl ForceElement for LinearSpring {
             damping: 0.0,
         }
     }
+    fn stiffest(&self, _stroke: f64) -> Linearised {
+        self.linearised()
+    }
     fn as_linear(&self) -> Option<Linearised> {
         Some(self.linearised())
     }
@@ -75,6 +78,9 @@ impl ForceElement for LinearDamper {
             stiffness: 0.0,
             damping: self.damping,
         }
+    }
+    fn stiffest(&self, _stroke: f64) -> Linearised {
+        self.linearised()
     }
     fn as_linear(&self) -> Option<Linearised> {
         Some(self.linearised())

@@ -8,7 +8,8 @@
 //! a network, the paper's gas spring, the one-way valve and the end-stop are
 //! implementations; a new element (a second HVRS type, a nonlinear shock
 //! absorber) is one file implementing [`ForceElement`], tested by one line in
-//! the contract suite (`contract/mod.rs`).
+//! the contract suite (`contract/mod.rs`), and called directly by the inner
+//! loop after one line in the `builtin_laws!` list below.
 
 #[cfg(test)]
 mod contract;
@@ -16,15 +17,18 @@ mod endstop;
 mod gas;
 mod gas_table;
 mod linear;
+mod progressive;
 mod valve;
 
 pub use endstop::EndStop;
 pub use gas::{GAS_GUARD, GasSpring};
 pub use gas_table::GasTable;
 pub use linear::{LinearDamper, LinearSpring};
+pub use progressive::ProgressiveSpring;
 pub use valve::OneWayDamper;
 
 use crate::error::Result;
+use std::any::Any;
 use std::fmt::Debug;
 use std::sync::Arc;
 
@@ -41,17 +45,19 @@ pub struct ElementState {
     pub engaged: bool,
 }
 
-/// Stiffness and damping of an element linearised at rest.
+/// Stiffness and damping of an element: its slopes at rest
+/// ([`ForceElement::linearised`]) or their bounds over a stroke
+/// ([`ForceElement::stiffest`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Linearised {
-    /// ∂F/∂s at rest, N/m.
+    /// ∂F/∂s, N/m.
     pub stiffness: f64,
-    /// ∂F/∂ṡ at rest, N·s/m.
+    /// ∂F/∂ṡ, N·s/m.
     pub damping: f64,
 }
 
 /// A force law between two nodes.
-pub trait ForceElement: Debug + Send + Sync {
+pub trait ForceElement: Debug + Send + Sync + Any {
     /// A short name for reports ("gas spring", "one-way valve").
     fn name(&self) -> &'static str;
 
@@ -60,9 +66,20 @@ pub trait ForceElement: Debug + Send + Sync {
     /// plus a dissipative part (F_d·ṡ = power), or the energy balance breaks.
     fn state(&self, s: f64, sd: f64) -> ElementState;
 
-    /// The element linearised at rest (the integrators' step limit uses it:
-    /// the stiffest and most damped state the element may take).
+    /// The element linearised at rest (s = 0, ṡ → 0): ∂F/∂s and ∂F/∂ṡ
+    /// there, what a linear (frequency-domain) model of it takes. A law
+    /// whose slope jumps at rest (a one-way valve) gives one of its pieces'
+    /// slopes there.
     fn linearised(&self) -> Linearised;
+
+    /// The stiffest and most damped the element is over strokes
+    /// |s| ≤ `stroke` (m) at any rate: bounds on |∂F/∂s| (N/m) and
+    /// |∂F/∂ṡ| (N·s/m). The integrators' step limit
+    /// ([`TimeModel::fastest_mode_within`](crate::time::TimeModel::fastest_mode_within))
+    /// and the default end-stop stiffness of a study use it. No default: a
+    /// law that stiffens (a gas spring, a bump rubber) is far stiffer than
+    /// at rest, and the contract suite checks the bound.
+    fn stiffest(&self, stroke: f64) -> Linearised;
 
     /// Which smooth piece of the law holds at stroke `s` (m) and rate `sd`
     /// (m/s), numbered 0 to [`MAX_PIECE`]; 0 everywhere (the default) for a
@@ -90,14 +107,6 @@ pub trait ForceElement: Debug + Send + Sync {
     fn as_linear(&self) -> Option<Linearised> {
         None
     }
-
-    /// The element as one of the laws this crate ships, so the integrator's
-    /// inner loop calls it directly instead of through the trait object. An
-    /// element of your own leaves the default (`None`) and is called through
-    /// [`ForceElement::state`].
-    fn builtin(&self) -> Option<Builtin> {
-        None
-    }
 }
 
 /// The highest piece number a law may use ([`ForceElement::piece`]): each
@@ -108,15 +117,56 @@ pub const MAX_PIECE: u8 = 3;
 /// shipped ones (their pieces fill the rest of a 16-bit code).
 pub(crate) const MAX_OTHER_LAWS: usize = 5;
 
-/// The force laws this crate ships, called directly in the inner loop.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Builtin {
+/// The force laws the inner loop calls directly, from one list: each entry
+/// names a variant of [`Builtin`] and a `Copy` element type. [`Law::of`]
+/// recognises an element of a listed type behind its trait object (by
+/// [`Any`]) and the inner loop then calls its `piece` and `state_on`
+/// without the indirection; an element not listed runs through its trait
+/// object, with the same results.
+macro_rules! builtin_laws {
+    ($($(#[$doc:meta])* $variant:ident($ty:ty),)+) => {
+        /// The force laws this crate ships, called directly in the inner loop.
+        #[derive(Debug, Clone, Copy, PartialEq)]
+        pub enum Builtin {
+            $($(#[$doc])* $variant($ty),)+
+        }
+
+        impl Builtin {
+            /// The element as a listed law, if it is one.
+            fn of(e: &dyn ForceElement) -> Option<Self> {
+                let any: &dyn Any = e;
+                $(if let Some(x) = any.downcast_ref::<$ty>() {
+                    return Some(Builtin::$variant(*x));
+                })+
+                None
+            }
+
+            #[inline(always)]
+            fn piece(&self, s: f64, sd: f64) -> u8 {
+                match self {
+                    $(Builtin::$variant(x) => x.piece(s, sd),)+
+                }
+            }
+
+            #[inline(always)]
+            fn state_on(&self, piece: u8, s: f64, sd: f64) -> ElementState {
+                match self {
+                    $(Builtin::$variant(x) => x.state_on(piece, s, sd),)+
+                }
+            }
+        }
+    };
+}
+
+builtin_laws! {
     /// The gas spring.
     Gas(GasSpring),
     /// The one-way valve.
     Valve(OneWayDamper),
     /// The end-stop.
     EndStop(EndStop),
+    /// The progressive spring.
+    Progressive(ProgressiveSpring),
 }
 
 /// An element as the inner loop holds it.
@@ -130,7 +180,7 @@ pub(crate) enum Law {
 
 impl Law {
     pub(crate) fn of(e: &Arc<dyn ForceElement>) -> Self {
-        match e.builtin() {
+        match Builtin::of(e.as_ref()) {
             Some(b) => Law::Builtin(b),
             None => Law::Other(Arc::clone(e)),
         }
@@ -139,9 +189,7 @@ impl Law {
     #[inline(always)]
     pub(crate) fn piece(&self, s: f64, sd: f64) -> u8 {
         match self {
-            Law::Builtin(Builtin::Gas(_)) => 0,
-            Law::Builtin(Builtin::Valve(v)) => v.piece(s, sd),
-            Law::Builtin(Builtin::EndStop(e)) => e.piece(s, sd),
+            Law::Builtin(b) => b.piece(s, sd),
             Law::Other(e) => e.piece(s, sd).min(MAX_PIECE),
         }
     }
@@ -149,9 +197,7 @@ impl Law {
     #[inline(always)]
     pub(crate) fn state_on(&self, piece: u8, s: f64, sd: f64) -> ElementState {
         match self {
-            Law::Builtin(Builtin::Gas(g)) => g.state(s, sd),
-            Law::Builtin(Builtin::Valve(v)) => v.state_on(piece, s, sd),
-            Law::Builtin(Builtin::EndStop(e)) => e.state_on(piece, s, sd),
+            Law::Builtin(b) => b.state_on(piece, s, sd),
             Law::Other(e) => e.state_on(piece, s, sd),
         }
     }
@@ -279,6 +325,13 @@ impl HvrsElement {
         self
     }
 
+    /// Adds an element already shared (the inner loop still calls a
+    /// listed law directly: it looks behind the pointer).
+    pub fn with_shared(mut self, element: Arc<dyn ForceElement>) -> Self {
+        self.elements.push(element);
+        self
+    }
+
     /// The elements, in the order they were added.
     pub fn elements(&self) -> &[Arc<dyn ForceElement>] {
         &self.elements
@@ -290,16 +343,24 @@ impl HvrsElement {
         combine(&self.elements, s, sd)
     }
 
-    /// The elements' combined linearisation at rest.
+    /// The elements' combined linearisation at rest (their
+    /// [`ForceElement::linearised`] summed).
     pub fn linearised(&self) -> Linearised {
-        self.elements
-            .iter()
-            .map(|e| e.linearised())
-            .fold(Linearised::default(), |acc, l| Linearised {
-                stiffness: acc.stiffness + l.stiffness,
-                damping: acc.damping + l.damping,
-            })
+        sum(self.elements.iter().map(|e| e.linearised()))
     }
+
+    /// The elements' combined bound over strokes |s| ≤ `stroke` (m): their
+    /// [`ForceElement::stiffest`] summed (a bound on the sum's slopes).
+    pub fn stiffest(&self, stroke: f64) -> Linearised {
+        sum(self.elements.iter().map(|e| e.stiffest(stroke)))
+    }
+}
+
+fn sum(parts: impl Iterator<Item = Linearised>) -> Linearised {
+    parts.fold(Linearised::default(), |acc, l| Linearised {
+        stiffness: acc.stiffness + l.stiffness,
+        damping: acc.damping + l.damping,
+    })
 }
 
 /// Sums the states of elements acting in parallel.
@@ -324,11 +385,12 @@ mod piece_tests {
     /// formula is smooth across the switch (continued, not clipped).
     #[test]
     fn state_is_the_state_of_its_piece() {
-        let laws: [&dyn ForceElement; 4] = [
+        let laws: [&dyn ForceElement; 5] = [
             &OneWayDamper::new(900.0, 0.1).unwrap(),
             &OneWayDamper::new(900.0, 1.0).unwrap(),
             &EndStop::new(0.006, 2e6).unwrap(),
             &GasSpring::paper(),
+            &ProgressiveSpring::new(1.5e5, 0.01).unwrap(),
         ];
         let grid = [-0.01, -0.006, -0.003, 0.0, 0.002, 0.006, 0.0061, 0.012];
         for law in laws {

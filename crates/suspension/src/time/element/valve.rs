@@ -54,12 +54,17 @@ impl ForceElement for OneWayDamper {
             engaged: false,
         }
     }
-    fn builtin(&self) -> Option<super::Builtin> {
-        Some(super::Builtin::Valve(*self))
-    }
-    /// The most damped piece, the stiffest case for the step limit: the
-    /// valve open (c), or the return stroke (r·c) with a return ratio above 1.
+    /// The valve open (c, the design's ch): what a linear model of the
+    /// element takes.
     fn linearised(&self) -> Linearised {
+        Linearised {
+            stiffness: 0.0,
+            damping: self.damping,
+        }
+    }
+    /// The most damped piece at any stroke: the valve open (c), or the
+    /// return stroke (r·c) with a return ratio above 1.
+    fn stiffest(&self, _stroke: f64) -> Linearised {
         Linearised {
             stiffness: 0.0,
             damping: if self.return_ratio > 1.0 {

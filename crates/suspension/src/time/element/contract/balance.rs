@@ -1,6 +1,6 @@
 //! The energy-balance contract: an element in a short simulation.
 
-use super::super::{Builtin, ElementState, ForceElement, HvrsElement, Linearised};
+use super::super::HvrsElement;
 use super::checks::Case;
 use crate::time::{
     ENERGY_TOLERANCE, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
@@ -20,35 +20,6 @@ fn road() -> &'static RoadSamples {
     })
 }
 
-/// A case's element, shared, as an element to add (every call passed on,
-/// so a shipped law still takes its inlined path in the inner loop).
-#[derive(Debug)]
-struct Shared(Arc<dyn ForceElement>);
-
-impl ForceElement for Shared {
-    fn name(&self) -> &'static str {
-        self.0.name()
-    }
-    fn state(&self, s: f64, sd: f64) -> ElementState {
-        self.0.state(s, sd)
-    }
-    fn linearised(&self) -> Linearised {
-        self.0.linearised()
-    }
-    fn piece(&self, s: f64, sd: f64) -> u8 {
-        self.0.piece(s, sd)
-    }
-    fn state_on(&self, piece: u8, s: f64, sd: f64) -> ElementState {
-        self.0.state_on(piece, s, sd)
-    }
-    fn as_linear(&self) -> Option<Linearised> {
-        self.0.as_linear()
-    }
-    fn builtin(&self) -> Option<Builtin> {
-        self.0.builtin()
-    }
-}
-
 /// The case's element beside the paper design's linear HVRS spring and
 /// damper on the paper's HVRS car, from rest over [`road`] by RK4 at
 /// 1e-4 s: the balance closes within [`ENERGY_TOLERANCE`], and the stroke
@@ -61,7 +32,7 @@ pub(super) fn closes(case: &Case) -> Result<(), String> {
     let e = Design::paper().physical(&Vehicle::paper());
     let element = HvrsElement::linear(e.kh, e.ch)
         .unwrap()
-        .with(Shared(Arc::clone(&case.element)));
+        .with_shared(Arc::clone(&case.element));
     let model = TimeModel::with_element(&hvrs, element).map_err(|e| e.to_string())?;
     let cfg = SimulationConfig {
         warmup_s: 0.0,

@@ -14,7 +14,8 @@ const STEP: f64 = 1e-5;
 pub(super) enum Contract {
     Conservative,
     Passive,
-    Linearised,
+    AtRest,
+    Stiffest,
     Pieces,
     AsLinear,
     EnergyBalance,
@@ -50,6 +51,8 @@ impl Case {
         self
     }
 
+    // No shipped element breaks a contract today; kept for the next that does.
+    #[allow(dead_code)]
     pub(super) fn known(mut self, known: &[Contract]) -> Self {
         self.known = known.to_vec();
         self
@@ -111,7 +114,8 @@ pub(super) fn check(contract: Contract, case: &Case) -> Result<(), String> {
     match contract {
         Contract::Conservative => conservative(case),
         Contract::Passive => passive(case),
-        Contract::Linearised => linearised(case),
+        Contract::AtRest => at_rest(case),
+        Contract::Stiffest => stiffest(case),
         Contract::Pieces => pieces(case),
         Contract::AsLinear => as_linear(case),
         Contract::EnergyBalance => super::balance::closes(case),
@@ -175,23 +179,89 @@ fn passive(case: &Case) -> Result<(), String> {
     Ok(())
 }
 
-fn linearised(case: &Case) -> Result<(), String> {
+/// The central differences ∂F/∂s and ∂F/∂ṡ at (s, ṡ) with piece `p` held.
+fn slopes(case: &Case, p: u8, s: f64, sd: f64) -> (f64, f64) {
+    slopes_by(case, 1.0, p, s, sd)
+}
+
+/// [`slopes`] with the steps times `scale`.
+fn slopes_by(case: &Case, scale: f64, p: u8, s: f64, sd: f64) -> (f64, f64) {
     let e = &*case.element;
-    let Linearised { stiffness, damping } = e.linearised();
+    let (hs, hv) = (scale * STEP * case.stroke, scale * STEP * case.rate);
+    let f = |x: f64, v: f64| e.state_on(p, x, v).force;
+    (
+        (f(s + hs, sd) - f(s - hs, sd)) / (2.0 * hs),
+        (f(s, sd + hv) - f(s, sd - hv)) / (2.0 * hv),
+    )
+}
+
+/// Tolerances on slopes near `l`: a millionth of it plus the difference's
+/// rounding, 4 ε·F_max/h.
+fn slope_tolerance(case: &Case, l: Linearised) -> (f64, f64) {
     let (f_scale, _) = case.scales();
     let (hs, hv) = (STEP * case.stroke, STEP * case.rate);
+    (
+        1e-6 * l.stiffness + 4.0 * EPS * f_scale / hs,
+        1e-6 * l.damping + 4.0 * EPS * f_scale / hv,
+    )
+}
+
+fn at_rest(case: &Case) -> Result<(), String> {
+    let e = &*case.element;
+    let l = e.linearised();
+    let bound = e.stiffest(case.stroke);
+    if l.stiffness > bound.stiffness || l.damping > bound.damping {
+        return Err(format!("linearised {l:?} beyond stiffest {bound:?}"));
+    }
+    let (tk, tc) = slope_tolerance(case, l);
+    let (hs, hv) = (STEP * case.stroke, STEP * case.rate);
+    // The pieces that hold about rest (a valve: open and closed).
+    let mut near: Vec<u8> = [-hs, 0.0, hs]
+        .iter()
+        .flat_map(|&s| [-hv, 0.0, hv].map(|v| e.piece(s, v)))
+        .collect();
+    near.sort_unstable();
+    near.dedup();
+    // Each slope at the step halved, its truncation error estimated by the
+    // change from the full step (exact for an error of first order, as an
+    // odd law's s·|s| term gives at rest: the gas spring's), plus twice the
+    // rounding allowance.
+    let found: Vec<(u8, f64, f64, f64, f64)> = near
+        .iter()
+        .map(|&p| {
+            let (k1, c1) = slopes(case, p, 0.0, 0.0);
+            let (k, c) = slopes_by(case, 0.5, p, 0.0, 0.0);
+            (
+                p,
+                k,
+                c,
+                (k - k1).abs() + 2.0 * tk,
+                (c - c1).abs() + 2.0 * tc,
+            )
+        })
+        .collect();
+    if found
+        .iter()
+        .any(|&(_, k, c, tk, tc)| (k - l.stiffness).abs() <= tk && (c - l.damping).abs() <= tc)
+    {
+        Ok(())
+    } else {
+        Err(format!(
+            "linearised {l:?}, but the slopes at rest (piece, ∂F/∂s, ∂F/∂ṡ and their tolerances) are {found:?}"
+        ))
+    }
+}
+
+fn stiffest(case: &Case) -> Result<(), String> {
+    let e = &*case.element;
+    let bound = e.stiffest(case.stroke);
+    let Linearised { stiffness, damping } = bound;
+    let (tk, tc) = slope_tolerance(case, bound);
     let mut worst = (0.0f64, 0.0f64);
     let mut first = None;
     for (s, sd) in case.grid() {
-        let p = e.piece(s, sd);
-        let f = |x: f64, v: f64| e.state_on(p, x, v).force;
-        let dfs = (f(s + hs, sd) - f(s - hs, sd)) / (2.0 * hs);
-        let dfv = (f(s, sd + hv) - f(s, sd - hv)) / (2.0 * hv);
+        let (dfs, dfv) = slopes(case, e.piece(s, sd), s, sd);
         worst = (worst.0.max(dfs.abs()), worst.1.max(dfv.abs()));
-        let (tk, tc) = (
-            1e-6 * stiffness + 4.0 * EPS * f_scale / hs,
-            1e-6 * damping + 4.0 * EPS * f_scale / hv,
-        );
         if first.is_none() && (dfs.abs() > stiffness + tk || dfv.abs() > damping + tc) {
             first = Some(format!(
                 "at s = {s}, ṡ = {sd}: ∂F/∂s {dfs:.6e} N/m, ∂F/∂ṡ {dfv:.6e} N·s/m"
@@ -201,9 +271,9 @@ fn linearised(case: &Case) -> Result<(), String> {
     match first {
         None => Ok(()),
         Some(at) => Err(format!(
-            "linearised stiffness {stiffness:.6e} N/m and damping {damping:.6e} N·s/m, but {at} \
+            "stiffest over ±{} m: {stiffness:.6e} N/m and {damping:.6e} N·s/m, but {at} \
              (steepest on the grid: {:.6e} N/m, {:.6e} N·s/m)",
-            worst.0, worst.1
+            case.stroke, worst.0, worst.1
         )),
     }
 }
@@ -291,5 +361,8 @@ impl ForceElement for TabulatedGas {
     }
     fn linearised(&self) -> Linearised {
         self.gas.linearised()
+    }
+    fn stiffest(&self, stroke: f64) -> Linearised {
+        self.gas.stiffest(stroke)
     }
 }

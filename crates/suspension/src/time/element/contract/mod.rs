@@ -32,16 +32,22 @@
 //!   negative (exactly: no tolerance, it is a sign), and the stored energy
 //!   is not negative beyond rounding (4 ε of the largest energy on the
 //!   grid: zero at rest is a difference of nearly equal terms).
-//! - **Linearisation bounds the law** ([`Contract::Linearised`]): the
-//!   integrators' step limit ([`TimeModel::fastest_mode`]) takes
-//!   [`ForceElement::linearised`] as the stiffest and most damped state the
-//!   element may take, so |∂F/∂s| ≤ stiffness and |∂F/∂ṡ| ≤ damping at every
-//!   point of the grid, each slope a central difference (step 1e-5 of the
-//!   range, the piece held). Tolerance: 1e-6 of the linearisation plus
+//! - **Linearisation at rest** ([`Contract::AtRest`]):
+//!   [`ForceElement::linearised`] is the law's slopes at rest, ∂F/∂s and
+//!   ∂F/∂ṡ at s = ṡ = 0 on one of the pieces that hold about rest (a valve's
+//!   open or closed side), each a central difference (step 1e-5 of the
+//!   range, the piece held), and it is within [`ForceElement::stiffest`]
+//!   over the working stroke. Tolerance: 1e-6 of the linearisation plus
 //!   4 ε·F_max/h for the difference's rounding; the truncation of the slope's
 //!   difference is h²/6·F‴, of order (1e-5)² = 1e-10 of the slope for a law
 //!   that changes on the scale of its stroke, so a millionth is the
-//!   resolution: a linearisation low by 2 is far outside it.
+//!   resolution.
+//! - **The bound over the stroke** ([`Contract::Stiffest`]): the
+//!   integrators' step limit ([`TimeModel::fastest_mode_within`]) takes
+//!   [`ForceElement::stiffest`]`(stroke)` as the stiffest and most damped
+//!   state the element takes over |s| ≤ stroke, so |∂F/∂s| ≤ stiffness and
+//!   |∂F/∂ṡ| ≤ damping at every point of the grid (the working stroke),
+//!   the slopes and tolerance as above: a bound low by 2 is far outside it.
 //! - **Pieces** ([`Contract::Pieces`]): `state` is `state_on(piece(s, ṡ),
 //!   s, ṡ)`, bitwise, and every piece is ≤ [`MAX_PIECE`] (the inner loop
 //!   holds a law's piece in two bits and calls `state_on`).
@@ -77,15 +83,16 @@
 //! [`ForceElement`]: super::ForceElement
 //! [`ForceElement::state_on`]: super::ForceElement::state_on
 //! [`ForceElement::linearised`]: super::ForceElement::linearised
+//! [`ForceElement::stiffest`]: super::ForceElement::stiffest
 //! [`ForceElement::as_linear`]: super::ForceElement::as_linear
 //! [`MAX_PIECE`]: super::MAX_PIECE
-//! [`TimeModel::fastest_mode`]: crate::time::TimeModel::fastest_mode
+//! [`TimeModel::fastest_mode_within`]: crate::time::TimeModel::fastest_mode_within
 //! [`ENERGY_TOLERANCE`]: crate::time::ENERGY_TOLERANCE
 
 mod balance;
 mod checks;
 
-use super::{EndStop, GasSpring, LinearDamper, LinearSpring, OneWayDamper};
+use super::{EndStop, GasSpring, LinearDamper, LinearSpring, OneWayDamper, ProgressiveSpring};
 use checks::{Case, Contract, TabulatedGas};
 
 /// Every element the crate ships over its working range (stroke ±m, rate
@@ -95,18 +102,19 @@ fn cases() -> Vec<Case> {
     vec![
         Case::new(LinearSpring::new(1.5e5).unwrap(), 0.05, 1.0),
         Case::new(LinearDamper::new(900.0).unwrap(), 0.05, 1.0),
-        // Up to 0.999·L0: through the guard at 0.98·L0 and its tangent beyond.
-        // Its linearisation is the stiffness at rest, the softest state
-        // (stiffer by (L0/(L0 − |s|))^(m+1): 31 times at the paper's 11.7 mm).
-        Case::new(gas, 0.999 * gas.l0, 1.0).known(&[Contract::Linearised]),
+        // Up to 0.999·L0: through the guard at 0.98·L0 and its tangent beyond
+        // (stiffer than at rest by (L0/(L0 − |s|))^(m+1): 31 times at the
+        // paper's 11.7 mm, 7190 times at the guard).
+        Case::new(gas, 0.999 * gas.l0, 1.0),
         // The table the inner loop uses in its place.
-        Case::new(TabulatedGas::of(gas), 0.999 * gas.l0, 1.0).known(&[Contract::Linearised]),
+        Case::new(TabulatedGas::of(gas), 0.999 * gas.l0, 1.0),
         Case::new(OneWayDamper::new(900.0, 0.1).unwrap(), 0.02, 1.0).edges(&[0.0]),
         Case::new(OneWayDamper::new(900.0, 1.0).unwrap(), 0.02, 1.0),
         // Return ratio above 1 (study files accept it): the return stroke is
         // the more damped, the linearisation its r·c.
         Case::new(OneWayDamper::new(900.0, 2.0).unwrap(), 0.02, 1.0).edges(&[0.0]),
         Case::new(EndStop::new(0.004, 2e6).unwrap(), 0.012, 1.0).edges(&[-0.004, 0.004]),
+        Case::new(ProgressiveSpring::new(1.5e5, 0.01).unwrap(), 0.02, 1.0),
     ]
 }
 
@@ -144,8 +152,13 @@ fn elements_are_passive() {
 }
 
 #[test]
-fn linearisation_is_the_stiffest_and_most_damped_state() {
-    holds(Contract::Linearised);
+fn linearisation_is_the_slope_at_rest() {
+    holds(Contract::AtRest);
+}
+
+#[test]
+fn stiffest_bounds_the_slopes_over_the_stroke() {
+    holds(Contract::Stiffest);
 }
 
 #[test]

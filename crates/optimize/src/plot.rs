@@ -57,8 +57,9 @@ pub enum Look {
     HvrsLinear,
     /// The HVRS under the paper's P(H) blend (vermillion).
     HvrsBlend,
-    /// The HVRS with the gas spring and valve in the time domain (bluish green).
-    GasSpring,
+    /// The HVRS with a nonlinear element (the gas spring and valve, any
+    /// other) in the time domain (bluish green).
+    HvrsElement,
     /// Front points that hold in every physical model (blue).
     Front,
     /// Front points that fail in a physical model (vermillion).
@@ -76,7 +77,7 @@ impl Look {
             Look::Traditional => okabe_ito(0),
             Look::HvrsLinear | Look::Front => okabe_ito(5),
             Look::HvrsBlend | Look::FrontFails => okabe_ito(6),
-            Look::GasSpring => okabe_ito(3),
+            Look::HvrsElement => okabe_ito(3),
             Look::Paper => okabe_ito(1),
             Look::Scenario(i) => okabe_ito([2, 7, 3, 4, 1][i % 5]),
         }

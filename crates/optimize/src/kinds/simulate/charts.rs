@@ -66,7 +66,7 @@ impl Simulate {
         let hvrs_name = format!("HVRS, {}", self.element.label());
         let hvrs_look = match self.element {
             ElementChoice::Linear => Look::HvrsLinear,
-            ElementChoice::GasSpring { .. } => Look::GasSpring,
+            _ => Look::HvrsElement,
         };
         let notes = self.psd_notes(out);
         Ok(picks()

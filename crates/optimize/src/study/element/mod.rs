@@ -8,6 +8,7 @@
 
 mod gas;
 mod progressive;
+mod cubic;
 
 pub use gas::{GasSpringFile, GasSpringReport};
 pub use progressive::{ProgressiveFile, ProgressiveReport};
@@ -112,6 +113,8 @@ elements! {
     GasSpring(GasSpringFile),
     /// kh as a progressive spring, kh·s·(1 + (s/s₀)²), beside ch.
     ProgressiveSpring(ProgressiveFile),
+    /// Scratch.
+    CubicScratch(cubic::CubicFile),
 }
 
 /// `endstop` as written (absent: no stop; `{}`: the defaults).

@@ -18,6 +18,7 @@ mod gas;
 mod gas_table;
 mod linear;
 mod progressive;
+mod cubic;
 mod valve;
 
 pub use endstop::EndStop;
@@ -25,6 +26,7 @@ pub use gas::{GAS_GUARD, GasSpring};
 pub use gas_table::GasTable;
 pub use linear::{LinearDamper, LinearSpring};
 pub use progressive::ProgressiveSpring;
+pub use cubic::CubicScratch;
 pub use valve::OneWayDamper;
 
 use crate::error::Result;
@@ -167,6 +169,8 @@ builtin_laws! {
     EndStop(EndStop),
     /// The progressive spring.
     Progressive(ProgressiveSpring),
+    /// Scratch.
+    Cubic(CubicScratch),
 }
 
 /// An element as the inner loop holds it.

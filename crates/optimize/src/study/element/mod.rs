@@ -8,7 +8,6 @@
 
 mod gas;
 mod progressive;
-mod cubic;
 
 pub use gas::{GasSpringFile, GasSpringReport};
 pub use progressive::{ProgressiveFile, ProgressiveReport};
@@ -113,8 +112,6 @@ elements! {
     GasSpring(GasSpringFile),
     /// kh as a progressive spring, kh·s·(1 + (s/s₀)²), beside ch.
     ProgressiveSpring(ProgressiveFile),
-    /// Scratch.
-    CubicScratch(cubic::CubicFile),
 }
 
 /// `endstop` as written (absent: no stop; `{}`: the defaults).

@@ -18,7 +18,6 @@ mod gas;
 mod gas_table;
 mod linear;
 mod progressive;
-mod cubic;
 mod valve;
 
 pub use endstop::EndStop;
@@ -26,7 +25,6 @@ pub use gas::{GAS_GUARD, GasSpring};
 pub use gas_table::GasTable;
 pub use linear::{LinearDamper, LinearSpring};
 pub use progressive::ProgressiveSpring;
-pub use cubic::CubicScratch;
 pub use valve::OneWayDamper;
 
 use crate::error::Result;
@@ -169,8 +167,6 @@ builtin_laws! {
     EndStop(EndStop),
     /// The progressive spring.
     Progressive(ProgressiveSpring),
-    /// Scratch.
-    Cubic(CubicScratch),
 }
 
 /// An element as the inner loop holds it.

@@ -115,7 +115,6 @@ fn cases() -> Vec<Case> {
         Case::new(OneWayDamper::new(900.0, 2.0).unwrap(), 0.02, 1.0).edges(&[0.0]),
         Case::new(EndStop::new(0.004, 2e6).unwrap(), 0.012, 1.0).edges(&[-0.004, 0.004]),
         Case::new(ProgressiveSpring::new(1.5e5, 0.01).unwrap(), 0.02, 1.0),
-        Case::new(super::CubicScratch::new(1.5e5, 0.01).unwrap(), 0.02, 1.0),
     ]
 }
 

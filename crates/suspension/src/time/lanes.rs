@@ -24,10 +24,10 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::measure::{Measured, Sums};
-use super::model::{System, role_index};
 use super::road::RoadSamples;
 use super::simulate::Series;
 use super::stepper::{Point, Rk4Linear, State};
+use super::system::{System, role_index};
 use crate::network::Role;
 
 /// Designs per batch of [`super::simulate::simulate_many`]: four lanes fill

@@ -20,10 +20,10 @@
 //! along the trajectory's tangent (the state moved by ±ε·(v, a), the road
 //! by ±ε·(zr′, zr″), the point's pieces held).
 
-use super::model::{System, role_index};
 use super::road::RoadSamples;
 use super::simulate::Series;
 use super::stepper::{Point, State, Stepper, interpolate};
+use super::system::{System, role_index};
 use crate::error::Result;
 use crate::metrics::TimeMetrics;
 

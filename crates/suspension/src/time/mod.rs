@@ -5,7 +5,8 @@
 //! PSDs.
 //!
 //! - [`element`]: force laws with their stored energy and linearisation;
-//! - [`model`]: the model (masses and connections) and its assembled system;
+//! - [`model`]: the model (masses and connections);
+//! - `system`: the fixed-size ODE system assembled from it;
 //! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
 //! - [`measure`]: warm-up, the measured period, observers, energy;
 //! - `lanes`: the same loop for linear models by their RK4 map, several designs
@@ -21,6 +22,7 @@ pub mod model;
 pub mod road;
 pub mod simulate;
 mod stepper;
+mod system;
 pub mod welch;
 
 pub use element::{

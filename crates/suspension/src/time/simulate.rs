@@ -6,9 +6,10 @@
 pub use super::lanes::LANES;
 use super::lanes::{Shape, measure_lanes};
 use super::measure::{Measured, measure};
-use super::model::{System, TimeModel};
+use super::model::TimeModel;
 use super::road::RoadSamples;
 use super::stepper::{Dopri5, Rk4, Rk4Linear};
+use super::system::System;
 use super::welch::welch;
 use crate::error::{ModelError, Result, positive};
 use crate::metrics::TimeMetrics;

@@ -10,8 +10,8 @@
 
 use super::{Point, State, Step, Stepper};
 use crate::error::{ModelError, Result};
-use crate::time::model::{Pieces, System};
 use crate::time::road::RoadSamples;
+use crate::time::system::{Pieces, System};
 
 // The Dormand–Prince 5(4) tableau.
 const C: [f64; 7] = [0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0, 1.0];

@@ -18,8 +18,8 @@ pub(crate) use dopri::Dopri5;
 pub(crate) use rk4::Rk4;
 pub(crate) use rk4_linear::Rk4Linear;
 
-use super::model::{Pieces, Rates, System};
 use super::road::RoadSamples;
+use super::system::{Pieces, Rates, System};
 use crate::error::Result;
 
 /// Displacements (m) and velocities (m/s) of the masses.

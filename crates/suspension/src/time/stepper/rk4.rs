@@ -15,8 +15,8 @@
 
 use super::{Point, State, Step, Stepper, hermite};
 use crate::error::Result;
-use crate::time::model::{Pieces, System};
 use crate::time::road::RoadSamples;
+use crate::time::system::{Pieces, System};
 
 /// Switches located within one step at most; past them the step ends in
 /// the piece its end state is in.

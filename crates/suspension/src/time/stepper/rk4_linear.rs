@@ -13,8 +13,8 @@
 
 use super::{Point, State, Step, Stepper};
 use crate::error::Result;
-use crate::time::model::System;
 use crate::time::road::RoadSamples;
+use crate::time::system::System;
 
 /// The step map of a linear model at step `dt`.
 #[derive(Debug, Clone)]

@@ -3,8 +3,8 @@
 
 use super::super::{Point, State, Stepper};
 use super::oscillator::Oscillators;
-use crate::time::model::System;
 use crate::time::road::RoadSamples;
+use crate::time::system::System;
 use num_complex::Complex64;
 
 const EPS: f64 = f64::EPSILON;

@@ -70,7 +70,7 @@ const DOPRI5: &[f64] = &[
 
 /// The paper's HVRS car with a gas spring, the shipped valve and an
 /// end-stop at 2 mm, and 2 s of the paper's road sampled at 5e-5 s.
-fn switching_car() -> (crate::time::model::System<3>, crate::time::RoadSamples) {
+fn switching_car() -> (crate::time::system::System<3>, crate::time::RoadSamples) {
     use crate::time::{EndStop, GasSpring, HvrsElement, ProfileSpec, RoadSamples, TimeModel};
     let design = crate::Design::paper();
     let (_, hvrs) = crate::FrequencyModel::paper()
@@ -87,7 +87,7 @@ fn switching_car() -> (crate::time::model::System<3>, crate::time::RoadSamples) 
         ..ProfileSpec::paper()
     };
     (
-        crate::time::model::System::new(&model).unwrap(),
+        crate::time::system::System::new(&model).unwrap(),
         RoadSamples::generate(&spec, 5e-5).unwrap(),
     )
 }

@@ -4,8 +4,9 @@
 
 use super::super::State;
 use crate::network::{Link, Mass, MassRole, Network, Node, Role};
-use crate::time::model::{System, TimeModel};
+use crate::time::model::TimeModel;
 use crate::time::road::RoadSamples;
+use crate::time::system::System;
 
 /// Masses of the two oscillators, kg.
 const MASS: [f64; 2] = [2.0, 1.0];

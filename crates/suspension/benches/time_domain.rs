@@ -8,13 +8,19 @@
 //! divided by `LANES` is the cost per design in a batch, beside the single
 //! design's bench.
 //!
+//! `progressive_listed` and `progressive_unlisted` run the HVRS car with the
+//! design's linear kh, ch and a progressive spring beside them: the spring
+//! as a law of `builtin_laws!` (called directly) and the same law behind a
+//! wrapper the list does not name (called through its trait object), the
+//! cost of not listing an element.
+//!
 //! `cargo bench -p suspension --bench time_domain` (or `just bench`).
 
 use divan::{Bencher, black_box};
 use nalgebra::DVector;
 use suspension::time::{
-    GasSpring, HvrsElement, LANES, ProfileSpec, RoadSamples, SimulationConfig, TimeModel, simulate,
-    simulate_many,
+    ElementState, ForceElement, GasSpring, HvrsElement, LANES, Linearised, ProfileSpec,
+    ProgressiveSpring, RoadSamples, SimulationConfig, TimeModel, simulate, simulate_many,
 };
 use suspension::{Design, FrequencyModel, Network};
 
@@ -75,6 +81,51 @@ fn hvrs_linear_lanes(b: Bencher) {
 fn hvrs_gas_spring(b: Bencher) {
     let (_, h, road, gas) = setup();
     let m = TimeModel::with_element(&h, gas).unwrap();
+    b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+/// The design's kh, ch and a progressive spring (0.3·kh, s0 = 5 mm).
+fn progressive(wrap: bool) -> (TimeModel, RoadSamples) {
+    let (_, h, road, _) = setup();
+    let e = Design::paper().physical(FrequencyModel::paper().unwrap().vehicle());
+    let spring = ProgressiveSpring::new(0.3 * e.kh, 0.005).unwrap();
+    let base = HvrsElement::linear(e.kh, e.ch).unwrap();
+    let element = if wrap {
+        base.with(Unlisted(spring))
+    } else {
+        base.with(spring)
+    };
+    (TimeModel::with_element(&h, element).unwrap(), road)
+}
+
+/// A law the inner loop does not know: every call forwarded.
+#[derive(Debug)]
+struct Unlisted(ProgressiveSpring);
+
+impl ForceElement for Unlisted {
+    fn name(&self) -> &'static str {
+        "unlisted"
+    }
+    fn state(&self, s: f64, sd: f64) -> ElementState {
+        self.0.state(s, sd)
+    }
+    fn linearised(&self) -> Linearised {
+        self.0.linearised()
+    }
+    fn stiffest(&self, stroke: f64) -> Linearised {
+        self.0.stiffest(stroke)
+    }
+}
+
+#[divan::bench(sample_count = 10)]
+fn progressive_listed(b: Bencher) {
+    let (m, road) = progressive(false);
+    b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
+}
+
+#[divan::bench(sample_count = 10)]
+fn progressive_unlisted(b: Bencher) {
+    let (m, road) = progressive(true);
     b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
 }
 

@@ -198,3 +198,80 @@ pub fn time_models(
     };
     Ok((TimeModel::linear(&trad), hvrs_model))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::path::Path;
+    use suspension::network::Role;
+    use suspension::time::ForceElement;
+
+    fn file(json: serde_json::Value) -> ElementFile {
+        serde_json::from_value(json).unwrap()
+    }
+
+    /// The progressive spring as written, validated, reported and built:
+    /// kh·s·(1 + (s/s0)²) beside ch, its report its own keys, its bad s0
+    /// refused at its key.
+    #[test]
+    fn a_progressive_spring_reads_reports_and_builds() {
+        let ctx = Ctx::new(Path::new("s.json"));
+        let choice = file(serde_json::json!({"type": "progressive_spring", "s0_m": 0.01}))
+            .resolve("hvrs_element", &ctx)
+            .unwrap();
+        assert_eq!(choice.label(), "progressive spring");
+        assert_eq!(
+            serde_json::to_value(choice.report()).unwrap(),
+            serde_json::json!({"type": "progressive_spring", "s0_m": 0.01})
+        );
+        let bad = file(serde_json::json!({"type": "progressive_spring", "s0_m": 0.0}))
+            .resolve("hvrs_element", &ctx)
+            .unwrap_err();
+        assert!(bad.to_string().contains("hvrs_element.s0_m"), "{bad}");
+        let model = FrequencyModel::paper().unwrap();
+        let design = Design::paper();
+        let (_, hvrs) = time_models(&model, choice, None, &design).unwrap();
+        let e = design.physical(model.design_vehicle());
+        let s = 0.02;
+        let force: f64 = hvrs
+            .connections()
+            .iter()
+            .filter(|c| c.role == Role::Hvrs)
+            .map(|c| c.element.state(s, 0.0).force)
+            .sum();
+        let expected = e.kh * s * (1.0 + (s / 0.01) * (s / 0.01));
+        assert!(
+            (force / expected - 1.0).abs() < 1e-12,
+            "{force} vs {expected}"
+        );
+    }
+
+    /// The default end-stop is ten times the element's stiffest up to the
+    /// stop: kh for the linear element, the gas spring's slope at the limit.
+    #[test]
+    fn the_default_stop_is_ten_times_the_stiffest_up_to_it() {
+        let model = FrequencyModel::paper().unwrap();
+        let design = Design::paper();
+        let e = design.physical(model.design_vehicle());
+        let stop = EndstopChoice {
+            suspension_stroke_m: Some(0.0629),
+            stiffness_n_m: None,
+        };
+        let limit = design.u_h() * 0.0629;
+        let stop_of = |choice: ElementChoice| {
+            let (_, h) = time_models(&model, choice, Some(stop), &design).unwrap();
+            let last = h.connections().last().unwrap().element.clone();
+            last.stiffest(2.0 * limit).stiffness
+        };
+        assert_eq!(stop_of(ElementChoice::Linear), 10.0 * e.kh);
+        let ctx = Ctx::new(Path::new("s.json"));
+        let gas = file(serde_json::json!({"type": "gas_spring"}))
+            .resolve("hvrs_element", &ctx)
+            .unwrap();
+        let k = suspension::time::GasSpring::paper()
+            .stiffest(limit)
+            .stiffness;
+        assert_eq!(stop_of(gas), 10.0 * k);
+        assert!(k > 3.0 * suspension::time::GasSpring::paper().stiffness_at_rest());
+    }
+}

@@ -1,11 +1,12 @@
 //! Time domain: random ISO 8608 road profiles, the quarter car as masses and
 //! force elements (linear links, the paper's gas spring, a one-way valve, an
-//! end-stop, or any [`ForceElement`]), fixed-step RK4 and adaptive
+//! end-stop, a progressive spring, or any [`ForceElement`]), fixed-step RK4 and adaptive
 //! Dormand–Prince steppers, one measuring loop with an energy balance, Welch
 //! PSDs.
 //!
 //! - [`element`]: force laws with their stored energy and linearisation;
-//! - [`model`]: the model (masses and connections) and its assembled system;
+//! - [`model`]: the model (masses and connections);
+//! - `system`: the fixed-size ODE system assembled from it;
 //! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
 //! - [`measure`]: warm-up, the measured period, observers, energy;
 //! - `lanes`: the same loop for linear models by their RK4 map, several designs
@@ -21,11 +22,12 @@ pub mod model;
 pub mod road;
 pub mod simulate;
 mod stepper;
+mod system;
 pub mod welch;
 
 pub use element::{
     ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
-    LinearSpring, Linearised, MAX_PIECE, OneWayDamper,
+    LinearSpring, Linearised, MAX_PIECE, OneWayDamper, ProgressiveSpring,
 };
 pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};

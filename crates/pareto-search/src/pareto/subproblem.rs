@@ -406,3 +406,269 @@ pub(super) fn sample_starts<'a, T>(
     ranked.sort_by(|a, b| a.1.partial_cmp(&b.1).unwrap_or(std::cmp::Ordering::Equal));
     ranked.into_iter().take(n).map(|(p, _)| p).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Silent;
+
+    /// min (x₀, 1 − √x₀ + (x₁ − 0.3)²) on the unit square, optionally
+    /// with x₀ ≤ `cap`: the front is f₂ = 1 − √f₁ (x₁ = 0.3), f₁ ≤ cap.
+    struct Root {
+        cap: Option<f64>,
+    }
+
+    impl Problem for Root {
+        type Payload = ();
+        type Error = std::convert::Infallible;
+        fn bounds(&self) -> Vec<(f64, f64)> {
+            vec![(0.0, 1.0), (0.0, 1.0)]
+        }
+        fn objectives(&self) -> usize {
+            2
+        }
+        fn evaluate(&self, x: &[f64]) -> Result<Evaluation<()>, Self::Error> {
+            Ok(Evaluation {
+                objectives: vec![x[0], 1.0 - x[0].sqrt() + (x[1] - 0.3).powi(2)],
+                constraints: self.cap.map(|c| vec![x[0] - c]).unwrap_or_default(),
+                payload: (),
+            })
+        }
+    }
+
+    fn point(objectives: Vec<f64>, constraints: Vec<f64>) -> Point<()> {
+        Point {
+            x: Vec::new(),
+            objectives,
+            constraints,
+            payload: (),
+        }
+    }
+
+    fn unit() -> Scale {
+        Scale {
+            ideal: vec![0.0, 0.0],
+            range: vec![1.0, 1.0],
+        }
+    }
+
+    fn scalarised<'s, 'p>(
+        space: &'s Space<'p, Root>,
+        scale: &'s Scale,
+        augment: f64,
+    ) -> Scalarised<'s, 'p, Root> {
+        Scalarised {
+            space,
+            scale,
+            z: vec![0.1, 0.2],
+            d: vec![0.6, 0.8],
+            last: std::sync::Mutex::new(None),
+            fd_step: 1e-7,
+            augment,
+        }
+    }
+
+    #[test]
+    fn the_scale_maps_the_ends_onto_the_unit_box() {
+        let a = point(vec![2.0, 30.0], vec![]);
+        let b = point(vec![6.0, 10.0], vec![]);
+        let s = Scale::of(&[&a, &b], 2);
+        assert_eq!(s.ideal, vec![2.0, 10.0]);
+        assert_eq!(s.range, vec![4.0, 20.0]);
+        assert_eq!(s.norm(&[2.0, 30.0]), vec![0.0, 1.0]);
+        assert_eq!(s.norm(&[6.0, 10.0]), vec![1.0, 0.0]);
+        assert_eq!(s.norm(&[4.0, 15.0]), vec![0.5, 0.25]);
+        // Ends that coincide in an objective: its range is its magnitude.
+        let c = point(vec![-3.0, 30.0], vec![]);
+        let d = point(vec![-3.0, 10.0], vec![]);
+        assert_eq!(Scale::of(&[&c, &d], 2).range, vec![3.0, 20.0]);
+    }
+
+    #[test]
+    fn the_scalarisation_is_t_under_the_rays_rows() {
+        let problem = Root { cap: Some(0.5) };
+        let space = Space::new(&problem);
+        let scale = Scale {
+            ideal: vec![0.0, 0.5],
+            range: vec![2.0, 0.5],
+        };
+        let x = [0.25, 0.5, 0.7];
+        for augment in [0.0, 1e-3] {
+            let s = scalarised(&space, &scale, augment);
+            let (lo, hi) = s.t_range();
+            let t = lo + 0.7 * (hi - lo);
+            let e = s.evaluate(&[x[0], x[1], t]).expect("evaluates");
+            let f = [0.25, 1.0 - 0.5 + 0.04];
+            let f_hat = [(f[0] - 0.0) / 2.0, (f[1] - 0.5) / 0.5];
+            assert_eq!(e.constraints.len(), 3);
+            assert!((e.constraints[0] - (0.25 - 0.5)).abs() < 1e-15);
+            for j in 0..2 {
+                let row = f_hat[j] - s.z[j] - t * s.d[j];
+                assert!((e.constraints[1 + j] - row).abs() < 1e-12, "row {j}");
+            }
+            let objective = t + augment * (f_hat[0] + f_hat[1]);
+            assert!((e.objectives[0] - objective).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_scalarisations_jacobian_is_its_derivative() {
+        let problem = Root { cap: Some(0.5) };
+        let space = Space::new(&problem);
+        let scale = Scale {
+            ideal: vec![0.0, 0.5],
+            range: vec![2.0, 0.5],
+        };
+        let s = scalarised(&space, &scale, 1e-2);
+        let x = [0.4, 0.6, 1.0];
+        let at = s.evaluate(&x).expect("evaluates");
+        let j = s.jacobian(&x, &at).expect("exact").expect("evaluates");
+        let h = 1e-6;
+        for k in 0..3 {
+            let (mut up, mut down) = (x, x);
+            up[k] += h;
+            down[k] -= h;
+            let (eu, ed) = (
+                s.evaluate(&up).expect("evaluates"),
+                s.evaluate(&down).expect("evaluates"),
+            );
+            let df = (eu.objectives[0] - ed.objectives[0]) / (2.0 * h);
+            assert!((j.objectives[0][k] - df).abs() < 1e-5, "∂t/∂x{k}");
+            for (r, row) in j.constraints.iter().enumerate() {
+                let dg = (eu.constraints[r] - ed.constraints[r]) / (2.0 * h);
+                assert!((row[k] - dg).abs() < 1e-5, "∂g{r}/∂x{k}: {} vs {dg}", row[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn t_of_is_the_least_t_that_satisfies_every_row() {
+        let problem = Root { cap: None };
+        let space = Space::new(&problem);
+        let scale = unit();
+        let s = scalarised(&space, &scale, 0.0);
+        let f = [0.7, 0.5];
+        let t = s.t_of(&f);
+        // Rows f̂ⱼ − zⱼ − t·dⱼ: (0.6 − 0.6t, 0.3 − 0.8t), the first binding.
+        assert!((t - 1.0).abs() < 1e-12);
+        let rows = [f[0] - 0.1 - t * 0.6, f[1] - 0.2 - t * 0.8];
+        assert!(rows.iter().all(|r| *r <= 1e-12) && rows[0].abs() < 1e-12);
+        // Clamped to t's bounds.
+        assert_eq!(s.t_of(&[100.0, 0.0]), T_RANGE.1);
+        assert_eq!(s.t_of(&[-100.0, -100.0]), T_RANGE.0);
+    }
+
+    #[test]
+    fn a_subproblem_lands_where_its_ray_meets_the_front() {
+        // From z = 0 along d = (1, 1)/√2 the ray meets f₂ = 1 − √f₁ where
+        // x = 1 − √x: √x = (√5 − 1)/2, x = ((√5 − 1)/2)², t = √2·x.
+        let problem = Root { cap: None };
+        let space = Space::new(&problem);
+        let scale = unit();
+        let starts: Vec<Point<()>> = [[0.9, 0.9], [0.05, 0.1]]
+            .iter()
+            .map(|x| space.evaluate(x).expect("evaluates"))
+            .collect();
+        let refs: Vec<&Point<()>> = starts.iter().collect();
+        let d = vec![std::f64::consts::FRAC_1_SQRT_2; 2];
+        let r = solve_at(
+            &space,
+            &scale,
+            vec![0.0, 0.0],
+            d.clone(),
+            &refs,
+            &sqp::Settings::default(),
+            &Silent,
+        );
+        let p = r.best.expect("a front point");
+        let x = ((5f64.sqrt() - 1.0) / 2.0).powi(2);
+        assert!((p.x[0] - x).abs() < 1e-6, "x₀ = {} vs {x}", p.x[0]);
+        assert!((p.x[1] - 0.3).abs() < 1e-4, "x₁ = {}", p.x[1]);
+        assert!((p.objectives[0] - p.objectives[1]).abs() < 1e-6);
+        assert_eq!((r.counts.subproblems, r.counts.runs), (1, 2));
+        assert!(r.warm.is_some());
+        // With x₀ ≤ 0.3 the ray's point is cut off: the least t is where
+        // the front ends, f = (0.3, 1 − √0.3).
+        let capped = Root { cap: Some(0.3) };
+        let space = Space::new(&capped);
+        let starts: Vec<Point<()>> = [[0.2, 0.9], [0.05, 0.1]]
+            .iter()
+            .map(|x| space.evaluate(x).expect("evaluates"))
+            .collect();
+        let refs: Vec<&Point<()>> = starts.iter().collect();
+        let r = solve_at(
+            &space,
+            &scale,
+            vec![0.0, 0.0],
+            d,
+            &refs,
+            &sqp::Settings::default(),
+            &Silent,
+        );
+        let p = r.best.expect("a front point");
+        assert!((p.x[0] - 0.3).abs() < 1e-6, "x₀ = {}", p.x[0]);
+        assert!((p.objectives[1] - (1.0 - 0.3f64.sqrt())).abs() < 1e-6);
+        assert!(p.feasible());
+    }
+
+    #[test]
+    fn nondominated_keeps_exactly_the_feasible_undominated_points() {
+        // A deterministic cloud with duplicates and infeasible points.
+        let mut points = Vec::new();
+        let mut v = 0.37_f64;
+        for i in 0..60 {
+            v = (v * 7.31 + 0.113).fract();
+            let w = (v * 13.7 + 0.29).fract();
+            let g = if i % 7 == 0 { 1.0 } else { -1.0 };
+            points.push(point(vec![v, w], vec![g]));
+            if i % 11 == 0 {
+                points.push(point(vec![v, w], vec![g]));
+            }
+        }
+        let scale = unit();
+        let front = nondominated(&points, &scale);
+        // By brute force, without tolerances (the cloud has no near ties).
+        let dominated = |p: &Point<()>| {
+            points.iter().any(|q| {
+                q.feasible()
+                    && q.objectives.iter().zip(&p.objectives).all(|(a, b)| a <= b)
+                    && q.objectives != p.objectives
+            })
+        };
+        let mut expected: Vec<Vec<f64>> = points
+            .iter()
+            .filter(|p| p.feasible() && !dominated(p))
+            .map(|p| p.objectives.clone())
+            .collect();
+        expected.sort_by(|a, b| lexicographic(a, b));
+        expected.dedup();
+        let got: Vec<Vec<f64>> = front.iter().map(|p| p.objectives.clone()).collect();
+        assert_eq!(got, expected);
+        assert!(front.len() >= 3);
+    }
+
+    #[test]
+    fn sample_starts_rank_feasible_points_by_their_t() {
+        let pool_points = [
+            point(vec![0.5, 0.5], vec![-1.0]), // t = max(0.5/0.6, 0.5/0.8) = 0.833
+            point(vec![0.2, 0.9], vec![-1.0]), // t = 1.125
+            point(vec![0.3, 0.3], vec![0.5]),  // infeasible, t = 0.5
+            point(vec![0.4, 0.2], vec![-1.0]), // t = 0.667
+        ];
+        let pool: Vec<&Point<()>> = pool_points.iter().collect();
+        let picked = sample_starts(&pool, &unit(), &[0.0, 0.0], &[0.6, 0.8], 3);
+        let order: Vec<&[f64]> = picked.iter().map(|p| p.objectives.as_slice()).collect();
+        assert_eq!(order, vec![&[0.4, 0.2][..], &[0.5, 0.5], &[0.2, 0.9]]);
+    }
+
+    #[test]
+    fn domination_and_sameness_have_the_duplicate_tolerance() {
+        let a = [0.1, 0.2];
+        assert!(dominates_norm(&a, &[0.1, 0.3]));
+        assert!(!dominates_norm(&a, &[0.1, 0.2 + 0.5 * DUPLICATE]));
+        assert!(!dominates_norm(&a, &a));
+        assert!(same(&a, &[0.1 + 0.5 * DUPLICATE, 0.2]));
+        assert!(!same(&a, &[0.1 + 2.0 * DUPLICATE, 0.2]));
+        assert_eq!(chebyshev(&[0.0, 1.0], &[0.3, 0.5]), 0.5);
+    }
+}

@@ -536,7 +536,11 @@ mod tests {
             assert!((j.objectives[0][k] - df).abs() < 1e-5, "∂t/∂x{k}");
             for (r, row) in j.constraints.iter().enumerate() {
                 let dg = (eu.constraints[r] - ed.constraints[r]) / (2.0 * h);
-                assert!((row[k] - dg).abs() < 1e-5, "∂g{r}/∂x{k}: {} vs {dg}", row[k]);
+                assert!(
+                    (row[k] - dg).abs() < 1e-5,
+                    "∂g{r}/∂x{k}: {} vs {dg}",
+                    row[k]
+                );
             }
         }
     }

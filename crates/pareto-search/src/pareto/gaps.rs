@@ -29,8 +29,7 @@ pub(super) fn refine_gaps<P: Problem>(
     let mut discontinuous: Discontinuous = Vec::new();
     let mut solved = 0;
     let mut front = nondominated(&all, scale);
-    let mut chords = 0;
-    let mut sampled_pass_done = false;
+    let mut passes = Passes::default();
     // The SQP state at each point a subproblem found, by its variables.
     let mut warms: Warms = Vec::new();
     let stopped = loop {
@@ -41,33 +40,24 @@ pub(super) fn refine_gaps<P: Problem>(
         let gaps = ranked_gaps(&norms, &discontinuous);
         let widest = gaps.first().map_or(0.0, |g| g.0);
         if let Some(stop) = finished(widest, gaps.len(), front.len(), spacing, settings.points) {
-            chords += 1;
-            if chords > CHORD_PASSES
-                || !chord_pass(
+            let changed = passes.again(|pass| match pass {
+                Pass::Chord => chord_pass(
                     space, scale, &mut all, &mut front, &mut warms, settings, observer, counts,
-                )
-            {
-                // Once: front points solved again from the samples, where
-                // a dominated local branch shows (its gaps are then
-                // refined again).
-                if !sampled_pass_done {
-                    sampled_pass_done = true;
-                    if sampled_pass(
-                        space, scale, &mut all, &mut front, pool, settings, observer, counts,
-                    ) {
-                        chords = 0;
-                        continue;
-                    }
-                }
-                break stop;
+                ),
+                Pass::Sampled => sampled_pass(
+                    space, scale, &mut all, &mut front, pool, settings, observer, counts,
+                ),
+            });
+            if changed {
+                continue;
             }
-            continue;
+            break stop;
         }
         if solved >= *budget {
             break Reason::SubproblemBudget;
         }
         let take = BATCH.min(*budget - solved).min(gaps.len());
-        let gap = Gap {
+        let results = Gap {
             space,
             scale,
             front: &front,
@@ -76,28 +66,15 @@ pub(super) fn refine_gaps<P: Problem>(
             pool,
             settings,
             observer,
-        };
-        let results: Vec<(usize, Solved<P::Payload>)> = gaps[..take]
-            .par_iter()
-            .map(|&(_, i)| {
-                let r = gap.split(i);
-                observer.advance(1);
-                (i, r)
-            })
-            .collect();
-        solved += take;
-        for (i, r) in results {
-            add(counts, r.counts);
-            match r.best.filter(|p| is_new(&norms, scale, p)) {
-                Some(p) => {
-                    if let Some(w) = r.warm {
-                        warms.push((p.x.clone(), w));
-                    }
-                    all.push(p)
-                }
-                None => discontinuous.push((norms[i - 1].clone(), norms[i].clone())),
-            }
         }
+        .split_all(&gaps[..take]);
+        solved += take;
+        let found = Found {
+            all: &mut all,
+            warms: &mut warms,
+            discontinuous: &mut discontinuous,
+        };
+        found.record(results, &norms, scale, counts);
         front = nondominated(&all, scale);
     };
     *budget = budget.saturating_sub(solved);
@@ -149,6 +126,43 @@ fn finished(widest: f64, gaps: usize, front: usize, spacing: f64, points: usize)
     }
 }
 
+/// The passes a bisection that is over gets ([`chord_pass`], [`sampled_pass`]).
+enum Pass {
+    Chord,
+    Sampled,
+}
+
+/// How many chord passes ran since the front last changed, and whether the
+/// sampled pass has run (it runs once).
+#[derive(Default)]
+struct Passes {
+    chords: usize,
+    sampled: bool,
+}
+
+impl Passes {
+    /// A bisection is over: a chord pass (at most [`CHORD_PASSES`] in a
+    /// row), or when none changes the front, once, the sampled pass (which
+    /// starts the chord passes afresh). True when `run` changed the front
+    /// (its gaps are then refined again).
+    fn again(&mut self, mut run: impl FnMut(Pass) -> bool) -> bool {
+        self.chords += 1;
+        if self.chords <= CHORD_PASSES && run(Pass::Chord) {
+            return true;
+        }
+        // Once: front points solved again from the samples, where a
+        // dominated local branch shows.
+        if !self.sampled {
+            self.sampled = true;
+            if run(Pass::Sampled) {
+                self.chords = 0;
+                return true;
+            }
+        }
+        false
+    }
+}
+
 /// The spacing a refined front reached: its widest gap, discontinuities
 /// aside, and those (by their ends' first objective).
 fn spacing_of<T>(
@@ -185,6 +199,41 @@ fn is_new<T>(norms: &[Vec<f64>], scale: &Scale, p: &Point<T>) -> bool {
     !norms.iter().any(|g| same(g, &f) || dominates_norm(g, &f))
 }
 
+/// What a bisection has found: the points, the SQP state at them, the
+/// gaps known to be discontinuities.
+struct Found<'a, T> {
+    all: &'a mut Vec<Point<T>>,
+    warms: &'a mut Warms,
+    discontinuous: &'a mut Discontinuous,
+}
+
+impl<T> Found<'_, T> {
+    /// Keeps each gap's point that splits it (with its SQP state), and
+    /// marks a gap whose subproblem found none a discontinuity.
+    fn record(
+        self,
+        results: Vec<(usize, Solved<T>)>,
+        norms: &[Vec<f64>],
+        scale: &Scale,
+        counts: &mut RefinementCounts,
+    ) {
+        for (i, r) in results {
+            add(counts, r.counts);
+            match r.best.filter(|p| is_new(norms, scale, p)) {
+                Some(p) => {
+                    if let Some(w) = r.warm {
+                        self.warms.push((p.x.clone(), w));
+                    }
+                    self.all.push(p)
+                }
+                None => self
+                    .discontinuous
+                    .push((norms[i - 1].clone(), norms[i].clone())),
+            }
+        }
+    }
+}
+
 /// What a gap's subproblem needs: the front it lies in and the starts.
 struct Gap<'a, 'p, P: Problem> {
     space: &'a Space<'p, P>,
@@ -199,6 +248,17 @@ struct Gap<'a, 'p, P: Problem> {
 }
 
 impl<P: Problem> Gap<'_, '_, P> {
+    /// The subproblems of `gaps` (width, index), in parallel, by index.
+    fn split_all(&self, gaps: &[(f64, usize)]) -> Vec<(usize, Solved<P::Payload>)> {
+        gaps.par_iter()
+            .map(|&(_, i)| {
+                let r = self.split(i);
+                self.observer.advance(1);
+                (i, r)
+            })
+            .collect()
+    }
+
     /// True when `r` found a point that splits the gap.
     fn splits(&self, r: &Solved<P::Payload>) -> bool {
         r.best

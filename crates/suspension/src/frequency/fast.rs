@@ -415,3 +415,226 @@ fn kernel(
         blended_points: ph.blended.len(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::design::Design;
+    use crate::frequency::blend::probability;
+    use crate::frequency::reference::output_response;
+    use crate::vehicle::Vehicle;
+
+    /// The paper's cars with a design off the paper's (every HVRS element
+    /// matters), and a small grid that is not a whole number of blocks.
+    fn cars() -> (Network, Network, FrequencyGrid) {
+        let vehicle = Vehicle::paper();
+        let design = Design::new(1.2, 3.0, 0.05, 0.1, 0.3).expect("a design");
+        let traditional =
+            Network::traditional(&vehicle, vehicle.shock_absorber_for(0.3)).expect("a network");
+        let hvrs = Network::hvrs(&vehicle, &design.physical(&vehicle)).expect("a network");
+        let grid = FrequencyGrid::logarithmic(0.3, 40.0, 21).expect("a grid");
+        (traditional, hvrs, grid)
+    }
+
+    /// |H(fᵢ)| of every output of a network by a complex solve at each grid
+    /// point (`None` for outputs it lacks).
+    fn amplitudes(net: &Network, grid: &FrequencyGrid) -> Vec<Option<Vec<f64>>> {
+        OutputKind::ALL
+            .iter()
+            .map(|&kind| {
+                let out = net.output(kind).ok()?;
+                Some(
+                    grid.hz()
+                        .iter()
+                        .map(|&f| output_response(net, &out, f).expect("solves").norm())
+                        .collect(),
+                )
+            })
+            .collect()
+    }
+
+    /// Σ wᵢ aᵢ² and Σ aᵢ/N.
+    fn quadrature(a: &[f64], grid: &FrequencyGrid) -> (f64, f64) {
+        let squares = a.iter().zip(grid.weights()).map(|(a, w)| w * a * a).sum();
+        (squares, a.iter().sum::<f64>() / a.len() as f64)
+    }
+
+    fn close(a: f64, b: f64, what: &str) {
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1e-300),
+            "{what}: {a} vs {b}"
+        );
+    }
+
+    fn check(sums: &BandSums, amplitudes: &[Option<Vec<f64>>], grid: &FrequencyGrid, who: &str) {
+        for kind in OutputKind::ALL {
+            match &amplitudes[kind.index()] {
+                Some(a) => {
+                    let (squares, mean) = quadrature(a, grid);
+                    close(
+                        sums.squares[kind],
+                        squares,
+                        &format!("{who} {}", kind.name()),
+                    );
+                    if kind.index() < AVERAGED {
+                        close(
+                            sums.means[kind.index()],
+                            mean,
+                            &format!("{who} mean {}", kind.name()),
+                        );
+                    }
+                }
+                None => assert_eq!(sums.squares[kind], 0.0, "{who} {}", kind.name()),
+            }
+        }
+    }
+
+    #[test]
+    fn the_moments_are_a_quadrature_of_the_complex_solves() {
+        let (traditional, hvrs, grid) = cars();
+        let sums = pair_sums(
+            &TransferSet::new(&traditional),
+            &TransferSet::new(&hvrs),
+            &grid,
+            Blend::None,
+            0.0,
+            Needs::ALL,
+        );
+        check(
+            &sums.traditional,
+            &amplitudes(&traditional, &grid),
+            &grid,
+            "traditional",
+        );
+        check(&sums.hvrs, &amplitudes(&hvrs, &grid), &grid, "HVRS");
+        assert_eq!(sums.blended, sums.hvrs);
+        assert_eq!(sums.blended_points, 0);
+    }
+
+    #[test]
+    fn each_moment_is_its_weighted_sum() {
+        let (_, hvrs, grid) = cars();
+        let set = TransferSet::new(&hvrs);
+        let net = Net::new(&set);
+        let pass = pass_for(&net, &grid, false, None);
+        let d = set.determinant_abs2.coeffs();
+        for m in -1..net.moments as i32 {
+            let direct: f64 = grid
+                .x
+                .iter()
+                .zip(&grid.trapezoid)
+                .map(|(x, w)| w * x.powi(m) / horner(d, *x))
+                .sum();
+            close(pass.moments[(m + 1) as usize], direct, &format!("M{m}"));
+        }
+    }
+
+    #[test]
+    fn the_blend_is_a_quadrature_of_the_blended_amplitudes() {
+        let (traditional, hvrs, grid) = cars();
+        let (at, ah) = (amplitudes(&traditional, &grid), amplitudes(&hvrs, &grid));
+        let def = ah[DEFORMATION].as_ref().expect("an HVRS deformation");
+        for blend in [Blend::Velocity, Blend::Displacement] {
+            let sh = |i: usize| {
+                let w = 2.0 * std::f64::consts::PI * grid.hz()[i];
+                if blend == Blend::Displacement {
+                    def[i] * w
+                } else {
+                    def[i]
+                }
+            };
+            // A limit that about half the grid exceeds (between two
+            // levels: at a tie the kernel's division-free test may round
+            // either way).
+            let mut levels: Vec<f64> = (0..grid.len()).map(sh).collect();
+            levels.sort_by(f64::total_cmp);
+            let n = grid.len() / 2;
+            let mh = (levels[n] * levels[n + 1]).sqrt();
+            let p: Vec<f64> = (0..grid.len()).map(|i| probability(sh(i), mh)).collect();
+            let mut expected = BandSums::default();
+            for kind in OutputKind::ALL {
+                let k = kind.index();
+                let h = ah[k].as_ref().expect("every output on the HVRS");
+                let blended: Vec<f64> = match &at[k] {
+                    Some(t) => (0..grid.len())
+                        .map(|i| p[i] * h[i] + (1.0 - p[i]) * t[i])
+                        .collect(),
+                    None => (0..grid.len()).map(|i| p[i] * h[i]).collect(),
+                };
+                let (squares, mean) = quadrature(&blended, &grid);
+                expected.squares[kind] = squares;
+                if k < AVERAGED {
+                    expected.means[k] = mean;
+                }
+            }
+            let sums = pair_sums(
+                &TransferSet::new(&traditional),
+                &TransferSet::new(&hvrs),
+                &grid,
+                blend,
+                mh,
+                Needs::ALL,
+            );
+            let over = p.iter().filter(|p| **p < 1.0).count();
+            assert_eq!(sums.blended_points, over, "{}", blend.name());
+            assert!(over > 0 && over < grid.len());
+            for kind in OutputKind::ALL {
+                let what = format!("{} {}", blend.name(), kind.name());
+                close(sums.blended.squares[kind], expected.squares[kind], &what);
+            }
+            for k in 0..AVERAGED {
+                close(
+                    sums.blended.means[k],
+                    expected.means[k],
+                    &format!("{} mean {k}", blend.name()),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn needs_leave_out_what_is_not_asked_for_and_change_nothing_else() {
+        let (traditional, hvrs, grid) = cars();
+        let (st, sh) = (TransferSet::new(&traditional), TransferSet::new(&hvrs));
+        let mh = 1e-3;
+        let all = pair_sums(&st, &sh, &grid, Blend::Velocity, mh, Needs::ALL);
+        assert_eq!(
+            all,
+            pair_sums_portable(&st, &sh, &grid, Blend::Velocity, mh, Needs::ALL)
+        );
+        let lazy = pair_sums_with(
+            Traditional::Network(&traditional),
+            &sh,
+            &grid,
+            Blend::Velocity,
+            mh,
+            Needs::ALL,
+        );
+        assert_eq!(all, lazy);
+        let hvrs_only = Needs {
+            traditional: false,
+            ..Needs::ALL
+        };
+        let some = pair_sums(&st, &sh, &grid, Blend::Velocity, mh, hvrs_only);
+        assert!(some.traditional.squares.iter().all(|(_, v)| v.is_nan()));
+        assert_eq!((some.hvrs, some.blended), (all.hvrs, all.blended));
+        let unblended = Needs {
+            blend: false,
+            ..Needs::ALL
+        };
+        let plain = pair_sums(&st, &sh, &grid, Blend::Velocity, mh, unblended);
+        assert_eq!((plain.blended, plain.blended_points), (all.hvrs, 0));
+        let no_means = Needs {
+            means: false,
+            ..Needs::ALL
+        };
+        let squares = pair_sums(&st, &sh, &grid, Blend::Velocity, mh, no_means);
+        assert_eq!(squares.hvrs.squares, all.hvrs.squares);
+        assert_eq!(squares.hvrs.means, [0.0; AVERAGED]);
+        // A limit every point exceeds blends every point, and not the
+        // padding of the last block.
+        let everywhere = pair_sums(&st, &sh, &grid, Blend::Velocity, 1e-12, Needs::ALL);
+        assert_eq!(everywhere.blended_points, grid.len());
+        assert!(grid.x.len() > grid.len());
+    }
+}

@@ -502,8 +502,8 @@ mod tests {
             let f_hat = [(f[0] - 0.0) / 2.0, (f[1] - 0.5) / 0.5];
             assert_eq!(e.constraints.len(), 3);
             assert!((e.constraints[0] - (0.25 - 0.5)).abs() < 1e-15);
-            for j in 0..2 {
-                let row = f_hat[j] - s.z[j] - t * s.d[j];
+            for (j, f) in f_hat.iter().enumerate() {
+                let row = f - s.z[j] - t * s.d[j];
                 assert!((e.constraints[1 + j] - row).abs() < 1e-12, "row {j}");
             }
             let objective = t + augment * (f_hat[0] + f_hat[1]);

@@ -14,8 +14,10 @@ use std::collections::{BTreeMap, BTreeSet};
 
 mod ends;
 mod lattice;
+mod passes;
+mod reached;
 mod solve;
-use ends::lexicographic_ends;
+use ends::{box_of, lexicographic_ends};
 pub(in crate::pareto) use lattice::divisions;
 use lattice::{Edge, LIFT, Lattice, Node, das_dennis, edges, insert, ray};
 use solve::{push_new, solve_from, solve_refs};
@@ -106,363 +108,94 @@ pub(super) fn refine<P: Problem>(
     limits: &Limits,
     counts: &mut RefinementCounts,
 ) -> Outcome<P::Payload> {
-    let observer: &dyn Observer = limits;
     let k = space.problem().objectives();
-    let mut warnings = Vec::new();
-
     // The ends: every ordered pair (j, i), fⱼ least, then fᵢ.
     let lex = lexicographic_ends(space, found, pool, k, settings, limits, counts);
-    let end_points: Vec<&Point<P::Payload>> = lex.iter().map(|(_, _, p)| p).collect();
-    let mut scale = Scale::of(&end_points, k);
-    // An objective with (next to) no range over the ends, against the
-    // sampled front's: the sampled front's (the rescale passes then take
-    // the solved front's).
-    for j in 0..k {
-        let hi = end_points
-            .iter()
-            .map(|p| p.objectives[j])
-            .fold(f64::MIN, f64::max);
-        let sampled_hi = sampled_front
-            .iter()
-            .filter(|p| p.feasible())
-            .map(|p| p.objectives[j])
-            .fold(f64::MIN, f64::max);
-        let sampled = sampled_hi - scale.ideal[j];
-        if sampled > 0.0 && hi - scale.ideal[j] < 1e-3 * sampled {
-            scale.range[j] = sampled;
-            warnings.push(format!(
-                "objective {} spans only {} over the lexicographic ends (the sampled front: {}): the box takes the sampled front's range for it",
-                j + 1,
-                sig(hi - scale.ideal[j]),
-                sig(sampled)
-            ));
-        }
-    }
-    for a in 0..k {
-        for b in a + 1..k {
-            let set = |j: usize| -> Vec<Vec<f64>> {
-                lex.iter()
-                    .filter(|(e, _, _)| *e == j)
-                    .map(|(_, _, p)| scale.norm(&p.objectives))
-                    .collect()
-            };
-            let (sa, sb) = (set(a), set(b));
-            let covered =
-                |x: &[Vec<f64>], y: &[Vec<f64>]| x.iter().all(|p| y.iter().any(|q| same(p, q)));
-            if !sa.is_empty() && covered(&sa, &sb) && covered(&sb, &sa) {
-                let p = lex.iter().find(|(e, _, _)| *e == a).map(|(_, _, p)| p);
-                warnings.push(format!(
-                    "the ends minimising objectives {} and {} coincide{}: those two objectives do not conflict on the front",
-                    a + 1,
-                    b + 1,
-                    p.map(|p| format!(" at ({})", numbers(&p.objectives)))
-                        .unwrap_or_default()
-                ));
-            }
+    let (scale, warnings) = box_of(&lex, sampled_front, k);
+    let surface = lex.into_iter().map(|(_, _, p)| p).collect();
+    let mut r = Refinement::new(space, pool, settings, limits, scale, surface);
+    r.lattice_passes(counts);
+    r.patches(sampled_front, counts);
+    r.holes(counts);
+    r.outcome(found, warnings)
+}
+
+/// A k-objective refinement under way: the box, the lattice solved so far
+/// and the surface of its solutions, the budget spent.
+struct Refinement<'a, 'p, P: Problem> {
+    space: &'a Space<'p, P>,
+    pool: &'a Starts<'a, P::Payload>,
+    settings: &'a Settings,
+    limits: &'a Limits<'a>,
+    observer: &'a dyn Observer,
+    k: usize,
+    /// Divisions of the first lattice.
+    h: usize,
+    /// Steps of the first lattice in the finest's units (2^LEVELS).
+    fine: u32,
+    /// The finest resolution R = H·2^LEVELS.
+    res: f64,
+    /// The spacing aimed at.
+    threshold: f64,
+    /// Subproblems allowed, and solved.
+    budget: usize,
+    solved: usize,
+    /// Why a stage stopped taking work (a limit or the observer).
+    stopped: Option<Reason>,
+    /// The budget ran out before an edge wider than the spacing.
+    budget_hit: bool,
+    scale: Scale,
+    /// Every solution found (the ends first), indexed by the lattice.
+    surface: Vec<Point<P::Payload>>,
+    lattice: Lattice,
+}
+
+impl<'a, 'p, P: Problem> Refinement<'a, 'p, P> {
+    fn new(
+        space: &'a Space<'p, P>,
+        pool: &'a Starts<'a, P::Payload>,
+        settings: &'a Settings,
+        limits: &'a Limits<'a>,
+        scale: Scale,
+        surface: Vec<Point<P::Payload>>,
+    ) -> Self {
+        let k = space.problem().objectives();
+        let h = divisions(settings.points, k);
+        let fine = 1u32 << LEVELS;
+        let budget = settings.budget * settings.points.max(8);
+        let observer: &dyn Observer = limits;
+        observer.stage("refinement", budget);
+        Self {
+            space,
+            pool,
+            settings,
+            limits,
+            observer,
+            k,
+            h,
+            fine,
+            res: (h as u32 * fine) as f64,
+            threshold: settings.spacing_target(k),
+            budget,
+            solved: 0,
+            stopped: None,
+            budget_hit: false,
+            scale,
+            surface,
+            lattice: Lattice {
+                nodes: BTreeMap::new(),
+                jumps: BTreeSet::new(),
+            },
         }
     }
 
-    let h = divisions(settings.points, k);
-    let fine = 1u32 << LEVELS;
-    let res = (h as u32 * fine) as f64;
-    let threshold = settings.spacing_target(k);
-    let budget = settings.budget * settings.points.max(8);
-    let mut solved = 0usize;
-    let mut stopped: Option<Reason> = None;
-    let mut budget_hit = false;
-    observer.stage("refinement", budget);
-
-    let mut surface: Vec<Point<P::Payload>> = lex.iter().map(|(_, _, p)| p.clone()).collect();
-    let mut lattice = Lattice {
-        nodes: BTreeMap::new(),
-        jumps: BTreeSet::new(),
-    };
-    let rows = das_dennis(h as u32, k);
-    for pass in 0..PASSES {
-        lattice.nodes.clear();
-        lattice.jumps.clear();
-        let mut start = 0;
-        while start < rows.len() {
-            if let Some(s) = limits.stop(space) {
-                stopped = Some(s);
-                break;
-            }
-            let end = rows[start..]
-                .iter()
-                .position(|r| r[0] != rows[start][0])
-                .map_or(rows.len(), |p| start + p);
-            let refs: Vec<Node> = rows[start..end]
-                .iter()
-                .map(|r| r.iter().map(|c| c * fine).collect())
-                .collect();
-            start = end;
-            let results = solve_refs(
-                space, &scale, &refs, res, &lattice, &surface, pool, settings, observer,
-            );
-            solved += refs.len();
-            insert(&mut lattice, &mut surface, refs, results, counts);
+    /// True (and the reason kept) when a limit or the observer stops the run.
+    fn must_stop(&mut self) -> bool {
+        if let Some(s) = self.limits.stop(self.space) {
+            self.stopped = Some(s);
+            true
+        } else {
+            false
         }
-        if stopped.is_some() || pass + 1 == PASSES {
-            break;
-        }
-        // The box of what the lattice found: solve again if it moved.
-        let front_now = nondominated(&surface, &scale);
-        if front_now.is_empty() {
-            break;
-        }
-        let mut moved: f64 = 0.0;
-        let mut ideal = scale.ideal.clone();
-        let mut range = scale.range.clone();
-        for j in 0..k {
-            let lo = front_now
-                .iter()
-                .map(|p| p.objectives[j])
-                .fold(f64::MAX, f64::min)
-                .min(scale.ideal[j]);
-            let hi = front_now
-                .iter()
-                .map(|p| p.objectives[j])
-                .fold(f64::MIN, f64::max);
-            let old_hi = scale.ideal[j] + scale.range[j];
-            moved = moved
-                .max((lo - scale.ideal[j]).abs() / scale.range[j])
-                .max((hi - old_hi).abs() / scale.range[j]);
-            if hi - lo > 1e-12 * lo.abs().max(1e-300) {
-                ideal[j] = lo;
-                range[j] = hi - lo;
-            }
-        }
-        if moved <= MOVED || solved + rows.len() > budget {
-            break;
-        }
-        scale = Scale { ideal, range };
-    }
-
-    // Patches: clusters of non-dominated samples the front neither
-    // dominates nor comes near.
-    for _ in 0..PATCH_ROUNDS {
-        if stopped.is_some() {
-            break;
-        }
-        if let Some(s) = limits.stop(space) {
-            stopped = Some(s);
-            break;
-        }
-        let norms: Vec<Vec<f64>> = surface
-            .iter()
-            .filter(|p| p.feasible())
-            .map(|p| scale.norm(&p.objectives))
-            .collect();
-        let mut uncovered: Vec<(f64, usize, Vec<f64>)> = sampled_front
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.feasible())
-            .map(|(i, p)| (i, scale.norm(&p.objectives)))
-            .filter(|(_, f)| {
-                !norms.iter().any(|g| dominates_norm(g, f))
-                    && norms.iter().all(|g| chebyshev(g, f) > threshold)
-            })
-            .map(|(i, f)| (f.iter().sum::<f64>(), i, f))
-            .collect();
-        uncovered.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let mut seeds: Vec<(usize, Vec<f64>)> = Vec::new();
-        for (_, i, f) in uncovered {
-            if seeds.len() >= PATCHES || solved + seeds.len() >= budget {
-                break;
-            }
-            if seeds
-                .iter()
-                .all(|(_, g)| chebyshev(g, &f) > 2.0 * threshold)
-            {
-                seeds.push((i, f));
-            }
-        }
-        if seeds.is_empty() {
-            break;
-        }
-        let results: Vec<Solved<P::Payload>> = seeds
-            .par_iter()
-            .map(|(i, f)| {
-                // The ray from the ideal point through the sample.
-                let w: Vec<f64> = f.iter().map(|v| v.max(0.0) + LIFT).collect();
-                let n = w.iter().map(|v| v * v).sum::<f64>().sqrt();
-                let d: Vec<f64> = w.iter().map(|v| v / n).collect();
-                let z = vec![0.0; k];
-                let mut starts: Vec<&Point<P::Payload>> = vec![&sampled_front[*i]];
-                push_new(&mut starts, pool.for_ray(&scale, &z, &d, settings.starts));
-                let r = solve_augmented(
-                    space,
-                    &scale,
-                    z,
-                    d,
-                    AUGMENT,
-                    &starts,
-                    &settings.sqp,
-                    observer,
-                );
-                observer.advance(1);
-                r
-            })
-            .collect();
-        solved += seeds.len();
-        let before = surface.len();
-        for r in results {
-            add(counts, r.counts);
-            surface.extend(r.best);
-        }
-        if surface.len() == before {
-            break;
-        }
-    }
-
-    // Holes: split every edge whose solutions lie further apart than the
-    // spacing, level by level.
-    for level in 0..LEVELS {
-        if stopped.is_some() {
-            break;
-        }
-        let step = fine >> level;
-        let norms: Vec<Vec<f64>> = surface.iter().map(|p| scale.norm(&p.objectives)).collect();
-        let mut candidates: Vec<(f64, Node, usize, usize, Edge)> = Vec::new();
-        for (a, b, ia, ib) in edges(&lattice, step, k) {
-            let dist = chebyshev(&norms[ia], &norms[ib]);
-            let m: Node = a.iter().zip(&b).map(|(x, y)| (x + y) / 2).collect();
-            if dist > threshold
-                && !lattice.nodes.contains_key(&m)
-                && !lattice.jumps.contains(&(a.clone(), b.clone()))
-            {
-                candidates.push((dist, m, ia, ib, (a, b)));
-            }
-        }
-        candidates.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
-        candidates.dedup_by(|x, y| x.1 == y.1);
-        for chunk in candidates.chunks(BATCH) {
-            if let Some(s) = limits.stop(space) {
-                stopped = Some(s);
-                break;
-            }
-            if solved >= budget {
-                budget_hit = true;
-                break;
-            }
-            let take = chunk.len().min(budget - solved);
-            let chunk = &chunk[..take];
-            let results: Vec<Solved<P::Payload>> = chunk
-                .par_iter()
-                .map(|(_, m, ia, ib, _)| {
-                    let (z, d) = ray(m, res);
-                    let r = solve_from(
-                        space,
-                        &scale,
-                        z,
-                        d,
-                        &[&surface[*ia], &surface[*ib]],
-                        pool,
-                        settings,
-                        observer,
-                    );
-                    observer.advance(1);
-                    r
-                })
-                .collect();
-            solved += chunk.len();
-            for ((_, m, _, _, edge), r) in chunk.iter().zip(results) {
-                add(counts, r.counts);
-                match r.best {
-                    Some(p) => {
-                        lattice.nodes.insert(m.clone(), Some(surface.len()));
-                        surface.push(p);
-                    }
-                    None => {
-                        // Nothing feasible on the ray between: a jump.
-                        lattice.nodes.insert(m.clone(), None);
-                        lattice.jumps.insert(edge.clone());
-                    }
-                }
-            }
-            if take < BATCH.min(candidates.len()) && solved >= budget {
-                budget_hit = true;
-                break;
-            }
-        }
-    }
-
-    // The front: the surface and any known point that dominates one of it.
-    let surface_norms: Vec<Vec<f64>> = surface
-        .iter()
-        .filter(|c| c.feasible())
-        .map(|c| scale.norm(&c.objectives))
-        .collect();
-    let mut candidates = surface.clone();
-    for q in found {
-        let f = scale.norm(&q.objectives);
-        if surface_norms.iter().any(|c| dominates_norm(&f, c)) {
-            candidates.push((*q).clone());
-        }
-    }
-    let front = nondominated(&candidates, &scale);
-
-    // The spacing reached: the widest leaf edge that is not a jump; the
-    // leaf edges still wider are discontinuities (the finest lattice could
-    // not split them, or their split found nothing).
-    let norms: Vec<Vec<f64>> = surface.iter().map(|p| scale.norm(&p.objectives)).collect();
-    let mut achieved: f64 = 0.0;
-    let mut jumps: Vec<(f64, usize, usize)> = Vec::new();
-    for level in 0..=LEVELS {
-        let step = fine >> level;
-        for (a, b, ia, ib) in edges(&lattice, step, k) {
-            let m: Node = a.iter().zip(&b).map(|(x, y)| (x + y) / 2).collect();
-            let split = step > 1 && matches!(lattice.nodes.get(&m), Some(Some(_)));
-            if split {
-                continue;
-            }
-            let dist = chebyshev(&norms[ia], &norms[ib]);
-            let jump = lattice.jumps.contains(&(a.clone(), b.clone()));
-            if jump || (dist > threshold && (step == 1 || lattice.nodes.contains_key(&m))) {
-                jumps.push((dist, ia, ib));
-            } else {
-                achieved = achieved.max(dist);
-            }
-        }
-    }
-    jumps.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
-    let discontinuities: Vec<[f64; 2]> = jumps
-        .iter()
-        .map(|(_, a, b)| [surface[*a].objectives[0], surface[*b].objectives[0]])
-        .collect();
-    let stopped = match stopped {
-        Some(s) => s,
-        // Wider edges left unsplit: the budget ran out before them.
-        None if budget_hit || achieved > threshold => Reason::SubproblemBudget,
-        None if !jumps.is_empty() => Reason::OnlyDiscontinuities,
-        None => Reason::SpacingMet,
-    };
-    if achieved > threshold {
-        warnings.push(format!(
-            "the widest distance between neighbouring solutions is {:.2} % of the range, above the target of {:.2} %: the refinement stopped first ({})",
-            100.0 * achieved,
-            100.0 * threshold,
-            stopped.code()
-        ));
-    }
-    if let Some((dist, a, b)) = jumps.first() {
-        warnings.push(format!(
-            "{} edge(s) of the reference lattice are marked discontinuities (solutions further apart than the spacing that no finer reference point joins), the widest {:.2} % of the range, from ({}) to ({})",
-            jumps.len(),
-            100.0 * dist,
-            numbers(&surface[*a].objectives),
-            numbers(&surface[*b].objectives)
-        ));
-    }
-    Outcome {
-        front,
-        spacing: Spacing {
-            target: threshold,
-            achieved,
-            points_target: settings.points,
-            discontinuities,
-            stopped,
-        },
-        warnings,
     }
 }

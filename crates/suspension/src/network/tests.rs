@@ -1,6 +1,9 @@
 //! Unit tests of the networks: the paper's equations, the outputs against
 //! complex solves.
 
+// Matrix entries indexed as in the equations.
+#![allow(clippy::needless_range_loop)]
+
 use super::*;
 use crate::design::{Design, HvrsElements};
 use crate::frequency::TransferSet;

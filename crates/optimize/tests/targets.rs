@@ -569,10 +569,9 @@ fn help_names_shipped_studies_and_exit_codes() {
             "{study} in --help is not shipped"
         );
     }
-    assert!(
-        words.contains("(sweep, evaluate, simulate, pareto)"),
-        "{help}"
-    );
+    // Every kind that shards, as the registry lists them.
+    let sharding = optimize::kinds::kinds_where(|k| !k.sharding.is_none());
+    assert!(words.contains(&format!("({sharding} studies)")), "{help}");
     for code in [
         "0 done",
         "1 a run that failed",

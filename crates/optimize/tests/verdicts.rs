@@ -3,10 +3,9 @@
 //! against the paper's method, constraints exactly at their limits, and the
 //! time-domain tolerance against the measured agreement.
 
-use optimize::kinds::pareto::{Pareto, ParetoFile};
+use optimize::kinds::pareto::Pareto;
 use optimize::problem::Evaluated;
 use optimize::study::element::ElementChoice;
-use optimize::study::{Ctx, StudyKind};
 use optimize::verdict::Verdict;
 use optimize::verify::{
     TIME_DOMAIN_TOLERANCE, TimeDomainCheck, VerifySpec, road, time_domain, time_domain_many,
@@ -151,8 +150,7 @@ fn pareto_with_limit(metric: &str, max: f64) -> Pareto {
             "objectives": ["power_total", "accel_rms"],
             "constraints": [{{"metric": "{metric}", "max": {max}}}], "verify": false}}"#
     );
-    let file: ParetoFile = serde_json::from_str(&text).unwrap();
-    Pareto::validate(file, &Ctx::new(Path::new("limit.json"))).unwrap()
+    Pareto::from_text(&text, Path::new("limit.json")).unwrap()
 }
 
 #[test]

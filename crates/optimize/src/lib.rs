@@ -159,33 +159,7 @@ pub fn run_into<'a>(
         shard: opts.shard,
         doc: &doc,
     };
-    let work = study.work();
-    let shard = match (opts.shard, work) {
-        (None, _) => None,
-        (Some(s), Some(w)) => Some(ShardRecord {
-            index: s.index,
-            count: s.count,
-            rows: w.rows.into(),
-            range: {
-                let r = s.range(w.len);
-                [r.start, r.end]
-            },
-            of: w.len,
-        }),
-        (Some(s), None) => {
-            return Err(StudyError::Value {
-                path: path.to_path_buf(),
-                field: "--shard".into(),
-                message: format!(
-                    "{} studies run whole; {} studies can be sharded",
-                    study.kind(),
-                    kinds::kinds_where(|k| !k.sharding.is_none())
-                ),
-                got: format!("{s}"),
-            }
-            .into());
-        }
-    };
+    let shard = shard_record(study, path, opts.shard)?;
     doc.fields(&Head {
         kind: study.kind(),
         description: study.header().description.as_deref(),
@@ -195,8 +169,68 @@ pub fn run_into<'a>(
     if let Some(csv) = &finished.extras().csv {
         doc.csv(csv)?;
     }
+    let envelope = envelope(study, finished.as_ref(), study_text, started, shard);
+    let complete = envelope.complete;
+    doc.fields(&Tail {
+        complete,
+        reason: envelope.reason.as_deref(),
+        provenance: &envelope.provenance,
+    })?;
+    let csv_path = doc.csv_path().map(Path::to_path_buf);
+    let csv_dropped = doc.csv_dropped();
+    let written = doc.finish()?;
+    Ok(Outcome {
+        finished,
+        envelope,
+        written,
+        csv_path,
+        csv_dropped,
+    })
+}
+
+/// The provenance's record of the piece of the work list a sharded run
+/// did (none unsharded); an error for a kind that runs whole.
+fn shard_record(
+    study: &dyn Study,
+    path: &Path,
+    shard: Option<Shard>,
+) -> Result<Option<ShardRecord>, StudyError> {
+    match (shard, study.work()) {
+        (None, _) => Ok(None),
+        (Some(s), Some(w)) => Ok(Some(ShardRecord {
+            index: s.index,
+            count: s.count,
+            rows: w.rows.into(),
+            range: {
+                let r = s.range(w.len);
+                [r.start, r.end]
+            },
+            of: w.len,
+        })),
+        (Some(s), None) => Err(StudyError::Value {
+            path: path.to_path_buf(),
+            field: "--shard".into(),
+            message: format!(
+                "{} studies run whole; {} studies can be sharded",
+                study.kind(),
+                kinds::kinds_where(|k| !k.sharding.is_none())
+            ),
+            got: format!("{s}"),
+        }),
+    }
+}
+
+/// The envelope around a finished run: complete unless interrupted (then
+/// the reason says how far it got), and its provenance.
+fn envelope(
+    study: &dyn Study,
+    finished: &dyn Finished,
+    study_text: &str,
+    started: std::time::Instant,
+    shard: Option<ShardRecord>,
+) -> Envelope {
     let complete = !interrupt::interrupted();
-    let envelope = Envelope {
+    Envelope {
         kind: study.kind(),
         description: study.header().description.clone(),
         complete,
@@ -220,22 +254,7 @@ pub fn run_into<'a>(
             shard,
             merged_shards: None,
         },
-    };
-    doc.fields(&Tail {
-        complete,
-        reason: envelope.reason.as_deref(),
-        provenance: &envelope.provenance,
-    })?;
-    let csv_path = doc.csv_path().map(Path::to_path_buf);
-    let csv_dropped = doc.csv_dropped();
-    let written = doc.finish()?;
-    Ok(Outcome {
-        finished,
-        envelope,
-        written,
-        csv_path,
-        csv_dropped,
-    })
+    }
 }
 
 /// Reads a study file: its text and the validated study.

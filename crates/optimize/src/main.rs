@@ -45,138 +45,242 @@ fn run(args: &Args) -> anyhow::Result<()> {
     match &args.command {
         Some(optimize::cli::Command::Schema) => {
             let schema = serde_json::to_string_pretty(&optimize::kinds::schema())?;
-            return say(&format!("{schema}\n"));
+            say(&format!("{schema}\n"))
         }
-        Some(optimize::cli::Command::Merge { shards, out, quiet }) => {
-            return merge(shards, out, *quiet);
+        Some(optimize::cli::Command::Merge { shards, out, quiet }) => merge(shards, out, *quiet),
+        None => match args.study.as_ref() {
+            Some(study_path) => Invocation { args, study_path }.run(),
+            None => anyhow::bail!("no study file given (see optimize --help)"),
+        },
+    }
+}
+
+/// A run of one study file with the command line's options.
+struct Invocation<'a> {
+    args: &'a Args,
+    study_path: &'a std::path::PathBuf,
+}
+
+/// Where the result goes: the `--out` path and what it is.
+struct Destination {
+    out: std::path::PathBuf,
+    kind: TargetKind,
+    /// A device, FIFO or standard output: no file beside it for the CSV.
+    stream: bool,
+}
+
+impl Invocation<'_> {
+    /// A bad command-line value, named as the study's errors are.
+    fn value_error(&self, field: &str, message: String, got: String) -> StudyError {
+        StudyError::Value {
+            path: self.study_path.clone(),
+            field: field.into(),
+            message,
+            got,
         }
-        None => {}
     }
-    let Some(study_path) = args.study.as_ref() else {
-        anyhow::bail!("no study file given (see optimize --help)");
-    };
-    let value_error = |field: &str, message: String, got: String| StudyError::Value {
-        path: study_path.clone(),
-        field: field.into(),
-        message,
-        got,
-    };
-    if let Some(o) = &args.out {
-        not_a_directory(o, |m, g| value_error("--out", m, g))?;
-        missing_dir(o, "the directory", |m, g| value_error("--out", m, g))?;
-    }
-    if let Some(m) = &args.markdown {
-        missing_dir(m, "the directory", |msg, g| {
-            value_error("--markdown", msg, g)
-        })?;
-    }
-    if let Some(p) = &args.plots {
-        missing_dir(p, "the parent directory", |m, g| {
-            value_error("--plots", m, g)
-        })?;
-    }
-    if let Some(n) = args.threads {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(usize::from(n))
-            .build_global()
-            .context("setting up the worker threads")?;
-    }
-    let (text, study) = optimize::load(study_path)?;
-    if args.markdown.is_some() && !study.markdown() {
-        return Err(value_error(
-            "--markdown",
-            format!(
-                "only {} studies have a Markdown table",
-                optimize::kinds::kinds_where(|k| k.markdown)
-            ),
-            format!("{:?}", study.kind()),
-        )
-        .into());
-    }
-    // The piece to run: --shard, else a Slurm array task's (for kinds that
-    // have pieces; others run whole, with a note).
-    let shard = match (args.shard, Shard::from_slurm(|k| std::env::var(k).ok())) {
-        (Some(s), _) => Some(s),
-        (None, Some(slurm)) if study.work().is_some() => Some(slurm.map_err(|m| {
-            value_error(
-                "SLURM_ARRAY_TASK_ID",
-                m,
-                std::env::var("SLURM_ARRAY_TASK_ID").unwrap_or_default(),
-            )
-        })?),
-        (None, Some(_)) => {
-            if !args.quiet {
+
+    fn run(&self) -> anyhow::Result<()> {
+        let args = self.args;
+        self.check_directories()?;
+        if let Some(n) = args.threads {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(usize::from(n))
+                .build_global()
+                .context("setting up the worker threads")?;
+        }
+        let (text, study) = optimize::load(self.study_path)?;
+        if args.markdown.is_some() && !study.markdown() {
+            return Err(self
+                .value_error(
+                    "--markdown",
+                    format!(
+                        "only {} studies have a Markdown table",
+                        optimize::kinds::kinds_where(|k| k.markdown)
+                    ),
+                    format!("{:?}", study.kind()),
+                )
+                .into());
+        }
+        let shard = self.shard(study.as_ref())?;
+        let dest = self.destination(shard)?;
+        let plots = args.plots.as_deref().or(study.header().plots());
+        self.guard_inputs(study.as_ref(), &dest, plots)?;
+        if !args.quiet {
+            for w in study.warnings() {
+                eprintln!("warning: {}: {w}", self.study_path.display());
+            }
+            if args.seed.is_some() && !study.seeded() {
                 eprintln!(
-                    "note: in a Slurm array job, but {} studies run whole: every task runs all of it",
+                    "note: --seed has no effect: {} studies draw no random numbers",
                     study.kind()
                 );
             }
-            None
         }
-        (None, None) => None,
-    };
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| default_output(study_path, shard));
-    not_a_directory(&out, |m, g| value_error("--out", m, g))?;
-    // A device, FIFO or standard output has no file beside it for the CSV.
-    let kind = target_kind(&out);
-    let stream = matches!(kind, TargetKind::Stdout | TargetKind::Stream);
-    if stream && args.format == Some(optimize::cli::Format::Csv) {
-        return Err(value_error(
-            "--format",
-            "the CSV is written beside --out, and --out is not a file here; give --out a file path"
-                .into(),
-            format!("csv with --out {:?}", out.display().to_string()),
+        let outcome = optimize::run_into(
+            study.as_ref(),
+            &text,
+            self.study_path,
+            optimize::RunOptions {
+                quiet: args.quiet,
+                seed: args.seed,
+                csv: args.format == Some(optimize::cli::Format::Csv),
+                shard,
+            },
+            Target::Files {
+                json: dest.out.clone(),
+                csv: (!dest.stream).then(|| dest.out.with_extension("csv")),
+            },
+        )?;
+        if let (Some(path), Some(md)) = (&args.markdown, outcome.markdown()) {
+            write_atomic(path, md.as_bytes())?;
+        }
+        if let Some(dir) = plots {
+            self.write_figures(&outcome, dir, &dest)?;
+        }
+        self.report(&outcome, study.as_ref(), &dest)
+    }
+
+    /// The directories the command line names exist (a typo must not create
+    /// one) and `--out` is not one.
+    fn check_directories(&self) -> anyhow::Result<()> {
+        let args = self.args;
+        if let Some(o) = &args.out {
+            not_a_directory(o, |m, g| self.value_error("--out", m, g))?;
+            missing_dir(o, "the directory", |m, g| self.value_error("--out", m, g))?;
+        }
+        if let Some(m) = &args.markdown {
+            missing_dir(m, "the directory", |msg, g| {
+                self.value_error("--markdown", msg, g)
+            })?;
+        }
+        if let Some(p) = &args.plots {
+            missing_dir(p, "the parent directory", |m, g| {
+                self.value_error("--plots", m, g)
+            })?;
+        }
+        Ok(())
+    }
+
+    /// The piece to run: --shard, else a Slurm array task's (for kinds that
+    /// have pieces; others run whole, with a note).
+    fn shard(&self, study: &dyn optimize::study::Study) -> anyhow::Result<Option<Shard>> {
+        Ok(
+            match (
+                self.args.shard,
+                Shard::from_slurm(|k| std::env::var(k).ok()),
+            ) {
+                (Some(s), _) => Some(s),
+                (None, Some(slurm)) if study.work().is_some() => Some(slurm.map_err(|m| {
+                    self.value_error(
+                        "SLURM_ARRAY_TASK_ID",
+                        m,
+                        std::env::var("SLURM_ARRAY_TASK_ID").unwrap_or_default(),
+                    )
+                })?),
+                (None, Some(_)) => {
+                    if !self.args.quiet {
+                        eprintln!(
+                            "note: in a Slurm array job, but {} studies run whole: every task runs all of it",
+                            study.kind()
+                        );
+                    }
+                    None
+                }
+                (None, None) => None,
+            },
         )
-        .into());
     }
-    if !stream && out.extension().is_some_and(|e| e == "csv") {
-        return Err(value_error(
-            "--out",
-            "names the result .csv, the name of the CSV table written beside it; name it .json"
-                .into(),
-            format!("{:?}", out.display().to_string()),
-        )
-        .into());
+
+    /// The result's path (`--out`, else the default beside `results/`) and
+    /// whether the CSV can go beside it.
+    fn destination(&self, shard: Option<Shard>) -> anyhow::Result<Destination> {
+        let args = self.args;
+        let out = args
+            .out
+            .clone()
+            .unwrap_or_else(|| default_output(self.study_path, shard));
+        not_a_directory(&out, |m, g| self.value_error("--out", m, g))?;
+        let kind = target_kind(&out);
+        let stream = matches!(kind, TargetKind::Stdout | TargetKind::Stream);
+        if stream && args.format == Some(optimize::cli::Format::Csv) {
+            return Err(self.value_error(
+                "--format",
+                "the CSV is written beside --out, and --out is not a file here; give --out a file path"
+                    .into(),
+                format!("csv with --out {:?}", out.display().to_string()),
+            )
+            .into());
+        }
+        if !stream && out.extension().is_some_and(|e| e == "csv") {
+            return Err(self
+                .value_error(
+                    "--out",
+                    "names the result .csv, the name of the CSV table written beside it; name it .json"
+                        .into(),
+                    format!("{:?}", out.display().to_string()),
+                )
+                .into());
+        }
+        Ok(Destination { out, kind, stream })
     }
-    let mut inputs = vec![(study_path.clone(), "the study file".to_string())];
-    for f in study.inputs() {
-        inputs.push((
-            optimize::study::road::profile_path(study_path, &f),
-            format!("the measured profile {f:?} that the study reads"),
-        ));
+
+    /// Refuses any output that would replace an input (the study file, a
+    /// measured profile it reads), then protects the inputs.
+    fn guard_inputs(
+        &self,
+        study: &dyn optimize::study::Study,
+        dest: &Destination,
+        plots: Option<&Path>,
+    ) -> anyhow::Result<()> {
+        let mut inputs = vec![(self.study_path.clone(), "the study file".to_string())];
+        for f in study.inputs() {
+            inputs.push((
+                optimize::study::road::profile_path(self.study_path, &f),
+                format!("the measured profile {f:?} that the study reads"),
+            ));
+        }
+        let mut outputs = Vec::new();
+        if dest.kind != TargetKind::Stdout {
+            outputs.push(("--out", dest.out.clone(), "the result".to_string()));
+        }
+        if !dest.stream {
+            let csv = dest.out.with_extension("csv");
+            let what = format!("the CSV beside it, {:?},", csv.display().to_string());
+            outputs.push(("--out", csv, what));
+        }
+        if let Some(m) = &self.args.markdown {
+            outputs.push(("--markdown", m.clone(), "the Markdown table".into()));
+        }
+        if let Some(dir) = plots {
+            self.figure_outputs(dir, &mut outputs)?;
+        }
+        refuse_inputs(&outputs, &inputs, |f, m, g| self.value_error(f, m, g))?;
+        optimize::output::protect(&inputs.into_iter().map(|i| i.0).collect::<Vec<_>>());
+        Ok(())
     }
-    let mut outputs = Vec::new();
-    if kind != TargetKind::Stdout {
-        outputs.push(("--out", out.clone(), "the result".to_string()));
-    }
-    if !stream {
-        let csv = out.with_extension("csv");
-        let what = format!("the CSV beside it, {:?},", csv.display().to_string());
-        outputs.push(("--out", csv, what));
-    }
-    if let Some(m) = &args.markdown {
-        outputs.push(("--markdown", m.clone(), "the Markdown table".into()));
-    }
-    let plots = args.plots.as_deref().or(study.header().plots());
-    if let Some(dir) = plots {
-        let field = if args.plots.is_some() {
+
+    /// The figures' directory is one, and any SVG file in it now may be
+    /// written over: each is an output.
+    fn figure_outputs(
+        &self,
+        dir: &Path,
+        outputs: &mut Vec<(&'static str, std::path::PathBuf, String)>,
+    ) -> anyhow::Result<()> {
+        let field = if self.args.plots.is_some() {
             "--plots"
         } else {
             "plots"
         };
         if dir.exists() && !dir.is_dir() {
-            return Err(value_error(
-                field,
-                "is not a directory".into(),
-                format!("{:?}", dir.display().to_string()),
-            )
-            .into());
+            return Err(self
+                .value_error(
+                    field,
+                    "is not a directory".into(),
+                    format!("{:?}", dir.display().to_string()),
+                )
+                .into());
         }
-        // Figures are SVG files in the directory: any there now may be
-        // written over.
         for entry in std::fs::read_dir(dir).into_iter().flatten().flatten() {
             let path = entry.path();
             if path.extension().is_some_and(|e| e == "svg") {
@@ -187,97 +291,88 @@ fn run(args: &Args) -> anyhow::Result<()> {
                 outputs.push((field, path, what));
             }
         }
+        Ok(())
     }
-    refuse_inputs(&outputs, &inputs, |f, m, g| value_error(f, m, g))?;
-    optimize::output::protect(&inputs.into_iter().map(|i| i.0).collect::<Vec<_>>());
-    // With the result on standard output, everything else goes to stderr.
-    let say = |text: &str| -> anyhow::Result<()> {
-        if kind == TargetKind::Stdout {
-            eprint!("{text}");
-            Ok(())
-        } else {
-            say(text)
-        }
-    };
-    if !args.quiet {
-        for w in study.warnings() {
-            eprintln!("warning: {}: {w}", study_path.display());
-        }
-        if args.seed.is_some() && !study.seeded() {
-            eprintln!(
-                "note: --seed has no effect: {} studies draw no random numbers",
-                study.kind()
-            );
-        }
-    }
-    let outcome = optimize::run_into(
-        study.as_ref(),
-        &text,
-        study_path,
-        optimize::RunOptions {
-            quiet: args.quiet,
-            seed: args.seed,
-            csv: args.format == Some(optimize::cli::Format::Csv),
-            shard,
-        },
-        Target::Files {
-            json: out.clone(),
-            csv: (!stream).then(|| out.with_extension("csv")),
-        },
-    )?;
-    if let (Some(path), Some(md)) = (&args.markdown, outcome.markdown()) {
-        write_atomic(path, md.as_bytes())?;
-    }
-    if let Some(dir) = plots {
+
+    /// Writes the run's figures into `dir` (none: no directory is made).
+    fn write_figures(
+        &self,
+        outcome: &optimize::Outcome,
+        dir: &Path,
+        dest: &Destination,
+    ) -> anyhow::Result<()> {
         let figures = outcome.figures()?;
-        if figures.is_empty() {
-            // No directory is made for nothing.
-            if !args.quiet {
-                say(&format!(
-                    "no figures: {}; nothing written to {}\n",
-                    outcome.no_figures(),
-                    dir.display()
-                ))?;
-            }
+        let text = if figures.is_empty() {
+            format!(
+                "no figures: {}; nothing written to {}\n",
+                outcome.no_figures(),
+                dir.display()
+            )
         } else {
             let files = optimize::plot::write_plots(&figures, dir)?;
-            if !args.quiet {
-                say(&format!(
-                    "wrote {} to {}\n",
-                    optimize::report::count(files.len(), "figure", "figures"),
-                    dir.display()
-                ))?;
+            format!(
+                "wrote {} to {}\n",
+                optimize::report::count(files.len(), "figure", "figures"),
+                dir.display()
+            )
+        };
+        if !self.args.quiet {
+            say_beside(dest, &text)?;
+        }
+        Ok(())
+    }
+
+    /// The summary and what was written, or that the run was interrupted,
+    /// and notes on a CSV asked for and not written.
+    fn report(
+        &self,
+        outcome: &optimize::Outcome,
+        study: &dyn optimize::study::Study,
+        dest: &Destination,
+    ) -> anyhow::Result<()> {
+        let args = self.args;
+        let shown = if dest.kind == TargetKind::Stdout {
+            "the result to standard output".to_string()
+        } else {
+            dest.out.display().to_string()
+        };
+        if optimize::interrupt::interrupted() {
+            eprintln!("interrupted: wrote the partial result to {shown}");
+        } else if !args.quiet {
+            say_beside(dest, &outcome.summary())?;
+            match outcome.csv_path() {
+                Some(c) => say_beside(dest, &format!("wrote {shown} and {}\n", c.display()))?,
+                None => say_beside(dest, &format!("wrote {shown}\n"))?,
             }
         }
+        if !args.quiet {
+            if outcome.csv_dropped() {
+                eprintln!(
+                    "note: no CSV table written: it goes beside --out, and {} is not a file (give --out a file path)",
+                    dest.out.display()
+                );
+            } else if args.format == Some(optimize::cli::Format::Csv)
+                && outcome.csv_path().is_none()
+            {
+                eprintln!(
+                    "note: --format csv: {} studies have no CSV table; wrote the JSON only",
+                    study.kind()
+                );
+            }
+        }
+        Ok(())
     }
-    let shown = if kind == TargetKind::Stdout {
-        "the result to standard output".to_string()
+}
+
+/// Writes `text` for the user: to standard output, or to stderr when the
+/// result itself goes to standard output.
+fn say_beside(dest: &Destination, text: &str) -> anyhow::Result<()> {
+    if dest.kind == TargetKind::Stdout {
+        eprint!("{text}");
+        Ok(())
     } else {
-        out.display().to_string()
-    };
-    if optimize::interrupt::interrupted() {
-        eprintln!("interrupted: wrote the partial result to {shown}");
-    } else if !args.quiet {
-        say(&outcome.summary())?;
-        match outcome.csv_path() {
-            Some(c) => say(&format!("wrote {shown} and {}\n", c.display()))?,
-            None => say(&format!("wrote {shown}\n"))?,
-        }
+        say(text)
     }
-    if !args.quiet {
-        if outcome.csv_dropped() {
-            eprintln!(
-                "note: no CSV table written: it goes beside --out, and {} is not a file (give --out a file path)",
-                out.display()
-            );
-        } else if args.format == Some(optimize::cli::Format::Csv) && outcome.csv_path().is_none() {
-            eprintln!(
-                "note: --format csv: {} studies have no CSV table; wrote the JSON only",
-                study.kind()
-            );
-        }
-    }
-    Ok(())
 }
 
 /// Refuses any output that is one of the run's inputs (the same canonical

@@ -7,7 +7,7 @@
 //! E[y²] = c X cᵀ.
 
 use crate::error::{ModelError, Result};
-use crate::metrics::{Measure, Metrics};
+use crate::metrics::Metrics;
 use crate::network::{Network, Output};
 use nalgebra::{DMatrix, DVector};
 
@@ -139,7 +139,7 @@ impl WhiteNoiseResponse {
 }
 
 /// Every frequency-domain metric of a network over an infinite band under a
-/// white road-velocity PSD `gv`, (m/s)²/Hz: each metric's [`Measure`]
+/// white road-velocity PSD `gv`, (m/s)²/Hz: each metric's [`Measure`](crate::metrics::Measure)
 /// evaluated on the exact covariance. Outputs with a road-velocity
 /// feed-through (tyre load and tyre power when cu > 0) are infinite; an output
 /// the network does not have (the HVRS stroke of the traditional car) is 0;
@@ -158,11 +158,7 @@ pub fn exact_metrics(net: &Network, gv: f64) -> Result<Metrics> {
             .map(|(i, _)| w.damper_power(i).unwrap_or(f64::INFINITY))
             .sum()
     };
-    Ok(Metrics::from_measures(|measure| match measure {
-        Measure::Power(roles) => roles.iter().fold(0.0, |sum, &r| sum + power(r)),
-        Measure::Rms(k) => mean_square(k).sqrt(),
-        Measure::MeanAmplitude(_) => f64::NAN,
-    }))
+    Ok(Metrics::from_parts(power, mean_square, |_| f64::NAN))
 }
 
 /// Solves A X + X Aᵀ + Q = 0 for symmetric X by the reduced Kronecker system

@@ -249,6 +249,23 @@ impl Metrics {
         m
     }
 
+    /// Every metric from its parts, each [`Measure`] evaluated the one way
+    /// every model does: `power(role)` the mean power of that role's
+    /// dampers, W, summed over a metric's roles in their order (from 0.0);
+    /// `mean_square(output)` an output's mean square, whose root is its RMS;
+    /// `mean(output)` its average amplitude.
+    pub fn from_parts(
+        power: impl Fn(Role) -> f64,
+        mean_square: impl Fn(OutputKind) -> f64,
+        mean: impl Fn(OutputKind) -> f64,
+    ) -> Self {
+        Self::from_measures(|measure| match measure {
+            Measure::Power(roles) => roles.iter().fold(0.0, |sum, &r| sum + power(r)),
+            Measure::Rms(k) => mean_square(k).sqrt(),
+            Measure::MeanAmplitude(k) => mean(k),
+        })
+    }
+
     /// The first metric that is not finite, if any.
     pub fn first_non_finite(&self) -> Option<Metric> {
         Metric::ALL

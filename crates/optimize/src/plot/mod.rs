@@ -36,9 +36,7 @@ pub use layout::{MIN_LINE, TEXT_PX, WIDTH, text_width};
 pub use look::{Look, Mark, OKABE_ITO};
 pub use render::svg;
 pub use ticks::{axis_labels, tick_label, ticks};
-pub use words::{
-    Over, design_note, limit_words, metric_axis, metric_short, metric_words, road_note, unit_words,
-};
+pub use words::{Over, design_note, limit_words, metric_axis, road_note, unit_words};
 
 use crate::output::write_atomic;
 use anyhow::Context;

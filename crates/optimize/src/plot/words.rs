@@ -1,5 +1,6 @@
 //! Words on figures: a metric's axis label with its unit and model
-//! ([`metric_axis`]), its short name, a limit in words ([`limit_words`]),
+//! ([`metric_axis`]; its words and short name are the metric's own,
+//! `Metric::words`, `Metric::short`), a limit in words ([`limit_words`]),
 //! and the notes naming a design or a road.
 
 use super::ticks::tick_label;
@@ -33,12 +34,6 @@ pub fn unit_words(unit: &str) -> String {
         "1" | "" => "–".into(),
         u => u.replace("^2", "²"),
     }
-}
-
-/// What a metric is, in words (no identifier): the one place a figure takes
-/// a metric's name from.
-pub fn metric_words(m: Metric) -> &'static str {
-    m.words()
 }
 
 /// How the value on an axis was taken over a study's scenarios.
@@ -76,15 +71,9 @@ pub fn metric_axis(m: Metric, blend: Blend, over: Over, each: bool) -> String {
     };
     format!(
         "{}{model}{words}{each} ({})",
-        metric_words(m),
+        m.words(),
         unit_words(m.unit())
     )
-}
-
-/// A metric in a few words, for titles and notes: `shock-absorber power`,
-/// `RMS acceleration`.
-pub fn metric_short(m: Metric) -> &'static str {
-    m.short()
 }
 
 /// A limit in words with its unit: `relative dynamic tyre load Fd/G, RMS ≤
@@ -97,14 +86,14 @@ pub fn limit_words(m: Metric, factor: Option<f64>, max_si: f64, each_scenario: b
     match factor {
         Some(k) if each_scenario => format!(
             "{} ≤ {} × each scenario's traditional car",
-            metric_words(m),
+            m.words(),
             tick_label(k)
         ),
         Some(k) => format!(
             "{} ≤ {} × the traditional reference ({value})",
-            metric_words(m),
+            m.words(),
             tick_label(k)
         ),
-        None => format!("{} ≤ {value}", metric_words(m)),
+        None => format!("{} ≤ {value}", m.words()),
     }
 }

@@ -4,7 +4,7 @@
 use super::grid::FrequencyGrid;
 use super::reference::{apply, node_response};
 use crate::error::Result;
-use crate::metrics::{Measure, Metrics};
+use crate::metrics::Metrics;
 use crate::network::{Network, OutputKind, PerOutput, Role};
 
 /// |H| per unit road velocity on a grid, for every output a network has.
@@ -91,7 +91,7 @@ pub fn metrics(m: &Magnitudes, c: DamperCoefficients, grid: &FrequencyGrid, gv: 
 }
 
 /// Metrics from per-output band integrals Gv ∫|H|² df (`integral`) and
-/// average amplitudes (`mean`): each metric's [`Measure`] evaluated, the one
+/// average amplitudes (`mean`): each metric's [`Measure`](crate::metrics::Measure) evaluated, the one
 /// mapping both frequency paths use. A damper's power is c·Gv∫|H_v|² df of the
 /// velocity across it ([`velocity_across`]).
 pub(crate) fn assemble(
@@ -107,11 +107,7 @@ pub(crate) fn assemble(
         };
         coefficient * integral(velocity_across(role))
     };
-    Metrics::from_measures(|measure| match measure {
-        Measure::Power(roles) => roles.iter().fold(0.0, |sum, &r| sum + power(r)),
-        Measure::Rms(k) => integral(k).sqrt(),
-        Measure::MeanAmplitude(k) => mean(k),
-    })
+    Metrics::from_parts(power, &integral, mean)
 }
 
 /// The output whose band integral gives the power of a role's damper: the

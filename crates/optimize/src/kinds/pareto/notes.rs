@@ -4,7 +4,7 @@
 
 use super::Pareto;
 use crate::kinds::search::ScenarioReport;
-use crate::plot::{limit_words, metric_short, road_note, tick_label};
+use crate::plot::{limit_words, road_note, tick_label};
 use crate::problem::{ModelKind, Point};
 use suspension::{Blend, Metric};
 
@@ -147,8 +147,8 @@ pub(super) fn paper_name(paper_breaks: &[Break]) -> String {
     let mut metrics: Vec<&str> = Vec::new();
     let mut models: Vec<&str> = Vec::new();
     for (m, model, _, _) in paper_breaks {
-        if !metrics.contains(&metric_short(*m)) {
-            metrics.push(metric_short(*m));
+        if !metrics.contains(&m.short()) {
+            metrics.push(m.short());
         }
         if !models.contains(model) {
             models.push(model);
@@ -198,7 +198,7 @@ pub(super) fn excess_note(paper_breaks: &[Break], scenarios: &[ScenarioReport]) 
                 (n, _) if n == scenarios.len() => format!(" (all {n} scenarios)"),
                 (n, _) => format!(" ({n} of {} scenarios)", scenarios.len()),
             };
-            format!("{} by {by} % in {model}{cases}", metric_short(*m))
+            format!("{} by {by} % in {model}{cases}", m.short())
         })
         .collect();
     format!("paper's design over its limits: {}", words.join(", "))

@@ -5,12 +5,12 @@
 
 use super::Pareto;
 use super::notes::{excess_note, paper_name};
-use super::report::{ParetoOutput, Stopped};
+use super::report::{FrontPoint, ParetoOutput, Stopped};
 use crate::kinds::search::ScenarioReport;
-use crate::plot::{Chart, Look, Mark, Over, Series, metric_axis, metric_short};
+use crate::plot::{Chart, Look, Mark, Over, Series, metric_axis};
 use crate::problem::{ModelKind, Point, SuspensionProblem};
 use crate::study::Figure;
-use pareto_search::Space as SearchSpace;
+use pareto_search::Space;
 use suspension::{Blend, Design};
 
 /// What every figure of a front shares.
@@ -49,7 +49,7 @@ impl Pareto {
     /// projections for three (`front-<i>-<j>.svg`, objectives numbered from 1).
     pub(super) fn front_charts(&self, out: &ParetoOutput) -> anyhow::Result<Vec<Figure>> {
         let p = &self.space.problem;
-        if out.points.is_empty() {
+        if out.front.is_empty() {
             return Ok(Vec::new());
         }
         let k = p.objectives.len();
@@ -71,7 +71,7 @@ impl Pareto {
     fn parts(&self, out: &ParetoOutput) -> Parts {
         let p = &self.space.problem;
         let k = p.objectives.len();
-        let space = SearchSpace::new(p);
+        let space = Space::new(p);
         let paper = space
             .evaluate(&space.scaled(&p.free_values(&Design::paper())))
             .ok();
@@ -104,8 +104,12 @@ impl Pareto {
             notes.push(excess_note(&breaks, &scenarios));
         }
         // The front's points in the first objective's order.
-        let mut order: Vec<usize> = (0..out.points.len()).collect();
-        order.sort_by(|&a, &b| out.points[a].objectives[0].total_cmp(&out.points[b].objectives[0]));
+        let mut order: Vec<usize> = (0..out.front.len()).collect();
+        order.sort_by(|&a, &b| {
+            out.front[a]
+                .objective(0)
+                .total_cmp(&out.front[b].objective(0))
+        });
         Parts {
             k,
             paper_name: paper_name(&breaks),
@@ -151,11 +155,11 @@ impl Pareto {
         let of = if k == 3 { " of 3 objectives" } else { "" };
         let shown = format!(
             "{} against {}",
-            metric_short(p.objectives[j]),
-            metric_short(p.objectives[i])
+            p.objectives[j].short(),
+            p.objectives[i].short()
         );
         let shown = match third {
-            Some(c) => format!("{shown}, colour: {}", metric_short(p.objectives[c])),
+            Some(c) => format!("{shown}, colour: {}", p.objectives[c].short()),
             None => shown,
         };
         Figure {
@@ -191,14 +195,13 @@ impl Pareto {
         third: Option<usize>,
     ) -> Vec<Series> {
         let split = |holds: bool| -> (Vec<(f64, f64)>, Vec<f64>) {
-            out.points
+            out.front
                 .iter()
-                .zip(&out.front)
-                .filter(|(_, f)| f.verdict.holds_physically() == holds)
-                .map(|(q, _)| {
+                .filter(|f| f.verdict.holds_physically() == holds)
+                .map(|f| {
                     (
-                        (q.objectives[i], q.objectives[j]),
-                        third.map_or(f64::NAN, |c| q.objectives[c]),
+                        (f.objective(i), f.objective(j)),
+                        third.map_or(f64::NAN, |c| f.objective(c)),
                     )
                 })
                 .unzip()
@@ -274,8 +277,8 @@ impl Pareto {
         let p = &self.space.problem;
         let k = parts.k;
         let order = &parts.order;
-        let at = |q: &Point| {
-            let m = &q.payload.scenarios.get(s)?.metrics;
+        let at = |f: &FrontPoint| {
+            let m = &f.scenarios.get(s)?.metrics;
             Some((p.objectives[i].get(m), p.objectives[j].get(m)))
         };
         // Two objectives: a line along the front (in the first
@@ -285,20 +288,20 @@ impl Pareto {
             let mut pts = Vec::new();
             for (n, &o) in order.iter().enumerate() {
                 if n > 0 {
-                    let prev = &out.points[order[n - 1]];
+                    let prev = &out.front[order[n - 1]];
                     if jump(
                         &out.spacing.discontinuities,
-                        prev.objectives[0],
-                        out.points[o].objectives[0],
+                        prev.objective(0),
+                        out.front[o].objective(0),
                     ) {
                         pts.push((f64::NAN, f64::NAN));
                     }
                 }
-                pts.extend(at(&out.points[o]));
+                pts.extend(at(&out.front[o]));
             }
             pts
         } else {
-            out.points.iter().filter_map(at).collect()
+            out.front.iter().filter_map(at).collect()
         };
         let mark = match (k, s % 2) {
             (2, 0) => Mark::Solid(2),

@@ -2,9 +2,9 @@
 //! point, with each scenario's columns after when the study has them.
 
 use super::Pareto;
-use super::report::ParetoOutput;
+use super::report::{FrontPoint, ParetoOutput};
 use crate::kinds::search::{
-    CsvColumns, csv_append, csv_of, scenario_csv_cells, scenario_csv_header,
+    CsvColumns, CsvPoint, csv_append, csv_of, scenario_csv_cells, scenario_csv_header,
 };
 use crate::verdict::Verdict;
 use crate::verify::TimeDomainCheck;
@@ -32,8 +32,9 @@ impl Pareto {
             .collect();
         let robust = !self.space.scenarios.is_empty();
         let all = crate::study::metrics::MetricSet::all();
+        let rows: Vec<CsvPoint> = out.front.iter().map(FrontPoint::csv_point).collect();
         let csv = csv_of(
-            &out.points,
+            &rows,
             &v,
             CsvColumns {
                 set: &all,
@@ -48,12 +49,12 @@ impl Pareto {
         }
         let timed = self.verify.is_some();
         let rows: Vec<String> = out
-            .points
+            .front
             .iter()
-            .zip(&out.front)
-            .map(|(q, f)| {
+            .map(|f| {
                 let each: Vec<Verdict> = f.scenarios.iter().map(|s| s.verdict.clone()).collect();
-                scenario_csv_cells(&self.space, &q.payload, &each, timed)
+                let metrics = f.scenarios.iter().map(|s| &s.metrics);
+                scenario_csv_cells(&self.space, metrics, &each, timed)
             })
             .collect();
         csv_append(&csv, &scenario_csv_header(&self.space, timed), &rows)

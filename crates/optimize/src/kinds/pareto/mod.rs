@@ -24,7 +24,7 @@ pub use report::{
 };
 pub use run::EXPLORATION_ONLY;
 
-use super::search::Space;
+use super::search::DesignSpace;
 use crate::error::StudyError;
 use crate::study::{Ctx, Env, Extras, Figure, Keyed, Sharding, StudyKind};
 use crate::verify::VerifySpec;
@@ -34,10 +34,9 @@ use pareto_search::pareto;
 #[derive(Debug)]
 pub struct Pareto {
     /// The design space.
-    pub space: Space,
-    /// Seed of the Sobol scrambling.
-    pub seed: u64,
-    /// Exploration, front density, starts, budget, SQP.
+    pub space: DesignSpace,
+    /// Exploration (its seed: the study's; `--seed` overrides per run),
+    /// front density, starts, budget, SQP.
     pub settings: pareto::Settings,
     /// Hypervolume reference point, if given.
     pub reference_point: Option<Vec<f64>>,
@@ -83,7 +82,7 @@ impl StudyKind for Pareto {
     }
 
     fn seed(&self, env: &Env) -> Option<u64> {
-        Some(env.seed.unwrap_or(self.seed))
+        Some(env.seed.unwrap_or(self.settings.seed))
     }
 
     fn run(&self, env: &Env) -> anyhow::Result<ParetoOutput> {

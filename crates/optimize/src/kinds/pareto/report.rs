@@ -3,7 +3,7 @@
 //! stopped.
 
 use crate::kinds::search::{ConstraintSpec, Named};
-use crate::problem::{ModelKind, Point};
+use crate::problem::ModelKind;
 use crate::report::Conventions;
 use crate::verdict::{Verdict, Verdicts};
 use crate::verify::TimeDomainCheck;
@@ -45,6 +45,28 @@ pub struct FrontPoint {
     /// With scenarios: which one sets each objective and each constraint.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub binding_scenario: Option<crate::kinds::search::Binding>,
+}
+
+impl FrontPoint {
+    /// Objective `i`'s value, SI.
+    pub fn objective(&self, i: usize) -> f64 {
+        self.objectives.0[i].1
+    }
+
+    /// The objectives' values, SI, in the study's order.
+    pub fn objective_values(&self) -> Vec<f64> {
+        self.objectives.0.iter().map(|(_, v)| *v).collect()
+    }
+
+    /// What its CSV line reads.
+    pub fn csv_point(&self) -> crate::kinds::search::CsvPoint<'_> {
+        crate::kinds::search::CsvPoint {
+            design: &self.design,
+            objectives: self.objective_values(),
+            metrics: &self.metrics,
+            linear: self.verification.linear.as_ref(),
+        }
+    }
 }
 
 /// The hypervolume of a front.
@@ -155,8 +177,6 @@ pub struct ParetoOutput {
     pub seed: u64,
     /// The conventions the numbers depend on.
     pub conventions: Conventions,
-    #[serde(skip)]
-    pub(super) points: Vec<Point>,
     /// Points of the sampled front (feasible, non-dominated samples).
     pub sampled_front: usize,
     #[serde(skip)]

@@ -147,7 +147,7 @@ impl Pareto {
     /// The run: the search (or a shard's piece of the sample), its front
     /// evaluated fully, verified, judged and reported.
     pub(super) fn run_front(&self, env: &Env) -> anyhow::Result<ParetoOutput> {
-        let seed = env.seed.unwrap_or(self.seed);
+        let seed = env.seed.unwrap_or(self.settings.seed);
         let settings = pareto::Settings {
             seed,
             ..self.settings
@@ -280,7 +280,6 @@ impl Pareto {
             warnings,
             seed,
             conventions: self.space.conventions(),
-            points: run.front,
             sampled_front: run.sampled_front,
             reason: run.reason,
         }

@@ -121,7 +121,7 @@ fn work_lines(out: &ParetoOutput) -> String {
     let r = &out.refinement;
     let mut s = format!(
         "front: {} points ({} subproblems, {} SQP runs: {} converged, {} polished by Nelder-Mead, {} ended without a feasible point)\n",
-        out.points.len(),
+        out.front.len(),
         r.subproblems,
         r.runs,
         r.converged,
@@ -194,11 +194,11 @@ fn push_rows(s: &mut String, out: &ParetoOutput) {
         v
     };
     for &i in &rows {
-        let (q, f) = (&out.points[i], &out.front[i]);
-        let d = &q.payload.design;
+        let f = &out.front[i];
+        let d = &f.design;
         s.push_str(&format!("{i:>5} "));
-        for v in &q.objectives {
-            s.push_str(&format!("{:>width$} ", sig(*v)));
+        for v in f.objective_values() {
+            s.push_str(&format!("{:>width$} ", sig(v)));
         }
         let td = f
             .verdict

@@ -58,7 +58,6 @@ pub(super) fn validate(f: ParetoFile, ctx: &Ctx) -> Result<Pareto, StudyError> {
     }
     Ok(Pareto {
         settings,
-        seed: f.seed,
         verify: f.verify.resolve(ctx)?,
         reference_point: f.hypervolume_reference,
         csv: f.format == FormatFile::Csv,

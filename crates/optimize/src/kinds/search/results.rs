@@ -5,7 +5,7 @@ use super::*;
 
 impl Named {
     /// The objectives of a point by name.
-    pub fn objectives(space: &Space, values: &[f64]) -> Self {
+    pub fn objectives(space: &DesignSpace, values: &[f64]) -> Self {
         Self(
             space
                 .problem
@@ -21,7 +21,7 @@ impl Named {
 /// The warning of a search whose model refused designs: how many, and the
 /// first few with their free variables and the model's words (none when
 /// every design was evaluated).
-pub fn refused_warning(space: &Space, refused: &pareto_search::Refused) -> Option<String> {
+pub fn refused_warning(space: &DesignSpace, refused: &pareto_search::Refused) -> Option<String> {
     if refused.count == 0 {
         return None;
     }
@@ -72,7 +72,7 @@ pub struct ConstraintState {
 impl ConstraintState {
     /// Every constraint of `space` at a point `e` with constraint values `g`
     /// (every scenario's, with scenarios).
-    pub fn all(space: &Space, e: &crate::problem::Evaluated, g: &[f64]) -> Vec<Self> {
+    pub fn all(space: &DesignSpace, e: &crate::problem::Evaluated, g: &[f64]) -> Vec<Self> {
         space
             .problem
             .constraint_rows()
@@ -151,17 +151,43 @@ impl CsvColumns<'_> {
 /// point was not simulated); every metric column carries its unit
 /// (`power_total_W`).
 pub fn csv_of(
-    points: &[crate::problem::Point],
+    rows: &[CsvPoint],
     verdicts: &[&crate::verdict::Verdict],
     cols: CsvColumns,
     time: Option<&[Option<&suspension::TimeMetrics>]>,
 ) -> String {
     let mut out = csv_header(cols, time.is_some());
-    for (i, (p, v)) in points.iter().zip(verdicts).enumerate() {
+    for (i, (p, v)) in rows.iter().zip(verdicts).enumerate() {
         let t = time.map(|t| t.get(i).copied().flatten());
         out.push_str(&csv_row(p, v, cols, t));
     }
     out
+}
+
+/// What a line of [`csv_of`] reads of a point: a sweep's evaluated point
+/// or a front's reported one.
+#[derive(Debug, Clone)]
+pub struct CsvPoint<'a> {
+    /// The design.
+    pub design: &'a suspension::Design,
+    /// Its objectives, SI (a front's; empty for a sweep's point).
+    pub objectives: Vec<f64>,
+    /// Every metric in the study's model.
+    pub metrics: &'a Metrics,
+    /// The unblended linear model's metrics.
+    pub linear: Option<&'a Metrics>,
+}
+
+impl<'a> CsvPoint<'a> {
+    /// An evaluated point's.
+    pub fn of(p: &'a crate::problem::Point) -> Self {
+        CsvPoint {
+            design: &p.payload.design,
+            objectives: p.objectives.clone(),
+            metrics: &p.payload.metrics,
+            linear: p.payload.linear.as_ref(),
+        }
+    }
 }
 
 /// A CSV cell: quoted when it holds a comma, a quote or a line break.
@@ -233,7 +259,7 @@ pub fn design_csv_row(
 /// The columns a study with scenarios adds to its CSV (after the others),
 /// per scenario in order: `<name>: feasible_model`, `<name>: feasible_linear`,
 /// `<name>: feasible_time_domain` (with `time`) and each objective there.
-pub fn scenario_csv_header(space: &Space, time: bool) -> String {
+pub fn scenario_csv_header(space: &DesignSpace, time: bool) -> String {
     let mut out = String::new();
     for (r, _) in &space.scenarios {
         let mut cols = vec!["feasible_model".to_string(), "feasible_linear".to_string()];
@@ -256,15 +282,15 @@ pub fn scenario_csv_header(space: &Space, time: bool) -> String {
 }
 
 /// One point's cells of [`scenario_csv_header`] (each with its leading comma).
-pub fn scenario_csv_cells(
-    space: &Space,
-    e: &crate::problem::Evaluated,
+pub fn scenario_csv_cells<'m>(
+    space: &DesignSpace,
+    metrics: impl Iterator<Item = &'m Metrics>,
     verdicts: &[crate::verdict::Verdict],
     time: bool,
 ) -> String {
     use std::fmt::Write;
     let mut out = String::new();
-    for (m, v) in e.scenarios.iter().zip(verdicts) {
+    for (m, v) in metrics.zip(verdicts) {
         let _ = write!(out, ",{},{}", v.model.feasible, v.linear.feasible);
         if time {
             match &v.time_domain {
@@ -275,7 +301,7 @@ pub fn scenario_csv_cells(
             }
         }
         for o in &space.problem.objectives {
-            let _ = write!(out, ",{}", o.get(&m.metrics));
+            let _ = write!(out, ",{}", o.get(m));
         }
     }
     out
@@ -328,13 +354,13 @@ pub fn csv_header(cols: CsvColumns, time: bool) -> String {
 /// One point's line of [`csv_of`] (with its newline); `time` is
 /// `Some(None)` for a point of a verified table that was not simulated.
 pub fn csv_row(
-    p: &crate::problem::Point,
+    p: &CsvPoint,
     v: &crate::verdict::Verdict,
     cols: CsvColumns,
     time: Option<Option<&suspension::TimeMetrics>>,
 ) -> String {
     use std::fmt::Write;
-    let d = &p.payload.design;
+    let d = p.design;
     let mut out = format!(
         "{},{},{},{},{},{},{},{}",
         d.delta(),
@@ -357,10 +383,10 @@ pub fn csv_row(
         }
     }
     for m in cols.set.metrics() {
-        let _ = write!(out, ",{}", m.get(&p.payload.metrics));
+        let _ = write!(out, ",{}", m.get(p.metrics));
     }
     for m in cols.set.metrics() {
-        match &p.payload.linear {
+        match p.linear {
             Some(l) => {
                 let _ = write!(out, ",{}", m.get(l));
             }

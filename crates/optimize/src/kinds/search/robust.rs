@@ -81,7 +81,7 @@ pub struct Judged {
     pub binding_scenario: Option<Binding>,
 }
 
-impl Space {
+impl DesignSpace {
     /// The traditional reference's objectives: in the study's model, or
     /// with scenarios each scenario's traditional car aggregated as the
     /// objectives are (what a front's values are compared with).
@@ -120,8 +120,12 @@ impl Space {
 }
 
 /// Judges a result from its simulations `times`, one per model of
-/// [`Space::verification_models`] (each `None` without verification).
-pub fn judge(space: &Space, e: &Evaluated, mut times: Vec<Option<TimeDomainCheck>>) -> Judged {
+/// [`DesignSpace::verification_models`] (each `None` without verification).
+pub fn judge(
+    space: &DesignSpace,
+    e: &Evaluated,
+    mut times: Vec<Option<TimeDomainCheck>>,
+) -> Judged {
     if space.scenarios.is_empty() {
         let time_domain = times.pop().flatten();
         return Judged {
@@ -143,7 +147,7 @@ pub fn judge(space: &Space, e: &Evaluated, mut times: Vec<Option<TimeDomainCheck
 /// A result's scenarios, binding scenarios and verdict (over every
 /// scenario), with `times[i]` the simulation in scenario i, if any.
 pub fn scenario_results(
-    space: &Space,
+    space: &DesignSpace,
     e: &Evaluated,
     times: Vec<Option<TimeDomainCheck>>,
 ) -> (Verdict, Vec<ScenarioPoint>, Binding) {
@@ -172,8 +176,17 @@ pub fn scenario_results(
             verdict,
         })
         .collect();
-    let objectives = p
-        .objectives
+    let binding = Binding {
+        objectives: binding_objectives(p, e),
+        constraints: binding_constraints(p, e),
+    };
+    (verdict, points, binding)
+}
+
+/// The scenario that sets each aggregated objective at result `e`.
+fn binding_objectives(p: &SuspensionProblem, e: &Evaluated) -> Vec<BindingObjective> {
+    let objective = |j: usize, i: usize| p.objectives[j].get(&e.scenarios[i].metrics);
+    p.objectives
         .iter()
         .zip(&p.aggregate)
         .enumerate()
@@ -195,7 +208,12 @@ pub fn scenario_results(
                 share,
             })
         })
-        .collect();
+        .collect()
+}
+
+/// Each constraint's scenario and model closest to (or furthest over) its
+/// limit at result `e`.
+fn binding_constraints(p: &SuspensionProblem, e: &Evaluated) -> Vec<BindingConstraint> {
     let mut constraints: Vec<BindingConstraint> = Vec::new();
     for (j, c) in p.constraints.iter().enumerate() {
         let mut best: Option<BindingConstraint> = None;
@@ -220,19 +238,15 @@ pub fn scenario_results(
         }
         constraints.extend(best);
     }
-    (
-        verdict,
-        points,
-        Binding {
-            objectives,
-            constraints,
-        },
-    )
+    constraints
 }
 
 /// The summary's lines on scenarios: which sets each objective, and which
 /// binds each constraint, at how many of the results.
-pub fn binding_summary<'a>(space: &Space, bindings: impl Iterator<Item = &'a Binding>) -> String {
+pub fn binding_summary<'a>(
+    space: &DesignSpace,
+    bindings: impl Iterator<Item = &'a Binding>,
+) -> String {
     use std::collections::BTreeMap;
     let mut objectives: Vec<BTreeMap<&str, usize>> = Vec::new();
     let mut active: BTreeMap<(&str, &str), usize> = BTreeMap::new();

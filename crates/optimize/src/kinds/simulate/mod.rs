@@ -52,13 +52,13 @@ pub struct Simulate {
     /// The scenarios (empty: the study's vehicle, road and element alone).
     pub scenarios: Vec<crate::study::scenario::Scenario>,
     /// What each scenario simulates: the study's alone without scenarios.
-    cases: Vec<Case>,
+    cases: Vec<ScenarioSetup>,
 }
 
 /// What one scenario simulates: its model (vehicle and road; the hardware
 /// on the study's vehicle), its profile and its element.
 #[derive(Debug, Clone)]
-struct Case {
+struct ScenarioSetup {
     name: Option<String>,
     model: FrequencyModel,
     profile: ProfileSpec,

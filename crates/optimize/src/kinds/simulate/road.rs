@@ -1,7 +1,7 @@
 //! The road a simulation drives: its sampling for the integrator, the
 //! window a measured profile gives, and the samples of a scenario's road.
 
-use super::{Case, Simulate};
+use super::{ScenarioSetup, Simulate};
 use crate::study::Env;
 use suspension::time::{Integrator, ProfileSpec, RoadSamples};
 
@@ -35,7 +35,7 @@ impl Simulate {
     /// road's speed, or its generated one (`--seed` over the seed).
     pub(super) fn road_of(
         &self,
-        case: &Case,
+        case: &ScenarioSetup,
         env: &Env,
     ) -> Result<RoadSamples, crate::error::RunError> {
         let profile = ProfileSpec {

@@ -4,7 +4,7 @@
 
 use super::report::{DesignRun, SimulateHead, SimulateOutput, SpectraPair, recorded};
 use super::summary::SUMMARY_ROWS;
-use super::{Case, Simulate};
+use super::{ScenarioSetup, Simulate};
 use crate::output::row_text;
 use crate::study::element::time_models;
 use crate::study::{Ctx, Env, StudyKind};
@@ -150,7 +150,7 @@ impl Simulate {
     fn simulate_chunk(
         &self,
         env: &Env,
-        case: &Case,
+        case: &ScenarioSetup,
         chunk: &[Design],
         samples: &RoadSamples,
     ) -> anyhow::Result<Vec<Vec<Done>>> {
@@ -178,7 +178,7 @@ impl Simulate {
     /// the numbers [`simulate`](suspension::time::simulate) gives one at a
     /// time, bitwise: linear models under RK4 run one design per SIMD lane
     /// ([`suspension::time::simulate_many`]).
-    fn many(&self, case: &Case, designs: &[Design], road: &RoadSamples) -> Vec<DesignRun> {
+    fn many(&self, case: &ScenarioSetup, designs: &[Design], road: &RoadSamples) -> Vec<DesignRun> {
         let models: Vec<Result<(TimeModel, TimeModel), ModelError>> = designs
             .iter()
             .map(|d| time_models(&case.model, case.element, self.endstop, d))
@@ -215,7 +215,7 @@ impl Simulate {
     /// A design's row from its two simulations, or from why they failed.
     fn design_run(
         &self,
-        case: &Case,
+        case: &ScenarioSetup,
         design: Design,
         run: Result<(Simulation, Simulation), ModelError>,
     ) -> DesignRun {

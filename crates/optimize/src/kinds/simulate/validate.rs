@@ -4,7 +4,7 @@
 
 use super::file::{IntegratorFile, RecordFile, SimulateFile};
 use super::road::road_spacing;
-use super::{Case, Simulate};
+use super::{ScenarioSetup, Simulate};
 use crate::error::StudyError;
 use crate::study::Ctx;
 use crate::study::designs::resolve_list;
@@ -213,7 +213,7 @@ fn cases(
     element: ElementChoice,
     integrator: Integrator,
     ctx: &Ctx,
-) -> Result<Vec<Case>, StudyError> {
+) -> Result<Vec<ScenarioSetup>, StudyError> {
     let mut cases = Vec::new();
     for (i, sc) in scenarios.iter().enumerate() {
         cases.push(scenario_case(
@@ -221,7 +221,7 @@ fn cases(
         )?);
     }
     if cases.is_empty() {
-        cases.push(Case {
+        cases.push(ScenarioSetup {
             name: None,
             model: model.clone(),
             profile: profile.spec,
@@ -242,7 +242,7 @@ fn scenario_case(
     element: ElementChoice,
     integrator: Integrator,
     ctx: &Ctx,
-) -> Result<Case, StudyError> {
+) -> Result<ScenarioSetup, StudyError> {
     let prefix = format!("scenarios[{i}].");
     let at = ctx.within(&prefix);
     let measured = match &sc.profile {
@@ -267,7 +267,7 @@ fn scenario_case(
             &serde_json::Value::String(sc.profile.clone().unwrap_or_default()),
         ));
     }
-    Ok(Case {
+    Ok(ScenarioSetup {
         name: Some(sc.name.clone()),
         model: model.scenario(sc.vehicle, sc.road),
         profile: ProfileSpec {

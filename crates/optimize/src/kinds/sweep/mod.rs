@@ -10,8 +10,8 @@ pub use report::SweepOutput;
 pub use tally::Tally;
 
 use super::search::{
-    ConfigurationFile, ConstraintFile, FeasibleInFile, ObjectiveCount, SearchModelFile, Space,
-    VariablesFile, default_feasible_in, default_seed,
+    ConfigurationFile, ConstraintFile, DesignSpace, FeasibleInFile, ObjectiveCount,
+    SearchModelFile, VariablesFile, default_feasible_in, default_seed,
 };
 use crate::error::StudyError;
 use crate::study::metrics::MetricSet;
@@ -102,7 +102,7 @@ pub enum SweepMethod {
 #[derive(Debug)]
 pub struct Sweep {
     /// The design space.
-    pub space: Space,
+    pub space: DesignSpace,
     /// Seed of the Sobol scrambling.
     pub seed: u64,
     /// The sample.

@@ -6,13 +6,13 @@ use super::report::{SweepOutput, SweepPoint, SweepScenario};
 use super::tally::Tally;
 use super::{CHUNK, Sweep, SweepMethod};
 use crate::kinds::search::{
-    CsvColumns, csv_append, csv_header, csv_row, scenario_csv_cells, scenario_csv_header,
+    CsvColumns, CsvPoint, csv_append, csv_header, csv_row, scenario_csv_cells, scenario_csv_header,
 };
 use crate::output::row_text;
 use crate::study::Env;
 use crate::verdict::Verdict;
 use anyhow::Context;
-use pareto_search::{Space as SearchSpace, sample};
+use pareto_search::{Space, sample};
 use rayon::prelude::*;
 
 /// One design as written: its JSON row, its CSV line, and whether it is
@@ -26,7 +26,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
     let mut problem = study.space.problem.clone();
     let asked = study.metrics.needs();
     problem.needs.means |= asked.means;
-    let space = SearchSpace::new(&problem);
+    let space = Space::new(&problem);
     // The sample is drawn a chunk at a time: memory does not grow with it.
     let points = |r: std::ops::Range<usize>| match study.method {
         SweepMethod::Sobol(_) => sample::sobol_range(r, space.dim(), seed),
@@ -141,10 +141,15 @@ fn design_row(study: &Sweep, q: &crate::problem::Point) -> std::io::Result<Writt
         linear: q.payload.linear.as_ref().map(|l| study.metrics.of(l)),
         scenarios,
     };
-    let mut line = csv_row(q, &v, columns(study), None);
+    let mut line = csv_row(&CsvPoint::of(q), &v, columns(study), None);
     if !each.is_empty() {
         line.pop();
-        line.push_str(&scenario_csv_cells(&study.space, &q.payload, &each, false));
+        line.push_str(&scenario_csv_cells(
+            &study.space,
+            q.payload.scenarios.iter().map(|m| &m.metrics),
+            &each,
+            false,
+        ));
         line.push('\n');
     }
     Ok((row_text(&row)?, line, q.feasible()))

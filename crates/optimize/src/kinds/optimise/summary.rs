@@ -1,0 +1,108 @@
+//! An optimise study's summary: the optimum and whether it holds every
+//! constraint, its active constraints with what relaxing each buys, the
+//! scenario that sets the objective, the verdicts, and the start's.
+
+use super::Optimise;
+use super::report::{ActiveConstraint, OptimiseOutput, StartReport};
+use crate::kinds::search::Binding;
+use crate::report::{sig, sig5};
+
+/// The summary's text.
+pub(super) fn summary(study: &Optimise, out: &OptimiseOutput) -> String {
+    let refused: String = out
+        .notes
+        .iter()
+        .map(|w| format!("warning: {w}\n"))
+        .collect();
+    let Some(o) = &out.optimum else {
+        return format!("no optimum: every start failed\n{refused}");
+    };
+    let metric = study.space.problem.objectives[0];
+    let (name, unit) = (metric.name(), crate::report::unit_words(metric.unit()));
+    let var = |v: f64| sig(v, 4);
+    let d = &o.design;
+    let mut s = format!(
+        "optimum {name} = {} {unit} ({}) at delta {}, chi {}, varsigma {}, u_h {}, xi {}\n",
+        sig5(o.objective.0[0].1),
+        holds(o.feasible, "breaks a constraint"),
+        var(d.delta()),
+        var(d.chi()),
+        var(d.varsigma()),
+        var(d.u_h()),
+        var(d.xi())
+    );
+    for a in &o.active_constraints {
+        s.push_str(&active_line(a, name));
+    }
+    if let Some(b) = &o.binding_scenario {
+        s.push_str(&binding_lines(b));
+    }
+    s.push_str(&o.verdict.lines("  optimum"));
+    if let Some(StartReport::Evaluated {
+        objective,
+        feasible,
+        verdict,
+        ..
+    }) = &out.start
+    {
+        s.push_str(&format!(
+            "  start: {name} = {} {unit}, {}\n",
+            sig5(*objective),
+            holds(*feasible, "breaks a constraint (below)")
+        ));
+        s.push_str(&verdict.lines("  start"));
+    }
+    s.push_str(&format!("{} evaluations\n", out.evaluations));
+    s.push_str(&refused);
+    s
+}
+
+/// Whether a design holds every constraint, in words (`breaks` otherwise).
+fn holds(feasible: bool, breaks: &'static str) -> &'static str {
+    if feasible {
+        "holds every constraint"
+    } else {
+        breaks
+    }
+}
+
+/// An active constraint's line: its value at its limit, and what relaxing
+/// the limit by 1 % changes the objective `name` by (its multiplier).
+fn active_line(a: &ActiveConstraint, name: &str) -> String {
+    let m = suspension::Metric::from_name(a.metric);
+    let unit = match m.map_or("", |m| m.unit()) {
+        "1" => String::new(),
+        u => format!(" {u}"),
+    };
+    format!(
+        "  active: {} = {}{unit} at its limit {}{unit} in the {} model{}; relaxing the limit by 1 % changes {name} by {} {}\n",
+        a.metric,
+        sig5(a.value),
+        sig5(a.max),
+        a.model.name(),
+        a.scenario
+            .as_ref()
+            .map_or(String::new(), |n| format!(", scenario {n}")),
+        sig5(-0.01 * a.multiplier),
+        unit
+    )
+}
+
+/// The scenario that sets each aggregated objective.
+fn binding_lines(b: &Binding) -> String {
+    b.objectives
+        .iter()
+        .map(|x| match x.share {
+            Some(share) => format!(
+                "  {} (weighted mean): scenario {} contributes most, {:.1} % of it\n",
+                x.objective,
+                x.scenario,
+                100.0 * share
+            ),
+            None => format!(
+                "  {} (worst) is set by scenario {}\n",
+                x.objective, x.scenario
+            ),
+        })
+        .collect()
+}

@@ -1,0 +1,61 @@
+//! Inert variables: the design variables no metric of a problem depends on,
+//! by the model's structure, and the words that say why. A range given to
+//! one is fixed at its midpoint (the search would wander along a flat
+//! direction) and listed in the result's `inert_variables`.
+
+use crate::problem::{Configuration, SuspensionProblem, VARIABLES, Variable};
+use suspension::Blend;
+
+/// The variables no metric depends on: everything but ξ for the
+/// traditional car, u_h without the P(H) blend (or with the exact spectrum,
+/// which has none), χ with an undamped tyre (ch = χ·cu = 0).
+fn inert_variables(
+    configuration: Configuration,
+    blend: Blend,
+    exact: bool,
+    cu: f64,
+) -> Vec<&'static str> {
+    if configuration == Configuration::Traditional {
+        return vec!["delta", "chi", "varsigma", "u_h"];
+    }
+    let mut out = Vec::new();
+    if cu == 0.0 {
+        out.push("chi");
+    }
+    if exact || blend == Blend::None {
+        out.push("u_h");
+    }
+    out
+}
+
+/// Fixes each inert variable given as a range at the range's midpoint and
+/// returns their names, in [`VARIABLES`]' order (`cu` the tyre damping of
+/// the study's vehicle, N·s/m).
+pub(super) fn fix_inert(
+    variables: &mut [Variable],
+    configuration: Configuration,
+    blend: Blend,
+    exact: bool,
+    cu: f64,
+) -> Vec<&'static str> {
+    let mut inert = Vec::new();
+    for name in inert_variables(configuration, blend, exact, cu) {
+        let i = VARIABLES.iter().position(|v| *v == name).unwrap_or(0);
+        if let Variable::Range(lo, hi) = variables[i] {
+            variables[i] = Variable::Fixed(0.5 * (lo + hi));
+            inert.push(VARIABLES[i]);
+        }
+    }
+    inert
+}
+
+/// Why variable `v` is inert in problem `p` (the terminal's warning).
+pub(super) fn inert_reason(v: &str, p: &SuspensionProblem) -> &'static str {
+    if p.configuration == Configuration::Traditional {
+        "the traditional configuration has no HVRS"
+    } else if v == "chi" {
+        "the tyre has no damping, so ch = chi·cu = 0"
+    } else {
+        "u_h enters only the paper's P(H) blend, and the blend is off"
+    }
+}

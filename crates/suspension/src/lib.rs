@@ -17,6 +17,7 @@
 //! assert!((m.traditional.accel_avg - 2.0204).abs() < 5e-5);
 //! ```
 
+pub mod comfort;
 pub mod design;
 pub mod error;
 pub mod frequency;

@@ -35,6 +35,15 @@ pub(super) struct Corrections {
     pub(super) points: usize,
 }
 
+impl Corrections {
+    /// No corrections yet (no block flagged).
+    pub(super) const NONE: Self = Self {
+        squares: [[0.0; LANES]; KINDS],
+        means: [[0.0; LANES]; AVERAGED],
+        points: 0,
+    };
+}
+
 /// The blend in one block: in the lanes with P < 1, each amplitude becomes
 /// P·|H_HVRS| + (1 − P)·|H_traditional| and the HVRS's own P·|H_HVRS|; the
 /// corrections to the HVRS sums are accumulated per lane. `inv` is the

@@ -9,7 +9,7 @@
 use super::block::{at, determinant, numerator, total};
 use super::closed_form::{Coefficients, horner};
 use super::corrections::{BlendPlan, Corrections, TEST, any_positive, blend_block};
-use super::{AVERAGED, Block, KINDS};
+use super::{AVERAGED, Block};
 use crate::frequency::baseline::BandSums;
 use crate::frequency::grid::{FrequencyGrid, LANES, POWERS};
 use crate::network::PerOutput;
@@ -55,11 +55,7 @@ pub(super) fn pass<const R: usize, const I: usize, const M: usize, const MEANS: 
 ) -> Pass<M> {
     let mut m = [[0.0; LANES]; POWERS];
     let mut a = [[0.0; LANES]; AVERAGED];
-    let mut c = Corrections {
-        squares: [[0.0; LANES]; KINDS],
-        means: [[0.0; LANES]; AVERAGED],
-        points: 0,
-    };
+    let mut c = Corrections::NONE;
     // Without a blend the test never fires (q = 0, D > 0).
     let q = blend.map_or([0.0; TEST + 1], |p| p.q);
     let n = grid.x.len();

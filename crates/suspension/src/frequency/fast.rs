@@ -241,12 +241,39 @@ fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTes
     let blocks = n / LANES;
     let x = &grid.x[..blocks * LANES];
     let ix = &grid.inv_x[..blocks * LANES];
-    let den = &net.den[..net.den_len];
-    let mut wi = vec![0.0; blocks * LANES];
-    let mut dv = vec![0.0; blocks * LANES];
+    let (wi, dv) = weights_over_d(&net.den[..net.den_len], x, &grid.trapezoid, ix);
+    let moments = moments(net.moments, &wi, x, ix);
+    let mut avg = [0.0; AVERAGED];
+    if means {
+        for (avg, o) in avg.iter_mut().zip(&net.outputs) {
+            *avg = match o {
+                Some(o) if o.over_x => mean_amplitude::<true>(o, x, ix, &dv, &grid.mean),
+                Some(o) => mean_amplitude::<false>(o, x, ix, &dv, &grid.mean),
+                None => 0.0,
+            };
+        }
+    }
+    let blended = match blend {
+        Some(t) if t.displacement => blend_points::<true>(t, x, &dv, &grid.mean),
+        Some(t) => blend_points::<false>(t, x, &dv, &grid.mean),
+        None => Vec::new(),
+    };
+    Pass {
+        moments,
+        means: avg,
+        blended,
+    }
+}
+
+/// w/D and D per frequency of `x` (D from its coefficients `den`; `w` the
+/// trapezoid weights, `ix` 1/x, which only sets the length).
+#[inline(always)]
+fn weights_over_d(den: &[f64], x: &[f64], w: &[f64], ix: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let mut wi = vec![0.0; x.len()];
+    let mut dv = vec![0.0; x.len()];
     for ((wi, dv), ((x, w), _)) in lanes_mut(&mut wi)
         .zip(lanes_mut(&mut dv))
-        .zip(lanes(x).zip(lanes(&grid.trapezoid)).zip(lanes(ix)))
+        .zip(lanes(x).zip(lanes(w)).zip(lanes(ix)))
     {
         let mut d = [0.0; LANES];
         for &c in den.iter().rev() {
@@ -259,18 +286,24 @@ fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTes
             wi[l] = w[l] / d[l];
         }
     }
+    (wi, dv)
+}
+
+/// M₋₁ and M₀ … M_{count−1} from w/D (`wi`) per frequency of `x` (`ix` 1/x).
+#[inline(always)]
+fn moments(count: usize, wi: &[f64], x: &[f64], ix: &[f64]) -> [f64; MOMENTS] {
     let mut moments = [0.0; MOMENTS];
     // M₋₁ = Σ wᵢ/(xᵢ Dᵢ).
     let mut acc = [0.0; LANES];
-    for (wi, ix) in lanes(&wi).zip(lanes(ix)) {
+    for (wi, ix) in lanes(wi).zip(lanes(ix)) {
         for l in 0..LANES {
             acc[l] += wi[l] * ix[l];
         }
     }
     moments[0] = acc.iter().sum();
     // Mₘ = Σ wᵢ xᵢᵐ/Dᵢ, the powers built in place in `t`.
-    let mut t = wi.clone();
-    for m in 0..net.moments {
+    let mut t = wi.to_vec();
+    for m in 0..count {
         let mut acc = [0.0; LANES];
         for (t, x) in lanes_mut(&mut t).zip(lanes(x)) {
             for l in 0..LANES {
@@ -280,60 +313,69 @@ fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTes
         }
         moments[m + 1] = acc.iter().sum();
     }
-    let horner_block = |c: &[f64], x: &Block| {
-        let mut p = [0.0; LANES];
-        for &a in c.iter().rev() {
-            for l in 0..LANES {
-                p[l] = p[l] * x[l] + a;
-            }
-        }
-        p
-    };
-    let mut avg = [0.0; AVERAGED];
-    if means {
-        for k in 0..AVERAGED {
-            let Some(o) = &net.outputs[k] else { continue };
-            let c = &o.p[..o.len];
-            let mut acc = [0.0; LANES];
-            for (((x, ix), d), wm) in lanes(x)
-                .zip(lanes(ix))
-                .zip(lanes(&dv))
-                .zip(lanes(&grid.mean))
-            {
-                let p = horner_block(c, x);
-                for l in 0..LANES {
-                    let h2 = p[l] / d[l] * if o.over_x { ix[l] } else { 1.0 };
-                    acc[l] += wm[l] * h2.sqrt();
-                }
-            }
-            avg[k] = acc.iter().sum();
+    moments
+}
+
+/// Σ cₖ xᵏ per lane (Horner).
+#[inline(always)]
+fn horner_block(c: &[f64], x: &Block) -> Block {
+    let mut p = [0.0; LANES];
+    for &a in c.iter().rev() {
+        for l in 0..LANES {
+            p[l] = p[l] * x[l] + a;
         }
     }
+    p
+}
+
+/// Σ w̄·|H| of output `o` over the frequencies of `x` (`ix` 1/x, `dv` D,
+/// `mean` the weights w̄); `OVER_X`, the output's `over_x`, a parameter so
+/// that the loop has no test.
+#[inline(always)]
+fn mean_amplitude<const OVER_X: bool>(
+    o: &Out,
+    x: &[f64],
+    ix: &[f64],
+    dv: &[f64],
+    mean: &[f64],
+) -> f64 {
+    let c = &o.p[..o.len];
+    let mut acc = [0.0; LANES];
+    for (((x, ix), d), wm) in lanes(x).zip(lanes(ix)).zip(lanes(dv)).zip(lanes(mean)) {
+        let p = horner_block(c, x);
+        for l in 0..LANES {
+            let h2 = p[l] / d[l] * if OVER_X { ix[l] } else { 1.0 };
+            acc[l] += wm[l] * h2.sqrt();
+        }
+    }
+    acc.iter().sum()
+}
+
+/// The grid points of `x` (D `dv`, mean weights `mean`) where the blend
+/// test `t` flags P < 1, in order; `DISPLACEMENT`, the test's reading, a
+/// parameter so that the loop has no test.
+#[inline(always)]
+fn blend_points<const DISPLACEMENT: bool>(
+    t: BlendTest,
+    x: &[f64],
+    dv: &[f64],
+    mean: &[f64],
+) -> Vec<usize> {
     let mut blended = Vec::new();
-    if let Some(t) = blend {
-        let c = &t.def.p[..t.def.len];
-        for (b, ((x, d), wm)) in lanes(x).zip(lanes(&dv)).zip(lanes(&grid.mean)).enumerate() {
-            // Sh² > Mh² ⇔ P_def(x)·(x for the displacement reading) > Mh²·D.
-            let num = horner_block(c, x);
-            let mut over = [false; LANES];
-            for l in 0..LANES {
-                let sh2 = if t.displacement {
-                    num[l] * x[l]
-                } else {
-                    num[l]
-                };
-                over[l] = (sh2 > t.mh2 * d[l]) & (wm[l] > 0.0);
-            }
-            if over.iter().any(|o| *o) {
-                blended.extend((0..LANES).filter(|&l| over[l]).map(|l| b * LANES + l));
-            }
+    let c = &t.def.p[..t.def.len];
+    for (b, ((x, d), wm)) in lanes(x).zip(lanes(dv)).zip(lanes(mean)).enumerate() {
+        // Sh² > Mh² ⇔ P_def(x)·(x for the displacement reading) > Mh²·D.
+        let num = horner_block(c, x);
+        let mut over = [false; LANES];
+        for l in 0..LANES {
+            let sh2 = if DISPLACEMENT { num[l] * x[l] } else { num[l] };
+            over[l] = (sh2 > t.mh2 * d[l]) & (wm[l] > 0.0);
+        }
+        if over.iter().any(|o| *o) {
+            blended.extend((0..LANES).filter(|&l| over[l]).map(|l| b * LANES + l));
         }
     }
-    Pass {
-        moments,
-        means: avg,
-        blended,
-    }
+    blended
 }
 
 /// |H|² of every output of a network at one frequency.

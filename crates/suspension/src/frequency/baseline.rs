@@ -255,9 +255,11 @@ fn kernel(
     let mut pw = vec![[1.0; LANES]; powers];
     let mut ht = [[0.0; LANES]; KINDS];
     let mut hh = [[0.0; LANES]; KINDS];
-    let mut corr_squares = [0.0; KINDS];
-    let mut corr_means = [0.0; AVERAGED];
-    let mut blended_points = 0;
+    let mut corrections = Corrections {
+        squares: [0.0; KINDS],
+        means: [0.0; AVERAGED],
+        points: 0,
+    };
     let mh2 = mh * mh;
     let blocks = grid.x.len() / LANES;
     let chunk = |v: &[f64], b: usize| -> Block {
@@ -270,12 +272,7 @@ fn kernel(
         let ix = chunk(&grid.inv_x, b);
         let w = chunk(&grid.trapezoid, b);
         let wm = chunk(&grid.mean, b);
-        for k in 1..powers {
-            let (lo, hi) = pw.split_at_mut(k);
-            for l in 0..LANES {
-                hi[0][l] = lo[k - 1][l] * x[l];
-            }
-        }
+        fill_powers(&mut pw, &x);
         at.block(&pt, &pw, &ix, &w, &wm, &mut ht);
         ah.block(&ph, &pw, &ix, &w, &wm, &mut hh);
         if blend == Blend::None {
@@ -291,41 +288,79 @@ fn kernel(
         if !sh2.iter().zip(&wm).any(|(s, m)| *s > mh2 && *m > 0.0) {
             continue;
         }
-        for l in 0..LANES {
-            if !(sh2[l] > mh2 && wm[l] > 0.0) {
-                continue;
-            }
-            blended_points += 1;
-            let p = mh / sh2[l].sqrt();
-            for k in 0..KINDS {
-                if HVRS_ONLY.contains(&k) {
-                    corr_squares[k] += w[l] * (p * p - 1.0) * hh[k][l];
-                    continue;
-                }
-                let h = hh[k][l].sqrt();
-                let bl = p * h + (1.0 - p) * ht[k][l].sqrt();
-                corr_squares[k] += w[l] * (bl * bl - hh[k][l]);
-                if k < AVERAGED {
-                    corr_means[k] += wm[l] * (bl - h);
-                }
-            }
-        }
+        corrections.block(mh, mh2, &sh2, &w, &wm, &hh, &ht);
     }
     let traditional = at.reduce();
     let hvrs = ah.reduce();
     let mut blended = hvrs;
     if blend != Blend::None {
         for k in 0..KINDS {
-            blended.squares[OutputKind::ALL[k]] += corr_squares[k];
+            blended.squares[OutputKind::ALL[k]] += corrections.squares[k];
         }
         for k in 0..AVERAGED {
-            blended.means[k] += corr_means[k];
+            blended.means[k] += corrections.means[k];
         }
     }
     PairSums {
         traditional,
         hvrs,
         blended,
-        blended_points,
+        blended_points: corrections.points,
+    }
+}
+
+/// xᵏ per lane into `pw[k]`, k ≥ 1 (`pw[0]` stays 1).
+#[inline(always)]
+fn fill_powers(pw: &mut [Block], x: &Block) {
+    for k in 1..pw.len() {
+        let (lo, hi) = pw.split_at_mut(k);
+        for l in 0..LANES {
+            hi[0][l] = lo[k - 1][l] * x[l];
+        }
+    }
+}
+
+/// The blend's corrections to the HVRS sums, over the points where P < 1.
+struct Corrections {
+    squares: [f64; KINDS],
+    means: [f64; AVERAGED],
+    points: usize,
+}
+
+impl Corrections {
+    /// Adds the lanes of a block where Sh² > Mh² (`sh2`, `mh2`; P = Mh/Sh)
+    /// and the weight w̄ is positive: each amplitude P·|H_HVRS| + (1 − P)·
+    /// |H_traditional| (`hh`, `ht` the |H|²), the HVRS's own P·|H_HVRS|.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn block(
+        &mut self,
+        mh: f64,
+        mh2: f64,
+        sh2: &Block,
+        w: &Block,
+        wm: &Block,
+        hh: &[Block; KINDS],
+        ht: &[Block; KINDS],
+    ) {
+        for l in 0..LANES {
+            if !(sh2[l] > mh2 && wm[l] > 0.0) {
+                continue;
+            }
+            self.points += 1;
+            let p = mh / sh2[l].sqrt();
+            for k in 0..KINDS {
+                if HVRS_ONLY.contains(&k) {
+                    self.squares[k] += w[l] * (p * p - 1.0) * hh[k][l];
+                    continue;
+                }
+                let h = hh[k][l].sqrt();
+                let bl = p * h + (1.0 - p) * ht[k][l].sqrt();
+                self.squares[k] += w[l] * (bl * bl - hh[k][l]);
+                if k < AVERAGED {
+                    self.means[k] += wm[l] * (bl - h);
+                }
+            }
+        }
     }
 }

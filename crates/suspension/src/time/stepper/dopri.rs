@@ -101,6 +101,197 @@ impl<const N: usize> Dopri5<N> {
     }
 }
 
+/// One trial step: its end and its error norm.
+struct Trial<const N: usize> {
+    /// The fifth-order state at the step's end.
+    xs: State<N>,
+    /// The point there (FSAL: the seventh stage's).
+    last: Point<N>,
+    /// The error estimate over the tolerances (≤ 1 accepts the step).
+    err: f64,
+}
+
+/// What an accepted step does about its end's pieces.
+enum Switch {
+    /// They are the held pieces: nothing.
+    None,
+    /// The step is to be taken again, cut at the switch (`to_switch`).
+    Cut,
+    /// At the step's start: the switch is taken there (`at_switch`).
+    AtStart,
+    /// Switching back and forth at one instant: the step taken as it is, and
+    /// its end's pieces (the step, s, and the pieces) after it.
+    Through((f64, Pieces)),
+}
+
+impl<const N: usize> Dopri5<N> {
+    /// The switch just reached: the same point again with the rates of the
+    /// pieces `after`, a step of zero.
+    #[inline(always)]
+    fn switch_to(&mut self, sys: &System<N>, after: Pieces, stop: f64) -> Step {
+        self.held = after;
+        self.switches += 1;
+        let p = self.current;
+        self.current = Point {
+            rates: sys.rates_on(after, &p.x.q, &p.x.v, p.zr, p.vr),
+            pieces: after,
+            ..p
+        };
+        Step {
+            h: 0.0,
+            reached: p.t >= stop,
+        }
+    }
+
+    /// The step to try from `t` (s) and whether it lands on `stop`: a step
+    /// cut at a switch, else the controller's, to the stop if it is within
+    /// the step or if the step would leave less than the floor before it
+    /// (a step of dt_max from t ≈ stop − dt_max, t off by its rounding).
+    #[inline(always)]
+    fn length(&self, t: f64, stop: f64) -> (f64, bool) {
+        match self.to_switch {
+            Some((h, _)) => (h, false),
+            None => {
+                let (h, left) = (self.dt.min(self.dt_max), stop - t);
+                if left <= h || left - h < min_step(stop) {
+                    (left, true)
+                } else {
+                    (h, false)
+                }
+            }
+        }
+    }
+
+    /// The seven stages of a step of `h` (s) from `p`, the laws held, and
+    /// the error norm of its end.
+    #[inline(always)]
+    fn trial(&self, sys: &System<N>, road: &RoadSamples, p: &Point<N>, h: f64) -> Trial<N> {
+        let (t, x) = (p.t, p.x);
+        let mut kq = [[0.0; N]; 7];
+        let mut kv = [[0.0; N]; 7];
+        kq[0] = x.v;
+        kv[0] = p.rates.a;
+        let mut xs = x;
+        let mut last = *p;
+        for s in 1..7 {
+            xs = x;
+            for (j, a) in A[s].iter().enumerate().take(s) {
+                if *a != 0.0 {
+                    xs = xs.axpy(h * a, &kq[j], &kv[j]);
+                }
+            }
+            let ps = point(sys, road, self.held, t + C[s] * h, xs);
+            kq[s] = xs.v;
+            kv[s] = ps.rates.a;
+            if s == 6 {
+                // FSAL: stage 7 is at the new point.
+                last = ps;
+            }
+        }
+        let err = self.error(&x, &xs, &kq, &kv, h);
+        Trial { xs, last, err }
+    }
+
+    /// The largest error estimate of a step of `h` (s) from `x` to `xs`
+    /// (stage slopes `kq`, `kv`) over its tolerance, displacements and
+    /// velocities alike.
+    #[inline(always)]
+    fn error(
+        &self,
+        x: &State<N>,
+        xs: &State<N>,
+        kq: &[[f64; N]; 7],
+        kv: &[[f64; N]; 7],
+        h: f64,
+    ) -> f64 {
+        let mut err: f64 = 0.0;
+        for i in 0..N {
+            let (mut eq, mut ev) = (0.0, 0.0);
+            for (k, e) in E.iter().enumerate() {
+                eq += e * kq[k][i];
+                ev += e * kv[k][i];
+            }
+            let sq = self.atol + self.rtol * x.q[i].abs().max(xs.q[i].abs());
+            let sv = self.atol + self.rtol * x.v[i].abs().max(xs.v[i].abs());
+            err = err.max((h * eq / sq).abs()).max((h * ev / sv).abs());
+        }
+        err
+    }
+
+    /// Whether the accepted step of `h` (s) from `p` ends in other pieces
+    /// than the held ones, and what it does then (the cut, or the switch at
+    /// its start, recorded here).
+    #[inline(always)]
+    fn switch_in(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        p: &Point<N>,
+        trial: &Trial<N>,
+        h: f64,
+    ) -> Switch {
+        let (t, xs, last) = (p.t, &trial.xs, &trial.last);
+        let code = sys.pieces(&xs.q, &xs.v, last.zr, last.vr);
+        if code == self.held {
+            return Switch::None;
+        }
+        // Cut the step at the switch and take it again to there.
+        let (u, after) = locate(sys, road, self.held, p, last, code);
+        if u * h > 1e-10 * (1.0 + t.abs()) {
+            self.to_switch = Some((u * h, after));
+            return Switch::Cut;
+        }
+        if self.switched_at != Some(t) {
+            // At the step's start: switch there.
+            self.switched_at = Some(t);
+            self.at_switch = Some(after);
+            return Switch::AtStart;
+        }
+        Switch::Through((h, code))
+    }
+
+    /// The time after a step of `h` from `t` (s), on `stop` if the step
+    /// was to it, or `t` if rejected; and the next step's length from the
+    /// error `err` (a step cut at a switch leaves it be, and so does one
+    /// shortened below the floor to meet the stop: its error tells nothing
+    /// of the step after it). A next step below the floor is
+    /// [`ModelError::StepTooSmall`].
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn adapt(
+        &mut self,
+        err: f64,
+        h: f64,
+        t: f64,
+        stop: f64,
+        accepted: bool,
+        to_stop: bool,
+        switching: bool,
+    ) -> Result<f64> {
+        let factor = if err == 0.0 {
+            5.0
+        } else {
+            (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
+        };
+        let t_new = match (accepted, to_stop) {
+            // On the stop, not an ulp short of it.
+            (true, true) => (t + h).max(stop),
+            (true, false) => t + h,
+            (false, _) => t,
+        };
+        if !(accepted && switching) {
+            let next = (h * factor).min(self.dt_max);
+            if !(accepted && to_stop && next < min_step(t_new)) {
+                self.dt = next;
+            }
+        }
+        if self.dt < min_step(t_new) {
+            return Err(ModelError::StepTooSmall { time: t_new });
+        }
+        Ok(t_new)
+    }
+}
+
 /// The shortest step the error control may ask for at time `t`, s.
 fn min_step(t: f64) -> f64 {
     1e-12 * (1.0 + t.abs())
@@ -165,122 +356,45 @@ impl<const N: usize> Stepper<N> for Dopri5<N> {
     }
 
     fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
-        // At a switch: the same point again, with the new pieces' rates.
         if let Some(after) = self.at_switch.take() {
-            self.held = after;
-            self.switches += 1;
-            let p = self.current;
-            self.current = Point {
-                rates: sys.rates_on(after, &p.x.q, &p.x.v, p.zr, p.vr),
-                pieces: after,
-                ..p
-            };
-            return Ok(Step {
-                h: 0.0,
-                reached: p.t >= stop,
-            });
+            return Ok(self.switch_to(sys, after, stop));
         }
         let p = self.current;
-        let (t, x) = (p.t, p.x);
+        let t = p.t;
         loop {
-            let (h, to_stop) = match self.to_switch {
-                Some((h, _)) => (h, false),
-                None => {
-                    let (h, left) = (self.dt.min(self.dt_max), stop - t);
-                    // To the stop if it is within the step, or if the step
-                    // would leave less than the floor before it (a step of
-                    // dt_max from t ≈ stop − dt_max, t off by its rounding).
-                    if left <= h || left - h < min_step(stop) {
-                        (left, true)
-                    } else {
-                        (h, false)
-                    }
-                }
-            };
-            let mut kq = [[0.0; N]; 7];
-            let mut kv = [[0.0; N]; 7];
-            kq[0] = x.v;
-            kv[0] = p.rates.a;
-            let mut xs = x;
-            let mut last = p;
-            for s in 1..7 {
-                xs = x;
-                for (j, a) in A[s].iter().enumerate().take(s) {
-                    if *a != 0.0 {
-                        xs = xs.axpy(h * a, &kq[j], &kv[j]);
-                    }
-                }
-                let ps = point(sys, road, self.held, t + C[s] * h, xs);
-                kq[s] = xs.v;
-                kv[s] = ps.rates.a;
-                if s == 6 {
-                    // FSAL: stage 7 is at the new point.
-                    last = ps;
-                }
-            }
-            let mut err: f64 = 0.0;
-            for i in 0..N {
-                let (mut eq, mut ev) = (0.0, 0.0);
-                for (k, e) in E.iter().enumerate() {
-                    eq += e * kq[k][i];
-                    ev += e * kv[k][i];
-                }
-                let sq = self.atol + self.rtol * x.q[i].abs().max(xs.q[i].abs());
-                let sv = self.atol + self.rtol * x.v[i].abs().max(xs.v[i].abs());
-                err = err.max((h * eq / sq).abs()).max((h * ev / sv).abs());
-            }
-            let accepted = err <= 1.0;
+            let (h, to_stop) = self.length(t, stop);
+            let trial = self.trial(sys, road, &p, h);
+            let accepted = trial.err <= 1.0;
             let mut switching = None;
             if accepted && self.to_switch.is_none() {
-                let code = sys.pieces(&xs.q, &xs.v, last.zr, last.vr);
-                if code != self.held {
-                    // Cut the step at the switch and take it again to there.
-                    let (u, after) = locate(sys, road, self.held, &p, &last, code);
-                    if u * h > 1e-10 * (1.0 + t.abs()) {
-                        self.to_switch = Some((u * h, after));
-                        continue;
-                    }
-                    if self.switched_at != Some(t) {
-                        // At the step's start: switch there.
-                        self.switched_at = Some(t);
-                        self.at_switch = Some(after);
+                match self.switch_in(sys, road, &p, &trial, h) {
+                    Switch::None => {}
+                    Switch::Cut => continue,
+                    Switch::AtStart => {
                         return Ok(Step {
                             h: 0.0,
                             reached: false,
                         });
                     }
-                    // Switching back and forth at one instant: take the
-                    // step as it is, and its end's pieces after it.
-                    switching = Some((h, code));
+                    Switch::Through(s) => switching = Some(s),
                 }
             }
             let switching = self.to_switch.take().or(switching);
-            let factor = if err == 0.0 {
-                5.0
-            } else {
-                (0.9 * err.powf(-0.2)).clamp(0.2, 5.0)
-            };
-            let t_new = match (accepted, to_stop) {
-                // On the stop, not an ulp short of it.
-                (true, true) => (t + h).max(stop),
-                (true, false) => t + h,
-                (false, _) => t,
-            };
-            if !(accepted && switching.is_some()) {
-                // (A step cut at a switch leaves the next step's length be.)
-                let next = (h * factor).min(self.dt_max);
-                // Nor does a step shortened below the floor to meet the
-                // stop: its error tells nothing of the step after it.
-                if !(accepted && to_stop && next < min_step(t_new)) {
-                    self.dt = next;
-                }
-            }
-            if self.dt < min_step(t_new) {
-                return Err(ModelError::StepTooSmall { time: t_new });
-            }
+            let t_new = self.adapt(
+                trial.err,
+                h,
+                t,
+                stop,
+                accepted,
+                to_stop,
+                switching.is_some(),
+            )?;
             if accepted {
                 self.accepted += 1;
-                self.current = Point { t: t_new, ..last };
+                self.current = Point {
+                    t: t_new,
+                    ..trial.last
+                };
                 self.at_switch = switching.map(|(_, after)| after);
                 return Ok(Step {
                     h,

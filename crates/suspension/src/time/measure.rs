@@ -249,39 +249,14 @@ pub(crate) fn measure<const N: usize>(
     record_dt: Option<f64>,
 ) -> Result<Measured> {
     let t_end = road.period();
-    stepper.init(sys, road, -warmup, State::rest());
-    let mut reached = stepper.current().t >= 0.0;
-    while !reached {
-        reached = stepper.step(sys, road, 0.0)?.reached;
-    }
-    // Records: a fixed-step method records its own points when the spacing
-    // is a whole number of steps (the first point at or after each record
-    // time: a step's end, not a switch inside it); otherwise states are
-    // interpolated.
-    let every = match (record_dt, stepper.fixed_step()) {
-        (Some(r), Some(dt)) => Some((((r / dt).round() as usize).max(1), dt)),
-        _ => None,
-    };
-    let mut series = record_dt.map(|r| Series {
-        dt: every.map_or(r, |(e, dt)| e as f64 * dt),
-        ..Series::default()
-    });
-    let record = |series: &mut Option<Series>, s: &Instant| {
-        if let Some(out) = series.as_mut() {
-            out.accel.push(s.outputs.accel);
-            out.dyn_load.push(s.outputs.dyn_load);
-            out.deflection.push(s.outputs.deflection);
-            out.hvrs_stroke.push(s.outputs.hvrs_stroke);
-        }
-    };
+    warm_up(sys, road, stepper, warmup)?;
+    let mut recorder = Recorder::new(record_dt, stepper.fixed_step(), t_end);
     let mut sums = Sums::default();
     let p = stepper.current();
     let e_start = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
     let mut current = instant(sys, p);
     let t_start = p.t;
     let mut pending = 0.0;
-    let mut next_record = 0.0;
-    let mut k_record = 0usize;
     stepper.advance(
         sys,
         road,
@@ -291,31 +266,7 @@ pub(crate) fn measure<const N: usize>(
             sums.add(pending + half, &current);
             sums.correct(sys, road, before, 2.0 * pending, h);
             pending = half;
-            match (every, record_dt) {
-                (Some((e, dt)), _) if current.t >= next_record - 1e-6 * dt => {
-                    record(&mut series, &current);
-                    k_record += e;
-                    next_record = k_record as f64 * dt;
-                }
-                (None, Some(rd)) => {
-                    while next_record < now.t && next_record < t_end - 0.5 * rd {
-                        let x = interpolate(before, now, h, next_record);
-                        let (zr, vr) = road.at_time(next_record);
-                        let pieces = sys.pieces(&x.q, &x.v, zr, vr);
-                        let at = Point {
-                            t: next_record,
-                            x,
-                            rates: sys.rates_on(pieces, &x.q, &x.v, zr, vr),
-                            zr,
-                            vr,
-                            pieces,
-                        };
-                        record(&mut series, &instant(sys, &at));
-                        next_record += rd;
-                    }
-                }
-                _ => {}
-            }
+            recorder.visit(sys, road, before, now, h, &current);
             current = instant(sys, now);
         },
     )?;
@@ -327,10 +278,119 @@ pub(crate) fn measure<const N: usize>(
     let duration = p.t - t_start;
     Ok(Measured {
         metrics: sums.finish(duration, e_end - e_start),
-        series,
+        series: recorder.series,
         steps,
         rejected,
         switches: stepper.switches(),
         duration,
     })
+}
+
+/// Starts `stepper` from rest at t = −`warmup` (s) and steps it to 0.
+fn warm_up<const N: usize>(
+    sys: &System<N>,
+    road: &RoadSamples,
+    stepper: &mut impl Stepper<N>,
+    warmup: f64,
+) -> Result<()> {
+    stepper.init(sys, road, -warmup, State::rest());
+    let mut reached = stepper.current().t >= 0.0;
+    while !reached {
+        reached = stepper.step(sys, road, 0.0)?.reached;
+    }
+    Ok(())
+}
+
+/// The series the loop records. A fixed-step method records its own points
+/// when the spacing is a whole number of steps (the first point at or
+/// after each record time: a step's end, not a switch inside it);
+/// otherwise states are interpolated.
+struct Recorder {
+    series: Option<Series>,
+    /// Steps between records and the step (s), when the method's own
+    /// points are recorded.
+    every: Option<(usize, f64)>,
+    /// The spacing asked for, s.
+    record_dt: Option<f64>,
+    /// The end of the measured period, s.
+    t_end: f64,
+    /// The next record time, s.
+    next_record: f64,
+    /// Steps to the next record (own points).
+    k_record: usize,
+}
+
+impl Recorder {
+    /// Records every `record_dt` s (none if None) of a method whose fixed
+    /// step, if any, is `fixed_step` s, over a period ending at `t_end` s.
+    fn new(record_dt: Option<f64>, fixed_step: Option<f64>, t_end: f64) -> Self {
+        let every = match (record_dt, fixed_step) {
+            (Some(r), Some(dt)) => Some((((r / dt).round() as usize).max(1), dt)),
+            _ => None,
+        };
+        let series = record_dt.map(|r| Series {
+            dt: every.map_or(r, |(e, dt)| e as f64 * dt),
+            ..Series::default()
+        });
+        Self {
+            series,
+            every,
+            record_dt,
+            t_end,
+            next_record: 0.0,
+            k_record: 0,
+        }
+    }
+
+    /// The outputs of one instant.
+    #[inline(always)]
+    fn record(&mut self, s: &Instant) {
+        if let Some(out) = self.series.as_mut() {
+            out.accel.push(s.outputs.accel);
+            out.dyn_load.push(s.outputs.dyn_load);
+            out.deflection.push(s.outputs.deflection);
+            out.hvrs_stroke.push(s.outputs.hvrs_stroke);
+        }
+    }
+
+    /// A step of `h` (s) from `before` to `now`, `current` the instant at
+    /// `before`: records it if due (own points), or the interpolated
+    /// states of the record times inside the step.
+    #[inline(always)]
+    fn visit<const N: usize>(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        before: &Point<N>,
+        now: &Point<N>,
+        h: f64,
+        current: &Instant,
+    ) {
+        match (self.every, self.record_dt) {
+            (Some((e, dt)), _) if current.t >= self.next_record - 1e-6 * dt => {
+                self.record(current);
+                self.k_record += e;
+                self.next_record = self.k_record as f64 * dt;
+            }
+            (None, Some(rd)) => {
+                while self.next_record < now.t && self.next_record < self.t_end - 0.5 * rd {
+                    let t = self.next_record;
+                    let x = interpolate(before, now, h, t);
+                    let (zr, vr) = road.at_time(t);
+                    let pieces = sys.pieces(&x.q, &x.v, zr, vr);
+                    let at = Point {
+                        t,
+                        x,
+                        rates: sys.rates_on(pieces, &x.q, &x.v, zr, vr),
+                        zr,
+                        vr,
+                        pieces,
+                    };
+                    self.record(&instant(sys, &at));
+                    self.next_record += rd;
+                }
+            }
+            _ => {}
+        }
+    }
 }

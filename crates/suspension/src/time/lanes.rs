@@ -129,6 +129,33 @@ struct LaneSums<const L: usize> {
 }
 
 impl<const L: usize> LaneSums<L> {
+    /// Nothing summed yet.
+    const ZERO: Self = Self {
+        accel: [0.0; L],
+        dyn_load: [0.0; L],
+        deflection: [0.0; L],
+        hvrs_stroke: [0.0; L],
+        shock_absorber: [0.0; L],
+        tyre: [0.0; L],
+        hvrs: [0.0; L],
+        road: [0.0; L],
+        peak_stroke: [0.0; L],
+    };
+
+    /// Lane `l`'s sums in `s` (its end corrections kept).
+    fn lane(&self, l: usize, mut s: Sums) -> Sums {
+        s.accel = self.accel[l];
+        s.dyn_load = self.dyn_load[l];
+        s.deflection = self.deflection[l];
+        s.hvrs_stroke = self.hvrs_stroke[l];
+        s.shock_absorber = self.shock_absorber[l];
+        s.tyre = self.tyre[l];
+        s.hvrs = self.hvrs[l];
+        s.road = self.road[l];
+        s.peak_stroke = self.peak_stroke[l];
+        s
+    }
+
     /// `Sums::add` with weight `w` (s), lane by lane, in its order.
     #[inline(always)]
     fn add(&mut self, w: f64, o: &Observed<L>) {
@@ -324,6 +351,45 @@ fn point<const N: usize, const L: usize>(
     }
 }
 
+/// Each lane's stored energy (J) at the window's start (time `t`, s, the
+/// road `u` there) and, when the window is not empty (`measuring`), its
+/// first end correction, as `measure`'s first visit makes it (steps `dt`, s).
+fn window_start<const N: usize, const L: usize>(
+    systems: &[&System<N>; L],
+    road: &RoadSamples,
+    (q, v): (&Masses<N, L>, &Masses<N, L>),
+    t: f64,
+    u: (f64, f64),
+    dt: f64,
+    measuring: bool,
+) -> ([f64; L], [Sums; L]) {
+    let start: [Point<N>; L] = std::array::from_fn(|l| point(systems[l], q, v, l, t, u));
+    let e_start: [f64; L] = std::array::from_fn(|l| {
+        let p = &start[l];
+        systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates)
+    });
+    let mut corrections: [Sums; L] = std::array::from_fn(|_| Sums::default());
+    if measuring {
+        for l in 0..L {
+            corrections[l].correct(systems[l], road, &start[l], 0.0, dt);
+        }
+    }
+    (e_start, corrections)
+}
+
+/// One point's outputs into each lane's series (the lanes that record).
+#[inline(always)]
+fn record<const L: usize>(series: &mut [Option<Series>; L], o: &Observed<L>) {
+    for (l, s) in series.iter_mut().enumerate() {
+        if let Some(s) = s {
+            s.accel.push(o.accel[l]);
+            s.dyn_load.push(o.dyn_load[l]);
+            s.deflection.push(o.deflection[l]);
+            s.hvrs_stroke.push(o.hvrs_stroke[l]);
+        }
+    }
+}
+
 /// Runs `L` linear systems by their RK4 maps (each of step `dt`, s) from
 /// rest at t = −`warmup` (s) to 0, then over one road period, measuring
 /// every step's point and recording series every `record_dt` s (rounded to
@@ -366,43 +432,12 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     });
     let t_start = k as f64 * dt;
     let mut u = road.at(i);
-    let start: [Point<N>; L] = std::array::from_fn(|l| point(systems[l], &q, &v, l, t_start, u));
-    let e_start: [f64; L] = std::array::from_fn(|l| {
-        let p = &start[l];
-        systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates)
-    });
-    // The window's first end correction, as `measure`'s first visit makes it.
-    let mut corrections: [Sums; L] = std::array::from_fn(|_| Sums::default());
-    if k < k_stop {
-        for l in 0..L {
-            corrections[l].correct(systems[l], road, &start[l], 0.0, dt);
-        }
-    }
-    let mut sums = LaneSums {
-        accel: [0.0; L],
-        dyn_load: [0.0; L],
-        deflection: [0.0; L],
-        hvrs_stroke: [0.0; L],
-        shock_absorber: [0.0; L],
-        tyre: [0.0; L],
-        hvrs: [0.0; L],
-        road: [0.0; L],
-        peak_stroke: [0.0; L],
-    };
+    let (e_start, corrections) = window_start(systems, road, (&q, &v), t_start, u, dt, k < k_stop);
+    let mut sums = LaneSums::ZERO;
     let half = 0.5 * dt;
     // `measure`'s weights: the pending half step plus this one's half.
     let mut w = 0.0 + half;
     let mut k_window = 0usize;
-    let record = |series: &mut [Option<Series>; L], o: &Observed<L>| {
-        for (l, s) in series.iter_mut().enumerate() {
-            if let Some(s) = s {
-                s.accel.push(o.accel[l]);
-                s.dyn_load.push(o.dyn_load[l]);
-                s.deflection.push(o.deflection[l]);
-                s.hvrs_stroke.push(o.hvrs_stroke[l]);
-            }
-        }
-    };
     while k < k_stop {
         let o = lanes.observe(&q, &v, u.0, u.1);
         sums.add(w, &o);
@@ -423,16 +458,7 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     let duration = t_end - t_start;
     std::array::from_fn(|l| {
         let p = point(systems[l], &q, &v, l, t_end, u);
-        let mut s = corrections[l];
-        s.accel = sums.accel[l];
-        s.dyn_load = sums.dyn_load[l];
-        s.deflection = sums.deflection[l];
-        s.hvrs_stroke = sums.hvrs_stroke[l];
-        s.shock_absorber = sums.shock_absorber[l];
-        s.tyre = sums.tyre[l];
-        s.hvrs = sums.hvrs[l];
-        s.road = sums.road[l];
-        s.peak_stroke = sums.peak_stroke[l];
+        let mut s = sums.lane(l, corrections[l]);
         s.correct(systems[l], road, &p, 2.0 * last, 0.0);
         let e_end = systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates);
         Measured {

@@ -120,8 +120,8 @@ fn every_plan_equals_the_reference_to_1e_12() {
         .unwrap();
         for d in &designs {
             let slow = model.evaluate_reference(d).unwrap();
-            for (means, with_blend, traditional) in
-                (0..8).map(|i| (i & 1 > 0, i & 2 > 0, i & 4 > 0))
+            for (means, with_blend, traditional, comfort) in
+                (0..16).map(|i| (i & 1 > 0, i & 2 > 0, i & 4 > 0, i & 8 > 0))
             {
                 {
                     let fast = model
@@ -131,6 +131,7 @@ fn every_plan_equals_the_reference_to_1e_12() {
                                 means,
                                 blend: with_blend,
                                 traditional,
+                                comfort,
                             },
                         )
                         .unwrap();
@@ -146,7 +147,10 @@ fn every_plan_equals_the_reference_to_1e_12() {
                     ] {
                         for m in Metric::ALL {
                             let (x, y) = (m.get(a), m.get(b));
-                            if !computed || (m.name().ends_with("_avg") && !means) {
+                            if !computed
+                                || (m.name().ends_with("_avg") && !means)
+                                || (m.name() == "accel_wk_rms" && !comfort)
+                            {
                                 assert!(x.is_nan(), "{}", m.name());
                                 continue;
                             }
@@ -214,11 +218,12 @@ fn compiled_path_equals_the_generic_path_on_random_designs() {
         .unwrap();
         let mut blended = 0;
         for d in random_designs(150, 31) {
-            for i in 0..8 {
+            for i in 0..16 {
                 let needs = Needs {
                     means: i & 1 > 0,
                     blend: i & 2 > 0,
                     traditional: i & 4 > 0,
+                    comfort: i & 8 > 0,
                 };
                 let a = model.evaluate_with(&d, needs).unwrap();
                 let b = model.evaluate_with_sets(&d, needs).unwrap();
@@ -240,7 +245,7 @@ fn compiled_path_equals_the_generic_path_on_random_designs() {
                         );
                     }
                 }
-                blended += usize::from(i == 7 && a.hvrs != a.hvrs_linear);
+                blended += usize::from(i == 15 && a.hvrs != a.hvrs_linear);
             }
         }
         assert!(blended > 50, "{blend:?}: {blended}");

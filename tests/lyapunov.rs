@@ -29,6 +29,26 @@ fn quadrature(net: &Network, kind: OutputKind, gv: f64) -> f64 {
     gv * s * h / 3.0
 }
 
+/// ∫₀^∞ Gv |Wk(f)|²|H_a(f)|² df, the sprung acceleration weighted by ISO
+/// 2631-1's Wk, by the same Simpson rule in ln f (1e-6…1e9 Hz; the weighted
+/// integrand falls as f⁻⁶ above 100 Hz, so the cut costs nothing).
+fn weighted_quadrature(net: &Network, gv: f64) -> f64 {
+    let out = net.output(OutputKind::SprungAcceleration).unwrap();
+    let wk = suspension::comfort::Weighting::wk();
+    let (a, b) = ((1e-6f64).ln(), (1e9f64).ln());
+    let n = 60_000;
+    let h = (b - a) / n as f64;
+    let g = |u: f64| {
+        let f = u.exp();
+        output_response(net, &out, f).unwrap().norm_sqr() * wk.magnitude_squared(f) * f
+    };
+    let mut s = g(a) + g(b);
+    for i in 1..n {
+        s += g(a + h * i as f64) * if i % 2 == 1 { 4.0 } else { 2.0 };
+    }
+    gv * s * h / 3.0
+}
+
 fn networks(vehicle: &Vehicle, d: &Design) -> [Network; 2] {
     let e = d.physical(vehicle);
     [
@@ -123,6 +143,52 @@ fn exact_metrics_read_each_metric_off_the_exact_spectrum() {
         e.cs * quadrature(&trad, OutputKind::ShockAbsorberVelocity, gv),
         "traditional power_damper",
     );
+}
+
+#[test]
+fn the_weighted_acceleration_by_lyapunov_equals_quadrature_and_the_band_model() {
+    // a_w over an infinite band: Wk's eight states appended to the car's and
+    // one Lyapunov equation solved, against (1) the weighted quadrature above
+    // (independent: complex solves and Wk's factors), to 1e-12 of the mean
+    // square (measured 7.8e-15 to 2.4e-14 on these eight networks: the
+    // Simpson rule in ln f converges fast on this smooth integrand), and (2)
+    // the band model, `accel_wk_rms` on a fine wide grid (1e-3 … 1e4 Hz,
+    // 400 000 log-spaced points, white road velocity, no blend), to 1e-8 of
+    // a_w (the issue asks 1e-6; measured 1.35e-10 for every network: the
+    // trapezoid's error on that grid and the band's cut tails, Wk's
+    // high-pass below 1e-3 Hz and its f⁻⁶ fall above 1e4 Hz).
+    use suspension::frequency::{Blend, FrequencyGrid, FrequencyModel};
+    let road = Road::paper();
+    let gv = road.velocity_psd();
+    let vehicle = Vehicle::paper();
+    let grid = FrequencyGrid::logarithmic(1e-3, 1e4, 400_000).unwrap();
+    let model = FrequencyModel::new(vehicle, road, grid, Blend::None).unwrap();
+    let mut designs = random_designs(3, 17);
+    designs.push(Design::paper());
+    for d in &designs {
+        let band = model.evaluate(d).unwrap();
+        for (net, band) in networks(&vehicle, d)
+            .into_iter()
+            .zip([band.traditional.accel_wk_rms, band.hvrs_linear.accel_wk_rms])
+        {
+            let exact = exact_metrics(&net, gv).unwrap().accel_wk_rms;
+            let q = weighted_quadrature(&net, gv);
+            assert!(
+                (exact * exact - q).abs() <= 1e-12 * q,
+                "{d:?}: Lyapunov {} vs quadrature {q}",
+                exact * exact
+            );
+            assert!(
+                (band / exact - 1.0).abs() <= 1e-8,
+                "{d:?}: band {band} vs exact {exact}"
+            );
+            // Wk discounts what the body barely feels: a_w is below the
+            // plain RMS (Wk exceeds 1 only between 4.3 and 9.6 Hz, at most
+            // 1.0545 at 6.2 Hz).
+            let plain = exact_metrics(&net, gv).unwrap().accel_rms;
+            assert!(exact < plain, "{d:?}: a_w {exact} vs RMS {plain}");
+        }
+    }
 }
 
 #[test]

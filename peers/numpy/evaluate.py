@@ -25,10 +25,28 @@ import numpy as np
 
 METRICS = [
     "power_total", "power_damper", "power_tyre", "power_hvrs", "accel_rms",
-    "dyn_load_rms", "deflection_rms", "accel_avg", "dyn_load_avg",
+    "accel_wk_rms", "dyn_load_rms", "deflection_rms", "accel_avg", "dyn_load_avg",
     "deflection_avg", "hvrs_stroke_rms",
 ]
 CHUNK = 128  # designs per batch (128-256 measured fastest here; 1024 is 50 % slower)
+
+
+def wk_abs2(hz):
+    """|Wk(j2πf)|² of ISO 2631-1's vertical weighting (ISO 8041's factors:
+    band limits 0.4 Hz and 100 Hz, second-order Butterworth; the
+    acceleration-velocity transition f3 = f4 = 12.5 Hz, Q4 = 0.63; the
+    upward step f5 = 2.37 Hz, Q5 = 0.91, f6 = 3.35 Hz, Q6 = 0.91), evaluated
+    as complex numbers factor by factor."""
+    s = 2j * np.pi * np.asarray(hz, dtype=float)
+    w1, w2, w3, w4, w5, w6 = (2 * np.pi * f for f in (0.4, 100.0, 12.5, 12.5, 2.37, 3.35))
+    q = 1 / np.sqrt(2)
+    high = s * s / (s * s + s * w1 / q + w1 * w1)
+    low = 1 / (1 + s / (q * w2) + (s / w2) ** 2)
+    transition = (1 + s / w3) / (1 + s / (0.63 * w4) + (s / w4) ** 2)
+    step = (w5 / w6) ** 2 * (1 + s / (0.91 * w5) + (s / w5) ** 2) / (
+        1 + s / (0.91 * w6) + (s / w6) ** 2
+    )
+    return np.abs(high * low * transition * step) ** 2
 
 
 def evaluate(designs, conv, chunk=CHUNK):
@@ -45,6 +63,7 @@ def evaluate(designs, conv, chunk=CHUNK):
     h = 0.5 * np.diff(hz)
     trap[:-1] += h
     trap[1:] += h
+    trap_wk = trap * wk_abs2(hz)
     gv = conv["road"]["velocity_psd"]
     blend = conv["blend"]
     if blend not in ("velocity", "none"):
@@ -124,6 +143,7 @@ def evaluate(designs, conv, chunk=CHUNK):
             )
             o["power_total"].append(o["power_damper"][-1] + o["power_tyre"][-1] + o["power_hvrs"][-1])
             o["accel_rms"].append(np.sqrt(ms2["accel"]))
+            o["accel_wk_rms"].append(np.sqrt(gv * (mags["accel"] ** 2) @ trap_wk))
             o["dyn_load_rms"].append(np.sqrt(ms2["load"]))
             o["deflection_rms"].append(np.sqrt(ms2["defl"]))
             o["accel_avg"].append(mags["accel"].mean(axis=1))

@@ -163,6 +163,25 @@ pub fn blend_words(blend: suspension::Blend) -> String {
     }
 }
 
+/// ISO 2631-1 Annex C's comfort band of a weighted RMS acceleration a_w
+/// (m/s²), in its words: `fairly uncomfortable`, or `a little uncomfortable
+/// to fairly uncomfortable` where two bands overlap; none for a value that
+/// is not a finite a_w ≥ 0.
+pub fn comfort_words(a_w: f64) -> Option<String> {
+    suspension::comfort::comfort_reading(a_w)
+        .ok()
+        .filter(|_| a_w.is_finite())
+        .map(|r| r.words())
+}
+
+/// The comfort words of a range of a_w (m/s²), lowest to highest: `fairly
+/// uncomfortable` when both ends read the same, else `a little
+/// uncomfortable … uncomfortable`.
+pub fn comfort_range_words(lo: f64, hi: f64) -> Option<String> {
+    let (a, b) = (comfort_words(lo)?, comfort_words(hi)?);
+    Some(if a == b { a } else { format!("{a} … {b}") })
+}
+
 /// The SI unit of every time-domain metric, by name.
 pub fn time_units() -> std::collections::BTreeMap<&'static str, &'static str> {
     suspension::TimeMetric::ALL

@@ -118,6 +118,7 @@ fn compiled_kernel_only(b: Bencher, which: &str) {
             means: false,
             blend: true,
             traditional: false,
+            comfort: false,
         }
     } else {
         Needs::ALL
@@ -152,6 +153,7 @@ fn kernel_only(b: Bencher, which: &str) {
             means: false,
             blend: true,
             traditional: true,
+            comfort: false,
         }
     } else {
         Needs::ALL
@@ -187,6 +189,7 @@ fn fast_paper_design_search(b: Bencher) {
         means: false,
         blend: true,
         traditional: false,
+        comfort: false,
     };
     b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
 }
@@ -202,6 +205,7 @@ fn previous_paper_design_search(b: Bencher) {
         means: false,
         blend: true,
         traditional: false,
+        comfort: false,
     };
     b.bench(|| model.evaluate_with_sets(black_box(&d), needs).unwrap());
 }
@@ -216,6 +220,7 @@ fn fast_paper_design_lean(b: Bencher) {
         means: false,
         blend: true,
         traditional: true,
+        comfort: false,
     };
     b.bench(|| model.evaluate_with(black_box(&d), needs).unwrap());
 }

@@ -12,6 +12,7 @@ fn main() {
             means: false,
             blend: true,
             traditional: true,
+            comfort: false,
         }
     } else {
         suspension::frequency::fast::Needs::ALL

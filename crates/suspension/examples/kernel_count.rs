@@ -27,6 +27,7 @@ fn main() {
         means: false,
         blend: true,
         traditional: false,
+        comfort: false,
     };
     let car = QuarterCar::new(model.vehicle());
     let e = d.physical(model.design_vehicle());

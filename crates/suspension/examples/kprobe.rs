@@ -12,6 +12,7 @@ fn main() {
                 means: false,
                 blend: true,
                 traditional: true,
+                comfort: false,
             },
         ),
         (
@@ -20,6 +21,7 @@ fn main() {
                 means: false,
                 blend: false,
                 traditional: true,
+                comfort: false,
             },
         ),
         ("all", Needs::ALL),

@@ -6,6 +6,7 @@
 //! covariance X solves A X + X Aᵀ + (Gv/2) B Bᵀ = 0, and an output y = c x has
 //! E[y²] = c X cᵀ.
 
+use crate::comfort::{StateSpace, Weighting};
 use crate::error::{ModelError, Result};
 use crate::metrics::Metrics;
 use crate::network::{Network, Output};
@@ -19,6 +20,11 @@ pub struct WhiteNoiseResponse {
     k: DMatrix<f64>,
     c: DMatrix<f64>,
     cr: DVector<f64>,
+    /// The state matrix A and input column B of x' = A x + B w.
+    a: DMatrix<f64>,
+    b: DVector<f64>,
+    /// The road-velocity PSD, (m/s)²/Hz.
+    gv: f64,
     x: DMatrix<f64>,
 }
 
@@ -50,8 +56,34 @@ impl WhiteNoiseResponse {
             k: mats.k,
             c: mats.c,
             cr: mats.cr,
+            a,
+            b,
+            gv,
             x,
         })
+    }
+
+    /// Mean square of a linear output passed through a weighting filter
+    /// (a strictly proper or proper [`StateSpace`], such as ISO 2631-1's
+    /// Wk), over an infinite band: the filter's states appended to the
+    /// car's, and the Lyapunov equation of the whole solved. Fails as
+    /// [`WhiteNoiseResponse::mean_square`] does for the output itself.
+    pub fn weighted_mean_square(&self, output: &Output, weighting: &StateSpace) -> Result<f64> {
+        let car = StateSpace {
+            a: self.a.clone(),
+            b: self.b.clone(),
+            c: self.output_row(output)?,
+            d: 0.0,
+        };
+        let whole = car.series(weighting);
+        if whole.d != 0.0 {
+            return Err(ModelError::NotStrictlyProper {
+                output: output.name,
+            });
+        }
+        let q = (&whole.b * whole.b.transpose()) * (self.gv / 2.0);
+        let x = solve_symmetric_lyapunov(&whole.a, &q)?;
+        Ok((whole.c.transpose() * &x * &whole.c)[(0, 0)])
     }
 
     /// The state covariance X (displacements relative to the road, then velocities).
@@ -143,8 +175,16 @@ impl WhiteNoiseResponse {
 /// evaluated on the exact covariance. Outputs with a road-velocity
 /// feed-through (tyre load and tyre power when cu > 0) are infinite; an output
 /// the network does not have (the HVRS stroke of the traditional car) is 0;
-/// the averages of |H| have no infinite-band meaning and are NaN.
+/// the averages of |H| have no infinite-band meaning and are NaN. The
+/// comfort metric (the Wk-weighted acceleration) solves a second, larger
+/// Lyapunov equation: [`exact_metrics_with`] leaves it out.
 pub fn exact_metrics(net: &Network, gv: f64) -> Result<Metrics> {
+    exact_metrics_with(net, gv, true)
+}
+
+/// [`exact_metrics`], with the Wk-weighted acceleration `accel_wk_rms`
+/// computed only when `comfort` (else NaN).
+pub fn exact_metrics_with(net: &Network, gv: f64, comfort: bool) -> Result<Metrics> {
     let w = WhiteNoiseResponse::new(net, gv)?;
     let mean_square = |k| match net.output(k) {
         Ok(o) => w.mean_square(&o).unwrap_or(f64::INFINITY),
@@ -158,7 +198,19 @@ pub fn exact_metrics(net: &Network, gv: f64) -> Result<Metrics> {
             .map(|(i, _)| w.damper_power(i).unwrap_or(f64::INFINITY))
             .sum()
     };
-    Ok(Metrics::from_parts(power, mean_square, |_| f64::NAN))
+    let comfort_mean_square = if comfort {
+        let accel = net.output(crate::network::OutputKind::SprungAcceleration)?;
+        w.weighted_mean_square(&accel, &Weighting::wk().state_space())
+            .unwrap_or(f64::INFINITY)
+    } else {
+        f64::NAN
+    };
+    Ok(Metrics::from_parts(
+        power,
+        mean_square,
+        |_| f64::NAN,
+        comfort_mean_square,
+    ))
 }
 
 /// Solves A X + X Aᵀ + Q = 0 for symmetric X by the reduced Kronecker system

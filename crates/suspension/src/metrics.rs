@@ -21,6 +21,11 @@ pub enum Measure {
     /// Arithmetic mean of |H| per unit road velocity on the grid (the paper's
     /// Table 3 "average amplitude"; no meaning over an infinite band).
     MeanAmplitude(OutputKind),
+    /// ISO 2631-1's frequency-weighted RMS acceleration a_w of the sprung
+    /// mass: √(Gv∫|Wk|²·|H_a|² df), Wk the vertical comfort weighting
+    /// ([`crate::comfort::Weighting::wk`]); blended, the blended
+    /// acceleration magnitude weighted.
+    ComfortRms,
 }
 
 macro_rules! define_metrics {
@@ -153,6 +158,13 @@ define_metrics! {
         words: "sprung-mass acceleration, RMS",
         short: "RMS acceleration",
     }
+    /// ISO 2631-1 frequency-weighted RMS sprung-mass acceleration a_w (vertical weighting Wk).
+    accel_wk_rms => AccelWkRms, "m/s^2" {
+        measure: ComfortRms,
+        time: None,
+        words: "sprung-mass acceleration, ISO 2631-1 Wk-weighted RMS a_w",
+        short: "weighted RMS acceleration a_w",
+    }
     /// RMS relative dynamic tyre load Fd/G.
     dyn_load_rms => DynLoadRms, "1" {
         measure: Rms(RelativeDynamicLoad),
@@ -253,16 +265,19 @@ impl Metrics {
     /// every model does: `power(role)` the mean power of that role's
     /// dampers, W, summed over a metric's roles in their order (from 0.0);
     /// `mean_square(output)` an output's mean square, whose root is its RMS;
-    /// `mean(output)` its average amplitude.
+    /// `mean(output)` its average amplitude; `comfort_mean_square` the
+    /// Wk-weighted mean square of the sprung acceleration, (m/s²)².
     pub fn from_parts(
         power: impl Fn(Role) -> f64,
         mean_square: impl Fn(OutputKind) -> f64,
         mean: impl Fn(OutputKind) -> f64,
+        comfort_mean_square: f64,
     ) -> Self {
         Self::from_measures(|measure| match measure {
             Measure::Power(roles) => roles.iter().fold(0.0, |sum, &r| sum + power(r)),
             Measure::Rms(k) => mean_square(k).sqrt(),
             Measure::MeanAmplitude(k) => mean(k),
+            Measure::ComfortRms => comfort_mean_square.sqrt(),
         })
     }
 
@@ -319,7 +334,9 @@ mod tests {
             Measure::Power(roles) => roles.len() as f64,
             Measure::Rms(k) => 10.0 + k.index() as f64,
             Measure::MeanAmplitude(k) => 100.0 + k.index() as f64,
+            Measure::ComfortRms => 1000.0,
         });
+        assert_eq!(m.accel_wk_rms, 1000.0);
         assert_eq!(m.power_total, 3.0);
         assert_eq!(m.power_damper, 1.0);
         assert_eq!(

@@ -96,11 +96,12 @@ fn every_plan_of_the_compiled_path_equals_the_reference() {
             if slow.hvrs != slow.hvrs_linear {
                 touched += 1;
             }
-            for i in 0..8 {
+            for i in 0..16 {
                 let needs = Needs {
                     means: i & 1 > 0,
                     blend: i & 2 > 0,
                     traditional: i & 4 > 0,
+                    comfort: i & 8 > 0,
                 };
                 let fast = model.evaluate_with(d, needs).unwrap();
                 let blended = if needs.blend || blend == Blend::None {
@@ -120,7 +121,11 @@ fn every_plan_of_the_compiled_path_equals_the_reference() {
                 ] {
                     for m in Metric::ALL {
                         let (x, y) = (m.get(a), m.get(b));
-                        if !computed || (m.is_average() && !needs.means) {
+                        let comfort = *m == Metric::AccelWkRms;
+                        if !computed
+                            || (m.is_average() && !needs.means)
+                            || (comfort && !needs.comfort)
+                        {
                             assert!(x.is_nan(), "{name} {}", m.name());
                         } else {
                             assert!(

@@ -76,6 +76,7 @@ fn evaluations_do_not_allocate() {
         means: false,
         blend: true,
         traditional: false,
+        comfort: false,
     };
     let mut designs = random_designs(60, 29);
     designs.push(Design::paper());

@@ -6,7 +6,8 @@ mod scenarios;
 
 pub use scenarios::{Aggregate, Case, CaseMetrics};
 pub use suspension::frequency::fast::Needs;
-use suspension::lyapunov::exact_metrics;
+use suspension::lyapunov::exact_metrics_with;
+use suspension::metrics::Measure;
 use suspension::{Design, FrequencyModel, Metric, Metrics, ModelError, Network, Road, Vehicle};
 
 /// The design variables, in this order everywhere.
@@ -260,7 +261,8 @@ impl SuspensionProblem {
     }
 
     /// The needs of a search of `configuration` with these objectives and
-    /// constraints: the average amplitudes only when one is used, the
+    /// constraints: the average amplitudes and the comfort-weighted
+    /// acceleration only when one is used, the
     /// traditional car's own sums only when it is the configuration searched
     /// (constraints relative to it use the stored reference).
     pub fn needs_for(
@@ -268,14 +270,16 @@ impl SuspensionProblem {
         objectives: &[Metric],
         constraints: &[Constraint],
     ) -> Needs {
-        let avg = objectives
-            .iter()
-            .chain(constraints.iter().map(|c| &c.metric))
-            .any(|m| m.is_average());
+        let used = || {
+            objectives
+                .iter()
+                .chain(constraints.iter().map(|c| &c.metric))
+        };
         Needs {
-            means: avg,
+            means: used().any(|m| m.is_average()),
             blend: true,
             traditional: configuration == Configuration::Traditional,
+            comfort: used().any(|m| m.measure() == Measure::ComfortRms),
         }
     }
 
@@ -314,7 +318,10 @@ impl SuspensionProblem {
                     Configuration::Hvrs => Network::hvrs(vehicle, &e),
                     Configuration::Traditional => Network::traditional(vehicle, e.cs),
                 }?;
-                Ok((exact_metrics(&net, road.velocity_psd())?, None))
+                Ok((
+                    exact_metrics_with(&net, road.velocity_psd(), needs.comfort)?,
+                    None,
+                ))
             }
         }
     }

@@ -98,6 +98,10 @@ impl MetricSet {
             means: self.0.iter().any(|m| m.is_average()),
             blend: true,
             traditional: true,
+            comfort: self
+                .0
+                .iter()
+                .any(|m| m.measure() == suspension::metrics::Measure::ComfortRms),
         }
     }
 

@@ -15,11 +15,14 @@ pub fn objective_ranges<'a>(
     if results.is_empty() {
         return String::new();
     }
+    let bounds = |vals: &[f64]| -> Option<(f64, f64)> {
+        let finite = vals.iter().copied().filter(|v| v.is_finite());
+        let lo = finite.clone().fold(f64::INFINITY, f64::min);
+        let hi = finite.fold(f64::NEG_INFINITY, f64::max);
+        (lo <= hi).then_some((lo, hi))
+    };
     let range = |vals: Vec<f64>| -> Option<String> {
-        let vals: Vec<f64> = vals.into_iter().filter(|v| v.is_finite()).collect();
-        let lo = vals.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = vals.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-        (lo <= hi).then(|| format!("{}–{}", sig(lo, 5), sig(hi, 5)))
+        bounds(&vals).map(|(lo, hi)| format!("{}–{}", sig(lo, 5), sig(hi, 5)))
     };
     let mut s = String::new();
     for (j, m) in problem.objectives.iter().enumerate() {
@@ -47,6 +50,17 @@ pub fn objective_ranges<'a>(
             s.push_str(&format!(", time domain {r}"));
         }
         s.push('\n');
+        if m.measure() == suspension::metrics::Measure::ComfortRms {
+            let study: Vec<f64> = results.iter().map(|(o, _)| o.0[j].1).collect();
+            if let Some(words) =
+                bounds(&study).and_then(|(lo, hi)| crate::report::comfort_range_words(lo, hi))
+            {
+                s.push_str(&format!(
+                    "  {}: ISO 2631-1 Annex C reads {words} (study model)\n",
+                    m.name()
+                ));
+            }
+        }
     }
     if problem.has_separate_linear_model() {
         s.push_str(

@@ -35,6 +35,20 @@ pub struct BandSums {
     pub squares: PerOutput<f64>,
     /// Σ |H(fᵢ)| / N of acceleration, dynamic load and deflection.
     pub means: [f64; AVERAGED],
+    /// Σ wᵢ |Wk(fᵢ)|² |H_a(fᵢ)|² of the sprung acceleration (ISO 2631-1's
+    /// vertical comfort weighting), (m/s²/(m/s))²·Hz; NaN where not
+    /// computed ([`super::fast::Needs::comfort`]; the baseline kernel never
+    /// computes it).
+    pub comfort: f64,
+}
+
+impl BandSums {
+    /// A network's sums left out: every one NaN.
+    pub const NOT_COMPUTED: Self = Self {
+        squares: PerOutput::splat(f64::NAN),
+        means: [f64::NAN; AVERAGED],
+        comfort: f64::NAN,
+    };
 }
 
 /// Band sums of a pair and of its blend.
@@ -184,6 +198,7 @@ impl Accumulator {
     fn reduce(&self) -> BandSums {
         let mut s = BandSums {
             squares: PerOutput::from_fn(|k| self.squares[k.index()].iter().sum()),
+            comfort: f64::NAN,
             ..BandSums::default()
         };
         for k in 0..AVERAGED {

@@ -9,7 +9,7 @@ use super::spectral::{DamperCoefficients, Magnitudes, assemble, metrics};
 use super::transfer::TransferSet;
 use crate::design::Design;
 use crate::error::{ModelError, Result, non_negative, positive};
-use crate::metrics::{Metric, Metrics};
+use crate::metrics::{Measure, Metric, Metrics};
 use crate::network::{Network, OutputKind};
 use crate::road::Road;
 use crate::vehicle::Vehicle;
@@ -277,7 +277,7 @@ fn from_sums(s: &BandSums, c: DamperCoefficients, gv: f64) -> Metrics {
     // (acceleration, load, deflection): a metric asking for another's is NaN,
     // refused as not finite, never a silent zero.
     let mean = |k: OutputKind| s.means.get(k.index()).copied().unwrap_or(f64::NAN);
-    assemble(|k| gv * s.squares[k], mean, c)
+    assemble(|k| gv * s.squares[k], mean, gv * s.comfort, c)
 }
 
 /// As [`finite`], for what `needs` computed only (the average amplitudes
@@ -295,6 +295,7 @@ fn finite_where(p: PairMetrics, needs: Needs) -> Result<PairMetrics> {
         if let Some(metric) = Metric::ALL
             .iter()
             .filter(|k| needs.means || !k.is_average())
+            .filter(|k| needs.comfort || k.measure() != Measure::ComfortRms)
             .find(|k| !k.get(m).is_finite())
         {
             return Err(ModelError::NotFinite {

@@ -43,6 +43,7 @@ const KINDS: usize = OutputKind::COUNT;
 /// Outputs whose average amplitude is a metric (acceleration, load, deflection).
 const AVERAGED: usize = 3;
 const DEFORMATION: usize = OutputKind::HvrsDeformation.index();
+const ACCEL: usize = OutputKind::SprungAcceleration.index();
 const HVRS_ONLY: [usize; 2] = [OutputKind::HvrsVelocity.index(), DEFORMATION];
 /// Moments M₋₁ … M_{CAPACITY−1}.
 const MOMENTS: usize = CAPACITY + 1;
@@ -61,6 +62,10 @@ pub struct Needs {
     /// of the HVRS needs the traditional car only where the blend mixes it
     /// in, and then only at those frequencies).
     pub traditional: bool,
+    /// The comfort sum, ISO 2631-1's Wk-weighted acceleration
+    /// ([`BandSums::comfort`]: its own moments, one more dot product per
+    /// moment and frequency); `false` leaves it NaN.
+    pub comfort: bool,
 }
 
 impl Needs {
@@ -69,6 +74,7 @@ impl Needs {
         means: true,
         blend: true,
         traditional: true,
+        comfort: true,
     };
 }
 
@@ -203,22 +209,28 @@ pub fn pair_sums_portable(
 struct Pass {
     /// M₋₁, then M₀ … M_{P−1}.
     moments: [f64; MOMENTS],
+    /// The same with the weights times |Wk|², when asked.
+    comfort: Option<[f64; MOMENTS]>,
     means: [f64; AVERAGED],
     blended: Vec<usize>,
 }
 
 impl Pass {
     fn reduce(&self, net: &Net) -> BandSums {
-        let m = &self.moments;
+        // P(x)/(xᵠD): Σ cₖ M_{k−q}; M₋₁ is at index 0.
+        let combine = |o: &Option<Out>, m: &[f64; MOMENTS]| match o {
+            Some(o) => (0..o.len)
+                .map(|k| o.p[k] * m[k + 1 - usize::from(o.over_x)])
+                .sum(),
+            None => 0.0,
+        };
         BandSums {
-            squares: PerOutput::from_fn(|kind| match &net.outputs[kind.index()] {
-                // P(x)/(xᵠD): Σ cₖ M_{k−q}; M₋₁ is at index 0.
-                Some(o) => (0..o.len)
-                    .map(|k| o.p[k] * m[k + 1 - usize::from(o.over_x)])
-                    .sum(),
-                None => 0.0,
-            }),
+            squares: PerOutput::from_fn(|kind| combine(&net.outputs[kind.index()], &self.moments)),
             means: self.means,
+            comfort: self
+                .comfort
+                .as_ref()
+                .map_or(f64::NAN, |m| combine(&net.outputs[ACCEL], m)),
         }
     }
 }
@@ -236,13 +248,22 @@ struct BlendTest<'a> {
 /// D and w/D per frequency, then each moment as a dot product with the
 /// powers of x built in place.
 #[inline(always)]
-fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTest>) -> Pass {
+fn pass_for(
+    net: &Net,
+    grid: &FrequencyGrid,
+    (means, comfort): (bool, bool),
+    blend: Option<BlendTest>,
+) -> Pass {
     let n = grid.x.len();
     let blocks = n / LANES;
     let x = &grid.x[..blocks * LANES];
     let ix = &grid.inv_x[..blocks * LANES];
     let (wi, dv) = weights_over_d(&net.den[..net.den_len], x, &grid.trapezoid, ix);
     let moments = moments(net.moments, &wi, x, ix);
+    let comfort = comfort.then(|| {
+        let wc: Vec<f64> = wi.iter().zip(&grid.wk2).map(|(w, c)| w * c).collect();
+        self::moments(net.moments, &wc, x, ix)
+    });
     let mut avg = [0.0; AVERAGED];
     if means {
         for (avg, o) in avg.iter_mut().zip(&net.outputs) {
@@ -260,6 +281,7 @@ fn pass_for(net: &Net, grid: &FrequencyGrid, means: bool, blend: Option<BlendTes
     };
     Pass {
         moments,
+        comfort,
         means: avg,
         blended,
     }
@@ -407,20 +429,19 @@ fn kernel(
         mh2: mh * mh,
         displacement: blend == Blend::Displacement,
     });
-    let ph = pass_for(&nh, grid, needs.means, test);
+    let asked = (needs.means, needs.comfort);
+    let ph = pass_for(&nh, grid, asked, test);
     let nt = (needs.traditional || !ph.blended.is_empty()).then(|| traditional.net());
     let traditional = match &nt {
-        Some(nt) if needs.traditional => pass_for(nt, grid, needs.means, None).reduce(nt),
-        _ => BandSums {
-            squares: PerOutput::from_fn(|_| f64::NAN),
-            means: [f64::NAN; AVERAGED],
-        },
+        Some(nt) if needs.traditional => pass_for(nt, grid, asked, None).reduce(nt),
+        _ => BandSums::NOT_COMPUTED,
     };
     let hvrs = ph.reduce(&nh);
     let mut blended = hvrs;
     if let (Some(_), Some(nt)) = (def, &nt) {
         let mut corr_squares = [0.0; KINDS];
         let mut corr_means = [0.0; AVERAGED];
+        let mut corr_comfort = 0.0;
         for &i in &ph.blended {
             let (x, w, wm) = (grid.x[i], grid.trapezoid[i], grid.mean[i]);
             let (ht, hh) = (point_abs2(nt, x), point_abs2(&nh, x));
@@ -441,6 +462,9 @@ fn kernel(
                 if k < AVERAGED && needs.means {
                     corr_means[k] += wm * (bl - h);
                 }
+                if k == ACCEL && needs.comfort {
+                    corr_comfort += grid.trapezoid_wk[i] * (bl * bl - hh[k]);
+                }
             }
         }
         for (k, kind) in OutputKind::ALL.into_iter().enumerate() {
@@ -449,6 +473,7 @@ fn kernel(
         for k in 0..AVERAGED {
             blended.means[k] += corr_means[k];
         }
+        blended.comfort += corr_comfort;
     }
     PairSums {
         traditional,
@@ -558,7 +583,7 @@ mod tests {
         let (_, hvrs, grid) = cars();
         let set = TransferSet::new(&hvrs);
         let net = Net::new(&set);
-        let pass = pass_for(&net, &grid, false, None);
+        let pass = pass_for(&net, &grid, (false, false), None);
         let d = set.determinant_abs2.coeffs();
         for m in -1..net.moments as i32 {
             let direct: f64 = grid

@@ -26,6 +26,13 @@ pub struct FrequencyGrid {
     /// wᵢ·xᵢᵐ (trapezoid weight times ω^{2m}, Hz·rad^{2m}/s^{2m}) for
     /// m = 1 … [`POWERS`], one padded array after the other: [m − 1][point].
     pub(crate) powers: Vec<f64>,
+    /// |Wk(fᵢ)|², ISO 2631-1's vertical comfort weighting squared, padded
+    /// with zeros.
+    pub(crate) wk2: Vec<f64>,
+    /// The trapezoid weights times |Wk|² (Σ over them integrates |Wk·H|²).
+    pub(crate) trapezoid_wk: Vec<f64>,
+    /// [`FrequencyGrid::powers`] times |Wk|²: wᵢ·|Wk(fᵢ)|²·xᵢᵐ.
+    pub(crate) powers_wk: Vec<f64>,
 }
 
 impl FrequencyGrid {
@@ -67,6 +74,10 @@ impl FrequencyGrid {
         let mean = (0..padded)
             .map(|i| if i < n { 1.0 / n as f64 } else { 0.0 })
             .collect();
+        let wk = crate::comfort::Weighting::wk();
+        let wk2 = (0..padded)
+            .map(|i| hz.get(i).map_or(0.0, |&f| wk.magnitude_squared(f)))
+            .collect();
         let mut grid = Self {
             hz,
             x,
@@ -74,20 +85,32 @@ impl FrequencyGrid {
             trapezoid,
             mean,
             powers: Vec::new(),
+            wk2,
+            trapezoid_wk: Vec::new(),
+            powers_wk: Vec::new(),
         };
-        grid.powers = grid.weighted_powers();
+        grid.derive_weights();
         Ok(grid)
     }
 
-    /// wᵢ·xᵢᵐ, m = 1 … [`POWERS`] (see [`FrequencyGrid::powers`]).
-    fn weighted_powers(&self) -> Vec<f64> {
-        let mut out = Vec::with_capacity(self.x.len() * POWERS);
-        let mut t: Vec<f64> = self
-            .x
+    /// The weights derived from the trapezoid's: the powers, and both
+    /// weighted by |Wk|².
+    fn derive_weights(&mut self) {
+        self.trapezoid_wk = self
+            .trapezoid
             .iter()
-            .zip(&self.trapezoid)
-            .map(|(x, w)| w * x)
+            .zip(&self.wk2)
+            .map(|(w, c)| w * c)
             .collect();
+        self.powers = self.weighted_powers(&self.trapezoid);
+        self.powers_wk = self.weighted_powers(&self.trapezoid_wk);
+    }
+
+    /// wᵢ·xᵢᵐ, m = 1 … [`POWERS`], for weights `w` (see
+    /// [`FrequencyGrid::powers`]).
+    fn weighted_powers(&self, w: &[f64]) -> Vec<f64> {
+        let mut out = Vec::with_capacity(self.x.len() * POWERS);
+        let mut t: Vec<f64> = self.x.iter().zip(w).map(|(x, w)| w * x).collect();
         for _ in 0..POWERS {
             out.extend_from_slice(&t);
             for (t, x) in t.iter_mut().zip(&self.x) {
@@ -138,7 +161,7 @@ impl FrequencyGrid {
         for (w, &f) in out.trapezoid.iter_mut().zip(&self.hz) {
             *w *= shape(f);
         }
-        out.powers = out.weighted_powers();
+        out.derive_weights();
         out
     }
 
@@ -157,6 +180,11 @@ impl FrequencyGrid {
     /// Trapezoid weights of the real points, Hz.
     pub fn weights(&self) -> &[f64] {
         &self.trapezoid[..self.hz.len()]
+    }
+    /// The trapezoid weights times |Wk(f)|² (ISO 2631-1's vertical comfort
+    /// weighting squared) of the real points, Hz.
+    pub fn comfort_weights(&self) -> &[f64] {
+        &self.trapezoid_wk[..self.hz.len()]
     }
     /// Lowest and highest frequency, Hz.
     pub fn band(&self) -> (f64, f64) {

@@ -87,16 +87,25 @@ pub fn metrics(m: &Magnitudes, c: DamperCoefficients, grid: &FrequencyGrid, gv: 
         m.get(k)
             .map_or(0.0, |v| v.iter().sum::<f64>() / v.len() as f64)
     };
-    assemble(integral, mean, c)
+    let comfort = m.get(OutputKind::SprungAcceleration).map_or(0.0, |v| {
+        gv * v
+            .iter()
+            .zip(grid.comfort_weights())
+            .map(|(a, w)| w * a * a)
+            .sum::<f64>()
+    });
+    assemble(integral, mean, comfort, c)
 }
 
-/// Metrics from per-output band integrals Gv ∫|H|² df (`integral`) and
-/// average amplitudes (`mean`): each metric's [`Measure`](crate::metrics::Measure) evaluated, the one
+/// Metrics from per-output band integrals Gv ∫|H|² df (`integral`),
+/// average amplitudes (`mean`) and the sprung acceleration's Wk-weighted
+/// integral Gv ∫|Wk·H_a|² df (`comfort`): each metric's [`Measure`](crate::metrics::Measure) evaluated, the one
 /// mapping both frequency paths use. A damper's power is c·Gv∫|H_v|² df of the
 /// velocity across it ([`velocity_across`]).
 pub(crate) fn assemble(
     integral: impl Fn(OutputKind) -> f64,
     mean: impl Fn(OutputKind) -> f64,
+    comfort: f64,
     c: DamperCoefficients,
 ) -> Metrics {
     let power = |role: Role| {
@@ -107,7 +116,7 @@ pub(crate) fn assemble(
         };
         coefficient * integral(velocity_across(role))
     };
-    Metrics::from_parts(power, &integral, mean)
+    Metrics::from_parts(power, &integral, mean, comfort)
 }
 
 /// The output whose band integral gives the power of a role's damper: the

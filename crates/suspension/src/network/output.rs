@@ -89,6 +89,13 @@ impl OutputKind {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PerOutput<T>([T; OutputKind::COUNT]);
 
+impl<T: Copy> PerOutput<T> {
+    /// The same value for every kind.
+    pub const fn splat(value: T) -> Self {
+        Self([value; OutputKind::COUNT])
+    }
+}
+
 impl<T> PerOutput<T> {
     /// A value per kind from `f`.
     pub fn from_fn(mut f: impl FnMut(OutputKind) -> T) -> Self {

@@ -117,6 +117,14 @@ fn footer(study: &Evaluate, out: &EvaluateOutput, reported: usize, shown: usize)
     } else {
         "design-scenario rows"
     };
+    if study.metrics.metrics()[..shown]
+        .iter()
+        .any(|m| m.measure() == suspension::metrics::Measure::ComfortRms)
+    {
+        s.push_str(
+            "  accel_wk_rms is ISO 2631-1's a_w; Annex C reads < 0.315 m/s² not uncomfortable, 0.315–0.63 a little, 0.5–1 fairly, 0.8–1.6 uncomfortable, 1.25–2.5 very, > 2 extremely uncomfortable\n",
+        );
+    }
     if reported > shown {
         s.push_str(&format!(
             "  {shown} of the {reported} metrics reported shown; the result file has every one\n"

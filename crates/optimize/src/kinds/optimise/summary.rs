@@ -31,6 +31,11 @@ pub(super) fn summary(study: &Optimise, out: &OptimiseOutput) -> String {
         var(d.u_h()),
         var(d.xi())
     );
+    if metric.measure() == suspension::metrics::Measure::ComfortRms
+        && let Some(words) = crate::report::comfort_words(o.objective.0[0].1)
+    {
+        s.push_str(&format!("  {name}: ISO 2631-1 Annex C reads {words}\n"));
+    }
     for a in &o.active_constraints {
         s.push_str(&active_line(a, name));
     }

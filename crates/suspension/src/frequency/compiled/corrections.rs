@@ -32,6 +32,8 @@ pub(super) const TEST: usize = 4;
 pub(super) struct Corrections {
     pub(super) squares: [Block; KINDS],
     pub(super) means: [Block; AVERAGED],
+    /// Of the comfort sum Σ w|Wk|²|H_a|² (when the pass computes it).
+    pub(super) comfort: Block,
     pub(super) points: usize,
 }
 
@@ -40,6 +42,7 @@ impl Corrections {
     pub(super) const NONE: Self = Self {
         squares: [[0.0; LANES]; KINDS],
         means: [[0.0; LANES]; AVERAGED],
+        comfort: [0.0; LANES],
         points: 0,
     };
 }
@@ -47,14 +50,16 @@ impl Corrections {
 /// The blend in one block: in the lanes with P < 1, each amplitude becomes
 /// P·|H_HVRS| + (1 − P)·|H_traditional| and the HVRS's own P·|H_HVRS|; the
 /// corrections to the HVRS sums are accumulated per lane. `inv` is the
-/// pass's 1/D of the block.
+/// pass's 1/D of the block; `(w, wc)` the trapezoid weights and, when the
+/// comfort sum is computed, the same times |Wk|² (the blended acceleration
+/// magnitude weighted).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub(super) fn blend_block<const R: usize, const I: usize, const M: usize>(
     net: &Coefficients<R, I, M>,
     plan: &BlendPlan,
     x: &Block,
-    w: &Block,
+    (w, wc): (&Block, Option<&Block>),
     wm: &Block,
     d: &Block,
     inv: &Block,
@@ -90,6 +95,12 @@ pub(super) fn blend_block<const R: usize, const I: usize, const M: usize>(
             bl[l] = p[l] * h[l] + (1.0 - p[l]) * (ht[l] * invt[l]).sqrt();
             let v = w[l] * (bl[l] * bl[l] - h2);
             c.squares[k][l] += if over[l] { v } else { 0.0 };
+        }
+        if let (ACCEL, Some(wc)) = (k, wc) {
+            for l in 0..LANES {
+                let v = wc[l] * (bl[l] * bl[l] - hh[l] * inv[l]);
+                c.comfort[l] += if over[l] { v } else { 0.0 };
+            }
         }
         if k < AVERAGED && plan.means {
             for l in 0..LANES {

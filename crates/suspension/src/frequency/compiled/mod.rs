@@ -52,7 +52,7 @@ use super::baseline::{BandSums, PairSums};
 use super::blend::Blend;
 use super::fast::Needs;
 use super::grid::{FrequencyGrid, LANES};
-use crate::network::{OutputKind, PerOutput};
+use crate::network::OutputKind;
 use block::total;
 use corrections::{BlendPlan, TEST};
 use pass::pass;
@@ -128,23 +128,20 @@ fn kernel(
         means: needs.means,
     });
     let ph = if needs.means {
-        pass::<4, 3, 6, true>(hvrs, grid, plan.as_ref())
+        pass::<4, 3, 6, true>(hvrs, grid, plan.as_ref(), needs.comfort)
     } else {
-        pass::<4, 3, 6, false>(hvrs, grid, plan.as_ref())
+        pass::<4, 3, 6, false>(hvrs, grid, plan.as_ref(), needs.comfort)
     };
     let hv = ph.reduce(hvrs);
     let traditional = if needs.traditional {
         let pt = if needs.means {
-            pass::<3, 2, 4, true>(traditional, grid, None)
+            pass::<3, 2, 4, true>(traditional, grid, None, needs.comfort)
         } else {
-            pass::<3, 2, 4, false>(traditional, grid, None)
+            pass::<3, 2, 4, false>(traditional, grid, None, needs.comfort)
         };
         pt.reduce(traditional)
     } else {
-        BandSums {
-            squares: PerOutput::from_fn(|_| f64::NAN),
-            means: [f64::NAN; AVERAGED],
-        }
+        BandSums::NOT_COMPUTED
     };
     let mut blended = hv;
     let c = &ph.corrections;
@@ -155,6 +152,7 @@ fn kernel(
         for k in 0..AVERAGED {
             blended.means[k] += total(&c.means[k]);
         }
+        blended.comfort += total(&c.comfort);
     }
     PairSums {
         traditional,

@@ -9,15 +9,17 @@
 use super::block::{at, determinant, numerator, total};
 use super::closed_form::{Coefficients, horner};
 use super::corrections::{BlendPlan, Corrections, TEST, any_positive, blend_block};
-use super::{AVERAGED, Block};
+use super::{ACCEL, AVERAGED, Block};
 use crate::frequency::baseline::BandSums;
 use crate::frequency::grid::{FrequencyGrid, LANES, POWERS};
 use crate::network::PerOutput;
 
-/// One network's pass: the moments M₁ … M_M, the average amplitudes and
+/// One network's pass: the moments M₁ … M_M, the comfort moments (the same
+/// with the weights times |Wk|², when asked), the average amplitudes and
 /// the blend's corrections, summed over the lanes.
 pub(super) struct Pass<const M: usize> {
     pub(super) moments: [f64; M],
+    pub(super) comfort: Option<[f64; M]>,
     pub(super) means: [f64; AVERAGED],
     pub(super) corrections: Corrections,
 }
@@ -46,14 +48,17 @@ const STRIP: usize = 32;
 /// One network's pass over the grid, strip by strip: D and 1/D, two blocks
 /// per division; then each moment as one dot product over the strip (its
 /// accumulator stays in registers); the blend test per block and, where it
-/// flags a lane, the blend; the means (`MEANS`).
+/// flags a lane, the blend; the means (`MEANS`); with `comfort`, the
+/// moments again with the comfort-weighted powers (`grid.powers_wk`).
 #[inline(always)]
 pub(super) fn pass<const R: usize, const I: usize, const M: usize, const MEANS: bool>(
     net: &Coefficients<R, I, M>,
     grid: &FrequencyGrid,
     blend: Option<&BlendPlan>,
+    comfort: bool,
 ) -> Pass<M> {
     let mut m = [[0.0; LANES]; POWERS];
+    let mut mc = [[0.0; LANES]; POWERS];
     let mut a = [[0.0; LANES]; AVERAGED];
     let mut c = Corrections::NONE;
     // Without a blend the test never fires (q = 0, D > 0).
@@ -86,15 +91,9 @@ pub(super) fn pass<const R: usize, const I: usize, const M: usize, const MEANS: 
                 inv[k][l] = 1.0 / d[k][l];
             }
         }
-        for (k, acc) in m.iter_mut().enumerate().take(M) {
-            let p = &grid.powers[k * n + lo..k * n + hi];
-            let mut s = *acc;
-            for (iv, p) in inv.iter().zip(p.chunks_exact(LANES)) {
-                for l in 0..LANES {
-                    s[l] += iv[l] * p[l];
-                }
-            }
-            *acc = s;
+        moments::<M>(&mut m, &inv, &grid.powers, n, lo, hi);
+        if comfort {
+            moments::<M>(&mut mc, &inv, &grid.powers_wk, n, lo, hi);
         }
         if blend.is_some() || MEANS {
             for (b, ((x, dv), iv)) in x.chunks_exact(LANES).zip(&d).zip(&inv).enumerate() {
@@ -112,7 +111,8 @@ pub(super) fn pass<const R: usize, const I: usize, const M: usize, const MEANS: 
                     }
                     if any_positive(&g) {
                         let (w, wm) = (at(&grid.trapezoid, i), at(&grid.mean, i));
-                        blend_block(net, plan, x, w, wm, dv, iv, &mut c);
+                        let wc = comfort.then(|| at(&grid.trapezoid_wk, i));
+                        blend_block(net, plan, x, (w, wc), wm, dv, iv, &mut c);
                     }
                 }
             }
@@ -121,28 +121,59 @@ pub(super) fn pass<const R: usize, const I: usize, const M: usize, const MEANS: 
     }
     Pass {
         moments: std::array::from_fn(|k| total(&m[k])),
+        comfort: comfort.then(|| std::array::from_fn(|k| total(&mc[k]))),
         means: a.map(|b| total(&b)),
         corrections: c,
     }
 }
 
+/// Adds one strip (points `lo..hi` of `n`) to each moment's per-lane
+/// accumulator: Σ (1/D)·wxᵐ over the strip, `powers` the weighted powers
+/// ([m − 1][point]); one dot product a moment, its accumulator in registers.
+#[inline(always)]
+fn moments<const M: usize>(
+    m: &mut [Block; POWERS],
+    inv: &[Block; STRIP],
+    powers: &[f64],
+    n: usize,
+    lo: usize,
+    hi: usize,
+) {
+    for (k, acc) in m.iter_mut().enumerate().take(M) {
+        let p = &powers[k * n + lo..k * n + hi];
+        let mut s = *acc;
+        for (iv, p) in inv.iter().zip(p.chunks_exact(LANES)) {
+            for l in 0..LANES {
+                s[l] += iv[l] * p[l];
+            }
+        }
+        *acc = s;
+    }
+}
+
 impl<const M: usize> Pass<M> {
-    /// The band sums: Σ w|H|² = Σₘ cₘ·Mₘ₊₁ per output.
+    /// The band sums: Σ w|H|² = Σₘ cₘ·Mₘ₊₁ per output, and the comfort
+    /// sum Σ w|Wk|²|H_a|² the same way from the comfort moments (NaN when
+    /// not asked for).
     #[inline(always)]
     pub(super) fn reduce<const R: usize, const I: usize>(
         &self,
         net: &Coefficients<R, I, M>,
     ) -> BandSums {
+        let combine = |c: &[f64; M], moments: &[f64; M]| {
+            let mut s = 0.0;
+            for k in 0..M {
+                s += c[k] * moments[k];
+            }
+            s
+        };
         BandSums {
-            squares: PerOutput::from_fn(|kind| {
-                let c = &net.out[kind.index()];
-                let mut s = 0.0;
-                for k in 0..M {
-                    s += c[k] * self.moments[k];
-                }
-                s
-            }),
+            squares: PerOutput::from_fn(|kind| combine(&net.out[kind.index()], &self.moments)),
             means: self.means,
+            comfort: self
+                .comfort
+                .as_ref()
+                .map_or(f64::NAN, |mc| combine(&net.out[ACCEL], mc)),
         }
     }
 }

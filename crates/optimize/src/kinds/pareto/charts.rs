@@ -169,7 +169,11 @@ impl Pareto {
                 format!("front-{}-{}.svg", i + 1, j + 1)
             },
             chart: Chart {
-                notes: parts.notes.clone(),
+                notes: {
+                    let mut notes = parts.notes.clone();
+                    notes.extend(comfort_note(p, out, i, j));
+                    notes
+                },
                 title: format!("{front}{of}, {}: {shown}", parts.problem),
                 x_label: axis(i),
                 y_label: axis(j),
@@ -251,6 +255,7 @@ impl Pareto {
                 vec![(q.objectives[i], q.objectives[j])],
             ));
         }
+        list.extend(comfort_edges(&self.space.problem, out, parts, i, j));
         list.push(Series::new(
             Look::Traditional,
             Mark::Square,
@@ -319,4 +324,97 @@ fn jump(jumps: &[[f64; 2]], a: f64, b: f64) -> bool {
     jumps
         .iter()
         .any(|d| (near(d[0], a) && near(d[1], b)) || (near(d[0], b) && near(d[1], a)))
+}
+
+/// The objective among `i`, `j` (x, y) that is ISO 2631-1's a_w, as
+/// (its index, whether it is the y axis).
+fn comfort_axis(p: &SuspensionProblem, i: usize, j: usize) -> Option<(usize, bool)> {
+    let comfort = |k: usize| p.objectives[k].measure() == suspension::metrics::Measure::ComfortRms;
+    if comfort(j) {
+        Some((j, true))
+    } else {
+        comfort(i).then_some((i, false))
+    }
+}
+
+/// The range of `values`' finite ones.
+fn range(values: impl Iterator<Item = f64> + Clone) -> Option<(f64, f64)> {
+    let v = values.filter(|v| v.is_finite());
+    let lo = v.clone().fold(f64::INFINITY, f64::min);
+    let hi = v.fold(f64::NEG_INFINITY, f64::max);
+    (lo <= hi).then_some((lo, hi))
+}
+
+/// The front's range of objective `k`.
+fn range_of(out: &ParetoOutput, k: usize) -> Option<(f64, f64)> {
+    range(out.front.iter().map(|f| f.objective(k)))
+}
+
+/// The range of objective `k` over everything a figure draws: the front,
+/// the traditional reference and the paper's design.
+fn drawn_range(out: &ParetoOutput, parts: &Parts, k: usize) -> Option<(f64, f64)> {
+    let extra = [
+        parts.reference.get(k).copied(),
+        parts.paper.as_ref().and_then(|q| q.objectives.get(k).copied()),
+    ];
+    range(
+        out.front
+            .iter()
+            .map(|f| f.objective(k))
+            .chain(extra.into_iter().flatten()),
+    )
+}
+
+/// ISO 2631-1 Annex C's band edges (m/s²) inside the range of a_w the
+/// figure draws, as one dashed grey series of segments across the other
+/// objective's range (none when no edge falls inside, or no axis is a_w).
+fn comfort_edges(
+    p: &SuspensionProblem,
+    out: &ParetoOutput,
+    parts: &Parts,
+    i: usize,
+    j: usize,
+) -> Option<Series> {
+    let (k, on_y) = comfort_axis(p, i, j)?;
+    let (lo, hi) = drawn_range(out, parts, k)?;
+    let (a, b) = drawn_range(out, parts, if on_y { i } else { j })?;
+    let mut edges: Vec<f64> = suspension::comfort::ComfortBand::ALL
+        .iter()
+        .flat_map(|band| {
+            let (l, h) = band.edges_m_s2();
+            [l, h]
+        })
+        .filter(|e| e.is_finite() && *e > lo && *e < hi)
+        .collect();
+    edges.sort_by(f64::total_cmp);
+    edges.dedup();
+    if edges.is_empty() {
+        return None;
+    }
+    let name = format!(
+        "ISO 2631-1 Annex C band edges: {} m/s²",
+        edges
+            .iter()
+            .map(|e| crate::plot::tick_label(*e))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let mut points = Vec::new();
+    for e in edges {
+        let ends = if on_y { [(a, e), (b, e)] } else { [(e, a), (e, b)] };
+        points.extend(ends);
+        points.push((f64::NAN, f64::NAN));
+    }
+    Some(Series::new(Look::Reference, Mark::Dashed, &name, points))
+}
+
+/// A figure note on a front in a_w: how ISO 2631-1 Annex C reads the
+/// front's range.
+fn comfort_note(p: &SuspensionProblem, out: &ParetoOutput, i: usize, j: usize) -> Option<String> {
+    let (k, _) = comfort_axis(p, i, j)?;
+    let (lo, hi) = range_of(out, k)?;
+    let words = crate::report::comfort_range_words(lo, hi)?;
+    Some(format!(
+        "a_w by ISO 2631-1 Annex C (< 0.315 m/s² not uncomfortable … > 2 extremely): the front reads {words}"
+    ))
 }

@@ -6,7 +6,8 @@ use clap::Parser;
 use optimize::cli::Args;
 use optimize::error::{RunError, StudyError};
 use optimize::merge::MergeError;
-use optimize::output::{Target, TargetKind, default_output, same_file, target_kind, write_atomic};
+use optimize::output::guard::{missing_dir, not_a_directory, refuse_inputs};
+use optimize::output::{Target, TargetKind, default_output, target_kind, write_atomic};
 use optimize::shard::Shard;
 use std::path::Path;
 use std::process::ExitCode;
@@ -375,30 +376,6 @@ fn say_beside(dest: &Destination, text: &str) -> anyhow::Result<()> {
     }
 }
 
-/// Refuses any output that is one of the run's inputs (the same canonical
-/// path, or the same device and inode: symbolic and hard links and other
-/// spellings count), before anything is written.
-fn refuse_inputs<E: Into<anyhow::Error>>(
-    outputs: &[(&str, std::path::PathBuf, String)],
-    inputs: &[(std::path::PathBuf, String)],
-    error: impl Fn(&str, String, String) -> E,
-) -> anyhow::Result<()> {
-    for (field, path, what) in outputs {
-        if let Some((input, is)) = inputs.iter().find(|(i, _)| same_file(path, i)) {
-            return Err(error(
-                field,
-                format!(
-                    "{what} is {is}, {:?}, and would replace it (give another path)",
-                    input.display().to_string()
-                ),
-                format!("{:?}", path.display().to_string()),
-            )
-            .into());
-        }
-    }
-    Ok(())
-}
-
 /// `optimize merge`.
 fn merge(shards: &[std::path::PathBuf], out: &Path, quiet: bool) -> anyhow::Result<()> {
     let error = |message: String, got: String| MergeError::Shard {
@@ -460,41 +437,6 @@ fn merge(shards: &[std::path::PathBuf], out: &Path, quiet: bool) -> anyhow::Resu
         }
     }
     Ok(())
-}
-
-/// An output path that is a directory is an error.
-fn not_a_directory<E: Into<anyhow::Error>>(
-    path: &Path,
-    error: impl Fn(String, String) -> E,
-) -> anyhow::Result<()> {
-    if path.is_dir() {
-        return Err(error(
-            "is a directory".into(),
-            format!("{:?}", path.display().to_string()),
-        )
-        .into());
-    }
-    Ok(())
-}
-
-/// A directory named on the command line must exist (a typo must not
-/// create one); only the default `results/` is created as needed.
-fn missing_dir<E: Into<anyhow::Error>>(
-    path: &Path,
-    what: &str,
-    error: impl Fn(String, String) -> E,
-) -> anyhow::Result<()> {
-    match path.parent() {
-        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(error(
-            format!(
-                "{what} {:?} does not exist (create it first)",
-                dir.display().to_string()
-            ),
-            format!("{:?}", path.display().to_string()),
-        )
-        .into()),
-        _ => Ok(()),
-    }
 }
 
 /// Writes to standard output; a reader that has gone (`optimize schema |

@@ -7,6 +7,7 @@
 
 mod atomic;
 pub mod doc;
+pub mod guard;
 mod json;
 pub mod pipeline;
 

@@ -355,7 +355,10 @@ fn range_of(out: &ParetoOutput, k: usize) -> Option<(f64, f64)> {
 fn drawn_range(out: &ParetoOutput, parts: &Parts, k: usize) -> Option<(f64, f64)> {
     let extra = [
         parts.reference.get(k).copied(),
-        parts.paper.as_ref().and_then(|q| q.objectives.get(k).copied()),
+        parts
+            .paper
+            .as_ref()
+            .and_then(|q| q.objectives.get(k).copied()),
     ];
     range(
         out.front
@@ -401,7 +404,11 @@ fn comfort_edges(
     );
     let mut points = Vec::new();
     for e in edges {
-        let ends = if on_y { [(a, e), (b, e)] } else { [(e, a), (e, b)] };
+        let ends = if on_y {
+            [(a, e), (b, e)]
+        } else {
+            [(e, a), (e, b)]
+        };
         points.extend(ends);
         points.push((f64::NAN, f64::NAN));
     }

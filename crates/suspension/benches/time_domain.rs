@@ -14,6 +14,10 @@
 //! wrapper the list does not name (called through its trait object), the
 //! cost of not listing an element.
 //!
+//! The `*_comfort` benches run the same with `SimulationConfig::comfort`:
+//! the sprung acceleration weighted by ISO 2631-1's Wk every step and
+//! measured (a_w, VDV, MTVV, crest factor), the cost of asking for them.
+//!
 //! `cargo bench -p suspension --bench time_domain` (or `just bench`).
 
 use divan::{Bencher, black_box};
@@ -42,6 +46,14 @@ fn cfg() -> SimulationConfig {
     SimulationConfig {
         warmup_s: 0.0,
         ..SimulationConfig::default()
+    }
+}
+
+/// [`cfg`] with the comfort metrics.
+fn comfort() -> SimulationConfig {
+    SimulationConfig {
+        comfort: true,
+        ..cfg()
     }
 }
 
@@ -171,4 +183,34 @@ fn baseline_nalgebra_gas_spring(b: Bencher) {
         }
         black_box(power / steps as f64)
     });
+}
+
+#[divan::bench(sample_count = 10)]
+fn traditional_comfort(b: Bencher) {
+    let (t, _, road, _) = setup();
+    let m = TimeModel::linear(&t);
+    b.bench(|| simulate(black_box(&m), &road, &comfort()).unwrap().metrics);
+}
+
+#[divan::bench(sample_count = 10)]
+fn hvrs_linear_comfort(b: Bencher) {
+    let (_, h, road, _) = setup();
+    let m = TimeModel::linear(&h);
+    b.bench(|| simulate(black_box(&m), &road, &comfort()).unwrap().metrics);
+}
+
+/// `LANES` linear HVRS cars in one batch, with the comfort metrics.
+#[divan::bench(sample_count = 10)]
+fn hvrs_linear_lanes_comfort(b: Bencher) {
+    let (_, h, road, _) = setup();
+    let m = TimeModel::linear(&h);
+    let batch = vec![&m; LANES];
+    b.bench(|| simulate_many(black_box(&batch), &road, &comfort()).len());
+}
+
+#[divan::bench(sample_count = 10)]
+fn hvrs_gas_spring_comfort(b: Bencher) {
+    let (_, h, road, gas) = setup();
+    let m = TimeModel::with_element(&h, gas).unwrap();
+    b.bench(|| simulate(black_box(&m), &road, &comfort()).unwrap().metrics);
 }

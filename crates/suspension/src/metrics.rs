@@ -213,6 +213,9 @@ define_metrics! {
     power_hvrs => PowerHvrs, "W";
     /// RMS sprung-mass acceleration.
     accel_rms => AccelRms, "m/s^2";
+    /// ISO 2631-1 Wk-weighted RMS of the sprung-mass acceleration, a_w (the
+    /// filter run from the start of the warm-up, the RMS over the measured period).
+    accel_wk_rms => AccelWkRms, "m/s^2";
     /// RMS relative dynamic tyre load Fd/G.
     dyn_load_rms => DynLoadRms, "1";
     /// RMS suspension dynamic deflection zs - zu.
@@ -227,6 +230,33 @@ define_metrics! {
     hvrs_stroke_rms => HvrsStrokeRms, "m";
     /// Fraction of the time the HVRS end-stop is engaged.
     endstop_fraction => EndstopFraction, "1";
+    /// Vibration dose value of the Wk-weighted sprung acceleration over the measured
+    /// time, (∫a_w⁴ dt)^¼ (ISO 2631-1 §6.3.2).
+    vdv_wk => VdvWk, "m/s^1.75";
+    /// Maximum transient vibration value: the largest 1 s running RMS of the
+    /// Wk-weighted sprung acceleration (linear integration, ISO 2631-1 §6.3.1; a measured
+    /// period shorter than 1 s gives its RMS).
+    mtvv_wk => MtvvWk, "m/s^2";
+    /// Crest factor of the Wk-weighted sprung acceleration, peak |a_w| over a_w (above
+    /// 9 the basic RMS method is not enough and VDV is the measure to read, ISO 2631-1 §6.2.1).
+    crest_factor_wk => CrestFactorWk, "1";
+}
+
+impl TimeMetric {
+    /// The measures of the Wk-weighted sprung acceleration, which a
+    /// simulation computes only when asked
+    /// (`SimulationConfig::comfort`; NaN otherwise).
+    pub const COMFORT: [TimeMetric; 4] = [
+        TimeMetric::AccelWkRms,
+        TimeMetric::VdvWk,
+        TimeMetric::MtvvWk,
+        TimeMetric::CrestFactorWk,
+    ];
+
+    /// Whether this is one of [`TimeMetric::COMFORT`].
+    pub fn is_comfort(self) -> bool {
+        TimeMetric::COMFORT.contains(&self)
+    }
 }
 
 impl Metric {

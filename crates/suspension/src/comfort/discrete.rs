@@ -112,6 +112,22 @@ impl DiscreteWeighting {
         self.h
     }
 
+    /// The hold's coefficients (Φ = e^{Ah}, g₀, g₁, –): the state advances
+    /// as x_{k+1} = Φ x_k + g₀ u_k + g₁ u_{k+1}.
+    pub fn hold(&self) -> (&DMatrix<f64>, &DVector<f64>, &DVector<f64>) {
+        (&self.phi, &self.g0, &self.g1)
+    }
+
+    /// The output's c and d, –: y_k = cᵀx_k + d u_k.
+    pub fn output(&self) -> (&DVector<f64>, f64) {
+        (&self.c, self.d)
+    }
+
+    /// The correction's taps (β₀, β₁), –: z_k = β₀ y_k + β₁ y_{k−1}.
+    pub fn taps(&self) -> (f64, f64) {
+        self.taps
+    }
+
     /// The response to a sampled sinusoid of `f_hz`, Hz:
     /// [cᵀ(zI − Φ)⁻¹(g₀ + g₁z) + d]·(β₀ + β₁z⁻¹), z = e^{j2πfh}.
     pub fn response(&self, f_hz: f64) -> Result<Complex64> {

@@ -18,11 +18,14 @@
 //!
 //! The window's two end corrections, the energy at its ends and the first
 //! point's outputs are computed per lane by the general loop's own scalar
-//! functions.
+//! functions. The sprung acceleration of every step, warm-up included, is
+//! weighted by Wk lane by lane ([`super::comfort`], as the general loop
+//! weights a fixed-step method's points).
 
 // Index loops over masses and lanes read as the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
+use super::comfort::{Comfort, ComfortValues, WkFilter};
 use super::measure::{Measured, Sums};
 use super::road::RoadSamples;
 use super::simulate::Series;
@@ -276,11 +279,10 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         u1
     }
 
-    /// The integrands at state (q, v) under road (zr, vr), as `instant`
-    /// forms them for a linear model (whose nonlinear terms are zeros).
+    /// The sprung mass's acceleration at state (q, v) under road (zr, vr),
+    /// as [`System::rates`] forms it.
     #[inline(always)]
-    fn observe(&self, q: &[[f64; L]; N], v: &[[f64; L]; N], zr: f64, vr: f64) -> Observed<L> {
-        let sp = self.sprung;
+    fn accel(&self, q: &[[f64; L]; N], v: &[[f64; L]; N], zr: f64, vr: f64) -> [f64; L] {
         let mut accel = [0.0; L];
         for l in 0..L {
             let mut f = self.kr[l] * zr + self.cr[l] * vr;
@@ -289,6 +291,15 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
             }
             accel[l] = f * self.minv[l];
         }
+        accel
+    }
+
+    /// The integrands at state (q, v) under road (zr, vr), as `instant`
+    /// forms them for a linear model (whose nonlinear terms are zeros).
+    #[inline(always)]
+    fn observe(&self, q: &[[f64; L]; N], v: &[[f64; L]; N], zr: f64, vr: f64) -> Observed<L> {
+        let sp = self.sprung;
+        let accel = self.accel(q, v, zr, vr);
         let (mut load, mut tyre) = ([0.0; L], [0.0; L]);
         for (i, k, c) in &self.tyre[..self.tyres] {
             for l in 0..L {
@@ -393,13 +404,15 @@ fn record<const L: usize>(series: &mut [Option<Series>; L], o: &Observed<L>) {
 /// Runs `L` linear systems by their RK4 maps (each of step `dt`, s) from
 /// rest at t = −`warmup` (s) to 0, then over one road period, measuring
 /// every step's point and recording series every `record_dt` s (rounded to
-/// whole steps): what [`super::measure::measure`] returns for each driving
+/// whole steps), the sprung acceleration weighted by `wk` (Wk at `dt`;
+/// None: the comfort metrics NaN):
+/// what [`super::measure::measure`] returns for each driving
 /// [`Rk4Linear`], bitwise. The systems must share a [`Shape`] (not None).
 pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     systems: &[&System<N>; L],
     maps: &[&Rk4Linear<N>; L],
     road: &RoadSamples,
-    dt: f64,
+    (dt, wk): (f64, Option<&WkFilter>),
     warmup: f64,
     record_dt: Option<f64>,
 ) -> [Measured; L] {
@@ -408,6 +421,7 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
             .iter()
             .all(|s| Shape::of(s) == Shape::of(systems[0]))
     );
+    debug_assert!(wk.is_none_or(|w| w.step_s() == dt));
     let lanes = Lanes::new(systems, maps);
     let samples = road.samples();
     // As `Rk4Linear::init`: time in whole steps, two road samples a step.
@@ -417,8 +431,13 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     let mut steps = 0usize;
     let advance =
         |q: &mut Masses<N, L>, v: &mut Masses<N, L>, i: &mut usize| lanes.advance(samples, q, v, i);
+    let mut comfort = wk.map(Comfort::<L>::new);
+    let mut u = road.at(i);
     while k < 0 {
-        advance(&mut q, &mut v, &mut i);
+        if let Some(c) = comfort.as_mut() {
+            c.warm(&lanes.accel(&q, &v, u.0, u.1));
+        }
+        u = advance(&mut q, &mut v, &mut i);
         k += 1;
         steps += 1;
     }
@@ -431,7 +450,6 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
         })
     });
     let t_start = k as f64 * dt;
-    let mut u = road.at(i);
     let (e_start, corrections) = window_start(systems, road, (&q, &v), t_start, u, dt, k < k_stop);
     let mut sums = LaneSums::ZERO;
     let half = 0.5 * dt;
@@ -441,6 +459,9 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     while k < k_stop {
         let o = lanes.observe(&q, &v, u.0, u.1);
         sums.add(w, &o);
+        if let Some(c) = comfort.as_mut() {
+            c.measure(&o.accel);
+        }
         if let Some(e) = every {
             if k_window % e == 0 {
                 record(&mut series, &o);
@@ -461,8 +482,13 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
         let mut s = sums.lane(l, corrections[l]);
         s.correct(systems[l], road, &p, 2.0 * last, 0.0);
         let e_end = systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates);
+        let mut metrics = s.finish(duration, e_end - e_start[l]);
+        comfort
+            .as_ref()
+            .map_or(ComfortValues::NOT_MEASURED, |c| c.finish(l))
+            .write(&mut metrics);
         Measured {
-            metrics: s.finish(duration, e_end - e_start[l]),
+            metrics,
             series: series[l].take(),
             steps,
             rejected: 0,
@@ -521,8 +547,9 @@ mod tests {
         let sys = System::<N>::new(model).unwrap();
         let substeps = crate::time::simulate::rk4_substeps(model.fastest_mode(), 1e-4);
         let map = Rk4Linear::new(&sys, 1e-4, substeps);
-        let want = measure(&sys, road, &mut map.clone(), 1.0, record).unwrap();
-        let [got] = measure_lanes::<N, 1>(&[&sys], &[&map], road, 1e-4, 1.0, record);
+        let want = measure(&sys, road, &mut map.clone(), 1.0, record, true).unwrap();
+        let wk = WkFilter::new(1e-4).unwrap();
+        let [got] = measure_lanes::<N, 1>(&[&sys], &[&map], road, (1e-4, Some(&wk)), 1.0, record);
         assert_eq!(bits(&got.metrics), bits(&want.metrics));
         assert_eq!((got.steps, got.duration), (want.steps, want.duration));
         assert_eq!(got.series, want.series);
@@ -548,6 +575,7 @@ mod tests {
         let cfg = SimulationConfig {
             warmup_s: 1.0,
             linear_substeps: true,
+            comfort: true,
             ..SimulationConfig::default()
         };
         let all = models();

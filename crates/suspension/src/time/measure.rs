@@ -20,6 +20,7 @@
 //! along the trajectory's tangent (the state moved by ±ε·(v, a), the road
 //! by ±ε·(zr′, zr″), the point's pieces held).
 
+use super::comfort::{ComfortValues, Sampler};
 use super::road::RoadSamples;
 use super::simulate::Series;
 use super::stepper::{Point, State, Stepper, interpolate};
@@ -201,6 +202,7 @@ impl Sums {
 
     /// The metrics over `t` seconds integrated, with the stored energy
     /// changed by `stored_change` J.
+    /// The comfort metrics are left at zero ([`super::comfort`] writes them).
     pub(super) fn finish(&self, t: f64, stored_change: f64) -> TimeMetrics {
         let c = &self.corrections;
         let mean = |x: f64, i: usize| (x + c[i]) / t;
@@ -224,6 +226,7 @@ impl Sums {
             hvrs_stroke_peak: self.peak_stroke,
             hvrs_stroke_rms: mean(self.hvrs_stroke, 3).sqrt(),
             endstop_fraction: self.engaged_time / t,
+            ..TimeMetrics::default()
         }
     }
 }
@@ -240,16 +243,19 @@ pub(crate) struct Measured {
 }
 
 /// Runs `stepper` from rest at t = −`warmup` to 0, then over one road
-/// period, measuring every point and recording series every `record_dt` s.
+/// period, measuring every point and recording series every `record_dt` s;
+/// with `comfort`, the sprung acceleration weighted by Wk from the start
+/// ([`super::comfort`]; without, its four metrics are NaN).
 pub(crate) fn measure<const N: usize>(
     sys: &System<N>,
     road: &RoadSamples,
     stepper: &mut impl Stepper<N>,
     warmup: f64,
     record_dt: Option<f64>,
+    comfort: bool,
 ) -> Result<Measured> {
     let t_end = road.period();
-    warm_up(sys, road, stepper, warmup)?;
+    let mut comfort = warm_up(sys, road, stepper, warmup, comfort)?;
     let mut recorder = Recorder::new(record_dt, stepper.fixed_step(), t_end);
     let mut sums = Sums::default();
     let p = stepper.current();
@@ -267,6 +273,15 @@ pub(crate) fn measure<const N: usize>(
             sums.correct(sys, road, before, 2.0 * pending, h);
             pending = half;
             recorder.visit(sys, road, before, now, h, &current);
+            if let Some(c) = comfort.as_mut() {
+                c.visit(
+                    before.t,
+                    before.rates.a[sys.sprung],
+                    now.t,
+                    Some(t_end),
+                    |t| interpolated(sys, road, before, now, h, t).rates.a[sys.sprung],
+                );
+            }
             current = instant(sys, now);
         },
     )?;
@@ -276,8 +291,12 @@ pub(crate) fn measure<const N: usize>(
     let e_end = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
     let (steps, rejected) = stepper.counts();
     let duration = p.t - t_start;
+    let mut metrics = sums.finish(duration, e_end - e_start);
+    comfort
+        .map_or(ComfortValues::NOT_MEASURED, |c| c.finish())
+        .write(&mut metrics);
     Ok(Measured {
-        metrics: sums.finish(duration, e_end - e_start),
+        metrics,
         series: recorder.series,
         steps,
         rejected,
@@ -286,19 +305,55 @@ pub(crate) fn measure<const N: usize>(
     })
 }
 
-/// Starts `stepper` from rest at t = −`warmup` (s) and steps it to 0.
+/// Starts `stepper` from rest at t = −`warmup` (s) and steps it to 0,
+/// with `comfort` weighting the sprung acceleration from the start: the
+/// sampler, ready for the measured period.
 fn warm_up<const N: usize>(
     sys: &System<N>,
     road: &RoadSamples,
     stepper: &mut impl Stepper<N>,
     warmup: f64,
-) -> Result<()> {
+    comfort: bool,
+) -> Result<Option<Sampler>> {
     stepper.init(sys, road, -warmup, State::rest());
-    let mut reached = stepper.current().t >= 0.0;
-    while !reached {
-        reached = stepper.step(sys, road, 0.0)?.reached;
+    let mut sampler = comfort
+        .then(|| Sampler::new(stepper.fixed_step(), stepper.current().t))
+        .transpose()?;
+    if stepper.current().t < 0.0 {
+        stepper.advance(sys, road, 0.0, |before, now, h| {
+            if let Some(c) = sampler.as_mut() {
+                c.visit(before.t, before.rates.a[sys.sprung], now.t, None, |t| {
+                    interpolated(sys, road, before, now, h, t).rates.a[sys.sprung]
+                });
+            }
+        })?;
     }
-    Ok(())
+    Ok(sampler)
+}
+
+/// The point at time `t` (s) inside the step of `h` (s) from `before` to
+/// `now`: the state on the step's cubic Hermite interpolant, the road
+/// there, the laws in the pieces that state is in.
+#[inline]
+fn interpolated<const N: usize>(
+    sys: &System<N>,
+    road: &RoadSamples,
+    before: &Point<N>,
+    now: &Point<N>,
+    h: f64,
+    t: f64,
+) -> Point<N> {
+    let x = interpolate(before, now, h, t);
+    let (zr, vr) = road.at_time(t);
+    let pieces = sys.pieces(&x.q, &x.v, zr, vr);
+    Point {
+        t,
+        x,
+        rates: sys.rates_on(pieces, &x.q, &x.v, zr, vr),
+        zr,
+        vr,
+        pieces,
+    }
 }
 
 /// The series the loop records. A fixed-step method records its own points
@@ -374,18 +429,7 @@ impl Recorder {
             }
             (None, Some(rd)) => {
                 while self.next_record < now.t && self.next_record < self.t_end - 0.5 * rd {
-                    let t = self.next_record;
-                    let x = interpolate(before, now, h, t);
-                    let (zr, vr) = road.at_time(t);
-                    let pieces = sys.pieces(&x.q, &x.v, zr, vr);
-                    let at = Point {
-                        t,
-                        x,
-                        rates: sys.rates_on(pieces, &x.q, &x.v, zr, vr),
-                        zr,
-                        vr,
-                        pieces,
-                    };
+                    let at = interpolated(sys, road, before, now, h, self.next_record);
                     self.record(&instant(sys, &at));
                     self.next_record += rd;
                 }

@@ -9,11 +9,14 @@
 //! - `system`: the fixed-size ODE system assembled from it;
 //! - `stepper`: RK4 and Dormand–Prince, one accepted step at a time;
 //! - [`measure`]: warm-up, the measured period, observers, energy;
+//! - `comfort`: the sprung acceleration weighted by ISO 2631-1's Wk and its
+//!   measures (a_w, VDV, MTVV, crest factor), in every measuring loop;
 //! - `lanes`: the same loop for linear models by their RK4 map, several designs
 //!   at a time, one per SIMD lane (bitwise each design's own run);
 //! - [`simulate`](mod@simulate): configuration, entry point, results;
 //! - [`road`], [`measured`], [`welch`]: generated and measured road profiles, spectra.
 
+mod comfort;
 pub mod element;
 mod lanes;
 pub mod measure;
@@ -25,6 +28,7 @@ mod stepper;
 mod system;
 pub mod welch;
 
+pub use comfort::COMFORT_STEP_S;
 pub use element::{
     ElementState, EndStop, ForceElement, GasSpring, GasTable, HvrsElement, LinearDamper,
     LinearSpring, Linearised, MAX_PIECE, OneWayDamper, ProgressiveSpring,

@@ -3,6 +3,7 @@
 //! stepper ([`super::stepper`]) advances it, and the measuring loop
 //! ([`super::measure`]) warms it up and measures one road period.
 
+use super::comfort::WkFilter;
 pub use super::lanes::LANES;
 use super::lanes::{Shape, measure_lanes};
 use super::measure::{Measured, measure};
@@ -80,6 +81,13 @@ pub struct SimulationConfig {
     /// so a stiff design (a light, heavily damped HVRS mass) costs no more
     /// per step than any other. No effect on nonlinear models.
     pub linear_substeps: bool,
+    /// Weight the sprung acceleration by ISO 2631-1's Wk and measure it:
+    /// `accel_wk_rms`, `vdv_wk`, `mtvv_wk`, `crest_factor_wk`
+    /// ([`super::comfort`]). Off (the default), those four are NaN: the
+    /// filter's eight states and the measures cost about as much a step as
+    /// a linear car's RK4 map and outputs (a linear run takes about 40 %
+    /// longer with it, a nonlinear one a few percent).
+    pub comfort: bool,
 }
 
 impl Default for SimulationConfig {
@@ -90,6 +98,7 @@ impl Default for SimulationConfig {
             record_dt: None,
             welch_segment_s: 10.0,
             linear_substeps: false,
+            comfort: false,
         }
     }
 }
@@ -220,8 +229,15 @@ fn run<const N: usize>(
         // lanes' loop with one lane (the general loop's numbers, bitwise).
         Integrator::Rk4 { dt } if sys.is_linear() && Shape::of(&sys).is_some() => {
             let map = Rk4Linear::new(&sys, dt, substeps);
-            let [m] =
-                measure_lanes::<N, 1>(&[&sys], &[&map], road, dt, cfg.warmup_s, cfg.record_dt);
+            let wk = comfort_filter(cfg, dt)?;
+            let [m] = measure_lanes::<N, 1>(
+                &[&sys],
+                &[&map],
+                road,
+                (dt, wk.as_ref()),
+                cfg.warmup_s,
+                cfg.record_dt,
+            );
             m
         }
         Integrator::Rk4 { dt } if sys.is_linear() => measure(
@@ -230,9 +246,17 @@ fn run<const N: usize>(
             &mut Rk4Linear::new(&sys, dt, substeps),
             cfg.warmup_s,
             cfg.record_dt,
+            cfg.comfort,
         )?,
         Integrator::Rk4 { dt } => {
-            let m = measure(&sys, road, &mut Rk4::new(dt), cfg.warmup_s, cfg.record_dt)?;
+            let m = measure(
+                &sys,
+                road,
+                &mut Rk4::new(dt),
+                cfg.warmup_s,
+                cfg.record_dt,
+                cfg.comfort,
+            )?;
             step_held(model, dt, m.metrics.hvrs_stroke_peak)?;
             m
         }
@@ -242,9 +266,15 @@ fn run<const N: usize>(
             &mut Dopri5::new(rtol, atol, dt_max),
             cfg.warmup_s,
             cfg.record_dt,
+            cfg.comfort,
         )?,
     };
     finish(measured, cfg, substeps)
+}
+
+/// The Wk filter at `dt` (s) when `cfg` asks for the comfort metrics.
+fn comfort_filter(cfg: &SimulationConfig, dt: f64) -> Result<Option<WkFilter>> {
+    cfg.comfort.then(|| WkFilter::new(dt)).transpose()
 }
 
 /// Checks a fixed step `dt` (s) against the stiffest state a nonlinear
@@ -291,6 +321,7 @@ fn finish(measured: Measured, cfg: &SimulationConfig, substeps: usize) -> Result
     let metrics = measured.metrics;
     if let Some(bad) = crate::metrics::TimeMetric::ALL
         .iter()
+        .filter(|m| cfg.comfort || !m.is_comfort())
         .find(|m| !m.get(&metrics).is_finite())
     {
         return Err(ModelError::NotFinite {
@@ -366,6 +397,10 @@ fn batches<const N: usize>(
     let Integrator::Rk4 { dt } = cfg.integrator else {
         return;
     };
+    // A step the weighting refuses is left for `simulate` to report.
+    let Ok(wk) = comfort_filter(cfg, dt) else {
+        return;
+    };
     // Those that would fail validation or assembly are simulated alone
     // (which reports why).
     let ready: Vec<(usize, System<N>)> = group
@@ -405,7 +440,7 @@ fn batches<const N: usize>(
                 &systems,
                 &lane_maps,
                 road,
-                dt,
+                (dt, wk.as_ref()),
                 cfg.warmup_s,
                 cfg.record_dt,
             );

@@ -543,6 +543,11 @@ mod tests {
         TimeMetric::ALL.iter().map(|t| t.get(m).to_bits()).collect()
     }
 
+    /// Whether the comfort metrics were measured.
+    fn weighted(m: &crate::TimeMetrics) -> bool {
+        TimeMetric::COMFORT.iter().all(|t| t.get(m).is_finite())
+    }
+
     fn one_lane<const N: usize>(model: &TimeModel, road: &RoadSamples, record: Option<f64>) {
         let sys = System::<N>::new(model).unwrap();
         let substeps = crate::time::simulate::rk4_substeps(model.fastest_mode(), 1e-4);
@@ -551,6 +556,8 @@ mod tests {
         let wk = WkFilter::new(1e-4).unwrap();
         let [got] = measure_lanes::<N, 1>(&[&sys], &[&map], road, (1e-4, Some(&wk)), 1.0, record);
         assert_eq!(bits(&got.metrics), bits(&want.metrics));
+        // Weighted, not NaN on both sides.
+        assert!(weighted(&got.metrics));
         assert_eq!((got.steps, got.duration), (want.steps, want.duration));
         assert_eq!(got.series, want.series);
     }
@@ -588,6 +595,7 @@ mod tests {
             let got = got.unwrap();
             let want = simulate(m, &road, &cfg).unwrap();
             assert_eq!(bits(&got.metrics), bits(&want.metrics));
+            assert!(weighted(&got.metrics));
             assert_eq!(
                 (got.steps, got.rk4_substeps, got.measured_s),
                 (want.steps, want.rk4_substeps, want.measured_s)

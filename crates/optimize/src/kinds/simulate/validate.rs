@@ -72,6 +72,9 @@ pub(super) fn validate(f: SimulateFile, ctx: &Ctx) -> Result<Simulate, StudyErro
             // A study's dt is the user's: too long for a design is an
             // error naming the limit, not a silent substep.
             linear_substeps: false,
+            // The summary, the results and the CSV report a_w, VDV, MTVV
+            // and the crest factor.
+            comfort: true,
         },
         export_series,
     })

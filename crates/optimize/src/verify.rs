@@ -132,7 +132,10 @@ pub enum TimeDomainCheck {
 }
 
 /// Simulates the traditional suspension and the HVRS of `design` on a road of
-/// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up. A design
+/// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up, with the
+/// comfort metrics (`SimulationConfig::comfort`: the Wk filter runs from the
+/// start of the warm-up, whose 5 s leave 1.4e-4 of its 0.4 Hz high-pass's
+/// start, and costs about a third more a step of a linear model). A design
 /// whose fastest mode needs a shorter step (a light, heavily damped HVRS
 /// mass) steps, when linear, by a precomputed map of as many RK4 substeps as
 /// stability needs (`rk4_substeps`; the road interpolated between its
@@ -171,6 +174,8 @@ pub fn time_domain(
             integrator: Integrator::Rk4 { dt },
             warmup_s: WARMUP_S,
             linear_substeps: true,
+            // Every time metric is reported, and a verdict may read a_w.
+            comfort: true,
             ..SimulationConfig::default()
         };
         let hvrs = simulate(&h, road, &cfg)?;
@@ -216,6 +221,8 @@ pub fn time_domain_many(
         integrator: Integrator::Rk4 { dt: BASE_DT },
         warmup_s: WARMUP_S,
         linear_substeps: true,
+        // Every time metric is reported, and a verdict may read a_w.
+        comfort: true,
         ..SimulationConfig::default()
     };
     let hvrs = simulate_many(&linear.iter().map(|p| &p.1).collect::<Vec<_>>(), road, &cfg);

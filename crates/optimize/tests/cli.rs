@@ -560,6 +560,7 @@ fn simulate_writes_time_metrics_and_spectra() {
             "power_tyre",
             "power_hvrs",
             "accel_rms",
+            "accel_wk_rms",
             "dyn_load_rms",
             "deflection_rms",
             "power_road",
@@ -567,6 +568,9 @@ fn simulate_writes_time_metrics_and_spectra() {
             "hvrs_stroke_peak",
             "hvrs_stroke_rms",
             "endstop_fraction",
+            "vdv_wk",
+            "mtvv_wk",
+            "crest_factor_wk",
         ] {
             assert!(r[config][n].as_f64().unwrap().is_finite(), "{config}.{n}");
         }
@@ -580,6 +584,7 @@ fn simulate_writes_time_metrics_and_spectra() {
     assert_eq!(v["conventions"]["hvrs_element"]["type"], "gas_spring");
     assert_eq!(v["units"]["hvrs_stroke_peak"], "m");
     assert_eq!(v["units"]["energy_residual"], "1");
+    assert_eq!(v["units"]["vdv_wk"], "m/s^1.75");
     // --seed draws another road: recorded, and the metrics move.
     let o = optimize(
         &[

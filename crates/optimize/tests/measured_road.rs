@@ -91,8 +91,10 @@ fn a_generated_profile_round_trips_through_a_csv() {
     let (_, hvrs) = FrequencyModel::paper().unwrap().networks(&design).unwrap();
     // As the study builds it: the linear HVRS element is the network itself.
     let model = TimeModel::linear(&hvrs);
+    // As the study runs it: with the comfort metrics.
     let cfg = SimulationConfig {
         warmup_s: WARMUP,
+        comfort: true,
         ..SimulationConfig::default()
     };
     let speed = 60.0 / 3.6;

@@ -214,6 +214,37 @@ fn simulate_reports_the_ride_and_what_it_measured_and_writes_a_csv() {
         &summary,
         &sig5(first["traditional"]["dyn_load_rms"].as_f64().unwrap()),
     );
+    // The comfort as ISO 2631-1 reads it: a_w with its Annex C band in
+    // words, VDV, MTVV, the crest factor and its rule.
+    has(
+        &summary,
+        "comfort, ISO 2631-1: the sprung acceleration weighted by Wk (a_w, its Annex C band), VDV, MTVV (1 s running RMS); a crest factor above 9 says the basic RMS method is not enough and VDV is the measure to read",
+    );
+    for want in [
+        "a_w (m/s^2)",
+        "VDV (m/s^1.75)",
+        "MTVV (m/s^2)",
+        "crest factor (–)",
+    ] {
+        has(&summary, want);
+    }
+    for (config, key) in [
+        ("traditional", "accel_wk_rms"),
+        ("hvrs", "accel_wk_rms"),
+        ("hvrs", "vdv_wk"),
+        ("traditional", "mtvv_wk"),
+    ] {
+        has(&summary, &sig5(first[config][key].as_f64().unwrap()));
+    }
+    let band = |config: &str| {
+        suspension::comfort::comfort_reading(first[config]["accel_wk_rms"].as_f64().unwrap())
+            .unwrap()
+            .words()
+    };
+    has(
+        &summary,
+        &format!("trad {}, hvrs {}", band("traditional"), band("hvrs")),
+    );
     // Nothing recorded, no figures: said, and no directory made.
     has(
         &summary,
@@ -228,6 +259,10 @@ fn simulate_reports_the_ride_and_what_it_measured_and_writes_a_csv() {
                 ("power_damper", "power_damper_W"),
                 ("energy_residual", "energy_residual"),
                 ("hvrs_stroke_peak", "hvrs_stroke_peak_m"),
+                ("accel_wk_rms", "accel_wk_rms_m_s2"),
+                ("vdv_wk", "vdv_wk_m_s1_75"),
+                ("mtvv_wk", "mtvv_wk_m_s2"),
+                ("crest_factor_wk", "crest_factor_wk"),
             ] {
                 let got: f64 = row[column(&header, &format!("{model}_{col}"))]
                     .parse()

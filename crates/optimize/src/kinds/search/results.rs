@@ -102,11 +102,12 @@ pub fn row_value(e: &crate::problem::Evaluated, r: &crate::problem::Row) -> f64 
 }
 
 /// A column name with its unit: `power_total_W`, `accel_rms_m_s2`,
-/// `accel_avg_per_s`; ratios (unit 1) have none.
+/// `accel_avg_per_s`, `vdv_wk_m_s1_75`; ratios (unit 1) have none.
 pub fn csv_column(name: &str, unit: &str) -> String {
     let suffix = match unit {
         "1" => "",
         "m/s^2" => "m_s2",
+        "m/s^1.75" => "m_s1_75",
         "1/s" => "per_s",
         "s/m" => "s_per_m",
         u => u,

@@ -1,10 +1,12 @@
 //! The terminal summary of a simulation: the first rows' powers and
-//! accelerations, their ride beside them, what the file holds besides,
-//! and the energy warnings.
+//! accelerations, their ride beside them, their comfort as ISO 2631-1
+//! reads it, what the file holds besides, and the energy warnings.
 
 use super::Simulate;
 use super::report::{DesignRun, SimulateOutput};
 use crate::plot::tick_label;
+use suspension::TimeMetrics;
+use suspension::comfort::{CREST_FACTOR_LIMIT, comfort_reading};
 
 /// Rows of the summary table at most (the result file has every design).
 pub(super) const SUMMARY_ROWS: usize = 20;
@@ -16,11 +18,15 @@ impl Simulate {
         let mut s = self.powers_heading();
         // The ride beside it: road holding, rattle space, the HVRS's travel.
         let mut ride = ride_heading();
+        // And the comfort: a_w, its Annex C band, VDV, MTVV, crest factor.
+        let mut comfort = comfort_heading();
         for (k, r) in out.first.iter().enumerate() {
             push_row(&mut s, &mut ride, out.start + k, r);
+            push_comfort_row(&mut comfort, out.start + k, r);
         }
         if !out.first.is_empty() {
             s.push_str(&ride);
+            s.push_str(&comfort);
         }
         s.push_str(&self.summary_tail(out));
         s
@@ -129,6 +135,90 @@ fn ride_heading() -> String {
     )
 }
 
+/// The comfort table's heading: what it reads and the crest factor's rule.
+fn comfort_heading() -> String {
+    format!(
+        "comfort, ISO 2631-1: the sprung acceleration weighted by Wk (a_w, its Annex C band), \
+         VDV, MTVV (1 s running RMS); a crest factor above {CREST_FACTOR_LIMIT} says the basic \
+         RMS method is not enough and VDV is the measure to read\n\
+         {:>5} | {:>21} | {:>21} | {:>21} | {:>21} | comfort (Annex C)\n\
+         {:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} |\n",
+        "#",
+        "a_w (m/s^2)",
+        "VDV (m/s^1.75)",
+        "MTVV (m/s^2)",
+        "crest factor (–)",
+        "",
+        "trad",
+        "hvrs",
+        "trad",
+        "hvrs",
+        "trad",
+        "hvrs",
+        "trad",
+        "hvrs"
+    )
+}
+
+/// The Annex C band of a_w (m/s²) in words.
+fn band(a_w: f64) -> String {
+    comfort_reading(a_w).map_or_else(|_| format!("no band for {a_w}"), |r| r.words())
+}
+
+/// Row `i`'s line in the comfort table: both cars' a_w, VDV, MTVV and
+/// crest factor, a_w's bands, and, where a crest factor exceeds
+/// [`CREST_FACTOR_LIMIT`], the standard's rule in the line.
+fn push_comfort_row(comfort: &mut String, i: usize, r: &DesignRun) {
+    let sig = crate::report::sig5;
+    match r {
+        DesignRun::Simulated {
+            scenario,
+            traditional: t,
+            hvrs: h,
+            ..
+        } => {
+            let tail = scenario
+                .as_ref()
+                .map_or(String::new(), |name| format!(" | {name}"));
+            let peaky: Vec<&str> = [("traditional", t), ("HVRS", h)]
+                .into_iter()
+                .filter(|(_, m): &(&str, &TimeMetrics)| m.crest_factor_wk > CREST_FACTOR_LIMIT)
+                .map(|(name, _)| name)
+                .collect();
+            let rule = if peaky.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "; crest factor above {CREST_FACTOR_LIMIT} ({}): the basic RMS method is not \
+                     enough, VDV is the measure to read",
+                    peaky.join(" and ")
+                )
+            };
+            comfort.push_str(&format!(
+                "{:>5} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} | {:>10} {:>10} | \
+                 trad {}, hvrs {}{rule}{tail}\n",
+                i,
+                sig(t.accel_wk_rms),
+                sig(h.accel_wk_rms),
+                sig(t.vdv_wk),
+                sig(h.vdv_wk),
+                sig(t.mtvv_wk),
+                sig(h.mtvv_wk),
+                crate::report::sig(t.crest_factor_wk, 3),
+                crate::report::sig(h.crest_factor_wk, 3),
+                band(t.accel_wk_rms),
+                band(h.accel_wk_rms),
+            ));
+        }
+        DesignRun::Infeasible { scenario, .. } => {
+            let tail = scenario
+                .as_ref()
+                .map_or(String::new(), |name| format!(" | {name}"));
+            comfort.push_str(&format!("{i:>5} | infeasible{tail}\n"));
+        }
+    }
+}
+
 /// Row `i`'s line in the powers table `s` and in the ride table `ride`.
 fn push_row(s: &mut String, ride: &mut String, i: usize, r: &DesignRun) {
     let sig = crate::report::sig5;
@@ -168,5 +258,58 @@ fn push_row(s: &mut String, ride: &mut String, i: usize, r: &DesignRun) {
             s.push_str(&format!("{i:>5} | infeasible: {infeasible}{tail}\n"));
             ride.push_str(&format!("{i:>5} | infeasible{tail}\n"));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use suspension::Design;
+
+    fn run(crest_t: f64, crest_h: f64) -> DesignRun {
+        let m = |a_w: f64, crest: f64| TimeMetrics {
+            accel_wk_rms: a_w,
+            vdv_wk: 3.0,
+            mtvv_wk: 0.9,
+            crest_factor_wk: crest,
+            ..TimeMetrics::default()
+        };
+        DesignRun::Simulated {
+            scenario: None,
+            design: Design::paper(),
+            traditional: m(0.55, crest_t),
+            hvrs: m(0.2, crest_h),
+            spectra: None,
+            warnings: Vec::new(),
+        }
+    }
+
+    /// The comfort line names a_w's bands, both where they overlap, and the
+    /// crest-factor rule only where a crest factor exceeds 9 (at 9 the basic
+    /// method still suffices), naming which car.
+    #[test]
+    fn the_comfort_line_gives_the_bands_and_the_crest_factor_rule() {
+        let mut s = String::new();
+        push_comfort_row(&mut s, 3, &run(4.0, 9.0));
+        assert!(
+            s.contains(
+                "trad a little uncomfortable to fairly uncomfortable, hvrs not uncomfortable\n"
+            ),
+            "{s}"
+        );
+        assert!(!s.contains("VDV is the measure"), "{s}");
+        let mut s = String::new();
+        push_comfort_row(&mut s, 3, &run(4.0, 9.5));
+        assert!(
+            s.contains(
+                "; crest factor above 9 (HVRS): the basic RMS method is not enough, \
+                 VDV is the measure to read"
+            ),
+            "{s}"
+        );
+        let mut s = String::new();
+        push_comfort_row(&mut s, 3, &run(12.0, 9.5));
+        assert!(s.contains("(traditional and HVRS)"), "{s}");
+        assert!(s.contains("12.0"), "{s}");
     }
 }

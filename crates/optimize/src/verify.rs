@@ -135,7 +135,7 @@ pub enum TimeDomainCheck {
 /// `spec.duration_s` (seeded), RK4 at 1e-4 s after a 5 s warm-up, with the
 /// comfort metrics (`SimulationConfig::comfort`: the Wk filter runs from the
 /// start of the warm-up, whose 5 s leave 1.4e-4 of its 0.4 Hz high-pass's
-/// start, and costs about a third more a step of a linear model). A design
+/// start, and costs 30–45 % more a step of a linear model). A design
 /// whose fastest mode needs a shorter step (a light, heavily damped HVRS
 /// mass) steps, when linear, by a precomputed map of as many RK4 substeps as
 /// stability needs (`rk4_substeps`; the road interpolated between its

@@ -357,6 +357,45 @@ impl<const L: usize> Comfort<L> {
     }
 }
 
+/// What the lanes loop does with its sprung accelerations: weighs them
+/// ([`Comfort`]) or not ([`Unweighted`]), each its own type so that the
+/// loop is compiled for each and the one without pays nothing.
+pub(crate) trait Weigh<const L: usize> {
+    /// A sample of the warm-up, `a()` the lanes' accelerations.
+    fn warm(&mut self, a: impl FnOnce() -> [f64; L]);
+    /// A sample of the measured period.
+    fn measure(&mut self, a: &[f64; L]);
+    /// Lane `l`'s measures.
+    fn finish(&self, l: usize) -> ComfortValues;
+}
+
+impl<const L: usize> Weigh<L> for Comfort<L> {
+    #[inline(always)]
+    fn warm(&mut self, a: impl FnOnce() -> [f64; L]) {
+        Comfort::warm(self, &a());
+    }
+    #[inline(always)]
+    fn measure(&mut self, a: &[f64; L]) {
+        Comfort::measure(self, a);
+    }
+    fn finish(&self, l: usize) -> ComfortValues {
+        Comfort::finish(self, l)
+    }
+}
+
+/// No weighting: the comfort metrics NaN.
+pub(crate) struct Unweighted;
+
+impl<const L: usize> Weigh<L> for Unweighted {
+    #[inline(always)]
+    fn warm(&mut self, _: impl FnOnce() -> [f64; L]) {}
+    #[inline(always)]
+    fn measure(&mut self, _: &[f64; L]) {}
+    fn finish(&self, _: usize) -> ComfortValues {
+        ComfortValues::NOT_MEASURED
+    }
+}
+
 /// How the general loop's points become the weighting's fixed-step samples:
 /// a fixed-step method's own points (the first at or after each whole
 /// step: a step's end, not a switch inside it), or an adaptive method's

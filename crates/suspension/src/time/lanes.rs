@@ -25,7 +25,7 @@
 // Index loops over masses and lanes read as the equations they implement.
 #![allow(clippy::needless_range_loop)]
 
-use super::comfort::{Comfort, ComfortValues, WkFilter};
+use super::comfort::{Comfort, Unweighted, Weigh, WkFilter};
 use super::measure::{Measured, Sums};
 use super::road::RoadSamples;
 use super::simulate::Series;
@@ -422,6 +422,32 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
             .all(|s| Shape::of(s) == Shape::of(systems[0]))
     );
     debug_assert!(wk.is_none_or(|w| w.step_s() == dt));
+    match wk {
+        Some(wk) => run(
+            systems,
+            maps,
+            road,
+            dt,
+            warmup,
+            record_dt,
+            Comfort::<L>::new(wk),
+        ),
+        None => run(systems, maps, road, dt, warmup, record_dt, Unweighted),
+    }
+}
+
+/// [`measure_lanes`], its sprung accelerations handed to `comfort` (a
+/// type of its own for each choice, so that the loop without the
+/// weighting compiles as it did before it).
+fn run<const N: usize, const L: usize>(
+    systems: &[&System<N>; L],
+    maps: &[&Rk4Linear<N>; L],
+    road: &RoadSamples,
+    dt: f64,
+    warmup: f64,
+    record_dt: Option<f64>,
+    mut comfort: impl Weigh<L>,
+) -> [Measured; L] {
     let lanes = Lanes::new(systems, maps);
     let samples = road.samples();
     // As `Rk4Linear::init`: time in whole steps, two road samples a step.
@@ -431,12 +457,9 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     let mut steps = 0usize;
     let advance =
         |q: &mut Masses<N, L>, v: &mut Masses<N, L>, i: &mut usize| lanes.advance(samples, q, v, i);
-    let mut comfort = wk.map(Comfort::<L>::new);
     let mut u = road.at(i);
     while k < 0 {
-        if let Some(c) = comfort.as_mut() {
-            c.warm(&lanes.accel(&q, &v, u.0, u.1));
-        }
+        comfort.warm(|| lanes.accel(&q, &v, u.0, u.1));
         u = advance(&mut q, &mut v, &mut i);
         k += 1;
         steps += 1;
@@ -459,9 +482,7 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     while k < k_stop {
         let o = lanes.observe(&q, &v, u.0, u.1);
         sums.add(w, &o);
-        if let Some(c) = comfort.as_mut() {
-            c.measure(&o.accel);
-        }
+        comfort.measure(&o.accel);
         if let Some(e) = every {
             if k_window % e == 0 {
                 record(&mut series, &o);
@@ -483,10 +504,7 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
         s.correct(systems[l], road, &p, 2.0 * last, 0.0);
         let e_end = systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates);
         let mut metrics = s.finish(duration, e_end - e_start[l]);
-        comfort
-            .as_ref()
-            .map_or(ComfortValues::NOT_MEASURED, |c| c.finish(l))
-            .write(&mut metrics);
+        comfort.finish(l).write(&mut metrics);
         Measured {
             metrics,
             series: series[l].take(),

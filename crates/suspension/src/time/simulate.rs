@@ -84,9 +84,10 @@ pub struct SimulationConfig {
     /// Weight the sprung acceleration by ISO 2631-1's Wk and measure it:
     /// `accel_wk_rms`, `vdv_wk`, `mtvv_wk`, `crest_factor_wk`
     /// ([`super::comfort`]). Off (the default), those four are NaN: the
-    /// filter's eight states and the measures cost about as much a step as
-    /// a linear car's RK4 map and outputs (a linear run takes about 40 %
-    /// longer with it, a nonlinear one a few percent).
+    /// filter's eight states and the measures cost some 9 ns a step, a
+    /// third of a linear car's RK4 map and outputs (a linear run takes
+    /// 30–45 % longer with them, the gas-spring HVRS 3 %: the `*_comfort`
+    /// benches of `cargo bench -p suspension --bench time_domain`).
     pub comfort: bool,
 }
 

@@ -73,17 +73,68 @@ fn roots(a0: f64, a1: f64) -> (Complex64, Complex64) {
     ((-a1 + disc) / 2.0, (-a1 - disc) / 2.0)
 }
 
+/// `wk` as the sum of one second-order section per factor's
+/// denominator, (αs + β)/(s² + (ω/Q)s + ω²), each realised with its states
+/// scaled by ω (as `Section::state_space`: x₁ = ω²/den·u, x₂ = ωs/den·u,
+/// so c = [β/ω², α/ω]); checked against `wk` itself on the analog
+/// responses (a repeated pole would break the partial fractions).
+fn parallel_form(wk: &Weighting) -> Result<Vec<StateSpace>> {
+    let sections = wk.sections();
+    if sections.len() != SECTIONS {
+        return Err(ModelError::InvalidNetwork {
+            reason: format!("Wk has {} sections, not {SECTIONS}", sections.len()),
+        });
+    }
+    let mut parallel = Vec::with_capacity(SECTIONS);
+    for (i, sec) in sections.iter().enumerate() {
+        // The numerator's values at this denominator's two poles,
+        // K·Nᵢ(p)·Π_{j≠i} Sⱼ(p), give α and β.
+        let [a0, a1, _] = sec.den();
+        let (p1, p2) = roots(a0, a1);
+        let value = |p: Complex64| {
+            let [n0, n1, n2] = sec.num;
+            let others: Complex64 = sections
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .map(|(_, s)| s.response(p))
+                .product();
+            (n0 + p * (n1 + p * n2)) * others * wk.params().k
+        };
+        let (v1, v2) = (value(p1), value(p2));
+        let alpha = ((v1 - v2) / (p1 - p2)).re;
+        let beta = (v1 - p1 * alpha).re;
+        let w = sec.omega;
+        parallel.push(StateSpace {
+            a: DMatrix::from_row_slice(2, 2, &[0.0, w, -w, -a1]),
+            b: DVector::from_column_slice(&[0.0, w]),
+            c: DVector::from_column_slice(&[beta / a0, alpha / w]),
+            d: 0.0,
+        });
+    }
+    for f_hz in [0.1, 1.0, 4.0, 12.5, 80.0] {
+        let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * f_hz);
+        let mut sum = Complex64::new(0.0, 0.0);
+        for ss in &parallel {
+            sum += ss.response_s(s)?;
+        }
+        let want = wk.response_s(s);
+        let err = (sum - want).norm();
+        if err.is_nan() || err > 1e-9 * want.norm() {
+            return Err(ModelError::InvalidNetwork {
+                reason: format!("Wk's parallel form misses it at {f_hz} Hz ({sum} for {want})"),
+            });
+        }
+    }
+    Ok(parallel)
+}
+
 impl WkFilter {
     /// Wk for samples `h` s apart.
     pub(crate) fn new(h: f64) -> Result<Self> {
         positive("comfort step", h)?;
         let wk = Weighting::wk();
-        let sections = wk.sections();
-        if sections.len() != SECTIONS {
-            return Err(ModelError::InvalidNetwork {
-                reason: format!("Wk has {} sections, not {SECTIONS}", sections.len()),
-            });
-        }
+        let parallel = parallel_form(&wk)?;
         let mut out = Self {
             h,
             phi: [[[0.0; SECTIONS]; 2]; 2],
@@ -92,35 +143,8 @@ impl WkFilter {
             d: 0.0,
             taps: (1.0, 0.0),
         };
-        let mut parallel = Vec::with_capacity(SECTIONS);
-        for (i, sec) in sections.iter().enumerate() {
-            // The partial fraction of this denominator, (αs + β)/den: the
-            // numerator's values at the two poles, K·Nᵢ(p)·Π_{j≠i} Sⱼ(p).
-            let [a0, a1, _] = sec.den();
-            let (p1, p2) = roots(a0, a1);
-            let value = |p: Complex64| {
-                let [n0, n1, n2] = sec.num;
-                let others: Complex64 = sections
-                    .iter()
-                    .enumerate()
-                    .filter(|&(j, _)| j != i)
-                    .map(|(_, s)| s.response(p))
-                    .product();
-                (n0 + p * (n1 + p * n2)) * others * wk.params().k
-            };
-            let (v1, v2) = (value(p1), value(p2));
-            let alpha = ((v1 - v2) / (p1 - p2)).re;
-            let beta = (v1 - p1 * alpha).re;
-            // The section's state space, states scaled by ω (as
-            // `Section::state_space`): x₁ = ω²/den·u, x₂ = ωs/den·u.
-            let w = sec.omega;
-            let ss = StateSpace {
-                a: DMatrix::from_row_slice(2, 2, &[0.0, w, -w, -a1]),
-                b: DVector::from_column_slice(&[0.0, w]),
-                c: DVector::from_column_slice(&[beta / a0, alpha / w]),
-                d: 0.0,
-            };
-            let disc = DiscreteWeighting::from_state_space(&ss, h)?;
+        for (i, ss) in parallel.iter().enumerate() {
+            let disc = DiscreteWeighting::from_state_space(ss, h)?;
             let (phi, g0, g1) = disc.hold();
             let g = phi * g1 + g0;
             for r in 0..2 {
@@ -132,25 +156,6 @@ impl WkFilter {
             }
             out.d += ss.c.dot(g1);
             out.taps = disc.taps();
-            parallel.push(ss);
-        }
-        // The parallel form must be Wk (distinct poles): checked on the
-        // analog responses, where a wrong partial fraction shows at once.
-        for f_hz in [0.1, 1.0, 4.0, 12.5, 80.0] {
-            let s = Complex64::new(0.0, 2.0 * std::f64::consts::PI * f_hz);
-            let sum: Complex64 = parallel
-                .iter()
-                .map(|ss| ss.response_s(s))
-                .collect::<Result<Vec<_>>>()?
-                .into_iter()
-                .sum();
-            let want = wk.response_s(s);
-            let err = (sum - want).norm();
-            if err.is_nan() || err > 1e-9 * want.norm() {
-                return Err(ModelError::InvalidNetwork {
-                    reason: format!("Wk's parallel form misses it at {f_hz} Hz ({sum} for {want})"),
-                });
-            }
         }
         Ok(out)
     }

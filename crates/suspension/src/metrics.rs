@@ -161,7 +161,7 @@ define_metrics! {
     /// ISO 2631-1 frequency-weighted RMS sprung-mass acceleration a_w (vertical weighting Wk).
     accel_wk_rms => AccelWkRms, "m/s^2" {
         measure: ComfortRms,
-        time: None,
+        time: Some(TimeMetric::AccelWkRms),
         words: "sprung-mass acceleration, ISO 2631-1 Wk-weighted RMS a_w",
         short: "weighted RMS acceleration a_w",
     }

@@ -281,4 +281,26 @@ mod tests {
         assert_eq!(super::count(1, "figure", "figures"), "1 figure");
         assert_eq!(super::count(0, "figure", "figures"), "0 figures");
     }
+
+    #[test]
+    fn comfort_in_the_standards_words() {
+        use super::{comfort_range_words, comfort_words};
+        assert_eq!(comfort_words(0.2).as_deref(), Some("not uncomfortable"));
+        // Overlapping bands are both named.
+        assert_eq!(
+            comfort_words(0.9).as_deref(),
+            Some("fairly uncomfortable to uncomfortable")
+        );
+        assert_eq!(comfort_words(1.9).as_deref(), Some("very uncomfortable"));
+        assert_eq!(comfort_words(f64::NAN), None);
+        assert_eq!(comfort_words(-1.0), None);
+        assert_eq!(
+            comfort_range_words(1.72, 1.97).as_deref(),
+            Some("very uncomfortable")
+        );
+        assert_eq!(
+            comfort_range_words(0.3, 0.7).as_deref(),
+            Some("not uncomfortable … fairly uncomfortable")
+        );
+    }
 }

@@ -96,6 +96,15 @@ fn ranges(study: &Sweep, out: &SweepOutput) -> String {
             s.push_str(&format!(" {:>24}", range(r[1])));
         }
         s.push('\n');
+        if m.measure() == suspension::metrics::Measure::ComfortRms
+            && let Some(words) =
+                r[0].and_then(|(lo, hi)| crate::report::comfort_range_words(lo, hi))
+        {
+            s.push_str(&format!(
+                "  {}: ISO 2631-1 Annex C reads {words} (study model)\n",
+                m.name()
+            ));
+        }
     }
     s
 }

@@ -444,8 +444,11 @@ fn a_stiff_linear_design_steps_by_its_substepped_map_as_rk4_at_the_fine_step() {
         1
     );
     let road = paper_road();
+    // With the comfort metrics: all sixteen compared (without, four are
+    // NaN, and NaN is not equal to itself).
     let warm = SimulationConfig {
         warmup_s: 2.0,
+        comfort: true,
         ..SimulationConfig::default()
     };
     assert_eq!(
@@ -499,7 +502,11 @@ fn tabulated_gas_spring_simulates_as_the_exact_law() {
     let road = paper_road();
     let (_, hvrs) = networks();
     let e = Design::paper().physical(&suspension::Vehicle::paper());
-    let cfg = SimulationConfig::default();
+    // Every metric, the comfort ones included.
+    let cfg = SimulationConfig {
+        comfort: true,
+        ..SimulationConfig::default()
+    };
     let shipped = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1).unwrap();
     let exact = HvrsElement::new()
         .with(ExactGas(GasSpring::paper()))

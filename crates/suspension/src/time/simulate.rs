@@ -87,7 +87,9 @@ pub struct SimulationConfig {
     /// filter's eight states and the measures cost some 9 ns a step, a
     /// third of a linear car's RK4 map and outputs (a linear run takes
     /// 30–45 % longer with them, the gas-spring HVRS 3 %: the `*_comfort`
-    /// benches of `cargo bench -p suspension --bench time_domain`).
+    /// benches of `cargo bench -p suspension --bench time_domain`). A
+    /// result without them is not `==` to itself (NaN ≠ NaN): compare such
+    /// results metric by metric, or ask for comfort.
     pub comfort: bool,
 }
 

@@ -597,7 +597,10 @@ fn non_white_road_profiles_follow_their_spectrum() {
         let m = run(
             &TimeModel::linear(&hvrs),
             &samples,
-            &SimulationConfig::default(),
+            &SimulationConfig {
+                comfort: true,
+                ..SimulationConfig::default()
+            },
         );
         for (name, time, kind) in [
             ("accel_rms", m.accel_rms, OutputKind::SprungAcceleration),
@@ -620,9 +623,11 @@ fn non_white_road_profiles_follow_their_spectrum() {
         let band = model.evaluate(&Design::paper()).unwrap().hvrs_linear;
         for (name, a, b) in [
             ("accel_rms", band.accel_rms, m.accel_rms),
+            ("accel_wk_rms", band.accel_wk_rms, m.accel_wk_rms),
             ("deflection_rms", band.deflection_rms, m.deflection_rms),
         ] {
-            // Measured 4e-5 to 1.6e-4: the two quadratures' difference.
+            // Measured 4e-5 to 1.6e-4: the two quadratures' difference
+            // (a_w, ISO 2631-1's weighted acceleration: 1.5e-7 and 1.2e-5).
             assert!(
                 (a / b - 1.0).abs() < 5e-4,
                 "{road:?} {name}: band {a} vs time {b}"

@@ -44,8 +44,8 @@ pub enum Look {
     /// One scenario of a robust study: sky blue, reddish purple, bluish
     /// green, yellow, orange, in turn.
     Scenario(usize),
-    /// A reference drawn behind the data: ISO 2631-1's comfort band edges
-    /// (grey).
+    /// A reference drawn with the axes: ISO 2631-1's comfort band edges
+    /// (the axes' dark grey, outside the data's palette).
     Reference,
 }
 
@@ -59,7 +59,7 @@ impl Look {
             Look::HvrsElement => okabe_ito(3),
             Look::Paper => okabe_ito(1),
             Look::Scenario(i) => okabe_ito([2, 7, 3, 4, 1][i % 5]),
-            Look::Reference => RGBColor(150, 150, 150),
+            Look::Reference => RGBColor(60, 60, 60),
         }
     }
 }

@@ -369,7 +369,7 @@ fn drawn_range(out: &ParetoOutput, parts: &Parts, k: usize) -> Option<(f64, f64)
 }
 
 /// ISO 2631-1 Annex C's band edges (m/s²) inside the range of a_w the
-/// figure draws, as one dashed grey series of segments across the other
+/// figure draws, as one dashed dark-grey series of segments across the other
 /// objective's range (none when no edge falls inside, or no axis is a_w).
 fn comfort_edges(
     p: &SuspensionProblem,

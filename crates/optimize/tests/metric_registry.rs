@@ -61,3 +61,43 @@ fn the_numpy_peer_computes_every_metric() {
         "peers/numpy/evaluate.py's METRICS (each computed in its `evaluate`)"
     );
 }
+
+/// Every metric asked alone of a kind that takes `"metrics"` is computed:
+/// a value, never the null of a sum the evaluator was not asked for (a
+/// sweep once left `accel_wk_rms` null unless a constraint used it).
+#[test]
+fn every_metric_asked_alone_is_computed_by_every_kind_that_takes_metrics() {
+    use optimize::kinds::parse;
+    use optimize::{RunOptions, run};
+    let path = Path::new("test.json");
+    for m in Metric::ALL {
+        for (kind, rows, extra) in [
+            ("sweep", "designs", r#""sweep": {"samples": 2}"#),
+            (
+                "evaluate",
+                "results",
+                r#""designs": [{"delta": 1.5, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.25}]"#,
+            ),
+        ] {
+            let text = format!(
+                r#"{{"kind": "{kind}", "metrics": ["{}"], {extra}}}"#,
+                m.name()
+            );
+            let study = parse(&text, path).unwrap_or_else(|e| panic!("{text}: {e}"));
+            let quiet = RunOptions {
+                quiet: true,
+                ..RunOptions::default()
+            };
+            let out = run(study.as_ref(), &text, path, quiet).unwrap().json();
+            let row = &out[rows][0];
+            let value = row["metrics"][m.name()]
+                .as_f64()
+                .or_else(|| row["hvrs"][m.name()].as_f64());
+            assert!(
+                value.is_some_and(f64::is_finite),
+                "{kind}, metrics [{}]: {row}",
+                m.name()
+            );
+        }
+    }
+}

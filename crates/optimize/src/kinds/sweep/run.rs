@@ -26,6 +26,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
     let mut problem = study.space.problem.clone();
     let asked = study.metrics.needs();
     problem.needs.means |= asked.means;
+    problem.needs.comfort |= asked.comfort;
     let space = Space::new(&problem);
     // The sample is drawn a chunk at a time: memory does not grow with it.
     let points = |r: std::ops::Range<usize>| match study.method {

@@ -23,6 +23,7 @@ pub mod plot;
 pub mod problem;
 pub mod progress;
 pub mod report;
+pub mod sensitivity;
 pub mod shard;
 pub mod study;
 pub mod verdict;

@@ -141,6 +141,9 @@ pub fn effects(
     }
     let delta = design.delta();
     let mut ee = vec![vec![f64::NAN; design.trajectories]; d];
+    // t numbers the trajectory's rows in x and, in ee, the effect of whichever
+    // input moved; no single slice to iterate.
+    #[allow(clippy::needless_range_loop)]
     for t in 0..design.trajectories {
         for k in 0..d {
             let (r0, r1) = (t * per + k, t * per + k + 1);

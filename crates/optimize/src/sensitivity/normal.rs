@@ -65,6 +65,8 @@ fn erfc(x: f64) -> f64 {
     let r = if ax < 0.5 {
         return 1.0 - erf_small(x);
     } else if ax < 4.0 {
+        // Cody's coefficients as published (more digits than an f64 holds).
+        #[allow(clippy::excessive_precision)]
         const P: [f64; 9] = [
             5.641_884_969_886_701e-1,
             8.883_149_794_388_376,

@@ -28,11 +28,13 @@ fn inert_variables(
     out
 }
 
-/// Fixes each inert variable given as a range at the range's midpoint and
-/// returns their names, in [`VARIABLES`]' order (`cu` the tyre damping of
-/// the study's vehicle, N·s/m).
+/// Fixes each inert variable given as a range at the range's midpoint (or,
+/// `Inert::Keep`, leaves it free) and returns their names, in
+/// [`VARIABLES`]' order (`cu` the tyre damping of the study's vehicle,
+/// N·s/m).
 pub(super) fn fix_inert(
     variables: &mut [Variable],
+    keep: Inert,
     configuration: Configuration,
     blend: Blend,
     exact: bool,
@@ -42,15 +44,27 @@ pub(super) fn fix_inert(
     for name in inert_variables(configuration, blend, exact, cu) {
         let i = VARIABLES.iter().position(|v| *v == name).unwrap_or(0);
         if let Variable::Range(lo, hi) = variables[i] {
-            variables[i] = Variable::Fixed(0.5 * (lo + hi));
+            if keep == Inert::Fix {
+                variables[i] = Variable::Fixed(0.5 * (lo + hi));
+            }
             inert.push(VARIABLES[i]);
         }
     }
     inert
 }
 
+/// What a design space does with an inert variable given as a range.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Inert {
+    /// Fixes it at its range's midpoint (a search would wander along a
+    /// flat direction).
+    Fix,
+    /// Leaves it free (a sensitivity study shows its indices are zero).
+    Keep,
+}
+
 /// Why variable `v` is inert in problem `p` (the terminal's warning).
-pub(super) fn inert_reason(v: &str, p: &SuspensionProblem) -> &'static str {
+pub fn inert_reason(v: &str, p: &SuspensionProblem) -> &'static str {
     if p.configuration == Configuration::Traditional {
         "the traditional configuration has no HVRS"
     } else if v == "chi" {

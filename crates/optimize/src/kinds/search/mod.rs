@@ -29,6 +29,7 @@ mod results;
 mod robust;
 pub use crate::named::Named;
 pub use files::*;
+pub use inert::{Inert, inert_reason};
 pub use results::*;
 pub use robust::*;
 

@@ -13,8 +13,19 @@ use crate::study::scenario::Scenario;
 type Resolved<'s> = (&'s Scenario, FrequencyModel, Metrics);
 
 impl SpaceFile<'_> {
-    /// Validates the design space.
+    /// Validates the design space (inert variables fixed at their
+    /// ranges' midpoints).
     pub fn resolve(&self, count: ObjectiveCount, ctx: &Ctx) -> Result<DesignSpace, StudyError> {
+        self.resolve_with(count, Inert::Fix, ctx)
+    }
+
+    /// Validates the design space, doing `inert` with inert variables.
+    pub fn resolve_with(
+        &self,
+        count: ObjectiveCount,
+        inert: Inert,
+        ctx: &Ctx,
+    ) -> Result<DesignSpace, StudyError> {
         let exact = self.model.spectrum == SpectrumFile::Exact;
         let blend = self.blend(exact, ctx)?;
         use crate::study::All;
@@ -37,6 +48,7 @@ impl SpaceFile<'_> {
         };
         let inert = fix_inert(
             &mut variables,
+            inert,
             configuration,
             model.blend(),
             exact,

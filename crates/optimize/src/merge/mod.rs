@@ -145,15 +145,27 @@ pub fn merge(paths: &[PathBuf], out: &Path) -> Result<Merged, MergeError> {
     let mut json = JsonStream::new(file).map_err(io(out))?;
     let rows = write_fields(&order, &sums, &provenance, joined.as_ref(), &mut json, out)?;
     let file = json.finish().map_err(io(out))?;
-    // A piece of one result has no table to merge.
-    let csv = match csvs.filter(|_| joined.is_none()) {
-        Some(paths) => {
+    // A piece of one result has no table to merge, unless its kind makes
+    // the merged result's table anew.
+    let csv = match (csvs, joined.as_ref()) {
+        (Some(paths), None) => {
             let target = out.with_extension("csv");
             let mut csv = AtomicFile::create(&target)?;
             copy_csv(&paths, &mut csv).map_err(|(p, e)| bad(&p, e))?;
             Some((csv, target))
         }
-        None => None,
+        (
+            Some(_),
+            Some(Joined {
+                csv: Some(text), ..
+            }),
+        ) => {
+            let target = out.with_extension("csv");
+            let mut csv = AtomicFile::create(&target)?;
+            csv.write_all(text.as_bytes()).map_err(io(&target))?;
+            Some((csv, target))
+        }
+        _ => None,
     };
     let csv = match csv {
         Some((f, target)) => {
@@ -405,6 +417,7 @@ mod tests {
         let joined = Joined {
             fields: vec![("front", Some("[2]".into())), ("reason", None)],
             rows: 1,
+            csv: None,
         };
         let mut json = JsonStream::new(Vec::new()).unwrap();
         let rows = write_fields(

@@ -119,6 +119,10 @@ pub struct Joined {
     pub fields: Vec<(&'static str, Option<String>)>,
     /// Items in the merged list (points of the merged front).
     pub rows: usize,
+    /// The merged result's CSV table, made anew, for a kind whose table is
+    /// computed from the whole result (written when the shards were run
+    /// with one); `None`: the pieces have no table to merge.
+    pub csv: Option<String>,
 }
 
 /// Why a shard's piece cannot be merged.

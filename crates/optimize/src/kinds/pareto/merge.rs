@@ -129,5 +129,6 @@ fn merge(pieces: &Pieces) -> Result<Joined, PieceError> {
             ("reason", reason),
         ],
         rows: front.len(),
+        csv: None,
     })
 }

@@ -869,7 +869,7 @@ fn messages_name_the_kinds_the_registry_knows() {
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains(
-            "reproduce studies run whole; evaluate, simulate, pareto and sweep studies can be sharded"
+            "reproduce studies run whole; evaluate, simulate, pareto, sweep and sensitivity studies can be sharded"
         ),
         "{}",
         stderr(&o)

@@ -7,6 +7,7 @@ pub mod pareto;
 mod registry;
 pub mod reproduce;
 pub mod search;
+pub mod sensitivity;
 pub mod simulate;
 pub mod sweep;
 

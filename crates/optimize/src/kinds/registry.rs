@@ -15,6 +15,7 @@ pub const KINDS: &[Entry] = &[
     entry::<super::pareto::Pareto>(),
     entry::<super::optimise::Optimise>(),
     entry::<super::sweep::Sweep>(),
+    entry::<super::sensitivity::Sensitivity>(),
 ];
 
 fn names() -> String {

@@ -72,18 +72,31 @@ pub fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
         .map(|m| m * base)
         .find(|s| (hi - lo) / s <= 8.0)
         .unwrap_or(10.0 * base);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    (first..=last)
-        .map(|k| {
-            // k·step, rounded to the step's own digits (no 0.30000000000000004).
-            let v = k as f64 * step;
-            let digits = (-(step.log10().floor()) as i32).max(0);
-            let scale = 10f64.powi(digits);
-            (v * scale).round() / scale
-        })
-        .filter(inside)
-        .collect()
+    let at = |step: f64| -> Vec<f64> {
+        let first = (lo / step).ceil() as i64;
+        let last = (hi / step).floor() as i64;
+        (first..=last)
+            .map(|k| {
+                // k·step, rounded to the step's own digits (no 0.30000000000000004).
+                let v = k as f64 * step;
+                let digits = (-(step.log10().floor()) as i32).max(0);
+                let scale = 10f64.powi(digits);
+                (v * scale).round() / scale
+            })
+            .filter(inside)
+            .collect()
+    };
+    // Ticks of at most 4 significant digits, as their labels are: a step
+    // no finer than the largest value's fourth digit, unless that leaves
+    // fewer than two ticks (then the labels carry the step's digits).
+    let fourth = 10f64.powf(lo.abs().max(hi.abs()).log10().floor() - 3.0);
+    if step < fourth {
+        let coarse = at(fourth);
+        if coarse.len() >= 2 {
+            return coarse;
+        }
+    }
+    at(step)
 }
 
 /// A tick label: the shortest decimal that gives the value back to 4
@@ -152,11 +165,18 @@ pub fn axis_labels(ticks: &[f64], log: bool) -> Vec<String> {
     if log {
         return ticks.iter().map(|&v| tick_label(v)).collect();
     }
+    // Enough decimals for every tick's value and for their step (so that no
+    // two ticks share a label).
+    let step_decimals = match ticks {
+        [a, b, ..] if b > a => (-((b - a).log10() + 1e-9).floor()).max(0.0) as usize,
+        _ => 0,
+    };
     let decimals = ticks
         .iter()
         .map(|&v| tick_label(v).split_once('.').map_or(0, |(_, d)| d.len()))
         .max()
-        .unwrap_or(0);
+        .unwrap_or(0)
+        .max(step_decimals);
     ticks
         .iter()
         .map(|&v| {
@@ -303,5 +323,18 @@ mod tests {
             vec![0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]
         );
         assert_eq!(ticks(0.0, 8.1, false), vec![0.0, 2.0, 4.0, 6.0, 8.0]);
+    }
+
+    #[test]
+    fn a_narrow_range_keeps_ticks_of_four_digits_and_labels_apart() {
+        // 3741.8 to 3744.2: a step of 1, not 0.5 (3742.5 has 5 digits).
+        assert_eq!(ticks(3741.8, 3744.2, false), vec![3742.0, 3743.0, 3744.0]);
+        // Narrower still: the fine step, its digits on every label.
+        let t = ticks(3742.05, 3742.95, false);
+        assert_eq!(t, vec![3742.2, 3742.4, 3742.6, 3742.8]);
+        assert_eq!(
+            axis_labels(&t, false),
+            vec!["3742.2", "3742.4", "3742.6", "3742.8"]
+        );
     }
 }

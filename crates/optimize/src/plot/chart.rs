@@ -1,7 +1,9 @@
 //! The chart a kind fills in: its [`Series`], an optional [`Lower`] plot,
-//! axis labels, notes and colour bar (what is drawn, not how).
+//! axis labels, notes and colour bar, or parallel coordinates in place of
+//! the plot ([`Parallel`]) (what is drawn, not how).
 
 use super::look::{Look, Mark};
+use super::parallel::Parallel;
 
 /// One series of a chart.
 pub struct Series {
@@ -16,6 +18,8 @@ pub struct Series {
     /// A value per point that colours it on the chart's colour bar
     /// ([`Chart::colour_bar`]) instead of `look`.
     pub values: Option<Vec<f64>>,
+    /// A line with a dot at each of its points.
+    pub dots: bool,
 }
 
 impl Series {
@@ -32,7 +36,14 @@ impl Series {
             look,
             mark,
             values: None,
+            dots: false,
         }
+    }
+
+    /// The same line with a dot at each point.
+    pub fn with_dots(mut self) -> Self {
+        self.dots = true;
+        self
     }
 
     /// The same series, each point coloured by its value on the colour bar.
@@ -70,6 +81,10 @@ pub struct Chart {
     pub notes: Vec<String>,
     /// A second plot under this one, on the same x axis.
     pub lower: Option<Lower>,
-    /// The label (with unit) of the colour bar of series with `values`.
+    /// The label (with unit) of the colour bar of series with `values`
+    /// (or of the parallel coordinates' coloured lines).
     pub colour_bar: Option<String>,
+    /// Parallel coordinates drawn in place of the plot (its series then
+    /// only name the legend's entries; the axis labels are unused).
+    pub parallel: Option<Parallel>,
 }

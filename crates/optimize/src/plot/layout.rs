@@ -115,10 +115,10 @@ impl Page {
         let panel = legend_width(chart, colours);
         let title = wrap(&chart.title, fits(w - 20, TITLE_PX));
         let title_h = 10 + title.len() as i32 * (TITLE_PX as i32 + 5);
-        let plot_h = if chart.lower.is_some() {
-            PLOT_HEIGHT_LOWER
-        } else {
-            PLOT_HEIGHT
+        let plot_h = match (&chart.parallel, &chart.lower) {
+            (Some(p), _) => super::parallel::height(p, w - panel),
+            (None, Some(_)) => PLOT_HEIGHT_LOWER,
+            (None, None) => PLOT_HEIGHT,
         }
         .max(legend_height(chart));
         let notes: Vec<String> = chart

@@ -36,6 +36,15 @@ pub(super) fn legend(
         };
         // The sample sits on the first line's middle.
         sample(panel, s.mark, colour, y + LINE / 2 - 2)?;
+        if s.dots {
+            panel
+                .draw(&Circle::new(
+                    (SAMPLE / 2, y + LINE / 2 - 2),
+                    3,
+                    colour.filled(),
+                ))
+                .map_err(|e| anyhow::anyhow!("{e:?}"))?;
+        }
         lines(panel, &names, (SAMPLE, y), &style)?;
         y += LINE * names.len() as i32 + 7;
     }

@@ -1,5 +1,14 @@
 //! What a series shows and how it is drawn: [`Look`] (one Okabe–Ito colour
 //! per configuration in every figure) and [`Mark`] (a line or a marker).
+//!
+//! The colour rule every figure keeps: what a series shows (a
+//! configuration, a verdict, a scenario, a design variable) takes an
+//! Okabe–Ito colour ([`OKABE_ITO`]); a continuous value shown on a colour
+//! bar takes its colour on the bar's sequential scale
+//! ([`super::colour_map`], viridis), and only in a figure with a colour
+//! bar; a design that breaks a limit, drawn beneath the others, is light
+//! grey ([`INFEASIBLE`]); the frame (axes, references drawn with them) is
+//! the axes' dark grey. `tests/plots.rs` holds every shipped figure to it.
 
 use super::layout::MIN_LINE;
 use plotters::style::RGBColor;
@@ -17,6 +26,15 @@ pub const OKABE_ITO: [(u8, u8, u8); 8] = [
     (213, 94, 0),
     (204, 121, 167),
 ];
+
+/// The light grey of designs that break a limit (drawn beneath the
+/// feasible ones, which take colours).
+pub const INFEASIBLE: (u8, u8, u8) = (187, 187, 187);
+
+/// The Okabe–Ito colour of each design variable, in [`crate::problem::VARIABLES`]'
+/// order (δ, χ, ς, u_h, ξ): blue, orange, bluish green, reddish purple,
+/// vermillion (no yellow, pale on white).
+const VARIABLE_COLOURS: [usize; 5] = [5, 1, 3, 7, 6];
 
 const fn okabe_ito(i: usize) -> RGBColor {
     let (r, g, b) = OKABE_ITO[i];
@@ -44,9 +62,15 @@ pub enum Look {
     /// One scenario of a robust study: sky blue, reddish purple, bluish
     /// green, yellow, orange, in turn.
     Scenario(usize),
-    /// A reference drawn with the axes: ISO 2631-1's comfort band edges
-    /// (the axes' dark grey, outside the data's palette).
+    /// A reference drawn with the axes: ISO 2631-1's comfort band edges,
+    /// a variable's bounds (the axes' dark grey, outside the data's palette).
     Reference,
+    /// Design variable `i` ([`crate::problem::VARIABLES`]' order), the same
+    /// colour in every figure.
+    Variable(usize),
+    /// Designs that break a limit, drawn beneath the feasible ones (light
+    /// grey).
+    Infeasible,
 }
 
 impl Look {
@@ -60,6 +84,8 @@ impl Look {
             Look::Paper => okabe_ito(1),
             Look::Scenario(i) => okabe_ito([2, 7, 3, 4, 1][i % 5]),
             Look::Reference => RGBColor(60, 60, 60),
+            Look::Variable(i) => okabe_ito(VARIABLE_COLOURS[i % 5]),
+            Look::Infeasible => RGBColor(INFEASIBLE.0, INFEASIBLE.1, INFEASIBLE.2),
         }
     }
 }

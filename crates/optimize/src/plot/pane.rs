@@ -180,6 +180,9 @@ where
             .map(|r| r.to_vec())
     };
     let w = s.mark.width().unwrap_or(MIN_LINE);
+    if s.dots && s.mark.width().is_some() {
+        draw_dots(ctx, s, &keep, colour)?;
+    }
     match s.mark {
         Mark::Solid(_) => {
             for r in runs() {
@@ -215,6 +218,31 @@ where
             draw_marks(ctx, s.mark, &marked, point_colour)?;
         }
     }
+    Ok(())
+}
+
+/// The dot (radius, px) at each point of a line with dots.
+const DOT: u32 = 3;
+
+/// A line's dots, one at each point it can draw.
+fn draw_dots<X, Y>(
+    ctx: &mut Ctx<'_, '_, X, Y>,
+    s: &Series,
+    keep: &dyn Fn((f64, f64)) -> bool,
+    colour: RGBColor,
+) -> anyhow::Result<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    ctx.draw_series(
+        s.points
+            .iter()
+            .copied()
+            .filter(|p| keep(*p))
+            .map(|p| Circle::new(p, DOT, colour.filled())),
+    )
+    .map_err(|e| anyhow::anyhow!("{e:?}"))?;
     Ok(())
 }
 

@@ -7,6 +7,7 @@ use super::colour_bar::colour_range;
 use super::layout::{Area, LINE, Page, TEXT_PX, TITLE_PX, WIDTH, fits, font, lines, wrap};
 use super::legend::legend;
 use super::pane::pane;
+use super::parallel::draw_parallel;
 use super::ticks::{Axes, range};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -23,7 +24,10 @@ pub fn svg(chart: &Chart) -> anyhow::Result<String> {
     if let Some(l) = &chart.lower {
         coloured.extend(l.series.iter());
     }
-    let colours = chart.colour_bar.as_ref().and(colour_range(&coloured));
+    let colours = chart.colour_bar.as_ref().and(match &chart.parallel {
+        Some(p) => p.colour_range(),
+        None => colour_range(&coloured),
+    });
     let page = Page::of(chart, colours);
     let mut buf = String::new();
     {
@@ -48,12 +52,16 @@ pub fn svg(chart: &Chart) -> anyhow::Result<String> {
             }
             None => (plots, None),
         };
-        let mut panes: Vec<PaneSpec<'_, '_>> =
-            vec![(&axes, &chart.series, &chart.y_label, upper_area)];
-        if let (Some(l), Some(a), Some(area)) = (&chart.lower, &lower_axes, lower_area) {
-            panes.push((a, &l.series, &l.y_label, area));
+        if let Some(p) = &chart.parallel {
+            draw_parallel(&upper_area, p, colours)?;
+        } else {
+            let mut panes: Vec<PaneSpec<'_, '_>> =
+                vec![(&axes, &chart.series, &chart.y_label, upper_area)];
+            if let (Some(l), Some(a), Some(area)) = (&chart.lower, &lower_axes, lower_area) {
+                panes.push((a, &l.series, &l.y_label, area));
+            }
+            draw_panes(&root, chart, page.panel, panes, colours)?;
         }
-        draw_panes(&root, chart, page.panel, panes, colours)?;
         legend(chart, &legend_area, 0, colours)?;
         let grey = TextStyle::from(font(TEXT_PX)).color(&RGBColor(50, 50, 50));
         lines(

@@ -6,6 +6,10 @@
 use super::ticks::tick_label;
 use suspension::{Blend, Design, Metric, Road};
 
+/// The design variables' symbols on figures, in
+/// [`crate::problem::VARIABLES`]' order: δ, χ, ς, u_h, ξ.
+pub const VARIABLE_SYMBOLS: [&str; 5] = ["δ", "χ", "ς", "u_h", "ξ"];
+
 /// A figure note naming a design's five variables (`{prefix}: δ 1.5, …`),
 /// each symbol bound to its value so a wrapped note keeps them together.
 pub fn design_note(prefix: &str, d: &Design) -> String {
@@ -74,6 +78,13 @@ pub fn metric_axis(m: Metric, blend: Blend, over: Over, each: bool) -> String {
         m.words(),
         unit_words(m.unit())
     )
+}
+
+/// A metric's short name with its unit, where an axis has little room (a
+/// parallel-coordinates axis): `suspension power (W)`, `RMS dynamic load
+/// (–)`; the figure's notes give the axis in full ([`metric_axis`]).
+pub fn short_axis(m: Metric) -> String {
+    format!("{} ({})", m.short(), unit_words(m.unit()))
 }
 
 /// A limit in words with its unit: `relative dynamic tyre load Fd/G, RMS ≤

@@ -238,6 +238,7 @@ fn power_figure(r: &Responses, mut notes: Vec<String>, file: &dyn Fn(&str) -> St
                 series: lower,
             }),
             colour_bar: None,
+            parallel: None,
         },
     }
 }

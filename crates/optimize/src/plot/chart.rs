@@ -1,6 +1,7 @@
 //! The chart a kind fills in: its [`Series`], an optional [`Lower`] plot,
-//! axis labels, notes and colour bar, or parallel coordinates in place of
-//! the plot ([`Parallel`]) (what is drawn, not how).
+//! axis labels (and categorical x ticks, [`Chart::x_ticks`]), notes and
+//! colour bar, or parallel coordinates in place of the plot
+//! ([`Parallel`]) (what is drawn, not how).
 
 use super::look::{Look, Mark};
 use super::parallel::Parallel;
@@ -87,4 +88,13 @@ pub struct Chart {
     /// Parallel coordinates drawn in place of the plot (its series then
     /// only name the legend's entries; the axis labels are unused).
     pub parallel: Option<Parallel>,
+    /// Categorical x ticks: each (x, label) drawn as a tick at x with its
+    /// label (`(0.0, "δ")`, `(1.0, "χ")`, …: bars at 0..d-1 named by
+    /// variable) in place of the automatic round ticks, on the upper and
+    /// the lower plot. On a linear x axis the range is the ticks with half
+    /// the smallest gap between two on either side (each category the same
+    /// room: a bar at x ± 0.4 stays inside), widened only for points
+    /// further out; on a log axis the range holds every tick. `None`: the
+    /// automatic ticks.
+    pub x_ticks: Option<Vec<(f64, String)>>,
 }

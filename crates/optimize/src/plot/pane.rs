@@ -3,7 +3,7 @@
 
 use super::chart::Series;
 use super::colour_bar::colour_map;
-use super::layout::{Area, MIN_LINE, TEXT_PX, font};
+use super::layout::{Area, MIN_LINE, TEXT_PX, font, widest};
 use super::look::Mark;
 use super::ticks::{Axes, label_of};
 use plotters::coord::combinators::LogCoord;
@@ -118,8 +118,12 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let err = |e| anyhow::anyhow!("{e:?}");
+    // The last x tick's label, centred on it, stays inside the area (the
+    // legend panel starts at its right edge).
+    let right = a.xl.last().map_or(0, |l| widest([l]) / 2 + 6).max(8);
     let mut ctx = ChartBuilder::on(area)
         .margin(8)
+        .margin_right(right)
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)
         .build_cartesian_2d(x, y)

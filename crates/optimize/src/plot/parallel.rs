@@ -4,7 +4,8 @@
 //! coloured by its value on the colour bar, or light grey (a design that
 //! breaks a limit) beneath the coloured ones. Each axis has its two ends
 //! labelled in its own units and its name under it; a label or name that
-//! would touch its neighbour's goes a row further out.
+//! would touch a neighbour's goes a row further out (as many rows as the
+//! words need, up to [`MAX_ROWS`]).
 
 use super::colour_bar::colour_map;
 use super::layout::{Area, LINE, MIN_LINE, PLOT_HEIGHT, TEXT_PX, font, widest, wrap};
@@ -116,14 +117,14 @@ struct Geometry {
     /// Each axis's end labels (lower, upper).
     labels: Vec<[String; 2]>,
     /// Each axis's row of end labels (0 next to the axis, 1 a line
-    /// further out, where it would touch its neighbour's).
+    /// further out, where it would touch a neighbour's, and so on).
     label_row: Vec<i32>,
     /// Each axis's name, wrapped.
     names: Vec<Vec<String>>,
-    /// Each axis's row of names (0 or 1, as the labels').
+    /// Each axis's row of names (as the labels').
     name_row: Vec<i32>,
-    /// The lines of the first row of names.
-    first_names: i32,
+    /// Where each row of names starts under the first (px).
+    name_row_y: Vec<i32>,
     /// The axes' upper end (y, px).
     top: i32,
     /// What goes under the axes' lower end: labels and names (px).
@@ -133,20 +134,29 @@ struct Geometry {
 /// The gap kept between neighbouring words (px).
 const GAP: i32 = 10;
 
-/// Each word's row (0 or 1), words `widths` px wide centred at `xs`: the
-/// first row where it keeps clear of the last word placed in it, else the
-/// row with the most room.
+/// The most rows of end labels or names (more would crowd the axes into
+/// too little height).
+const MAX_ROWS: usize = 4;
+
+/// Each word's row, words `widths` px wide centred at `xs`: the first row
+/// where it keeps clear of the last word placed in it (a new row when none
+/// is, up to [`MAX_ROWS`]), else the row with the most room.
 fn rows(widths: &[i32], xs: &[i32]) -> Vec<i32> {
     // The right end of the last word in each row.
-    let mut ends = [i32::MIN; 2];
+    let mut ends: Vec<i32> = Vec::new();
     widths
         .iter()
         .zip(xs)
         .map(|(&w, &x)| {
             let left = x - w / 2;
-            let row = (0..2)
-                .find(|&r| ends[r] == i32::MIN || ends[r] + GAP <= left)
-                .unwrap_or(if ends[0] <= ends[1] { 0 } else { 1 });
+            let row = match ends.iter().position(|&e| e + GAP <= left) {
+                Some(r) => r,
+                None if ends.len() < MAX_ROWS => {
+                    ends.push(i32::MIN);
+                    ends.len() - 1
+                }
+                None => (0..ends.len()).min_by_key(|&r| ends[r]).unwrap_or(0),
+            };
             ends[row] = x + w - w / 2;
             row as i32
         })
@@ -182,16 +192,23 @@ fn geometry(p: &Parallel, width: i32) -> Geometry {
             .max()
             .unwrap_or(0)
     };
-    let (first_names, second_names) = (lines_in(0), lines_in(1));
+    let name_rows = 1 + name_row.iter().copied().max().unwrap_or(0);
+    // Each row of names starts under the one before it, 6 px apart.
+    let mut name_row_y = Vec::new();
+    let mut names_h = 0;
+    for r in 0..name_rows {
+        name_row_y.push(names_h);
+        names_h += LINE * lines_in(r) + 6;
+    }
+    names_h -= 6;
     let label_rows = 1 + label_row.iter().copied().max().unwrap_or(0);
-    let names_h = LINE * (first_names + second_names) + if second_names > 0 { 6 } else { 0 };
     Geometry {
         xs,
         labels,
         label_row,
         names,
         name_row,
-        first_names,
+        name_row_y,
         top: 12 + LINE * label_rows,
         under: 6 + LINE * label_rows + 8 + names_h + 8,
     }
@@ -297,7 +314,7 @@ fn draw_words(area: &Area<'_>, g: &Geometry, bottom: i32) -> anyhow::Result<()> 
             area.draw(&Text::new(text.clone(), (x, y), style.clone()))
                 .map_err(err)?;
         }
-        let y0 = bottom + 6 + LINE * label_rows + 8 + g.name_row[k] * (LINE * g.first_names + 6);
+        let y0 = bottom + 6 + LINE * label_rows + 8 + g.name_row_y[g.name_row[k] as usize];
         for (j, l) in g.names[k].iter().enumerate() {
             area.draw(&Text::new(
                 l.clone(),
@@ -359,10 +376,27 @@ mod tests {
             (g.label_row.clone(), g.name_row.clone()),
             (vec![0; 3], vec![0; 3])
         );
-        // Ten axes with long names and labels: alternating.
+        // Ten axes with long labels: alternating rows; their longer
+        // names: three rows, and no two names in one row touch.
         let g = geometry(&chart(10, "shock-absorber power (W)", 0.02203), 560);
         assert_eq!(g.label_row, [0, 1, 0, 1, 0, 1, 0, 1, 0, 1]);
-        assert_eq!(g.name_row, g.label_row);
+        assert_eq!(g.name_row, [0, 1, 2, 0, 1, 2, 0, 1, 2, 0]);
+        let nw: Vec<i32> = g.names.iter().map(|l| widest(l.iter())).collect();
+        for a in 0..10 {
+            for b in a + 1..10 {
+                if g.name_row[a] == g.name_row[b] {
+                    let gap = (g.xs[b] - nw[b] / 2) - (g.xs[a] + nw[a] - nw[a] / 2);
+                    assert!(gap >= GAP, "names {a} and {b}: {gap} px apart");
+                }
+            }
+        }
+        // Each row of names under the one before it.
+        assert_eq!(g.name_row_y, [0, 2 * LINE + 6, 4 * LINE + 12]);
+        // More words than rows can hold: the row with the most room.
+        assert_eq!(
+            rows(&[100; 6], &[0, 10, 20, 30, 40, 50]),
+            [0, 1, 2, 3, 0, 1]
+        );
         // The first and last axes leave room for their words.
         assert!(g.xs[0] >= 12 + 63 && *g.xs.last().unwrap() <= 560 - 12 - 63);
         // The plot grows to keep the axes long under two rows of names.

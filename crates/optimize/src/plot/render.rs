@@ -90,23 +90,60 @@ fn chart_axes(chart: &Chart) -> (Axes, Option<Axes>) {
         .iter()
         .chain(lower_points.iter().flatten())
         .map(|p| p.0);
-    let x = range(xs, chart.x_log);
-    let axes = Axes::new(
+    let x = match chart.x_ticks.as_deref() {
+        Some(named) if !chart.x_log => categorical_range(xs, named),
+        Some(named) => range(xs.chain(named.iter().map(|t| t.0)), true),
+        None => range(xs, chart.x_log),
+    };
+    let ticked = |a: Axes| match &chart.x_ticks {
+        Some(t) => a.with_x_ticks(t),
+        None => a,
+    };
+    let axes = ticked(Axes::new(
         x,
         range(upper.iter().map(|p| p.1), chart.y_log),
         chart.x_log,
         chart.y_log,
-    );
+    ));
     let lower_axes = lower_points.as_ref().map(|pts| {
         // The lower plot always shows its zero line.
-        Axes::new(
+        ticked(Axes::new(
             x,
             range(pts.iter().map(|p| p.1).chain([0.0]), false),
             chart.x_log,
             false,
-        )
+        ))
     });
     (axes, lower_axes)
+}
+
+/// The x range of a plot with categorical ticks: every tick with half the
+/// smallest gap between two of them on either side (each category the
+/// same room, a bar at the first or last one whole), and the points
+/// (padded as [`range`] pads them) if they reach further.
+fn categorical_range(xs: impl Iterator<Item = f64>, named: &[(f64, String)]) -> (f64, f64) {
+    let mut at: Vec<f64> = named
+        .iter()
+        .map(|t| t.0)
+        .filter(|v| v.is_finite())
+        .collect();
+    if at.is_empty() {
+        return range(xs, false);
+    }
+    at.sort_by(f64::total_cmp);
+    let half = 0.5
+        * at.windows(2)
+            .map(|w| w[1] - w[0])
+            .filter(|g| *g > 0.0)
+            .fold(f64::INFINITY, f64::min);
+    let half = if half.is_finite() { half } else { 0.5 };
+    let (lo, hi) = (at[0] - half, at[at.len() - 1] + half);
+    let points: Vec<f64> = xs.filter(|v| v.is_finite()).collect();
+    if points.iter().all(|v| (lo..=hi).contains(v)) {
+        return (lo, hi);
+    }
+    let (plo, phi) = range(points.into_iter(), false);
+    (lo.min(plo), hi.max(phi))
 }
 
 /// Draws the title's lines, centred on top.
@@ -190,7 +227,7 @@ fn draw_panes(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plot::{Look, Series};
+    use crate::plot::{Look, Lower, Series};
 
     #[test]
     fn a_line_breaks_at_a_non_finite_point() {
@@ -215,5 +252,85 @@ mod tests {
             .unwrap(),
         );
         assert_eq!(broken, whole + 1);
+    }
+
+    /// The texts of an SVG document, trimmed.
+    fn texts(doc: &str) -> Vec<String> {
+        roxmltree::Document::parse(doc)
+            .unwrap()
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| n.text())
+            .map(|t| t.trim().to_string())
+            .collect()
+    }
+
+    #[test]
+    fn categorical_x_ticks_replace_the_round_ones() {
+        let names = ["δ", "χ", "ς", "u_h", "ξ"];
+        let named: Vec<(f64, String)> = names
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (i as f64, n.to_string()))
+            .collect();
+        // Points at 1..3 only: the ticks at 0 and 4 widen the range; a
+        // lower plot under it shares them.
+        let chart = |x_ticks: Option<Vec<(f64, String)>>, lower: bool| Chart {
+            title: "t".into(),
+            x_label: "design variable (–)".into(),
+            y_label: "index (–)".into(),
+            series: vec![Series::line(
+                Look::Scenario(0),
+                "s",
+                vec![(1.0, 0.2), (2.0, 0.5), (3.0, 0.1)],
+            )],
+            lower: lower.then(|| Lower {
+                y_label: "interval (–)".into(),
+                series: vec![Series::line(
+                    Look::Scenario(1),
+                    "w",
+                    vec![(1.0, 0.01), (3.0, 0.03)],
+                )],
+            }),
+            x_ticks,
+            ..Chart::default()
+        };
+        let (axes, lower) = chart_axes(&chart(Some(named.clone()), true));
+        let lower = lower.expect("a lower plot");
+        for a in [&axes, &lower] {
+            assert_eq!(a.xt, [0.0, 1.0, 2.0, 3.0, 4.0]);
+            assert_eq!(a.xl, names);
+            // Half a category's room either side of the first and last.
+            assert_eq!(a.x, (-0.5, 4.5));
+        }
+        // Drawn: each name under the upper plot and under the lower one,
+        // and no round number on x.
+        let doc = svg(&chart(Some(named.clone()), true)).unwrap();
+        let drawn = texts(&doc);
+        for n in names {
+            assert_eq!(
+                drawn.iter().filter(|t| *t == n).count(),
+                2,
+                "{n} in {drawn:?}"
+            );
+        }
+        assert!(!drawn.iter().any(|t| t == "1.5"), "{drawn:?}");
+        // Points beyond the ticks still show, padded as usual.
+        let mut wide = chart(Some(named.clone()), false);
+        wide.series[0].points.push((6.0, 0.3));
+        let (axes, _) = chart_axes(&wide);
+        assert_eq!(axes.x.0, -0.5);
+        assert!(axes.x.1 > 6.0, "{:?}", axes.x);
+        // Uneven ticks: half the smallest gap either side.
+        let uneven = vec![(0.0, "a".to_string()), (0.5, "b".into()), (2.0, "c".into())];
+        let mut c = chart(Some(uneven), false);
+        c.series[0].points = vec![(0.0, 0.1), (2.0, 0.2)];
+        let (axes, _) = chart_axes(&c);
+        assert_eq!(axes.x, (-0.25, 2.25));
+        assert_eq!(axes.xl, ["a", "b", "c"]);
+        // Without them: the round ticks (1.0, 1.5, …).
+        let (auto, _) = chart_axes(&chart(None, false));
+        assert!(auto.xt.contains(&1.5), "{:?}", auto.xt);
+        assert!(texts(&svg(&chart(None, false)).unwrap()).contains(&"1.5".to_string()));
     }
 }

@@ -239,6 +239,20 @@ impl Axes {
         }
     }
 
+    /// The same axes with `ticks` (x, label) as the x axis's ticks and
+    /// labels in place of the round ones ([`super::Chart::x_ticks`]); those
+    /// outside the x range (or not positive on a log axis) are dropped.
+    pub(super) fn with_x_ticks(mut self, ticks: &[(f64, String)]) -> Self {
+        let (lo, hi) = self.x;
+        let kept: Vec<&(f64, String)> = ticks
+            .iter()
+            .filter(|(v, _)| v.is_finite() && *v >= lo && *v <= hi && (!self.x_log || *v > 0.0))
+            .collect();
+        self.xt = kept.iter().map(|(v, _)| *v).collect();
+        self.xl = kept.iter().map(|(_, l)| l.clone()).collect();
+        self
+    }
+
     /// The y tick labels' width (px).
     pub(super) fn y_label_width(&self) -> i32 {
         widest(&self.yl)

@@ -237,8 +237,7 @@ fn power_figure(r: &Responses, mut notes: Vec<String>, file: &dyn Fn(&str) -> St
                 y_label: "total − traditional total (W)".into(),
                 series: lower,
             }),
-            colour_bar: None,
-            parallel: None,
+            ..Chart::default()
         },
     }
 }

@@ -184,7 +184,7 @@ impl Pareto {
                 colour_bar: third.map(|c| {
                     metric_axis(p.objectives[c], parts.blend, over(p, n_scenarios, c), false)
                 }),
-                parallel: None,
+                ..Chart::default()
             },
         }
     }

@@ -90,7 +90,16 @@ fn points(n: roxmltree::Node) -> Vec<(f64, f64)> {
 /// unit; each axis's tick labels in one format; every line in the
 /// Okabe–Ito palette and at least 1.5 px wide (the axes aside); plain
 /// markers in the palette too (a colour bar's markers aside).
+///
+/// Parallel coordinates (`*-parallel.svg`) have no x or y axis: each of
+/// their axes has its name under it and its two ends labelled in one format
+/// (the plot module's unit tests hold those), and their lines take the
+/// colour bar's colours or the light grey of designs that break a limit.
 fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
+    let parallel = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .is_some_and(|s| s.ends_with("-parallel"));
     let root = doc.root_element();
     let width = num(root, "width").unwrap();
     assert!(width <= 1000.0, "{}: {width} px wide", path.display());
@@ -120,17 +129,25 @@ fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
         .filter(|n| n.attribute("transform").is_some())
         .map(|n| n.text().unwrap_or("").trim())
         .collect();
-    assert!(!upright.is_empty(), "{}: no y axis title", path.display());
-    assert!(
-        upright.last().unwrap().ends_with(')'),
-        "{}: y axis title {upright:?} without a unit",
-        path.display()
-    );
+    if parallel {
+        assert!(
+            upright.is_empty(),
+            "{}: parallel coordinates with a y axis title",
+            path.display()
+        );
+    } else {
+        assert!(!upright.is_empty(), "{}: no y axis title", path.display());
+        assert!(
+            upright.last().unwrap().ends_with(')'),
+            "{}: y axis title {upright:?} without a unit",
+            path.display()
+        );
+    }
     // Tick labels: numbers on one row (x) or one column (y, colour bar).
     let mut axes: std::collections::BTreeMap<String, Vec<&str>> = Default::default();
     for n in &texts {
         let t = n.text().unwrap_or("").trim();
-        if tick_value(t).is_none() || n.attribute("transform").is_some() {
+        if parallel || tick_value(t).is_none() || n.attribute("transform").is_some() {
             continue;
         }
         let key = match n.attribute("text-anchor") {
@@ -174,7 +191,7 @@ fn check_report_scale(path: &Path, doc: &roxmltree::Document) {
             continue;
         }
         assert!(
-            OKABE_ITO.contains(&stroke),
+            OKABE_ITO.contains(&stroke) || (parallel && (coloured || stroke == INFEASIBLE)),
             "{}: line colour {stroke} outside the palette",
             path.display()
         );
@@ -213,7 +230,9 @@ fn has(texts: &[String], entry: &str) -> bool {
 }
 
 /// The layout every figure keeps: texts inside the canvas; tick labels
-/// numbers of at most 4 significant digits left of the legend panel; every
+/// numbers of at most 4 significant digits left of the legend panel (or as
+/// many as their axis's step needs, where ticks less than a 4th digit apart
+/// keep the step's digits: 3744.0, 3744.2, …, `plot/ticks.rs`); every
 /// plotted line and marker left of the panel, every legend entry in it (so
 /// no legend covers data), the panel as wide as its widest entry needs.
 fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
@@ -254,6 +273,32 @@ fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
             width - panel_left
         );
     }
+    // Each axis's tick values (a row of x labels, a column of y labels),
+    // and the digits its step needs.
+    let axis_of = |n: &roxmltree::Node| match n.attribute("text-anchor") {
+        Some("middle") => format!("x {}", n.attribute("y").unwrap_or("")),
+        a => format!("{a:?} {}", n.attribute("x").unwrap_or("")),
+    };
+    let mut axes: std::collections::BTreeMap<String, Vec<f64>> = Default::default();
+    for n in &texts {
+        let t = n.text().unwrap_or("").trim();
+        if let (Some(v), None) = (tick_value(t), n.attribute("transform")) {
+            axes.entry(axis_of(n)).or_default().push(v);
+        }
+    }
+    let step_digits = |key: &str, v: f64| -> usize {
+        let mut vs = axes.get(key).cloned().unwrap_or_default();
+        vs.sort_by(f64::total_cmp);
+        let step = vs
+            .windows(2)
+            .map(|w| w[1] - w[0])
+            .filter(|g| *g > 0.0)
+            .fold(f64::INFINITY, f64::min);
+        if !step.is_finite() || v == 0.0 {
+            return 0;
+        }
+        (v.abs().log10().floor() - (step * (1.0 + 1e-9)).log10().floor() + 1.0).max(0.0) as usize
+    };
     for n in &texts {
         let t = n.text().unwrap_or("").trim();
         let (x, y) = (num(*n, "x").unwrap(), num(*n, "y").unwrap());
@@ -282,7 +327,8 @@ fn check_layout(path: &Path, doc: &roxmltree::Document, legends: &[&str]) {
             let shortest = format!("{v:.6e}");
             let mantissa = shortest.split('e').next().unwrap().replace(['-', '.'], "");
             let significant = mantissa.trim_end_matches('0').len();
-            assert!(significant <= 4, "{}: tick {t:?}", path.display());
+            let allowed = 4.max(step_digits(&axis_of(n), v));
+            assert!(significant <= allowed, "{}: tick {t:?}", path.display());
             assert!(v.is_finite());
             assert!(
                 left + w <= panel_left,
@@ -622,6 +668,39 @@ fn paper_method_front_names_its_problem() {
     let all = texts.join(" ");
     assert!(all.contains("Pareto front, the paper's method"), "{all}");
     assert!(all.contains("in the linear model"), "{all}");
+    // Its parallel coordinates: the designs that fail physically light
+    // grey, the others coloured, one line each.
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("result.json")).unwrap())
+            .unwrap();
+    let front = result["front"].as_array().unwrap();
+    let failing = front
+        .iter()
+        .filter(|p| p["verdict"]["linear"]["feasible"] == false)
+        .count();
+    assert!(failing > 0, "no design fails physically");
+    let mut legends = vec!["a design that fails physically"];
+    if failing < front.len() {
+        legends.push("a design of the front");
+    }
+    let path = dir.path().join("figs/front-parallel.svg");
+    let (_, _, texts) = inspect_with(&path, &legends);
+    let lines = polylines(&path);
+    let across: Vec<&String> = lines
+        .iter()
+        .filter(|(_, p)| p.len() == 7)
+        .map(|(c, _)| c)
+        .collect();
+    assert_eq!(across.len(), front.len());
+    assert_eq!(across.iter().filter(|c| **c == INFEASIBLE).count(), failing);
+    let all = texts.join(" ");
+    assert!(
+        all.contains(&format!(
+            "{failing} of the front's {} designs fail physically",
+            front.len()
+        )),
+        "{all}"
+    );
 }
 
 /// A robust front with a mean over its scenarios: the axes say "mean", and
@@ -744,4 +823,166 @@ fn three_objectives_draw_their_pairwise_projections() {
         );
     }
     assert!(!dir.path().join("figs/front.svg").exists());
+}
+
+/// The polylines of a figure by stroke colour: (colour, points).
+fn polylines(path: &Path) -> Vec<(String, Vec<(f64, f64)>)> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(|n| (n.attribute("stroke").unwrap_or("").to_string(), points(n)))
+        .collect()
+}
+
+/// The light grey of designs that break a limit.
+const INFEASIBLE: &str = "#BBBBBB";
+
+/// A front's design variables along it (`front-variables.svg`): each free
+/// variable a line in its own colour between the bounds, named with its
+/// range; its parallel coordinates (`front-parallel.svg`): an axis per
+/// free variable and objective, a line per design of the front.
+#[test]
+fn a_front_draws_its_variables_and_parallel_coordinates() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap())
+            .unwrap();
+    v["front"] = serde_json::json!({"points": 25, "spacing": 0.04});
+    v["verify"] = serde_json::Value::Bool(false);
+    let study = dir.path().join("pareto-coarse.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("result.json")).unwrap())
+            .unwrap();
+    let n = result["front"].as_array().unwrap().len();
+    assert!(n >= 10, "{n} front points");
+    let jumps = result["spacing"]["discontinuities"]
+        .as_array()
+        .unwrap()
+        .len();
+    let variables = [
+        ("δ (0.3 to 5)", "#0072B2"),
+        ("χ (0.5 to 20)", "#E69F00"),
+        ("ς (0.002 to 0.05)", "#009E73"),
+        ("u_h (0.02 to 0.5)", "#CC79A7"),
+        ("ξ (0.1 to 0.6)", "#D55E00"),
+    ];
+    let mut legends = vec!["bounds: 0 lower, 1 upper"];
+    legends.extend(variables.iter().map(|v| v.0));
+    let path = dir.path().join("figs/front-variables.svg");
+    let (_, _, texts) = inspect_with(&path, &legends);
+    assert!(
+        texts
+            .join(" ")
+            .contains("Design variables along the Pareto front"),
+        "{texts:?}"
+    );
+    assert!(
+        has(&texts, "suspension power, P(H)-blended (W)"),
+        "{texts:?}"
+    );
+    assert_eq!(
+        y_titles(&path),
+        ["design variable, normalised: 0 at its lower bound, 1 at its upper (–)"]
+    );
+    // The bounds: two dashed lines (dashes 10 px long, in the axes' grey)
+    // at two heights; every variable's points between them, left of the
+    // legend panel; a solid line in as many pieces as the front has
+    // stretches between its jumps.
+    let lines = polylines(&path);
+    let mut dashes: std::collections::BTreeMap<i64, Vec<f64>> = Default::default();
+    for (c, p) in &lines {
+        if c == "#3C3C3C" && p.len() == 2 && p[0].1 == p[1].1 && (p[1].0 - p[0].0).abs() <= 12.0 {
+            dashes
+                .entry(p[0].1 as i64)
+                .or_default()
+                .push(p[0].0.max(p[1].0));
+        }
+    }
+    dashes.retain(|_, xs| xs.len() >= 5);
+    assert_eq!(dashes.len(), 2, "bounds at {:?}", dashes.keys());
+    let right = dashes.values().flatten().fold(f64::MIN, |a, b| a.max(*b));
+    let (top, bottom) = (
+        *dashes.keys().next().unwrap() as f64,
+        *dashes.keys().last().unwrap() as f64,
+    );
+    for (name, colour) in variables {
+        let pieces: Vec<&Vec<(f64, f64)>> = lines
+            .iter()
+            .filter(|(c, p)| c == colour && p.iter().all(|q| q.0 <= right + 1.0))
+            .map(|(_, p)| p)
+            .collect();
+        assert!(!pieces.is_empty(), "{name}: no line in {colour}");
+        for (_, y) in pieces.iter().flat_map(|p| p.iter()) {
+            assert!(
+                *y >= top - 1.0 && *y <= bottom + 1.0,
+                "{name}: a point at {y} outside the bounds {top}–{bottom}"
+            );
+        }
+        if !matches!(colour, "#009E73" | "#CC79A7") {
+            // Solid lines: a point per design, one piece per stretch.
+            let points: usize = pieces.iter().map(|p| p.len()).sum();
+            assert_eq!(points, n, "{name}: {points} points for {n} designs");
+            assert_eq!(pieces.len(), jumps + 1, "{name}: {} pieces", pieces.len());
+        }
+    }
+    // Parallel coordinates: an axis per free variable and objective (its
+    // line and two end ticks, in the axes' grey), named under it; a
+    // coloured line per design across all seven; a colour bar.
+    let path = dir.path().join("figs/front-parallel.svg");
+    let (_, _, texts) = inspect_with(&path, &["a design of the front"]);
+    for name in ["δ", "χ", "ς", "u_h", "ξ"] {
+        assert!(texts.iter().any(|t| t == name), "axis {name} in {texts:?}");
+    }
+    assert!(has(&texts, "suspension power (W)"), "{texts:?}");
+    assert!(has(&texts, "RMS acceleration (m/s²)"), "{texts:?}");
+    let lines = polylines(&path);
+    let axes = lines
+        .iter()
+        .filter(|(c, p)| c == "#3C3C3C" && p.len() == 2 && p[0].0 == p[1].0)
+        .count();
+    assert_eq!(axes, 7, "{axes} axes");
+    let designs: Vec<&Vec<(f64, f64)>> = lines
+        .iter()
+        .filter(|(c, p)| c != "#3C3C3C" && p.len() == 7)
+        .map(|(_, p)| p)
+        .collect();
+    assert_eq!(designs.len(), n, "a line per design of the front");
+    let colours: std::collections::BTreeSet<&str> = lines
+        .iter()
+        .filter(|(_, p)| p.len() == 7)
+        .map(|(c, _)| c.as_str())
+        .collect();
+    assert!(colours.len() >= 5, "lines in {} colours", colours.len());
+    assert!(!colours.contains(INFEASIBLE));
+}
+
+/// A front on a model without the blend: u_h is inert, not drawn and named
+/// in a note with why.
+#[test]
+fn a_fronts_variables_name_the_inert_ones() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(repo().join("studies/pareto.json")).unwrap())
+            .unwrap();
+    v["model"] = serde_json::json!({"blend": "none"});
+    v["front"] = serde_json::json!({"points": 12});
+    v["verify"] = serde_json::Value::Bool(false);
+    let study = dir.path().join("linear.json");
+    std::fs::write(&study, v.to_string()).unwrap();
+    plots(study.to_str().unwrap(), dir.path());
+    for file in ["front-variables.svg", "front-parallel.svg"] {
+        let (_, _, texts) = inspect(&dir.path().join("figs").join(file));
+        let all = texts.join(" ");
+        assert!(
+            all.contains("inert, not drawn: u_h\u{a0}0.26 (u_h enters only the paper's P(H) blend"),
+            "{file}: {all}"
+        );
+        assert!(
+            !texts.iter().any(|t| t == "u_h" || t.starts_with("u_h (")),
+            "{file}"
+        );
+    }
 }

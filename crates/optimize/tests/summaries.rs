@@ -450,8 +450,9 @@ fn a_front_gives_units_in_words_counts_its_figures_and_its_csv_objectives() {
     has(&summary, &format!("dyn_load_rms {} –", sig5(r)));
     lacks(&summary, "·1");
     lacks(&summary, "(1)");
-    // One figure: said in the singular.
-    has(&summary, "wrote 1 figure to figs");
+    // The front, its variables along it, its parallel coordinates (a
+    // sweep's one figure is said in the singular).
+    has(&summary, "wrote 3 figures to figs");
     // The CSV: the objectives as the JSON has them.
     let (header, rows) = table(&d.join("pm-out.csv"));
     let front = v["front"].as_array().unwrap();

@@ -1,23 +1,24 @@
 //! The front's figures: one for two objectives (`front.svg`), the three
 //! pairwise projections for three, with each scenario at the front's
 //! designs, the paper's design (and the limits it breaks) and the
-//! traditional reference.
+//! traditional reference; then its design variables along it
+//! (`variables.rs`) and its parallel coordinates (`parallel.rs`).
 
 use super::Pareto;
 use super::notes::{excess_note, paper_name};
 use super::report::{FrontPoint, ParetoOutput, Stopped};
 use crate::kinds::search::ScenarioReport;
 use crate::plot::{Chart, Look, Mark, Over, Series, metric_axis};
-use crate::problem::{ModelKind, Point, SuspensionProblem};
+use crate::problem::{Point, SuspensionProblem};
 use crate::study::Figure;
 use pareto_search::Space;
 use suspension::{Blend, Design};
 
 /// What every figure of a front shares.
-struct Parts {
+pub(super) struct Parts {
     /// The number of objectives.
-    k: usize,
-    scenarios: Vec<ScenarioReport>,
+    pub(super) k: usize,
+    pub(super) scenarios: Vec<ScenarioReport>,
     /// The traditional car's objectives, aggregated as the front's are.
     reference: Vec<f64>,
     /// The paper's design, evaluated.
@@ -26,16 +27,20 @@ struct Parts {
     paper_name: String,
     notes: Vec<String>,
     /// A shard's piece of the sample.
-    sampled: bool,
-    front_words: &'static str,
-    problem: &'static str,
-    blend: Blend,
+    pub(super) sampled: bool,
+    pub(super) front_words: &'static str,
+    /// The front's name in a title: `Pareto front`, `Robust Pareto front
+    /// over 5 scenarios`, `Sampled Pareto front (…)`.
+    pub(super) front_title: String,
+    /// Which problem the front solves, in a title's words.
+    pub(super) problem: &'static str,
+    pub(super) blend: Blend,
     /// The front's points in the first objective's order.
-    order: Vec<usize>,
+    pub(super) order: Vec<usize>,
 }
 
 /// How objective `i` is taken over `n_scenarios` scenarios.
-fn over(p: &SuspensionProblem, n_scenarios: usize, i: usize) -> Over {
+pub(super) fn over(p: &SuspensionProblem, n_scenarios: usize, i: usize) -> Over {
     match (n_scenarios, p.aggregate.get(i)) {
         (0, _) | (_, None) => Over::One,
         (n, Some(crate::problem::Aggregate::Worst)) => Over::Worst(n),
@@ -59,10 +64,12 @@ impl Pareto {
             vec![(0, 1), (0, 2), (1, 2)]
         };
         let parts = self.parts(out);
-        let figures = pairs
+        let mut figures: Vec<Figure> = pairs
             .into_iter()
             .map(|(i, j)| self.figure(out, &parts, i, j))
             .collect();
+        figures.extend(self.variables_figure(out, &parts));
+        figures.extend(self.parallel_figure(out, &parts));
         Ok(figures)
     }
 
@@ -88,14 +95,7 @@ impl Pareto {
                 .collect()
         };
         let blend = self.space.model.blend();
-        let blended = blend != Blend::None;
-        let problem = match (blended, p.feasible_in.contains(&ModelKind::Linear)) {
-            (true, false) => "the paper's method (P(H)-blended model, limits held in it only)",
-            (true, true) => {
-                "the paper's problem held physically (P(H)-blended objectives, limits also in the linear model)"
-            }
-            (false, _) => "the physical problem (linear model)",
-        };
+        let problem = self.space.problem_words();
         // A shard's piece of the sample: say so on the figure.
         let sampled = out.spacing.stopped == Stopped::ExplorationOnly;
         let mut notes = self.notes(&scenarios, sampled);
@@ -110,8 +110,16 @@ impl Pareto {
                 .objective(0)
                 .total_cmp(&out.front[b].objective(0))
         });
+        let front_title = if sampled {
+            "Sampled Pareto front (a piece of the exploration sample)".to_string()
+        } else if !scenarios.is_empty() {
+            format!("Robust Pareto front over {} scenarios", scenarios.len())
+        } else {
+            "Pareto front".to_string()
+        };
         Parts {
             k,
+            front_title,
             paper_name: paper_name(&breaks),
             scenarios,
             reference,
@@ -142,16 +150,7 @@ impl Pareto {
         };
         // Three objectives: the third as colour.
         let third = (k == 3).then(|| 3 - i - j);
-        let front = if parts.sampled {
-            "Sampled Pareto front (a piece of the exploration sample)".to_string()
-        } else if !parts.scenarios.is_empty() {
-            format!(
-                "Robust Pareto front over {} scenarios",
-                parts.scenarios.len()
-            )
-        } else {
-            "Pareto front".to_string()
-        };
+        let front = &parts.front_title;
         let of = if k == 3 { " of 3 objectives" } else { "" };
         let shown = format!(
             "{} against {}",
@@ -320,7 +319,7 @@ impl Pareto {
 
 /// Where the front jumps (two objectives): no line across `a`–`b` when
 /// they are a discontinuity's ends.
-fn jump(jumps: &[[f64; 2]], a: f64, b: f64) -> bool {
+pub(super) fn jump(jumps: &[[f64; 2]], a: f64, b: f64) -> bool {
     let near = |x: f64, y: f64| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()).max(1e-300);
     jumps
         .iter()

@@ -5,18 +5,22 @@
 //! `validate.rs` its validation into [`Pareto`], `run.rs` the search and
 //! the verification of its front, `report.rs` the result's types, `csv.rs`
 //! the CSV beside it, `summary.rs` the terminal summary, `charts.rs` the
-//! front's figures, `notes.rs` the words on them, `merge.rs` how its
-//! shards' fronts merge; here the study and its [`StudyKind`] impl.
+//! front's figures, `variables.rs` its design variables along it,
+//! `parallel.rs` its parallel coordinates, `notes.rs` the words on them,
+//! `merge.rs` how its shards' fronts merge; here the study and its
+//! [`StudyKind`] impl.
 
 mod charts;
 mod csv;
 mod file;
 mod merge;
 mod notes;
+mod parallel;
 mod report;
 mod run;
 mod summary;
 mod validate;
+mod variables;
 
 pub use file::ParetoFile;
 pub use report::{
@@ -107,7 +111,9 @@ impl StudyKind for Pareto {
 
     /// The front with the paper's design and the traditional reference: one
     /// figure for two objectives (`front.svg`), the three pairwise
-    /// projections for three (`front-<i>-<j>.svg`, objectives numbered from 1).
+    /// projections for three (`front-<i>-<j>.svg`, objectives numbered from 1);
+    /// its design variables along it (`front-variables.svg`) and its
+    /// parallel coordinates (`front-parallel.svg`).
     fn charts(&self, out: &ParetoOutput) -> anyhow::Result<Vec<Figure>> {
         self.front_charts(out)
     }

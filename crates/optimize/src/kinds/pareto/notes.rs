@@ -3,8 +3,8 @@
 //! breaks, on its legend entry and in a note.
 
 use super::Pareto;
-use crate::kinds::search::ScenarioReport;
-use crate::plot::{limit_words, road_note, tick_label};
+use crate::kinds::search::{ScenarioReport, model_words};
+use crate::plot::tick_label;
 use crate::problem::{ModelKind, Point};
 use suspension::{Blend, Metric};
 
@@ -12,43 +12,39 @@ use suspension::{Blend, Metric};
 /// scenario (none without scenarios) and the excess (fraction over).
 pub(super) type Break = (Metric, &'static str, Option<usize>, f64);
 
-/// A model's words on a figure.
-pub(super) fn model_words(m: ModelKind, blended: bool) -> &'static str {
-    match m {
-        ModelKind::Model if blended => "the P(H)-blended model",
-        ModelKind::Model | ModelKind::Linear => "the linear model",
-        ModelKind::TimeDomain => "the time domain",
-    }
-}
-
 impl Pareto {
-    /// The notes under every figure: the road, the model, what "holds
-    /// physically" means, the scenarios, a piece of the sample, the limits.
+    /// The notes under every figure of the front: the road, the model,
+    /// what "holds physically" means, the scenarios, a piece of the sample,
+    /// the limits.
     pub(super) fn notes(&self, scenarios: &[ScenarioReport], sampled: bool) -> Vec<String> {
+        self.notes_for(scenarios, sampled, true)
+    }
+
+    /// The notes under a figure of the front's designs (its variables
+    /// along it, its parallel coordinates), which draws neither verdicts
+    /// nor scenarios: the road, the model, the scenarios, a piece of the
+    /// sample, the limits.
+    pub(super) fn design_notes(&self, scenarios: &[ScenarioReport], sampled: bool) -> Vec<String> {
+        self.notes_for(scenarios, sampled, false)
+    }
+
+    /// The notes, with what "holds physically" means and how the scenarios
+    /// are drawn on the `front` figures.
+    fn notes_for(&self, scenarios: &[ScenarioReport], sampled: bool, front: bool) -> Vec<String> {
         let p = &self.space.problem;
-        let blend = self.space.model.blend();
-        let blended = blend != Blend::None;
-        let road = self.space.model.road();
-        let mut notes = vec![
-            road_note(road),
-            format!(
-                "model: {}; constraints held in {}",
-                crate::report::blend_words(blend),
-                p.feasible_in
-                    .iter()
-                    .map(|m| model_words(*m, blended))
-                    .collect::<Vec<_>>()
-                    .join(" and ")
-            ),
-            if self.verify.is_some() {
-                "holds physically: every limit holds in the linear model and in the time-domain simulation"
-            } else {
-                "holds physically: every limit holds in the linear model (not simulated: verify is off)"
-            }
-            .into(),
-        ];
+        let mut notes = Vec::from(self.space.road_and_model_notes());
+        if front {
+            notes.push(
+                if self.verify.is_some() {
+                    "holds physically: every limit holds in the linear model and in the time-domain simulation"
+                } else {
+                    "holds physically: every limit holds in the linear model (not simulated: verify is off)"
+                }
+                .into(),
+            );
+        }
         if !scenarios.is_empty() {
-            notes.push(self.scenarios_note(scenarios.len(), p.objectives.len()));
+            notes.push(self.scenarios_note(scenarios.len(), front.then_some(p.objectives.len())));
         }
         if sampled {
             notes.push(
@@ -57,25 +53,16 @@ impl Pareto {
                     .into(),
             );
         }
-        for (c, limit) in self.space.constraints.iter().zip(&p.constraints) {
-            notes.push(format!(
-                "limit: {}",
-                limit_words(
-                    limit.metric,
-                    c.relative_to.map(|_| c.max),
-                    c.max_si,
-                    !scenarios.is_empty()
-                )
-            ));
-        }
+        notes.extend(self.space.limit_notes());
         notes
     }
 
     /// The note of a study with scenarios: how many, how the objectives
-    /// are taken over them, and how each is drawn (`k` objectives).
-    fn scenarios_note(&self, n: usize, k: usize) -> String {
+    /// are taken over them, and how each is drawn on a front figure of `k`
+    /// objectives (none: not drawn).
+    fn scenarios_note(&self, n: usize, k: Option<usize>) -> String {
         format!(
-            "{} scenarios; objectives {} over them; one hardware, designed on the nominal car; {}: each scenario at the front's designs",
+            "{} scenarios; objectives {} over them; one hardware, designed on the nominal car{}",
             n,
             match self.space.aggregate_report() {
                 Some(a) if a.0.iter().all(|(_, x)| *x == "worst") => "the worst".to_string(),
@@ -87,10 +74,11 @@ impl Pareto {
                         .join(", "),
                 None => String::new(),
             },
-            if k == 2 {
-                "lines (broken at the front's discontinuities)"
-            } else {
-                "rings"
+            match k {
+                Some(2) =>
+                    "; lines (broken at the front's discontinuities): each scenario at the front's designs",
+                Some(_) => "; rings: each scenario at the front's designs",
+                None => "",
             }
         )
     }

@@ -49,13 +49,42 @@ pub(super) fn fix_inert(
     inert
 }
 
+/// Why a variable is inert (the conditions of [`inert_variables`]).
+#[derive(Clone, Copy)]
+enum Cause {
+    /// The traditional configuration has no HVRS.
+    Traditional,
+    /// χ with an undamped tyre.
+    UndampedTyre,
+    /// u_h without the blend.
+    NoBlend,
+}
+
+/// Why variable `v` is inert in problem `p`.
+fn cause(v: &str, p: &SuspensionProblem) -> Cause {
+    if p.configuration == Configuration::Traditional {
+        Cause::Traditional
+    } else if v == "chi" {
+        Cause::UndampedTyre
+    } else {
+        Cause::NoBlend
+    }
+}
+
 /// Why variable `v` is inert in problem `p` (the terminal's warning).
 pub(super) fn inert_reason(v: &str, p: &SuspensionProblem) -> &'static str {
-    if p.configuration == Configuration::Traditional {
-        "the traditional configuration has no HVRS"
-    } else if v == "chi" {
-        "the tyre has no damping, so ch = chi·cu = 0"
-    } else {
-        "u_h enters only the paper's P(H) blend, and the blend is off"
+    match cause(v, p) {
+        Cause::Traditional => "the traditional configuration has no HVRS",
+        Cause::UndampedTyre => "the tyre has no damping, so ch = chi·cu = 0",
+        Cause::NoBlend => "u_h enters only the paper's P(H) blend, and the blend is off",
+    }
+}
+
+/// The same in a figure's words (symbols, not identifiers).
+pub(super) fn inert_words(v: &str, p: &SuspensionProblem) -> &'static str {
+    match cause(v, p) {
+        Cause::Traditional => "the traditional configuration has no HVRS",
+        Cause::UndampedTyre => "the tyre has no damping, so the HVRS damping c_h = χ·c_u is zero",
+        Cause::NoBlend => "u_h enters only the paper's P(H) blend, which this model does not apply",
     }
 }

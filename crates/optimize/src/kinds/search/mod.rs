@@ -5,7 +5,8 @@
 //! keys as written (serde, schema), `resolve.rs` their validation into a
 //! [`DesignSpace`] (`inert.rs` the variables no metric depends on),
 //! `results.rs` the named values, constraint states and CSV, `robust.rs`
-//! what a result with scenarios reports.
+//! what a result with scenarios reports, `figures.rs` what their figures
+//! of design variables share.
 
 use crate::error::StudyError;
 use crate::problem::{
@@ -22,12 +23,14 @@ use serde::{Deserialize, Serialize};
 use suspension::lyapunov::exact_metrics;
 use suspension::{Design, FrequencyModel, Metric, Metrics, Road};
 
+mod figures;
 mod files;
 mod inert;
 mod resolve;
 mod results;
 mod robust;
 pub use crate::named::Named;
+pub use figures::{FreeVariable, model_words};
 pub use files::*;
 pub use results::*;
 pub use robust::*;

@@ -986,3 +986,74 @@ fn a_fronts_variables_name_the_inert_ones() {
         );
     }
 }
+
+/// A sweep in parallel coordinates (`sweep-parallel.svg`): an axis per
+/// variable and minimised metric, a coloured line per feasible design and
+/// a grey one per infeasible one; a large sample drawn one in every k.
+#[test]
+fn a_sweep_draws_its_designs_in_parallel_coordinates() {
+    let dir = tempfile::tempdir().unwrap();
+    for (samples, stride) in [(200, 1), (2500, 3)] {
+        let text = format!(
+            r#"{{"kind": "sweep",
+              "variables": {{"delta": [0.3, 5], "chi": [0.5, 20], "varsigma": [0.002, 0.05], "u_h": [0.02, 0.5], "xi": [0.1, 0.6]}},
+              "constraints": [{{"metric": "dyn_load_rms", "max": 1.05, "relative_to": "traditional_reference"}}],
+              "metrics": ["power_total", "power_hvrs", "accel_rms", "dyn_load_rms"],
+              "sweep": {{"samples": {samples}}}, "seed": 2}}"#
+        );
+        let run = dir.path().join(format!("s{samples}"));
+        std::fs::create_dir(&run).unwrap();
+        let study = run.join("sweep.json");
+        std::fs::write(&study, text).unwrap();
+        plots(study.to_str().unwrap(), &run);
+        let result: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(run.join("result.json")).unwrap())
+                .unwrap();
+        let designs = result["designs"].as_array().unwrap();
+        let kept: Vec<&serde_json::Value> = designs.iter().step_by(stride).collect();
+        let feasible = kept.iter().filter(|d| d["feasible"] == true).count();
+        assert!(
+            feasible > 0 && feasible < kept.len(),
+            "{feasible} of {}",
+            kept.len()
+        );
+        let path = run.join("figs/sweep-parallel.svg");
+        let (_, _, texts) =
+            inspect_with(&path, &["a feasible design", "a design breaking a limit"]);
+        // Five variables and the three minimised metrics reported.
+        for name in ["δ", "χ", "ς", "u_h", "ξ"] {
+            assert!(texts.iter().any(|t| t == name), "axis {name}");
+        }
+        for name in [
+            "suspension power (W)",
+            "RMS acceleration (m/s²)",
+            "RMS dynamic load (–)",
+        ] {
+            assert!(has(&texts, name), "{name} in {texts:?}");
+        }
+        let lines = polylines(&path);
+        let axes = lines
+            .iter()
+            .filter(|(c, p)| c == "#3C3C3C" && p.len() == 2 && p[0].0 == p[1].0)
+            .count();
+        assert_eq!(axes, 8);
+        let across: Vec<&String> = lines
+            .iter()
+            .filter(|(_, p)| p.len() == 8)
+            .map(|(c, _)| c)
+            .collect();
+        let grey = across.iter().filter(|c| **c == INFEASIBLE).count();
+        assert_eq!(across.len(), kept.len(), "a line per design drawn");
+        assert_eq!(grey, kept.len() - feasible, "grey: the infeasible ones");
+        let all = texts.join(" ");
+        let said = if stride > 1 {
+            format!(
+                "{} of the {samples} designs drawn (one in every {stride})",
+                kept.len()
+            )
+        } else {
+            format!("all {samples} designs drawn")
+        };
+        assert!(all.contains(&said), "{said:?} in {all}");
+    }
+}

@@ -322,11 +322,9 @@ fn a_sweep_says_its_models_ranges_and_best_designs() {
         &summary,
         "feasible: every constraint holds in the study model and the linear model",
     );
-    has(
-        &summary,
-        "no figures: sweep studies have no figures; nothing written to figs",
-    );
-    assert!(!d.join("figs").exists(), "no directory for no figures");
+    // Its one figure, said in the singular.
+    has(&summary, "wrote 1 figure to figs");
+    assert!(d.join("figs/sweep-parallel.svg").exists());
     let designs = v["designs"].as_array().unwrap();
     let values = |model: &str, m: &str, feasible: bool| -> Vec<f64> {
         designs

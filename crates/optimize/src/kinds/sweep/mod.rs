@@ -1,11 +1,19 @@
 //! `"kind": "sweep"`: every metric of a Sobol sample or a full-factorial
-//! grid of the design space, as JSON and CSV.
+//! grid of the design space, as JSON and CSV, and its designs in parallel
+//! coordinates.
+//!
+//! `run.rs` the run, `report.rs` the result's types, `tally.rs` the
+//! summary's ranges and best designs, `summary.rs` the summary,
+//! `figure.rs` the figure; here the study file, the study, its validation
+//! and [`StudyKind`] impl.
 
+mod figure;
 mod report;
 mod run;
 mod summary;
 mod tally;
 
+pub use figure::Drawn;
 pub use report::SweepOutput;
 pub use tally::Tally;
 
@@ -231,5 +239,16 @@ impl StudyKind for Sweep {
 
     fn summary(&self, out: &SweepOutput) -> String {
         summary::summary(self, out)
+    }
+
+    /// Its designs in parallel coordinates (`sweep-parallel.svg`): the free
+    /// variables and the metrics one minimises, feasible designs coloured,
+    /// infeasible ones grey (at most 1000 designs, every k-th).
+    fn charts(&self, out: &SweepOutput) -> anyhow::Result<Vec<crate::study::Figure>> {
+        Ok(self.figures(out))
+    }
+
+    fn no_figures(&self, _out: &SweepOutput) -> String {
+        "no design was written, so there is nothing to draw".into()
     }
 }

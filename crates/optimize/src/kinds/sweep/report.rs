@@ -1,6 +1,7 @@
 //! The sweep's result: a design as written (with its scenarios) and the
 //! fields after the designs.
 
+use super::figure::Drawn;
 use super::tally::Tally;
 use crate::kinds::search::{ConstraintSpec, ScenarioReport};
 use crate::report::Conventions;
@@ -74,4 +75,7 @@ pub struct SweepOutput {
     /// Ranges and best designs, for the summary.
     #[serde(skip)]
     pub tally: Tally,
+    /// The designs its figure draws.
+    #[serde(skip)]
+    pub drawn: Drawn,
 }

@@ -2,6 +2,7 @@
 //! evaluated in parallel and its designs written in sample order (JSON
 //! rows and CSV lines) while the next is computed.
 
+use super::figure::Drawn;
 use super::report::{SweepOutput, SweepPoint, SweepScenario};
 use super::tally::Tally;
 use super::{CHUNK, Sweep, SweepMethod};
@@ -46,6 +47,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
     env.observer.stage("sweep", range.len());
     let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
     let mut tally = Tally::new(&study.metrics);
+    let mut drawn = Drawn::new(&study.metrics, range.len());
     crate::output::pipeline::in_order(
         range.clone(),
         CHUNK,
@@ -73,6 +75,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
                 env.doc.csv(csv)?;
                 feasible += usize::from(*ok);
                 tally.add(&study.metrics, q);
+                drawn.add(q);
             }
             written += rows.len();
             failed += refused.count;
@@ -93,6 +96,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
         feasible,
         run: (run, range.len()),
         tally,
+        drawn,
     })
 }
 

@@ -9,7 +9,7 @@ use suspension::{Design, Metric};
 /// feasible design (the powers that only say where dissipation goes, the
 /// HVRS's stroke, a limit rather than a goal, and the paper's average
 /// amplitudes are left out).
-const MINIMISED: [Metric; 5] = [
+pub(super) const MINIMISED: [Metric; 5] = [
     Metric::PowerTotal,
     Metric::PowerDamper,
     Metric::AccelRms,

@@ -55,12 +55,34 @@ fn drawn_metrics(set: &MetricSet) -> Vec<Metric> {
     drawn
 }
 
+/// Every how many designs of `len` one is kept, to keep at most
+/// [`MAX_LINES`]. A grid of `k` points per variable, its first variable
+/// varying fastest, takes a stride prime to `k`, so that every variable
+/// takes all its values among the designs kept (a stride of `k` would keep
+/// the first variable at its lower bound).
+fn stride(len: usize, grid: Option<usize>) -> usize {
+    let gcd = |mut a: usize, mut b: usize| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let mut s = len.div_ceil(MAX_LINES).max(1);
+    if let Some(k) = grid {
+        while s > 1 && gcd(s, k) != 1 {
+            s += 1;
+        }
+    }
+    s
+}
+
 impl Drawn {
-    /// Nothing kept yet, for a run of `len` designs at most.
-    pub(super) fn new(set: &MetricSet, len: usize) -> Self {
+    /// Nothing kept yet, for a run of `len` designs at most, of a grid of
+    /// `grid` points per variable if it is one.
+    pub(super) fn new(set: &MetricSet, len: usize, grid: Option<usize>) -> Self {
         Self {
             metrics: drawn_metrics(set),
-            stride: len.div_ceil(MAX_LINES).max(1),
+            stride: stride(len, grid),
             seen: 0,
             designs: Vec::new(),
         }
@@ -193,11 +215,24 @@ mod tests {
     #[test]
     fn every_kth_design_is_kept_and_no_more_than_the_most() {
         let set = MetricSet::all();
-        let d = Drawn::new(&set, 2500);
+        let d = Drawn::new(&set, 2500, None);
         assert_eq!(d.stride, 3);
         // 2500 designs, every third: 834, under MAX_LINES.
         assert!(2500usize.div_ceil(d.stride) <= MAX_LINES);
-        assert_eq!(Drawn::new(&set, 10).stride, 1);
-        assert_eq!(Drawn::new(&set, 0).stride, 1);
+        assert_eq!(Drawn::new(&set, 10, None).stride, 1);
+        assert_eq!(Drawn::new(&set, 0, None).stride, 1);
+        // A grid of 10 points per variable over 4 variables: not every
+        // 10th (one value of the first variable), every 11th.
+        assert_eq!(stride(10_000, Some(10)), 11);
+        assert_eq!(stride(10_000, None), 10);
+        // 6 per variable over 5: 7776 designs, 8 and 9 share a factor
+        // with 6, 11 does not.
+        assert_eq!(stride(7776, Some(6)), 11);
+        // Every value of the fastest variable among those kept.
+        let firsts: std::collections::BTreeSet<usize> = (0..10_000)
+            .step_by(stride(10_000, Some(10)))
+            .map(|i| i % 10)
+            .collect();
+        assert_eq!(firsts.len(), 10);
     }
 }

@@ -47,7 +47,11 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
     env.observer.stage("sweep", range.len());
     let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
     let mut tally = Tally::new(&study.metrics);
-    let mut drawn = Drawn::new(&study.metrics, range.len());
+    let grid = match study.method {
+        SweepMethod::Grid(k) => Some(k),
+        SweepMethod::Sobol(_) => None,
+    };
+    let mut drawn = Drawn::new(&study.metrics, range.len(), grid);
     crate::output::pipeline::in_order(
         range.clone(),
         CHUNK,

@@ -1,7 +1,10 @@
 //! The chart a kind fills in: its [`Series`], an optional [`Lower`] plot,
-//! axis labels, notes and colour bar (what is drawn, not how).
+//! axis labels (and categorical x ticks, [`Chart::x_ticks`]), notes and
+//! colour bar, or parallel coordinates in place of the plot
+//! ([`Parallel`]) (what is drawn, not how).
 
 use super::look::{Look, Mark};
+use super::parallel::Parallel;
 
 /// One series of a chart.
 pub struct Series {
@@ -16,6 +19,8 @@ pub struct Series {
     /// A value per point that colours it on the chart's colour bar
     /// ([`Chart::colour_bar`]) instead of `look`.
     pub values: Option<Vec<f64>>,
+    /// A line with a dot at each of its points.
+    pub dots: bool,
 }
 
 impl Series {
@@ -32,7 +37,14 @@ impl Series {
             look,
             mark,
             values: None,
+            dots: false,
         }
+    }
+
+    /// The same line with a dot at each point.
+    pub fn with_dots(mut self) -> Self {
+        self.dots = true;
+        self
     }
 
     /// The same series, each point coloured by its value on the colour bar.
@@ -70,6 +82,19 @@ pub struct Chart {
     pub notes: Vec<String>,
     /// A second plot under this one, on the same x axis.
     pub lower: Option<Lower>,
-    /// The label (with unit) of the colour bar of series with `values`.
+    /// The label (with unit) of the colour bar of series with `values`
+    /// (or of the parallel coordinates' coloured lines).
     pub colour_bar: Option<String>,
+    /// Parallel coordinates drawn in place of the plot (its series then
+    /// only name the legend's entries; the axis labels are unused).
+    pub parallel: Option<Parallel>,
+    /// Categorical x ticks: each (x, label) drawn as a tick at x with its
+    /// label (`(0.0, "δ")`, `(1.0, "χ")`, …: bars at 0..d-1 named by
+    /// variable) in place of the automatic round ticks, on the upper and
+    /// the lower plot. On a linear x axis the range is the ticks with half
+    /// the smallest gap between two on either side (each category the same
+    /// room: a bar at x ± 0.4 stays inside), widened only for points
+    /// further out; on a log axis the range holds every tick. `None`: the
+    /// automatic ticks.
+    pub x_ticks: Option<Vec<(f64, String)>>,
 }

@@ -3,7 +3,7 @@
 
 use super::chart::Series;
 use super::colour_bar::colour_map;
-use super::layout::{Area, MIN_LINE, TEXT_PX, font};
+use super::layout::{Area, MIN_LINE, TEXT_PX, font, widest};
 use super::look::Mark;
 use super::ticks::{Axes, label_of};
 use plotters::coord::combinators::LogCoord;
@@ -118,8 +118,12 @@ where
     Y: Ranged<ValueType = f64>,
 {
     let err = |e| anyhow::anyhow!("{e:?}");
+    // The last x tick's label, centred on it, stays inside the area (the
+    // legend panel starts at its right edge).
+    let right = a.xl.last().map_or(0, |l| widest([l]) / 2 + 6).max(8);
     let mut ctx = ChartBuilder::on(area)
         .margin(8)
+        .margin_right(right)
         .x_label_area_size(x_label)
         .y_label_area_size(y_label)
         .build_cartesian_2d(x, y)
@@ -180,6 +184,9 @@ where
             .map(|r| r.to_vec())
     };
     let w = s.mark.width().unwrap_or(MIN_LINE);
+    if s.dots && s.mark.width().is_some() {
+        draw_dots(ctx, s, &keep, colour)?;
+    }
     match s.mark {
         Mark::Solid(_) => {
             for r in runs() {
@@ -215,6 +222,31 @@ where
             draw_marks(ctx, s.mark, &marked, point_colour)?;
         }
     }
+    Ok(())
+}
+
+/// The dot (radius, px) at each point of a line with dots.
+const DOT: u32 = 3;
+
+/// A line's dots, one at each point it can draw.
+fn draw_dots<X, Y>(
+    ctx: &mut Ctx<'_, '_, X, Y>,
+    s: &Series,
+    keep: &dyn Fn((f64, f64)) -> bool,
+    colour: RGBColor,
+) -> anyhow::Result<()>
+where
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
+{
+    ctx.draw_series(
+        s.points
+            .iter()
+            .copied()
+            .filter(|p| keep(*p))
+            .map(|p| Circle::new(p, DOT, colour.filled())),
+    )
+    .map_err(|e| anyhow::anyhow!("{e:?}"))?;
     Ok(())
 }
 

@@ -2,6 +2,7 @@
 //! evaluated in parallel and its designs written in sample order (JSON
 //! rows and CSV lines) while the next is computed.
 
+use super::figure::Drawn;
 use super::report::{SweepOutput, SweepPoint, SweepScenario};
 use super::tally::Tally;
 use super::{CHUNK, Sweep, SweepMethod};
@@ -47,6 +48,11 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
     env.observer.stage("sweep", range.len());
     let (mut written, mut feasible, mut failed, mut run) = (0, 0, 0, 0);
     let mut tally = Tally::new(&study.metrics);
+    let grid = match study.method {
+        SweepMethod::Grid(k) => Some(k),
+        SweepMethod::Sobol(_) => None,
+    };
+    let mut drawn = Drawn::new(&study.metrics, range.len(), grid);
     crate::output::pipeline::in_order(
         range.clone(),
         CHUNK,
@@ -74,6 +80,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
                 env.doc.csv(csv)?;
                 feasible += usize::from(*ok);
                 tally.add(&study.metrics, q);
+                drawn.add(q);
             }
             written += rows.len();
             failed += refused.count;
@@ -94,6 +101,7 @@ pub(super) fn run(study: &Sweep, env: &Env) -> anyhow::Result<SweepOutput> {
         feasible,
         run: (run, range.len()),
         tally,
+        drawn,
     })
 }
 

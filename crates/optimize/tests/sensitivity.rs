@@ -381,3 +381,88 @@ fn wide_intervals_are_warned_of_unless_they_keep_the_index_negligible() {
         );
     }
 }
+
+/// The texts of an SVG, trimmed, in order.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            let body = &t[t.find('>')? + 1..t.find("</text>")?];
+            Some(body.trim().to_string())
+        })
+        .collect()
+}
+
+#[test]
+fn figures_name_each_variable_under_its_bars_and_colour_its_morris_point() {
+    let dir = tempfile::tempdir().unwrap();
+    let figs = dir.path().join("figs");
+    let out = dir.path().join("r.json");
+    let study = repo().join("studies/sensitivity.json");
+    ok(&optimize(
+        &[
+            study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--plots",
+            figs.to_str().unwrap(),
+            "--quiet",
+        ],
+        dir.path(),
+    ));
+    for metric in [
+        "power_damper",
+        "accel_rms",
+        "dyn_load_rms",
+        "deflection_rms",
+    ] {
+        let svg = std::fs::read_to_string(figs.join(format!("sobol_{metric}.svg"))).unwrap();
+        let t = texts(&svg);
+        // The x axis: the five symbols in order, as its ticks, in place
+        // of round numbers (the y ticks are 0.0, 0.1, …).
+        let at = t
+            .iter()
+            .position(|s| s == "δ")
+            .unwrap_or_else(|| panic!("{metric}: {t:?}"));
+        assert_eq!(
+            t[at..at + 5],
+            ["δ", "χ", "ς", "u_h", "ξ"],
+            "{metric}: {t:?}"
+        );
+        assert!(
+            t.contains(&"design variable".to_string()),
+            "{metric}: {t:?}"
+        );
+        let integers = t.iter().filter(|s| s.parse::<i64>().is_ok()).count();
+        assert_eq!(integers, 0, "{metric}: round x ticks drawn: {t:?}");
+    }
+    assert!(
+        !figs.join("sobol_power_damper_linear.svg").exists(),
+        "no blend: one model, one figure per metric"
+    );
+
+    // Under the blend: a Morris figure per metric and model, a point per
+    // free variable in its colour (the same in both models).
+    let text = MORRIS.replace("\"seed\": 2", "\"seed\": 2, \"plots\": \"m\"");
+    std::fs::write(dir.path().join("m.json"), text).unwrap();
+    ok(&optimize(
+        &["m.json", "--out", "m-out.json", "--quiet"],
+        dir.path(),
+    ));
+    for metric in ["power_total", "accel_wk_rms", "deflection_rms"] {
+        for tag in ["", "_linear"] {
+            let svg =
+                std::fs::read_to_string(dir.path().join(format!("m/morris_{metric}{tag}.svg")))
+                    .unwrap();
+            let fills: Vec<&str> = svg
+                .split("<circle")
+                .skip(1)
+                .filter_map(|c| c.split("fill=\"").nth(1)?.split('"').next())
+                .collect();
+            // δ χ u_h ξ (ς fixed), each in the plot and in the legend.
+            let colours = ["#0072B2", "#E69F00", "#CC79A7", "#D55E00"];
+            assert_eq!(fills, [colours, colours].concat(), "{metric}{tag}");
+            assert!(texts(&svg).iter().any(|s| s == "σ = μ*/2"), "{metric}{tag}");
+        }
+    }
+}

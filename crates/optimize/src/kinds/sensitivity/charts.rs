@@ -5,7 +5,8 @@
 use super::Sensitivity;
 use super::analysis::{ByMetric, MorrisEntry, SobolEntry};
 use super::run::SensitivityOutput;
-use crate::plot::{Chart, Figure, Look, Mark, Series, tick_label, unit_words};
+use crate::plot::{Chart, Figure, Look, Mark, Series, VARIABLE_SYMBOLS, tick_label, unit_words};
+use crate::problem::VARIABLES;
 use crate::report::blend_words;
 
 /// The figures of a run with indices.
@@ -33,15 +34,15 @@ pub(super) fn charts(study: &Sensitivity, out: &SensitivityOutput) -> Vec<Figure
     figs
 }
 
+/// The index of design variable `v` in [`VARIABLES`] (its symbol and its
+/// colour in every figure).
+fn index(v: &str) -> usize {
+    VARIABLES.iter().position(|n| *n == v).unwrap_or(0)
+}
+
 /// A variable's symbol, as every figure names it.
-fn symbol(v: &str) -> &str {
-    match v {
-        "delta" => "δ",
-        "chi" => "χ",
-        "varsigma" => "ς",
-        "xi" => "ξ",
-        v => v,
-    }
+fn symbol(v: &str) -> &'static str {
+    VARIABLE_SYMBOLS[index(v)]
 }
 
 /// A metric in a figure's words (its identifier never appears on one).
@@ -94,8 +95,8 @@ fn notes(out: &SensitivityOutput, model: &str) -> Vec<String> {
     n
 }
 
-/// S1 and S_T of each variable as bars (x: the variables, in order, at 1,
-/// 2, …, as the note numbers them), each
+/// S1 and S_T of each variable as bars (x: the variables in order, each
+/// named by its symbol under its pair of bars), each
 /// with its interval's whisker.
 fn sobol_figures(
     t: &ByMetric<SobolEntry>,
@@ -108,13 +109,13 @@ fn sobol_figures(
             let vars = vars.as_ref()?;
             let bar = |i: usize, off: f64, v: f64| {
                 vec![
-                    (i as f64 + 1.0 + off, 0.0),
-                    (i as f64 + 1.0 + off, v),
+                    (i as f64 + off, 0.0),
+                    (i as f64 + off, v),
                     (f64::NAN, f64::NAN),
                 ]
             };
             let whisker = |i: usize, off: f64, v: f64, c: f64| {
-                let x = i as f64 + 1.0 + off;
+                let x = i as f64 + off;
                 vec![
                     (x, v - c),
                     (x, v + c),
@@ -136,19 +137,13 @@ fn sobol_figures(
                 w.extend(whisker(i, -0.15, e.s1, e.s1_conf));
                 w.extend(whisker(i, 0.15, e.st, e.st_conf));
             }
-            let mut notes = notes(out, model);
-            notes.insert(
-                0,
-                format!(
-                    "variables, left to right: {}",
-                    vars.0
-                        .iter()
-                        .enumerate()
-                        .map(|(i, (v, _))| format!("{} {}", i + 1, symbol(v)))
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            );
+            let notes = notes(out, model);
+            let ticks = vars
+                .0
+                .iter()
+                .enumerate()
+                .map(|(i, (v, _))| (i as f64, symbol(v).to_string()))
+                .collect();
             Some(Figure {
                 file: format!("sobol_{metric}{tag}.svg"),
                 chart: Chart {
@@ -171,6 +166,7 @@ fn sobol_figures(
                         Series::new(Look::Reference, Mark::Solid(2), "bootstrap interval", w),
                     ],
                     notes,
+                    x_ticks: Some(ticks),
                     ..Chart::default()
                 },
             })
@@ -196,10 +192,9 @@ fn morris_figures(
             let mut series: Vec<Series> = vars
                 .0
                 .iter()
-                .enumerate()
-                .map(|(i, (v, e))| {
+                .map(|(v, e)| {
                     let point = vec![(e.mu_star, e.sigma)];
-                    Series::new(Look::Scenario(i), Mark::Circle, symbol(v), point)
+                    Series::new(Look::Variable(index(v)), Mark::Circle, symbol(v), point)
                 })
                 .collect();
             // μ*'s intervals, and the lines σ = μ* and σ = μ*/2 from the

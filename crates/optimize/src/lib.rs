@@ -11,6 +11,7 @@
 //! document with the common envelope (kind, description, completeness,
 //! provenance); figures and CSV are made from the same typed result.
 
+pub mod batch;
 pub mod cli;
 pub mod error;
 pub mod interrupt;

@@ -359,6 +359,25 @@ pub struct SearchProblem {
     pub space: crate::kinds::search::DesignSpace,
 }
 
+/// One row of a search problem's constraint vector, g = value / max − 1.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Limit {
+    /// The constrained metric.
+    #[serde(serialize_with = "metric_name")]
+    pub metric: Metric,
+    /// Its limit, SI ([`Metric::unit`]).
+    pub max: f64,
+    /// The model it is held in: the study's (`model`, with its blend) or
+    /// the unblended linear one (`linear`).
+    pub model: crate::problem::ModelKind,
+    /// The scenario it is held in (none without scenarios).
+    pub scenario: Option<String>,
+}
+
+fn metric_name<S: serde::Serializer>(m: &Metric, s: S) -> Result<S::Ok, S::Error> {
+    s.serialize_str(m.name())
+}
+
 /// Parses and validates a `pareto` or `optimise` study's text into its
 /// problem; `path` names the study in messages.
 pub fn search_problem(text: &str, path: &Path) -> Result<SearchProblem, StudyError> {
@@ -408,22 +427,36 @@ impl SearchProblem {
             .collect()
     }
 
-    /// Each constraint row in words: `metric <= limit unit in model`, and
-    /// the scenario with scenarios (the order of the constraint vector).
-    pub fn constraint_rows(&self) -> Vec<String> {
+    /// The constraint rows, in the order of the constraint vector: each
+    /// row's metric, SI limit, model and scenario.
+    pub fn limits(&self) -> Vec<Limit> {
         let p = self.problem();
         p.constraint_rows()
-            .map(|r| {
-                let scenario = r
-                    .case
-                    .map(|i| format!(" in scenario {}", p.scenarios[i].name))
+            .map(|r| Limit {
+                metric: r.constraint.metric,
+                max: r.constraint.max,
+                model: r.model,
+                scenario: r.case.map(|i| p.scenarios[i].name.clone()),
+            })
+            .collect()
+    }
+
+    /// Each constraint row in words: `metric <= limit unit in the model`,
+    /// and the scenario with scenarios (the order of the constraint vector).
+    pub fn constraint_rows(&self) -> Vec<String> {
+        self.limits()
+            .into_iter()
+            .map(|l| {
+                let scenario = l
+                    .scenario
+                    .map(|s| format!(" in scenario {s}"))
                     .unwrap_or_default();
                 format!(
                     "{} <= {} {} in the {}{scenario}",
-                    r.constraint.metric.name(),
-                    r.constraint.max,
-                    r.constraint.metric.unit(),
-                    r.model.words()
+                    l.metric.name(),
+                    l.max,
+                    l.metric.unit(),
+                    l.model.words()
                 )
             })
             .collect()

@@ -23,7 +23,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
 pyo3::create_exception!(
-    _hvrs,
+    hvrs,
     StudyError,
     PyValueError,
     "A study, its keys or an argument the study format refuses: the CLI's message, one line per \
@@ -204,7 +204,11 @@ fn to_json(
 
 fn describe(v: &Bound<'_, PyAny>) -> String {
     let repr = v.repr().map(|r| r.to_string()).unwrap_or_default();
-    let short: String = repr.chars().take(60).collect();
+    let first = repr.lines().next().unwrap_or_default().trim();
+    let mut short: String = first.chars().take(60).collect();
+    if short.len() < repr.len() {
+        short.push('…');
+    }
     let kind = v
         .get_type()
         .name()
@@ -353,7 +357,7 @@ fn shape_words(a: &Bound<'_, PyAny>) -> String {
 fn hold<'py>(py: Python<'py>, designs: &Bound<'py, PyAny>) -> PyResult<Held<'py>> {
     const WANT: &str = "must be a float64 array of shape (n, 5) (delta, chi, varsigma, u_h, xi) or a dict of the five variables' arrays";
     let is_mapping = designs.is_instance_of::<PyDict>()
-        || (designs.hasattr("keys")? && !designs.hasattr("ndim")?);
+        || (designs.hasattr("keys")? && designs.cast::<numpy::PyUntypedArray>().is_err());
     if is_mapping {
         let mut columns = Vec::with_capacity(5);
         for name in VARIABLES {
@@ -762,6 +766,14 @@ impl SearchProblem {
     #[getter]
     fn constraints(&self) -> Vec<String> {
         self.inner.constraint_rows()
+    }
+
+    /// The constraint rows, in order: each a dict of `metric`, `max` (its
+    /// SI limit), `model` ("model": the study's, with its blend; "linear":
+    /// the unblended linear model) and `scenario` (None without scenarios).
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        serialised(py, &self.inner.limits())
     }
 
     /// The variables no objective or constraint depends on, fixed at their

@@ -471,7 +471,12 @@ impl<'py> Held<'py> {
 /// the HVRS under the blend and the unblended HVRS, as the CLI's
 /// `evaluate` kind does (see `hvrs/_hvrs.pyi` for the full description).
 #[pyfunction]
-#[pyo3(signature = (designs, *, metrics=None, blend=None, road=None, vehicle=None, spectrum=None, scenarios=None, threads=None))]
+// `blend` defaults to "velocity" (the study file's default; None says the
+// same), as the text signature shows.
+#[pyo3(
+    signature = (designs, *, metrics=None, blend=None, road=None, vehicle=None, spectrum=None, scenarios=None, threads=None),
+    text_signature = "(designs, *, metrics=None, blend='velocity', road=None, vehicle=None, spectrum=None, scenarios=None, threads=None)"
+)]
 #[allow(clippy::too_many_arguments)]
 fn evaluate<'py>(
     py: Python<'py>,

@@ -34,6 +34,20 @@ def test_every_function_has_its_runtime_signature_and_a_docstring():
         assert getattr(_hvrs, f.name).__doc__, f.name
 
 
+def test_every_default_is_the_runtime_s():
+    for f in (n for n in STUB.body if isinstance(n, ast.FunctionDef)):
+        a = f.args
+        stubbed = dict(zip([p.arg for p in a.kwonlyargs], [ast.literal_eval(d) for d in a.kw_defaults]))
+        plain = a.posonlyargs + a.args
+        stubbed.update(zip([p.arg for p in plain[len(plain) - len(a.defaults):]], [ast.literal_eval(d) for d in a.defaults]))
+        runtime = {
+            p.name: p.default
+            for p in inspect.signature(getattr(_hvrs, f.name)).parameters.values()
+            if p.default is not p.empty
+        }
+        assert stubbed == runtime, f.name
+
+
 def test_the_class_s_members_exist_and_are_documented():
     (cls,) = [n for n in STUB.body if isinstance(n, ast.ClassDef) and n.name == "SearchProblem"]
     for m in cls.body:

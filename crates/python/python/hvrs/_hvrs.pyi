@@ -44,7 +44,7 @@ def evaluate(
     designs: Union[npt.ArrayLike, Mapping[str, npt.ArrayLike]],
     *,
     metrics: Optional[Sequence[str]] = None,
-    blend: Optional[Literal["velocity", "displacement", "none"]] = None,
+    blend: Optional[Literal["velocity", "displacement", "none"]] = "velocity",
     road: Optional[Mapping[str, Any]] = None,
     vehicle: Optional[Mapping[str, Any]] = None,
     spectrum: Optional[Mapping[str, Any]] = None,

@@ -279,13 +279,9 @@ pub fn checked_design(i: usize, v: [f64; 5]) -> Result<Design, String> {
         .map(|(name, x)| (name.to_string(), serde_json::json!(x)))
         .collect();
     let ctx = Ctx::new(Path::new(""));
-    let checked = serde_json::from_value::<DesignFile>(serde_json::Value::Object(object))
+    serde_json::from_value::<DesignFile>(serde_json::Value::Object(object))
         .map_err(|e| format!("{field}: {e}"))
-        .and_then(|f| f.resolve(&field, &ctx).map_err(|e| without_path(&e)));
-    match checked {
-        Ok(d) => Ok(d),
-        Err(e) => Err(e),
-    }
+        .and_then(|f| f.resolve(&field, &ctx).map_err(|e| without_path(&e)))
 }
 
 /// A study error's lines without the file's name before each (`field:
@@ -717,6 +713,70 @@ mod tests {
         assert!(
             e.contains("kind: a search problem comes from a pareto or optimise"),
             "{e}"
+        );
+    }
+
+    /// The figures of docs/python.md: 20 000 designs, four metrics, through
+    /// the evaluate kind in this process (parsed study, result into memory)
+    /// and through a batch (`cargo test --release -p optimize --lib
+    /// batch::tests::timing -- --ignored --nocapture`).
+    #[test]
+    #[ignore = "a timing, not a check: run by hand"]
+    fn timing() {
+        let mut s = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut u = |lo: f64, hi: f64| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            lo + (hi - lo) * (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let designs: Vec<[f64; 5]> = (0..20_000)
+            .map(|_| {
+                [
+                    u(0.5, 5.0),
+                    u(1.0, 20.0),
+                    u(0.005, 0.05),
+                    u(0.05, 0.5),
+                    u(0.15, 0.5),
+                ]
+            })
+            .collect();
+        let four = r#"["power_damper", "accel_rms", "dyn_load_rms", "deflection_rms"]"#;
+        let rows: Vec<serde_json::Value> = designs
+            .iter()
+            .map(|d| serde_json::json!({"delta": d[0], "chi": d[1], "varsigma": d[2], "u_h": d[3], "xi": d[4]}))
+            .collect();
+        let text = format!(
+            r#"{{"kind": "evaluate", "metrics": {four}, "designs": {}}}"#,
+            serde_json::Value::Array(rows)
+        );
+        let best = |f: &mut dyn FnMut()| {
+            (0..5)
+                .map(|_| {
+                    let t = std::time::Instant::now();
+                    f();
+                    t.elapsed().as_secs_f64()
+                })
+                .fold(f64::INFINITY, f64::min)
+        };
+        let study = crate::kinds::parse(&text, Path::new("t.json")).unwrap();
+        let opts = RunOptions {
+            quiet: true,
+            ..RunOptions::default()
+        };
+        let kind = best(&mut || {
+            crate::run(study.as_ref(), &text, Path::new("t.json"), opts).unwrap();
+        });
+        let b = Batch::from_text(&format!(r#"{{"metrics": {four}}}"#), Path::new("b")).unwrap();
+        let stop = AtomicBool::new(false);
+        let batch = best(&mut || {
+            b.evaluate(designs.len(), |i| designs[i], &stop).unwrap();
+        });
+        println!(
+            "20000 designs, 4 metrics, {} threads, fastest of 5: evaluate kind in process {:.1} ms, batch {:.1} ms",
+            rayon::current_num_threads(),
+            1e3 * kind,
+            1e3 * batch
         );
     }
 }

@@ -12,9 +12,10 @@
 //!
 //! Needs python3 with venv and pip (and PyPI for maturin, pytest and
 //! numpy, unless the machine's Python has them: the environment sees the
-//! system's packages). `.ci/run` installs them and sets
-//! `HVRS_REQUIRE_PYTHON=1`, so CI cannot skip it; elsewhere, without them,
-//! it says so on stderr and passes.
+//! system's packages; pip honours `PIP_CONSTRAINT`, which `.ci/run` sets to
+//! its pins). `.ci/run` installs them and sets `HVRS_REQUIRE_PYTHON=1`, so
+//! CI cannot skip it; elsewhere, without them, it says so on stderr and
+//! passes.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -74,8 +75,12 @@ fn target_and_profile() -> (PathBuf, String) {
 #[test]
 fn the_python_package_installs_and_passes_its_tests() {
     let python = std::env::var("HVRS_PYTHON").unwrap_or_else(|_| "python3".into());
-    if !ok(&run(Command::new(&python).args(["-c", "import venv, ensurepip"]))) {
-        return skip(&format!("{python} with venv and ensurepip is not on this machine"));
+    if !ok(&run(
+        Command::new(&python).args(["-c", "import venv, ensurepip"])
+    )) {
+        return skip(&format!(
+            "{python} with venv and ensurepip is not on this machine"
+        ));
     }
     let crate_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
     let (target, profile) = target_and_profile();
@@ -88,7 +93,15 @@ fn the_python_package_installs_and_passes_its_tests() {
     let optimize = profile_dir.join(format!("optimize{}", std::env::consts::EXE_SUFFIX));
     if !optimize.is_file() {
         let o = run(Command::new(&cargo)
-            .args(["build", "--profile", &profile, "-p", "optimize", "--bin", "optimize"])
+            .args([
+                "build",
+                "--profile",
+                &profile,
+                "-p",
+                "optimize",
+                "--bin",
+                "optimize",
+            ])
             .env("CARGO_TARGET_DIR", &target)
             .current_dir(crate_dir));
         assert!(ok(&o), "building the optimize binary failed:\n{}", text(&o));
@@ -113,8 +126,19 @@ fn the_python_package_installs_and_passes_its_tests() {
             .args(args);
         c
     };
-    let has = |module: &str| ok(&run(Command::new(&py).args(["-c", &format!("import {module}")])));
-    let missing: Vec<&str> = ["numpy", "pytest"].into_iter().filter(|m| !has(m)).collect();
+    let has = |module: &str| {
+        ok(&run(
+            Command::new(&py).args(["-c", &format!("import {module}")])
+        ))
+    };
+    // maturin (the build backend, `[build-system]` in pyproject.toml) is
+    // installed here rather than by pip's build isolation, so that a
+    // machine without PyPI is told so (and skips) instead of failing in
+    // the build, and the build uses the environment's pinned copy in CI.
+    let missing: Vec<&str> = ["numpy", "pytest", "maturin"]
+        .into_iter()
+        .filter(|m| !has(m))
+        .collect();
     if !missing.is_empty() {
         let o = run(pip(&["install", "--quiet"]).args(&missing));
         if !ok(&o) {
@@ -128,14 +152,29 @@ fn the_python_package_installs_and_passes_its_tests() {
     let ready = timer.elapsed().as_secs_f64();
 
     // The README's install line, into this build's target directory and
-    // profile (maturin with the machine's maturin when it has one, else
-    // the one pip brings).
-    let mut install = pip(&["install", "--quiet"]);
-    if has("maturin") {
-        install.arg("--no-build-isolation");
-    }
-    let o = run(install
+    // profile, with the environment's maturin: the backend runs the
+    // `maturin` command, found in the environment's scripts or, when the
+    // machine's Python provides it, in that Python's.
+    let scripts = |python: &Path| {
+        let o = run(Command::new(python).args([
+            "-c",
+            "import sysconfig; print(sysconfig.get_path('scripts'))",
+        ]));
+        o.filter(|o| o.status.success())
+            .map(|o| PathBuf::from(String::from_utf8_lossy(&o.stdout).trim()))
+    };
+    let path = std::env::join_paths(
+        [scripts(&py), scripts(Path::new(&python))]
+            .into_iter()
+            .flatten()
+            .chain(std::env::split_paths(
+                &std::env::var_os("PATH").unwrap_or_default(),
+            )),
+    )
+    .expect("PATH's folders can be joined again");
+    let o = run(pip(&["install", "--quiet", "--no-build-isolation"])
         .arg(crate_dir)
+        .env("PATH", path)
         .env("CARGO_TARGET_DIR", &target)
         .env("MATURIN_PEP517_ARGS", format!("--profile {profile}")));
     assert!(

@@ -21,7 +21,8 @@ repro:
 # Benchmarks, each beside its baseline in this one run, logs in results/bench/: the standalone
 # yardsticks (scripts/bench/yardsticks.sh: when $YARDSTICKS names a folder that holds
 # them), a 20 000-design evaluate as a whole process beside the batched numpy evaluator
-# (peers/numpy), the pareto study beside pymoo's NSGA-II on that evaluator (peers/pymoo), divan's
+# (peers/numpy), hvrs.evaluate beside the CLI's evaluate and numpy (crates/python/bench.py, in a
+# virtual environment in target/), the pareto study beside pymoo's NSGA-II on that evaluator (peers/pymoo), divan's
 # frequency-domain and time-domain benches (each with its previous or plain baseline) and the
 # front bench; then the targets table (scripts/bench/table.py).
 bench:
@@ -30,6 +31,9 @@ bench:
     mkdir -p results/bench
     bash scripts/bench/yardsticks.sh results/bench
     python3 peers/numpy/bench.py | tee results/bench/evaluate.txt
+    python3 -m venv --system-site-packages target/bench-venv
+    target/bench-venv/bin/pip install --quiet ./crates/python
+    target/bench-venv/bin/python crates/python/bench.py | tee results/bench/python.txt
     python3 peers/pymoo/bench.py | tee results/bench/search.txt
     cargo bench -p suspension --bench frequency | tee results/bench/frequency.txt
     cargo bench -p suspension --bench time_domain | tee results/bench/time_domain.txt

@@ -9,6 +9,7 @@ pandas) from a skip into a failure.
 
 import json
 import os
+import signal
 import subprocess
 from pathlib import Path
 
@@ -71,6 +72,17 @@ class Cli:
         )
         lines = [l.removeprefix("error: ") for l in p.stderr.splitlines() if l.startswith("error: ")]
         return lines, p.returncode
+
+
+@pytest.fixture
+def ctrl_c():
+    """Python's own SIGINT handler (KeyboardInterrupt) for the test, whatever
+    the process inherited: one started in the background of a shell without
+    job control (`cmd &` in a script, some CI runners) ignores SIGINT from
+    birth, and Python then leaves it ignored."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)
 
 
 @pytest.fixture

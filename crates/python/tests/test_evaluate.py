@@ -221,7 +221,7 @@ def test_bad_designs_are_study_errors(bad, field):
     assert e.value.fields == [field], str(e.value)
 
 
-def test_ctrl_c_raises_keyboard_interrupt_promptly():
+def test_ctrl_c_raises_keyboard_interrupt_promptly(ctrl_c):
     x = np.broadcast_to(np.array([1.5, 5.0, 0.01, 0.1, 0.25]), (3_000_000, 5))
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     started = time.perf_counter()

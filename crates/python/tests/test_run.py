@@ -109,7 +109,7 @@ def test_the_cli_s_warnings_are_python_warnings():
     assert any("seed has no effect: evaluate studies draw no random numbers" in str(x.message) for x in w)
 
 
-def test_ctrl_c_stops_a_run_and_keeps_what_it_found():
+def test_ctrl_c_stops_a_run_and_keeps_what_it_found(ctrl_c):
     study = {
         "kind": "sweep",
         "sweep": {"method": "sobol", "samples": 200_000},

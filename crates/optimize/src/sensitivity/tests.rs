@@ -160,10 +160,10 @@ fn morris_effects_of_a_linear_function_are_its_slopes() {
     let f = |x: &[f64]| x.iter().zip(slopes).map(|(x, s)| x * s).sum::<f64>();
     let design = MorrisDesign::new(4, 20, 4).unwrap();
     let m = morris::indices_of(f, &design, 11, &Bootstrap::default()).unwrap();
-    for i in 0..4 {
+    for (i, slope) in slopes.into_iter().enumerate() {
         // An effect per unit of the normalised input: the slope itself.
-        assert!((m.mu[i] - slopes[i]).abs() < 1e-12, "{m:?}");
-        assert!((m.mu_star[i] - slopes[i].abs()).abs() < 1e-12, "{m:?}");
+        assert!((m.mu[i] - slope).abs() < 1e-12, "{m:?}");
+        assert!((m.mu_star[i] - slope.abs()).abs() < 1e-12, "{m:?}");
         assert!(m.sigma[i] < 1e-12 && m.mu_star_conf[i] < 1e-12, "{m:?}");
     }
 }

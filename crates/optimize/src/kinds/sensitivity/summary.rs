@@ -155,6 +155,25 @@ fn pct(v: f64) -> String {
     pct_sig(v, 2)
 }
 
+/// The line that opens a metric's block: the metric, its unit, the model,
+/// its spread and how the variables below are ranked, or that it was not
+/// analysed.
+fn metric_line(
+    out: &SensitivityOutput,
+    metric: &str,
+    model: &str,
+    linear: bool,
+    analysed: bool,
+    ranking: &str,
+) -> String {
+    let unit = unit_words(out.units.get(metric).copied().unwrap_or(""));
+    if !analysed {
+        return format!("{metric} ({unit}) {model}: not analysed (see the warnings)\n");
+    }
+    let spread = spread(out, metric, linear, unit);
+    format!("{metric} ({unit}) {model}{spread}{ranking}:\n")
+}
+
 fn sobol_block(
     t: &ByMetric<SobolEntry>,
     out: &SensitivityOutput,
@@ -163,17 +182,16 @@ fn sobol_block(
 ) -> String {
     let mut s = String::new();
     for (metric, vars) in &t.0 {
-        let unit = unit_words(out.units.get(metric.as_str()).copied().unwrap_or(""));
-        let Some(vars) = vars else {
-            s.push_str(&format!(
-                "{metric} ({unit}) {model}: not analysed (see the warnings)\n"
-            ));
-            continue;
-        };
-        s.push_str(&format!(
-            "{metric} ({unit}) {model}{}, ranked by total index:\n",
-            spread(out, metric, linear, unit)
+        let ranking = ", ranked by total index";
+        s.push_str(&metric_line(
+            out,
+            metric,
+            model,
+            linear,
+            vars.is_some(),
+            ranking,
         ));
+        let Some(vars) = vars else { continue };
         let mut ranked: Vec<&(String, SobolEntry)> = vars.0.iter().collect();
         ranked.sort_by(|a, b| b.1.st.total_cmp(&a.1.st));
         for (i, (v, e)) in ranked.iter().enumerate() {
@@ -232,17 +250,16 @@ fn morris_block(
 ) -> String {
     let mut s = String::new();
     for (metric, vars) in &t.0 {
-        let unit = unit_words(out.units.get(metric.as_str()).copied().unwrap_or(""));
-        let Some(vars) = vars else {
-            s.push_str(&format!(
-                "{metric} ({unit}) {model}: not analysed (see the warnings)\n"
-            ));
-            continue;
-        };
-        s.push_str(&format!(
-            "{metric} ({unit}) {model}{}; effects per range of each variable, ranked by mu*:\n",
-            spread(out, metric, linear, unit)
+        let ranking = "; effects per range of each variable, ranked by mu*";
+        s.push_str(&metric_line(
+            out,
+            metric,
+            model,
+            linear,
+            vars.is_some(),
+            ranking,
         ));
+        let Some(vars) = vars else { continue };
         let mut ranked: Vec<&(String, MorrisEntry)> = vars.0.iter().collect();
         ranked.sort_by(|a, b| b.1.mu_star.total_cmp(&a.1.mu_star));
         let top = ranked.first().map_or(0.0, |(_, e)| e.mu_star);

@@ -37,7 +37,7 @@ pub(super) fn summary(study: &Optimise, out: &OptimiseOutput) -> String {
         s.push_str(&format!("  {name}: ISO 2631-1 Annex C reads {words}\n"));
     }
     for a in &o.active_constraints {
-        s.push_str(&active_line(a, name));
+        s.push_str(&active_line(a, metric));
     }
     if let Some(b) = &o.binding_scenario {
         s.push_str(&binding_lines(b));
@@ -72,15 +72,18 @@ fn holds(feasible: bool, breaks: &'static str) -> &'static str {
 }
 
 /// An active constraint's line: its value at its limit, and what relaxing
-/// the limit by 1 % changes the objective `name` by (its multiplier).
-fn active_line(a: &ActiveConstraint, name: &str) -> String {
-    let m = suspension::Metric::from_name(a.metric);
-    let unit = match m.map_or("", |m| m.unit()) {
-        "1" => String::new(),
+/// the limit by 1 % changes `objective` by (its multiplier), in its unit.
+fn active_line(a: &ActiveConstraint, objective: suspension::Metric) -> String {
+    // A unit after a number; none for a dimensionless quantity.
+    let after = |u: &str| match u {
+        "1" | "" => String::new(),
         u => format!(" {u}"),
     };
+    let unit = after(suspension::Metric::from_name(a.metric).map_or("", |m| m.unit()));
+    // The change is the objective's, in the objective's unit.
+    let objective_unit = after(objective.unit());
     format!(
-        "  active: {} = {}{unit} at its limit {}{unit} in the {} model{}; relaxing the limit by 1 % changes {name} by {} {}\n",
+        "  active: {} = {}{unit} at its limit {}{unit} in the {} model{}; relaxing the limit by 1 % changes {} by {}{objective_unit}\n",
         a.metric,
         sig5(a.value),
         sig5(a.max),
@@ -88,8 +91,8 @@ fn active_line(a: &ActiveConstraint, name: &str) -> String {
         a.scenario
             .as_ref()
             .map_or(String::new(), |n| format!(", scenario {n}")),
+        objective.name(),
         sig5(-0.01 * a.multiplier),
-        unit
     )
 }
 
@@ -110,4 +113,32 @@ fn binding_lines(b: &Binding) -> String {
             ),
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::problem::ModelKind;
+    use suspension::Metric;
+
+    #[test]
+    fn an_active_constraint_says_the_objective_changes_in_the_objectives_unit() {
+        let a = ActiveConstraint {
+            metric: "accel_rms",
+            scenario: None,
+            model: ModelKind::Linear,
+            value: 2.5,
+            max: 2.5,
+            slack: 0.0,
+            multiplier: 1234.5,
+        };
+        let objective = Metric::from_name("power_damper").unwrap();
+        assert_eq!(
+            active_line(&a, objective),
+            "  active: accel_rms = 2.5000 m/s^2 at its limit 2.5000 m/s^2 in the linear model; relaxing the limit by 1 % changes power_damper by -12.345 W\n"
+        );
+        // A dimensionless objective has no unit after its change.
+        let objective = Metric::from_name("dyn_load_rms").unwrap();
+        assert!(active_line(&a, objective).ends_with("changes dyn_load_rms by -12.345\n"));
+    }
 }

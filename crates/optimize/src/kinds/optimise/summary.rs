@@ -83,11 +83,11 @@ fn active_line(a: &ActiveConstraint, objective: suspension::Metric) -> String {
     // The change is the objective's, in the objective's unit.
     let objective_unit = after(objective.unit());
     format!(
-        "  active: {} = {}{unit} at its limit {}{unit} in the {} model{}; relaxing the limit by 1 % changes {} by {}{objective_unit}\n",
+        "  active: {} = {}{unit} at its limit {}{unit} in the {}{}; relaxing the limit by 1 % changes {} by {}{objective_unit}\n",
         a.metric,
         sig5(a.value),
         sig5(a.max),
-        a.model.name(),
+        a.model.words(),
         a.scenario
             .as_ref()
             .map_or(String::new(), |n| format!(", scenario {n}")),
@@ -137,6 +137,12 @@ mod tests {
             active_line(&a, objective),
             "  active: accel_rms = 2.5000 m/s^2 at its limit 2.5000 m/s^2 in the linear model; relaxing the limit by 1 % changes power_damper by -12.345 W\n"
         );
+        // The study's own model is named as the summary names it.
+        let study = ActiveConstraint {
+            model: ModelKind::Model,
+            ..a.clone()
+        };
+        assert!(active_line(&study, objective).contains("in the study model;"));
         // A dimensionless objective has no unit after its change.
         let objective = Metric::from_name("dyn_load_rms").unwrap();
         assert!(active_line(&a, objective).ends_with("changes dyn_load_rms by -12.345\n"));

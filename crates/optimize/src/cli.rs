@@ -20,6 +20,8 @@ use std::path::PathBuf;
 /// Exit codes: 0 done; 1 a run that failed (a model error, a write that
 /// failed); 2 bad input (the study, an argument, an output onto an input),
 /// nothing written; 130 interrupted by Ctrl-C (the partial result written).
+// clap prints these doc comments as --help, where <…> names a placeholder.
+#[allow(rustdoc::invalid_html_tags)]
 #[derive(Debug, Parser)]
 #[command(name = "optimize", version, about, long_about, verbatim_doc_comment)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]

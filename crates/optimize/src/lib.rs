@@ -2,8 +2,8 @@
 //!
 //! Everything a user touches: study files (JSON, unknown keys are errors),
 //! the jobs they select, result files written atomically, and the CLI; and
-//! a constrained multi-objective search engine ([`search`]) that knows
-//! nothing of suspensions.
+//! the suspension put to a constrained multi-objective search engine that
+//! knows nothing of suspensions (the `pareto-search` crate, [`pareto_search`]).
 //!
 //! The data flow: a study file is parsed by its kind's file type and
 //! validated into the kind's study ([`study`], [`kinds`]); running it gives

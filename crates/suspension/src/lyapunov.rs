@@ -4,7 +4,7 @@
 //! because K·1 = kr): x' = A x + B w, A = [[0, I], [−M⁻¹K, −M⁻¹C]],
 //! B = [−1; M⁻¹ cr]. For a one-sided road-velocity PSD Gv (white), the state
 //! covariance X solves A X + X Aᵀ + (Gv/2) B Bᵀ = 0, and an output y = c x has
-//! E[y²] = c X cᵀ.
+//! E\[y²\] = c X cᵀ.
 
 use crate::comfort::{StateSpace, Weighting};
 use crate::error::{ModelError, Result};

@@ -1,7 +1,7 @@
 //! `optimize merge`: the results of a study's shards into the one result an
 //! unsharded run writes.
 //!
-//! Each shard's result is read twice as a stream, never whole ([`scan`]):
+//! Each shard's result is read twice as a stream, never whole (`scan`):
 //! once to check it (JSON, same study, tool version and pieces, complete,
 //! every field but the counts equal to the first shard's), once to copy its
 //! rows as they stand.

@@ -1,4 +1,4 @@
-//! The suspension as a [`pareto_search::Problem`](pareto_search::Problem): the five
+//! The suspension as a [`pareto_search::Problem`]: the five
 //! design variables (each a range to search or a fixed value), objectives and
 //! constraints by metric name, evaluated by the frequency-domain model.
 

@@ -123,7 +123,7 @@ pub struct MorrisIndices {
 /// The elementary effects of outputs `y` at rows `x` (trajectory after
 /// trajectory, as [`MorrisDesign::rows`] gives them; any affine scaling of
 /// the box is fine, only which input moved and its direction are read):
-/// effects[i][t] = ±(y_{k+1} − y_k)/Δ, + when input i rose.
+/// `effects[i][t]` = ±(y_{k+1} − y_k)/Δ, + when input i rose.
 pub fn effects(
     design: &MorrisDesign,
     x: &[Vec<f64>],

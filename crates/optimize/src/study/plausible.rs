@@ -21,7 +21,7 @@ const LIMITS: &[(&str, f64, &str, f64)] = &[
     ("speed_kmh", 500.0, "a road vehicle's speed in km/h", 60.0),
 ];
 
-/// Whether `value` of the quantity `name` (a key of [`LIMITS`]) is
+/// Whether `value` of the quantity `name` (a key of `LIMITS`) is
 /// plausible: what [`check`] accepts.
 pub fn within(name: &str, value: f64) -> bool {
     LIMITS
@@ -30,7 +30,7 @@ pub fn within(name: &str, value: f64) -> bool {
         .is_none_or(|&(_, max, _, _)| value <= max)
 }
 
-/// Checks `value` of the quantity `name` (a key of [`LIMITS`]) at `field`.
+/// Checks `value` of the quantity `name` (a key of `LIMITS`) at `field`.
 pub fn check(ctx: &Ctx, field: &str, name: &str, value: f64) -> Result<(), StudyError> {
     match LIMITS.iter().find(|l| l.0 == name) {
         Some(&(_, max, meaning, paper)) if value > max => Err(ctx.value(

@@ -282,7 +282,7 @@ impl Verdict {
         }
     }
 
-    /// One line per model: "<what>, linear model: breaks dyn_load_rms (1.557 × its limit)".
+    /// One line per model: `"<what>, linear model: breaks dyn_load_rms (1.557 × its limit)"`.
     pub fn lines(&self, what: &str) -> String {
         let mut s = String::new();
         for kind in [ModelKind::Model, ModelKind::Linear, ModelKind::TimeDomain] {

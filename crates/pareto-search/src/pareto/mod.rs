@@ -22,7 +22,7 @@
 //! neighbours): a point that comes out dominated lies on a dominated local
 //! branch, and the refinement goes on around what replaced it.
 //!
-//! With k ≥ 3 objectives ([`simplex`]) the ends are lexicographic optima
+//! With k ≥ 3 objectives (`simplex`) the ends are lexicographic optima
 //! (each objective least, then each other one, the rest by an augmented
 //! Chebyshev term: Pareto optimal, never weakly dominated), the box is the
 //! ideal and the nadir of those k(k − 1) points, and each point w of an even

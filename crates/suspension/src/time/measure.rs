@@ -5,7 +5,7 @@
 //! The means divide by the time integrated (the last point's time: a whole
 //! number of steps for RK4), not by the weights summed step by step, which
 //! drift by rounding (1.5e-11 over 6.2e5 steps). A switch of a law's piece
-//! is a point with a step of zero after it ([`super::stepper::Stepper::step`]):
+//! is a point with a step of zero after it (`Stepper::step`):
 //! its left rates close the trapezoid before it, its right rates open the
 //! one after.
 //!

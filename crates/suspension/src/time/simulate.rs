@@ -1,6 +1,6 @@
 //! Simulation: the configuration, the public entry point and its results.
 //! The model ([`super::model`]) is assembled into a fixed-size system, a
-//! stepper ([`super::stepper`]) advances it, and the measuring loop
+//! stepper (`time::stepper`) advances it, and the measuring loop
 //! ([`super::measure`]) warms it up and measures one road period.
 
 use super::comfort::WkFilter;
@@ -83,7 +83,7 @@ pub struct SimulationConfig {
     pub linear_substeps: bool,
     /// Weight the sprung acceleration by ISO 2631-1's Wk and measure it:
     /// `accel_wk_rms`, `vdv_wk`, `mtvv_wk`, `crest_factor_wk`
-    /// ([`super::comfort`]). Off (the default), those four are NaN: the
+    /// (`time::comfort`). Off (the default), those four are NaN: the
     /// filter's eight states and the measures cost some 9 ns a step, a
     /// third of a linear car's RK4 map and outputs (a linear run takes
     /// 30–45 % longer with them, the gas-spring HVRS 3 %: the `*_comfort`

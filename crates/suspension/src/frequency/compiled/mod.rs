@@ -1,6 +1,6 @@
 //! The compiled path: the two configurations the model builds, the
-//! traditional 2-DOF car ([`Network::traditional`]) and the HVRS 3-DOF car
-//! ([`Network::hvrs`]), with their transfer functions in closed form.
+//! traditional 2-DOF car ([`crate::network::Network::traditional`]) and the HVRS 3-DOF car
+//! ([`crate::network::Network::hvrs`]), with their transfer functions in closed form.
 //!
 //! What is compiled, and how. A [`FrequencyModel`](super::FrequencyModel)
 //! only ever builds these two topologies, so it compiles them once (per

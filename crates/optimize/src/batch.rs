@@ -14,7 +14,7 @@
 //! field, in the words of the CLI's messages.
 
 use crate::error::StudyError;
-use crate::output::{Doc, Target};
+use crate::output::Target;
 use crate::problem::SuspensionProblem;
 use crate::report::Conventions;
 use crate::study::designs::DesignFile;
@@ -23,7 +23,7 @@ use crate::study::model::{BlendFile, GridFile, frequency_model};
 use crate::study::road::RoadFile;
 use crate::study::scenario::{Scenario, ScenarioFile, ScenarioInfo};
 use crate::study::vehicle::VehicleFile;
-use crate::study::{All, Ctx, Env, Keyed, Study, StudyKind};
+use crate::study::{All, Ctx, Keyed, Study, StudyKind};
 use crate::{Outcome, RunOptions};
 use rayon::prelude::*;
 use serde::Deserialize;
@@ -549,53 +549,20 @@ pub fn run_stoppable<'a>(
     opts: RunOptions,
     stop: &AtomicBool,
 ) -> anyhow::Result<Outcome<'a>> {
-    use crate::study::kind::{Head, Tail};
-    // The steps of `crate::run_into`, with this observer.
-    let started = std::time::Instant::now();
     let observer = Stoppable {
         progress: crate::progress::Progress::new(opts.quiet),
         stop,
     };
-    let doc = Doc::new(Target::Memory)?;
-    let env = Env {
+    let stopped = || stop.load(Ordering::Relaxed);
+    crate::run_observed(
+        study,
+        study_text,
         path,
-        observer: &observer,
-        seed: opts.seed,
-        csv: opts.csv,
-        shard: opts.shard,
-        doc: &doc,
-    };
-    let shard = crate::shard_record(study, path, opts.shard)?;
-    doc.fields(&Head {
-        kind: study.kind(),
-        description: study.header().description.as_deref(),
-    })?;
-    let finished = study.run(&env)?;
-    finished.write_output(&doc)?;
-    if let Some(csv) = &finished.extras().csv {
-        doc.csv(csv)?;
-    }
-    let mut envelope = crate::envelope(study, finished.as_ref(), study_text, started, shard);
-    if stop.load(Ordering::Relaxed) && envelope.complete {
-        envelope.complete = false;
-        envelope.reason = Some(match finished.done() {
-            Some(done) => format!("{} ({done})", crate::interrupt::REASON),
-            None => crate::interrupt::REASON.into(),
-        });
-    }
-    doc.fields(&Tail {
-        complete: envelope.complete,
-        reason: envelope.reason.as_deref(),
-        provenance: &envelope.provenance,
-    })?;
-    let written = doc.finish()?;
-    Ok(Outcome {
-        finished,
-        envelope,
-        written,
-        csv_path: None,
-        csv_dropped: false,
-    })
+        opts,
+        Target::Memory,
+        &observer,
+        &stopped,
+    )
 }
 
 #[cfg(test)]

@@ -150,12 +150,28 @@ pub fn run_into<'a>(
     opts: RunOptions,
     target: Target,
 ) -> anyhow::Result<Outcome<'a>> {
-    let started = std::time::Instant::now();
     let progress = progress::Progress::new(opts.quiet);
+    run_observed(study, study_text, path, opts, target, &progress, &|| false)
+}
+
+/// The steps of [`run_into`] with `observer` watching the run and
+/// `stopped` saying whether its caller asked it to stop (besides Ctrl-C,
+/// which every run heeds): a stopped run ends marked incomplete with the
+/// reason an interrupted one gives.
+pub(crate) fn run_observed<'a>(
+    study: &'a dyn Study,
+    study_text: &str,
+    path: &Path,
+    opts: RunOptions,
+    target: Target,
+    observer: &dyn pareto_search::Observer,
+    stopped: &dyn Fn() -> bool,
+) -> anyhow::Result<Outcome<'a>> {
+    let started = std::time::Instant::now();
     let doc = Doc::new(target)?;
     let env = Env {
         path,
-        observer: &progress,
+        observer,
         seed: opts.seed,
         csv: opts.csv,
         shard: opts.shard,
@@ -171,7 +187,15 @@ pub fn run_into<'a>(
     if let Some(csv) = &finished.extras().csv {
         doc.csv(csv)?;
     }
-    let envelope = envelope(study, finished.as_ref(), study_text, started, shard);
+    let interrupted = interrupt::interrupted() || stopped();
+    let envelope = envelope(
+        study,
+        finished.as_ref(),
+        study_text,
+        started,
+        shard,
+        interrupted,
+    );
     let complete = envelope.complete;
     doc.fields(&Tail {
         complete,
@@ -222,16 +246,17 @@ fn shard_record(
     }
 }
 
-/// The envelope around a finished run: complete unless interrupted (then
-/// the reason says how far it got), and its provenance.
+/// The envelope around a finished run: complete unless `interrupted`
+/// (then the reason says how far it got), and its provenance.
 fn envelope(
     study: &dyn Study,
     finished: &dyn Finished,
     study_text: &str,
     started: std::time::Instant,
     shard: Option<ShardRecord>,
+    interrupted: bool,
 ) -> Envelope {
-    let complete = !interrupt::interrupted();
+    let complete = !interrupted;
     Envelope {
         kind: study.kind(),
         description: study.header().description.clone(),

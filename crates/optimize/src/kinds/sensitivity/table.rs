@@ -54,7 +54,14 @@ fn unit<'a>(labels: &'a Labels, metric: &str) -> &'a str {
     labels.units.get(metric).map_or("", String::as_str)
 }
 
-fn sobol_rows(lead: &[&str], t: &ByMetric<SobolEntry>, labels: &Labels) -> String {
+/// A row per metric and variable of `t`: the `lead` cells, the metric, its
+/// unit, the variable, then the entry's four `values`.
+fn rows<E>(
+    lead: &[&str],
+    t: &ByMetric<E>,
+    labels: &Labels,
+    values: impl Fn(&E) -> [f64; 4],
+) -> String {
     let mut s = String::new();
     for (metric, vars) in &t.0 {
         for (v, e) in vars.iter().flat_map(|k| &k.0) {
@@ -62,7 +69,7 @@ fn sobol_rows(lead: &[&str], t: &ByMetric<SobolEntry>, labels: &Labels) -> Strin
                 .iter()
                 .map(|c| csv_cell(c))
                 .chain([metric.clone(), unit(labels, metric).into(), v.clone()])
-                .chain([e.s1, e.s1_conf, e.st, e.st_conf].map(|x| x.to_string()))
+                .chain(values(e).map(|x| x.to_string()))
                 .collect();
             s.push_str(&cells.join(","));
             s.push('\n');
@@ -71,19 +78,12 @@ fn sobol_rows(lead: &[&str], t: &ByMetric<SobolEntry>, labels: &Labels) -> Strin
     s
 }
 
+fn sobol_rows(lead: &[&str], t: &ByMetric<SobolEntry>, labels: &Labels) -> String {
+    rows(lead, t, labels, |e| [e.s1, e.s1_conf, e.st, e.st_conf])
+}
+
 fn morris_rows(lead: &[&str], t: &ByMetric<MorrisEntry>, labels: &Labels) -> String {
-    let mut s = String::new();
-    for (metric, vars) in &t.0 {
-        for (v, e) in vars.iter().flat_map(|k| &k.0) {
-            let cells: Vec<String> = lead
-                .iter()
-                .map(|c| csv_cell(c))
-                .chain([metric.clone(), unit(labels, metric).into(), v.clone()])
-                .chain([e.mu, e.mu_star, e.mu_star_conf, e.sigma].map(|x| x.to_string()))
-                .collect();
-            s.push_str(&cells.join(","));
-            s.push('\n');
-        }
-    }
-    s
+    rows(lead, t, labels, |e| {
+        [e.mu, e.mu_star, e.mu_star_conf, e.sigma]
+    })
 }

@@ -377,7 +377,7 @@ fn window_start<const N: usize, const L: usize>(
     let start: [Point<N>; L] = std::array::from_fn(|l| point(systems[l], q, v, l, t, u));
     let e_start: [f64; L] = std::array::from_fn(|l| {
         let p = &start[l];
-        systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates)
+        systems[l].energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces)
     });
     let mut corrections: [Sums; L] = std::array::from_fn(|_| Sums::default());
     if measuring {
@@ -502,7 +502,7 @@ fn run<const N: usize, const L: usize>(
         let p = point(systems[l], &q, &v, l, t_end, u);
         let mut s = sums.lane(l, corrections[l]);
         s.correct(systems[l], road, &p, 2.0 * last, 0.0);
-        let e_end = systems[l].energy(&p.x.q, &p.x.v, p.zr, &p.rates);
+        let e_end = systems[l].energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
         let mut metrics = s.finish(duration, e_end - e_start[l]);
         comfort.finish(l).write(&mut metrics);
         Measured {

@@ -259,7 +259,7 @@ pub(crate) fn measure<const N: usize>(
     let mut recorder = Recorder::new(record_dt, stepper.fixed_step(), t_end);
     let mut sums = Sums::default();
     let p = stepper.current();
-    let e_start = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
+    let e_start = sys.energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
     let mut current = instant(sys, p);
     let t_start = p.t;
     let mut pending = 0.0;
@@ -288,7 +288,7 @@ pub(crate) fn measure<const N: usize>(
     sums.add(pending, &current);
     let p = stepper.current();
     sums.correct(sys, road, p, 2.0 * pending, 0.0);
-    let e_end = sys.energy(&p.x.q, &p.x.v, p.zr, &p.rates);
+    let e_end = sys.energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
     let (steps, rejected) = stepper.counts();
     let duration = p.t - t_start;
     let mut metrics = sums.finish(duration, e_end - e_start);

@@ -17,6 +17,7 @@
 //! - [`road`], [`measured`], [`welch`]: generated and measured road profiles, spectra.
 
 mod comfort;
+mod compiled;
 pub mod element;
 mod lanes;
 pub mod measure;

@@ -4,12 +4,13 @@
 //! ([`super::measure`]) warms it up and measures one road period.
 
 use super::comfort::WkFilter;
+use super::compiled::HvrsCar;
 pub use super::lanes::LANES;
 use super::lanes::{Shape, measure_lanes};
 use super::measure::{Measured, measure};
 use super::model::TimeModel;
 use super::road::RoadSamples;
-use super::stepper::{Dopri5, Rk4, Rk4Linear};
+use super::stepper::{Dopri5, Rk4, Rk4Linear, Rk4With};
 use super::system::System;
 use super::welch::welch;
 use crate::error::{ModelError, Result, positive};
@@ -251,15 +252,31 @@ fn run<const N: usize>(
             cfg.record_dt,
             cfg.comfort,
         )?,
+        // The shipped HVRS car with a nonlinear element steps its compiled
+        // forces (the general evaluation's numbers, bitwise).
         Integrator::Rk4 { dt } => {
-            let m = measure(
-                &sys,
-                road,
-                &mut Rk4::new(dt),
-                cfg.warmup_s,
-                cfg.record_dt,
-                cfg.comfort,
-            )?;
+            let (warmup, record, comfort) = (cfg.warmup_s, cfg.record_dt, cfg.comfort);
+            let m = if let Some(car) = HvrsCar::<false>::of(&sys) {
+                measure(
+                    &sys,
+                    road,
+                    &mut Rk4With::new(dt, car),
+                    warmup,
+                    record,
+                    comfort,
+                )?
+            } else if let Some(car) = HvrsCar::<true>::of(&sys) {
+                measure(
+                    &sys,
+                    road,
+                    &mut Rk4With::new(dt, car),
+                    warmup,
+                    record,
+                    comfort,
+                )?
+            } else {
+                measure(&sys, road, &mut Rk4::new(dt), warmup, record, comfort)?
+            };
             step_held(model, dt, m.metrics.hvrs_stroke_peak)?;
             m
         }

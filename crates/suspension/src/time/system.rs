@@ -9,6 +9,7 @@
 
 use super::element::{ElementState, Law, Laws, MAX_OTHER_LAWS};
 use super::model::{Connection, TimeModel};
+use super::road::RoadSamples;
 use crate::error::{ModelError, Result};
 use crate::network::{MassRole, Role};
 
@@ -43,6 +44,8 @@ pub(crate) struct System<const N: usize> {
     /// HVRS stroke ends (HVRS mass, wheel): stroke = z_h − z_u.
     pub(crate) stroke: Option<(usize, usize)>,
     pub(crate) weight: f64,
+    /// Some nonlinear group joins a mass to the road, so its pieces read it.
+    road_pieces: bool,
 }
 
 /// The pieces every nonlinear group's laws are in ([`Laws::pieces`]), 16
@@ -57,12 +60,53 @@ pub(crate) const MAX_GROUPS: usize = 4;
 pub(crate) struct NonlinearState {
     /// Dissipation of nonlinear shock-absorber, HVRS and tyre elements, W.
     pub(crate) power: [f64; 3],
-    /// Energy they store, J.
-    pub(crate) energy: f64,
     /// Force of nonlinear tyre elements on the wheel, N.
     pub(crate) tyre_force: f64,
     /// Some element (an end-stop) is engaged.
     pub(crate) engaged: bool,
+}
+
+/// What an integrator's step evaluates of a system: the laws' pieces at a
+/// state, and with the pieces held the stages' accelerations and the
+/// step end's rates. [`System`] evaluates them for any model;
+/// [`HvrsCar`](super::compiled::HvrsCar) for the shipped HVRS car's shape,
+/// bitwise the same numbers.
+pub(crate) trait Forces<const N: usize> {
+    /// [`System::pieces`].
+    fn pieces(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Pieces;
+    /// [`System::accelerations_on`].
+    fn accelerations_on(
+        &self,
+        held: Pieces,
+        q: &[f64; N],
+        v: &[f64; N],
+        zr: f64,
+        vr: f64,
+    ) -> [f64; N];
+    /// [`System::rates_on`].
+    fn rates_on(&self, held: Pieces, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Rates<N>;
+}
+
+impl<const N: usize> Forces<N> for System<N> {
+    #[inline(always)]
+    fn pieces(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Pieces {
+        System::pieces(self, q, v, zr, vr)
+    }
+    #[inline(always)]
+    fn accelerations_on(
+        &self,
+        held: Pieces,
+        q: &[f64; N],
+        v: &[f64; N],
+        zr: f64,
+        vr: f64,
+    ) -> [f64; N] {
+        System::accelerations_on(self, held, q, v, zr, vr)
+    }
+    #[inline(always)]
+    fn rates_on(&self, held: Pieces, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Rates<N> {
+        System::rates_on(self, held, q, v, zr, vr)
+    }
 }
 
 /// Index of a role in [`NonlinearState::power`].
@@ -120,6 +164,7 @@ impl<const N: usize> System<N> {
             wheel: 0,
             stroke: None,
             weight: model.weight(),
+            road_pieces: false,
         };
         for i in 0..N {
             s.mass[i] = m.m[(i, i)];
@@ -179,6 +224,7 @@ impl<const N: usize> System<N> {
             None => {
                 let mut elements = Laws::default();
                 elements.push(Law::of(&c.element));
+                self.road_pieces |= c.b.is_none();
                 self.groups.push(Group {
                     a: c.a,
                     b: c.b,
@@ -215,6 +261,15 @@ impl<const N: usize> System<N> {
         Ok(())
     }
 
+    /// The one pair of nodes with nonlinear elements, when there is
+    /// exactly one: its nodes, role and laws.
+    pub(crate) fn single_group(&self) -> Option<(usize, Option<usize>, Role, &Laws)> {
+        match self.groups.as_slice() {
+            [g] => Some((g.a, g.b, g.role, &g.elements)),
+            _ => None,
+        }
+    }
+
     /// True when every element is stamped into the matrices (the ODE is
     /// linear in the state and the road).
     pub(crate) fn is_linear(&self) -> bool {
@@ -231,6 +286,25 @@ impl<const N: usize> System<N> {
             code |= (g.elements.pieces(zb - q[g.a], vb - v[g.a]) as Pieces) << (16 * k);
         }
         code
+    }
+
+    /// [`System::pieces`] at time `t` (s), the road read there (its cubic
+    /// Hermite interpolant) only when a law joins a mass to it: locating a
+    /// switch between two masses (the HVRS valve) needs no road.
+    #[inline(always)]
+    pub(crate) fn pieces_at_time(
+        &self,
+        road: &RoadSamples,
+        t: f64,
+        q: &[f64; N],
+        v: &[f64; N],
+    ) -> Pieces {
+        let (zr, vr) = if self.road_pieces {
+            road.at_time(t)
+        } else {
+            (0.0, 0.0)
+        };
+        self.pieces(q, v, zr, vr)
     }
 
     /// Accelerations and the nonlinear elements' state at state (q, v)
@@ -304,7 +378,6 @@ impl<const N: usize> System<N> {
             }
             if TRACK {
                 nonlinear.power[role_index(g.role)] += st.power;
-                nonlinear.energy += st.energy;
                 nonlinear.engaged |= st.engaged;
             }
         }
@@ -326,8 +399,16 @@ impl<const N: usize> System<N> {
     }
 
     /// Kinetic plus potential energy, J (relative to rest; springs to the
-    /// road measured against it).
-    pub(crate) fn energy(&self, q: &[f64; N], v: &[f64; N], zr: f64, rates: &Rates<N>) -> f64 {
+    /// road measured against it), at state (q, v) under road (zr, vr), the
+    /// laws in the pieces `held` (the stored energy is asked for at the
+    /// measured window's ends only, so the steps' rates leave it out).
+    pub(crate) fn energy(
+        &self,
+        q: &[f64; N],
+        v: &[f64; N],
+        (zr, vr): (f64, f64),
+        held: Pieces,
+    ) -> f64 {
         let kinetic: f64 = (0..N).map(|i| 0.5 * self.mass[i] * v[i] * v[i]).sum();
         let springs: f64 = self
             .springs
@@ -337,6 +418,12 @@ impl<const N: usize> System<N> {
                 0.5 * k * d * d
             })
             .sum();
-        kinetic + springs + rates.nonlinear.energy
+        let mut stored = 0.0;
+        for (k, g) in self.groups.iter().enumerate() {
+            let (zb, vb) = g.b.map_or((zr, vr), |b| (q[b], v[b]));
+            let code = (held >> (16 * k)) as u16;
+            stored += g.elements.state_on(code, zb - q[g.a], vb - v[g.a]).energy;
+        }
+        kinetic + springs + stored
     }
 }

@@ -21,6 +21,9 @@ pub const CELLS_PER_OCTAVE: usize = 128;
 const OCTAVES: usize = 6;
 const _: () = assert!(1.0 - GAS_GUARD >= 1.0 / (1u64 << OCTAVES) as f64);
 
+/// Cells of the table: [`CELLS_PER_OCTAVE`] in each of the octaves.
+const CELLS: usize = OCTAVES * CELLS_PER_OCTAVE;
+
 /// The tabulated law of one gas spring.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GasTable {
@@ -28,7 +31,11 @@ pub struct GasTable {
     inv_l0: f64,
     /// Per cell: the quintic's coefficients of E in the cell's local t ∈ [0, 1)
     /// (t grows with d), J.
-    cells: Box<[[f64; 6]]>,
+    cells: Box<[[f64; 6]; CELLS]>,
+    /// Per cell: the coefficients of dE/dt as the force evaluates them,
+    /// [c₁, 2c₂, 3c₃, 4c₄, c₅] of the cell's E (each product rounded as
+    /// it would be in the loop; c₅ enters as (5t)·c₅), J.
+    slopes: Box<[[f64; 5]; CELLS]>,
     /// Per octave: dt/d|s| = −1/(L0·h_d), 1/m.
     dt_da: [f64; OCTAVES],
     /// The guard stroke, m, and the law's energy (J), force (N) and stiffness
@@ -60,44 +67,73 @@ impl GasTable {
             }
         }
         let guard = GAS_GUARD * l0;
+        let mut table = [[0.0; 6]; CELLS];
+        table.copy_from_slice(&cells);
+        let slopes = table.map(|c| [c[1], 2.0 * c[2], 3.0 * c[3], 4.0 * c[4], c[5]]);
         Self {
             inv_l0: 1.0 / l0,
-            cells: cells.into_boxed_slice(),
+            cells: Box::new(table),
+            slopes: Box::new(slopes),
             dt_da,
             guard,
             at_guard: gas.exact_law(guard),
         }
     }
 
+    /// The cell of stroke `a` (m, 0 ≤ a ≤ the guard): its index, its
+    /// octave and the local t ∈ [0, 1]. The octave is d's binary exponent
+    /// and the cell and t are d's mantissa cut at its 7th bit (d's
+    /// mantissa as a fraction x ∈ [0, 1) times 128 splits exactly into
+    /// the cell j and t = 128·x − j), so no division, logarithm or
+    /// rounding enters.
+    #[inline(always)]
+    fn cell(&self, a: f64) -> (usize, usize, f64) {
+        const CELL_BITS: u32 = CELLS_PER_OCTAVE.trailing_zeros();
+        const LOW: u32 = 52 - CELL_BITS;
+        let d = 1.0 - a * self.inv_l0;
+        let bits = d.to_bits();
+        let exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
+        if exponent >= 0 {
+            // d = 1 (no stroke) is the top of the last octave's last cell.
+            let o = OCTAVES - 1;
+            return (o * CELLS_PER_OCTAVE + CELLS_PER_OCTAVE - 1, o, 1.0);
+        }
+        // Octave o holds d ∈ [2^(o−6), 2^(o−5)); below the first (beyond
+        // the guard, never asked) the first.
+        let o = ((exponent + OCTAVES as i64).max(0) as usize).min(OCTAVES - 1);
+        let j = ((bits >> LOW) as usize) & (CELLS_PER_OCTAVE - 1);
+        let t = f64::from_bits(((bits & ((1u64 << LOW) - 1)) << CELL_BITS) | (1023u64 << 52)) - 1.0;
+        (o * CELLS_PER_OCTAVE + j, o, t)
+    }
+
+    /// Force (N, with the sign of `s`) at stroke `s` (m): the inner loop's
+    /// stages, which need no energy.
+    #[inline(always)]
+    pub fn force(&self, s: f64) -> f64 {
+        let a = s.abs();
+        let f = if a <= self.guard {
+            let (i, o, t) = self.cell(a);
+            let c = &self.slopes[i];
+            let de_dt = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * 5.0 * c[4])));
+            de_dt * self.dt_da[o]
+        } else {
+            beyond_guard(self.at_guard, a - self.guard).0
+        };
+        f.copysign(s)
+    }
+
     /// Force (N, with the sign of `s`) and stored energy (J) at stroke `s` (m).
     #[inline(always)]
     pub fn force_energy(&self, s: f64) -> (f64, f64) {
         let a = s.abs();
-        let (f, e) = if a <= self.guard {
-            let d = 1.0 - a * self.inv_l0;
-            let bits = d.to_bits();
-            let exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
-            // d = 1 (no stroke) is the top of the last octave's last cell.
-            let (octave, x) = if exponent >= 0 {
-                (OCTAVES - 1, 1.0)
-            } else {
-                let o = (exponent + OCTAVES as i64).max(0) as usize;
-                // The mantissa's fraction: d/2^exponent − 1 ∈ [0, 1).
-                let frac = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52)) - 1.0;
-                (o, frac)
-            };
-            let u = x * CELLS_PER_OCTAVE as f64;
-            let j = (u as usize).min(CELLS_PER_OCTAVE - 1);
-            let t = u - j as f64;
-            let c = &self.cells[octave * CELLS_PER_OCTAVE + j];
-            let e = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
-            let de_dt =
-                c[1] + t * (2.0 * c[2] + t * (3.0 * c[3] + t * (4.0 * c[4] + t * 5.0 * c[5])));
-            (de_dt * self.dt_da[octave], e)
+        let e = if a <= self.guard {
+            let (i, _, t) = self.cell(a);
+            let c = &self.cells[i];
+            c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))))
         } else {
-            beyond_guard(self.at_guard, a - self.guard)
+            beyond_guard(self.at_guard, a - self.guard).1
         };
-        (f.copysign(s), e)
+        (self.force(s), e)
     }
 }
 

@@ -333,8 +333,7 @@ fn locate<const N: usize>(
         let mid = 0.5 * (lo + hi);
         let t = p0.t + mid * h;
         let x = super::interpolate(p0, p1, h, t);
-        let (z, v) = road.at_time(t);
-        let c = sys.pieces(&x.q, &x.v, z, v);
+        let c = sys.pieces_at_time(road, t, &x.q, &x.v);
         if c == held {
             lo = mid;
         } else {

@@ -15,7 +15,7 @@ mod rk4;
 mod rk4_linear;
 
 pub(crate) use dopri::Dopri5;
-pub(crate) use rk4::Rk4;
+pub(crate) use rk4::{Rk4, Rk4With};
 pub(crate) use rk4_linear::Rk4Linear;
 
 use super::road::RoadSamples;

@@ -16,7 +16,7 @@
 use super::{Point, State, Step, Stepper, hermite};
 use crate::error::Result;
 use crate::time::road::RoadSamples;
-use crate::time::system::{Pieces, System};
+use crate::time::system::{Forces, Pieces, System};
 
 /// Switches located within one step at most; past them the step ends in
 /// the piece its end state is in.
@@ -47,10 +47,11 @@ pub(crate) struct Rk4<const N: usize> {
 }
 
 /// One RK4 step of length `h` from `x` (whose accelerations are `a0`), the
-/// laws held in `held`, the road `u` at the step's start, middle and end.
+/// laws of `forces` held in `held`, the road `u` at the step's start,
+/// middle and end.
 #[inline(always)]
 fn rk4_on<const N: usize>(
-    sys: &System<N>,
+    forces: &impl Forces<N>,
     held: Pieces,
     x: &State<N>,
     a0: &[f64; N],
@@ -59,11 +60,11 @@ fn rk4_on<const N: usize>(
 ) -> State<N> {
     let half = 0.5 * h;
     let x2 = x.axpy(half, &x.v, a0);
-    let r2 = sys.accelerations_on(held, &x2.q, &x2.v, u[1].0, u[1].1);
+    let r2 = forces.accelerations_on(held, &x2.q, &x2.v, u[1].0, u[1].1);
     let x3 = x.axpy(half, &x2.v, &r2);
-    let r3 = sys.accelerations_on(held, &x3.q, &x3.v, u[1].0, u[1].1);
+    let r3 = forces.accelerations_on(held, &x3.q, &x3.v, u[1].0, u[1].1);
     let x4 = x.axpy(h, &x3.v, &r3);
-    let r4 = sys.accelerations_on(held, &x4.q, &x4.v, u[2].0, u[2].1);
+    let r4 = forces.accelerations_on(held, &x4.q, &x4.v, u[2].0, u[2].1);
     let mut next = *x;
     for j in 0..N {
         next.q[j] += h / 6.0 * (x.v[j] + 2.0 * x2.v[j] + 2.0 * x3.v[j] + x4.v[j]);
@@ -91,7 +92,7 @@ impl<const N: usize> Rk4<N> {
     #[inline(always)]
     fn next(
         &mut self,
-        sys: &System<N>,
+        (sys, forces): (&System<N>, &impl Forces<N>),
         road: &RoadSamples,
         p: &Point<N>,
         visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
@@ -102,7 +103,7 @@ impl<const N: usize> Rk4<N> {
         self.i = wrap(wrap(self.i + 1) + 1);
         let end = road.at(self.i);
         let x1 = rk4_on(
-            sys,
+            forces,
             self.held,
             &p.x,
             &p.rates.a,
@@ -112,89 +113,72 @@ impl<const N: usize> Rk4<N> {
         self.k += 1;
         self.steps += 1;
         let t1 = self.k as f64 * self.dt;
-        let code = sys.pieces(&x1.q, &x1.v, end.0, end.1);
+        let code = forces.pieces(&x1.q, &x1.v, end.0, end.1);
         let x1 = if code == self.held {
             x1
         } else {
-            self.split(sys, road, *p, x1, code, (t1, end), visit)
+            let held = (&mut self.held, &mut self.switches);
+            split(sys, road, held, *p, x1, code, (t1, end), visit)
         };
         Point {
             t: t1,
             x: x1,
-            rates: sys.rates_on(self.held, &x1.q, &x1.v, end.0, end.1),
+            rates: forces.rates_on(self.held, &x1.q, &x1.v, end.0, end.1),
             zr: end.0,
             vr: end.1,
             pieces: self.held,
         }
     }
 
-    /// The step from `start` ended at `x_end` (time and road `end`) in the
-    /// pieces `code`, not the ones held: locates each switch, steps to it
-    /// and on from it, and returns the step's end state (the new pieces held).
-    #[allow(clippy::too_many_arguments)]
-    #[cold]
-    fn split(
+    /// [`Stepper::step`] with the forces of `forces` (`sys`'s, bitwise).
+    #[inline(always)]
+    fn step_with(
         &mut self,
-        sys: &System<N>,
+        sys: (&System<N>, &impl Forces<N>),
         road: &RoadSamples,
-        mut start: Point<N>,
-        mut x_end: State<N>,
-        mut code: Pieces,
-        end: (f64, (f64, f64)),
-        visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
-    ) -> State<N> {
-        let (t1, u1) = end;
-        for _ in 0..MAX_SWITCHES_PER_STEP {
-            if code == self.held {
-                return x_end;
-            }
-            let h = t1 - start.t;
-            let a_end = sys.accelerations_on(self.held, &x_end.q, &x_end.v, u1.0, u1.1);
-            let (mut lo, mut hi, mut after) = (0.0, 1.0, code);
-            while hi - lo > LOCATE_TOLERANCE {
-                let mid = 0.5 * (lo + hi);
-                let x = hermite(&start.x, &start.rates.a, &x_end, &a_end, h, mid);
-                let (z, v) = road.at_time(start.t + mid * h);
-                let c = sys.pieces(&x.q, &x.v, z, v);
-                if c == self.held {
-                    lo = mid;
-                } else {
-                    (hi, after) = (mid, c);
-                }
-            }
-            // To the switch in the old pieces.
-            let hs = hi * h;
-            let ts = start.t + hs;
-            let us = road.at_time(ts);
-            let u = [(start.zr, start.vr), road.at_time(start.t + 0.5 * hs), us];
-            let xs = rk4_on(sys, self.held, &start.x, &start.rates.a, u, hs);
-            let left = Point {
-                t: ts,
-                x: xs,
-                rates: sys.rates_on(self.held, &xs.q, &xs.v, us.0, us.1),
-                zr: us.0,
-                vr: us.1,
-                pieces: self.held,
-            };
-            visit(&start, &left, hs);
-            // On from it in the new ones.
-            self.held = after;
-            self.switches += 1;
-            let right = Point {
-                rates: sys.rates_on(after, &xs.q, &xs.v, us.0, us.1),
-                pieces: after,
-                ..left
-            };
-            visit(&left, &right, 0.0);
-            let h2 = t1 - ts;
-            let u = [us, road.at_time(ts + 0.5 * h2), u1];
-            x_end = rk4_on(sys, after, &right.x, &right.rates.a, u, h2);
-            code = sys.pieces(&x_end.q, &x_end.v, u1.0, u1.1);
-            start = right;
+        stop: f64,
+    ) -> Step {
+        if stop != self.stop.0 {
+            self.stop = (stop, (stop / self.dt).round() as i64);
         }
-        // More switches than located: the step ends in its end state's pieces.
-        self.held = code;
-        x_end
+        let p = self.current;
+        self.current = self.next(sys, road, &p, &mut |_, _, _| {});
+        Step {
+            h: self.dt,
+            reached: self.k >= self.stop.1,
+        }
+    }
+
+    /// [`Stepper::advance`] with the forces of `forces` (`sys`'s,
+    /// bitwise): the same steps as [`Stepper::step`], in one loop that
+    /// keeps the state in registers between the visits; a switch inside a
+    /// step is visited as two points at its time (the step's end then
+    /// follows with the time since the switch).
+    #[inline(always)]
+    fn advance_with(
+        &mut self,
+        sys: (&System<N>, &impl Forces<N>),
+        road: &RoadSamples,
+        stop: f64,
+        mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
+    ) {
+        let k_stop = (stop / self.dt).round() as i64;
+        let mut p = self.current;
+        while self.k < k_stop {
+            let mut last = None;
+            let end = self.next(sys, road, &p, &mut |a: &Point<N>, b: &Point<N>, h| {
+                last = Some(*b);
+                visit(a, b, h)
+            });
+            match last {
+                // The step's end after its last switch.
+                Some(after) => visit(&after, &end, end.t - after.t),
+                None => visit(&p, &end, self.dt),
+            }
+            p = end;
+        }
+        self.current = p;
+        self.stop = (stop, k_stop);
     }
 }
 
@@ -222,46 +206,18 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
 
     #[inline(always)]
     fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
-        if stop != self.stop.0 {
-            self.stop = (stop, (stop / self.dt).round() as i64);
-        }
-        let p = self.current;
-        self.current = self.next(sys, road, &p, &mut |_, _, _| {});
-        Ok(Step {
-            h: self.dt,
-            reached: self.k >= self.stop.1,
-        })
+        Ok(self.step_with((sys, sys), road, stop))
     }
 
-    /// The same steps as [`Stepper::step`], in one loop that keeps the
-    /// state in registers between the visits; a switch inside a step is
-    /// visited as two points at its time (the step's end then follows with
-    /// the time since the switch).
     #[inline(always)]
     fn advance(
         &mut self,
         sys: &System<N>,
         road: &RoadSamples,
         stop: f64,
-        mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
+        visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
-        let k_stop = (stop / self.dt).round() as i64;
-        let mut p = self.current;
-        while self.k < k_stop {
-            let mut last = None;
-            let end = self.next(sys, road, &p, &mut |a: &Point<N>, b: &Point<N>, h| {
-                last = Some(*b);
-                visit(a, b, h)
-            });
-            match last {
-                // The step's end after its last switch.
-                Some(after) => visit(&after, &end, end.t - after.t),
-                None => visit(&p, &end, self.dt),
-            }
-            p = end;
-        }
-        self.current = p;
-        self.stop = (stop, k_stop);
+        self.advance_with((sys, sys), road, stop, visit);
         Ok(())
     }
 
@@ -275,5 +231,135 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
 
     fn switches(&self) -> usize {
         self.switches
+    }
+}
+
+/// The step from `start` ended at `x_end` (time and road `end`) in the
+/// pieces `code`, not the ones `held` (`switches` counts them): locates each switch, steps to it
+/// and on from it, and returns the step's end state (the new pieces held).
+#[allow(clippy::too_many_arguments)]
+#[cold]
+pub(crate) fn split<const N: usize>(
+    sys: &System<N>,
+    road: &RoadSamples,
+    (held, switches): (&mut Pieces, &mut usize),
+    mut start: Point<N>,
+    mut x_end: State<N>,
+    mut code: Pieces,
+    end: (f64, (f64, f64)),
+    visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
+) -> State<N> {
+    let (t1, u1) = end;
+    for _ in 0..MAX_SWITCHES_PER_STEP {
+        if code == *held {
+            return x_end;
+        }
+        let h = t1 - start.t;
+        let a_end = sys.accelerations_on(*held, &x_end.q, &x_end.v, u1.0, u1.1);
+        let (mut lo, mut hi, mut after) = (0.0, 1.0, code);
+        while hi - lo > LOCATE_TOLERANCE {
+            let mid = 0.5 * (lo + hi);
+            let x = hermite(&start.x, &start.rates.a, &x_end, &a_end, h, mid);
+            let c = sys.pieces_at_time(road, start.t + mid * h, &x.q, &x.v);
+            if c == *held {
+                lo = mid;
+            } else {
+                (hi, after) = (mid, c);
+            }
+        }
+        // To the switch in the old pieces.
+        let hs = hi * h;
+        let ts = start.t + hs;
+        let us = road.at_time(ts);
+        let u = [(start.zr, start.vr), road.at_time(start.t + 0.5 * hs), us];
+        let xs = rk4_on(sys, *held, &start.x, &start.rates.a, u, hs);
+        let left = Point {
+            t: ts,
+            x: xs,
+            rates: sys.rates_on(*held, &xs.q, &xs.v, us.0, us.1),
+            zr: us.0,
+            vr: us.1,
+            pieces: *held,
+        };
+        visit(&start, &left, hs);
+        // On from it in the new ones.
+        *held = after;
+        *switches += 1;
+        let right = Point {
+            rates: sys.rates_on(after, &xs.q, &xs.v, us.0, us.1),
+            pieces: after,
+            ..left
+        };
+        visit(&left, &right, 0.0);
+        let h2 = t1 - ts;
+        let u = [us, road.at_time(ts + 0.5 * h2), u1];
+        x_end = rk4_on(sys, after, &right.x, &right.rates.a, u, h2);
+        code = sys.pieces(&x_end.q, &x_end.v, u1.0, u1.1);
+        start = right;
+    }
+    // More switches than located: the step ends in its end state's pieces.
+    *held = code;
+    x_end
+}
+
+/// RK4 stepping another evaluation of a system's forces, `forces` (the
+/// compiled [`HvrsCar`](crate::time::compiled::HvrsCar)), where the system's
+/// own would run: the same steps, points and switches, bitwise, as
+/// [`Rk4`] when the two agree bitwise. A switch is still located and
+/// stepped to by the system's general evaluation (it is rare: 8143 of 10⁶
+/// steps on the paper's gas spring).
+#[derive(Debug, Clone)]
+pub(crate) struct Rk4With<const N: usize, F> {
+    rk4: Rk4<N>,
+    forces: F,
+}
+
+impl<const N: usize, F: Forces<N>> Rk4With<N, F> {
+    pub(crate) fn new(dt: f64, forces: F) -> Self {
+        Self {
+            rk4: Rk4::new(dt),
+            forces,
+        }
+    }
+}
+
+impl<const N: usize, F: Forces<N>> Stepper<N> for Rk4With<N, F> {
+    fn init(&mut self, sys: &System<N>, road: &RoadSamples, t0: f64, x0: State<N>) {
+        self.rk4.init(sys, road, t0, x0)
+    }
+
+    #[inline(always)]
+    fn current(&self) -> &Point<N> {
+        &self.rk4.current
+    }
+
+    #[inline(always)]
+    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
+        Ok(self.rk4.step_with((sys, &self.forces), road, stop))
+    }
+
+    #[inline(always)]
+    fn advance(
+        &mut self,
+        sys: &System<N>,
+        road: &RoadSamples,
+        stop: f64,
+        visit: impl FnMut(&Point<N>, &Point<N>, f64),
+    ) -> Result<()> {
+        self.rk4
+            .advance_with((sys, &self.forces), road, stop, visit);
+        Ok(())
+    }
+
+    fn fixed_step(&self) -> Option<f64> {
+        self.rk4.fixed_step()
+    }
+
+    fn counts(&self) -> (usize, usize) {
+        self.rk4.counts()
+    }
+
+    fn switches(&self) -> usize {
+        self.rk4.switches
     }
 }

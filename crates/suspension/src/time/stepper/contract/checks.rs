@@ -105,8 +105,7 @@ fn same<const N: usize>(a: &Point<N>, b: &Point<N>) -> bool {
         && a.x.q == b.x.q
         && a.x.v == b.x.v
         && a.rates.a == b.rates.a
-        && (na.power, na.energy, na.tyre_force, na.engaged)
-            == (nb.power, nb.energy, nb.tyre_force, nb.engaged)
+        && (na.power, na.tyre_force, na.engaged) == (nb.power, nb.tyre_force, nb.engaged)
         && (a.zr, a.vr, a.pieces) == (b.zr, b.vr, b.pieces)
 }
 

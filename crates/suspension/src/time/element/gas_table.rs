@@ -84,26 +84,25 @@ impl GasTable {
     /// octave and the local t ∈ [0, 1]. The octave is d's binary exponent
     /// and the cell and t are d's mantissa cut at its 7th bit (d's
     /// mantissa as a fraction x ∈ [0, 1) times 128 splits exactly into
-    /// the cell j and t = 128·x − j), so no division, logarithm or
-    /// rounding enters.
+    /// the cell j and t = 128·x − j), so the cell's index is d's bits above
+    /// the cut less those of the first octave's start, and no division,
+    /// logarithm or rounding enters.
     #[inline(always)]
     fn cell(&self, a: f64) -> (usize, usize, f64) {
         const CELL_BITS: u32 = CELLS_PER_OCTAVE.trailing_zeros();
         const LOW: u32 = 52 - CELL_BITS;
+        // The bits above the cut of 2⁻⁶, the first octave's start.
+        const FIRST: u64 = ((1023 - OCTAVES as u64) << 52) >> LOW;
         let d = 1.0 - a * self.inv_l0;
         let bits = d.to_bits();
-        let exponent = ((bits >> 52) & 0x7ff) as i64 - 1023;
-        if exponent >= 0 {
+        // d ≥ 2⁻⁶ within the guard (1 − GAS_GUARD ≥ 2⁻⁶): no index below.
+        let i = ((bits >> LOW).saturating_sub(FIRST)) as usize;
+        if i >= CELLS {
             // d = 1 (no stroke) is the top of the last octave's last cell.
-            let o = OCTAVES - 1;
-            return (o * CELLS_PER_OCTAVE + CELLS_PER_OCTAVE - 1, o, 1.0);
+            return (CELLS - 1, OCTAVES - 1, 1.0);
         }
-        // Octave o holds d ∈ [2^(o−6), 2^(o−5)); below the first (beyond
-        // the guard, never asked) the first.
-        let o = ((exponent + OCTAVES as i64).max(0) as usize).min(OCTAVES - 1);
-        let j = ((bits >> LOW) as usize) & (CELLS_PER_OCTAVE - 1);
         let t = f64::from_bits(((bits & ((1u64 << LOW) - 1)) << CELL_BITS) | (1023u64 << 52)) - 1.0;
-        (o * CELLS_PER_OCTAVE + j, o, t)
+        (i, i >> CELL_BITS, t)
     }
 
     /// Force (N, with the sign of `s`) at stroke `s` (m): the inner loop's

@@ -11,12 +11,16 @@
 //! called directly, every remaining operation in the general order. So its
 //! numbers are bitwise [`System`]'s: a term left out is `0·x`, and
 //! `y − (0·x + c·v)` is `y − c·v` for finite values (the sign of an exact
-//! zero aside, which no metric reads). RK4 steps it through
-//! [`Forces`] (`stepper::Rk4With`), the general evaluation stays the
-//! reference (tested bitwise over whole runs) and the path of every other
-//! model.
+//! zero aside, which no metric reads). RK4 steps it through [`Forces`]
+//! (`stepper::Rk4With`) and the measuring loop reads each point's outputs
+//! and powers through [`Reading`] (`measure_reading`: the tyre's and the
+//! dampers' sums of one term each, without their loops); the general
+//! evaluation stays the reference (tested bitwise over whole runs) and the
+//! path of every other model.
 
 use super::element::Laws;
+use super::measure::{Instant, Outputs, Powers, Reading};
+use super::stepper::Point;
 use super::system::{Forces, NonlinearState, Pieces, Rates, System, role_index};
 use crate::network::Role;
 
@@ -55,6 +59,14 @@ pub(crate) struct HvrsCar<'a, const LINKED: bool> {
     minv: [f64; 3],
     /// The laws between the HVRS mass and the wheel.
     laws: &'a Laws,
+    /// The shock absorber's damping (body to HVRS mass) and a linear HVRS
+    /// damper's (HVRS mass to wheel, `LINKED` only), N·s/m, for the powers.
+    shock_damper: f64,
+    hvrs_damper: Option<f64>,
+    /// The tyre's stiffness (N/m) and damping (N·s/m), for the load.
+    tyre: (f64, f64),
+    /// The car's weight, N.
+    weight: f64,
 }
 
 impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
@@ -79,6 +91,20 @@ impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
         if zero.iter().any(|&x| x != 0.0) {
             return None;
         }
+        // The powers' and the load's links: the shock absorber, a linear
+        // HVRS damper when linked, the tyre on the wheel.
+        let (shock_damper, hvrs_damper) = match sys.dampers.as_slice() {
+            [(SPRUNG, HVRS, c, Role::Suspension)] => (*c, None),
+            [
+                (SPRUNG, HVRS, c, Role::Suspension),
+                (HVRS, WHEEL, h, Role::Hvrs),
+            ] if LINKED => (*c, Some(*h)),
+            _ => return None,
+        };
+        let tyre = match sys.tyre.as_slice() {
+            [(WHEEL, k, c)] => (*k, *c),
+            _ => return None,
+        };
         Some(Self {
             k00: k[0][0],
             c00: c[0][0],
@@ -98,6 +124,10 @@ impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
             cr: sys.cr[2],
             minv: [sys.minv[0], sys.minv[1], sys.minv[2]],
             laws,
+            shock_damper,
+            hvrs_damper,
+            tyre,
+            weight: sys.weight,
         })
     }
 
@@ -170,11 +200,51 @@ impl<const N: usize, const LINKED: bool> Forces<N> for HvrsCar<'_, LINKED> {
     }
 }
 
+impl<const N: usize, const LINKED: bool> Reading<N> for HvrsCar<'_, LINKED> {
+    /// The general reading (`measure`'s `instant`) on this shape: each sum
+    /// over the tyre's links and over a role's dampers has its one term.
+    #[inline(always)]
+    fn instant(&self, _sys: &System<N>, p: &Point<N>) -> Instant {
+        let (q, v) = (&p.x.q, &p.x.v);
+        let nl = &p.rates.nonlinear;
+        let (k, c) = self.tyre;
+        let mut load = 0.0;
+        load += k * (p.zr - q[WHEEL]) + c * (p.vr - v[WHEEL]);
+        let mut tyre = 0.0;
+        tyre += c * (v[WHEEL] - p.vr) * (v[WHEEL] - p.vr);
+        load += nl.tyre_force;
+        let mut linear = [0.0; 3];
+        let d = v[SPRUNG] - v[HVRS];
+        linear[role_index(Role::Suspension)] += self.shock_damper * d * d;
+        if let Some(h) = self.hvrs_damper {
+            let d = v[HVRS] - v[WHEEL];
+            linear[role_index(Role::Hvrs)] += h * d * d;
+        }
+        let power = |r: Role| linear[role_index(r)] + nl.power[role_index(r)];
+        Instant {
+            t: p.t,
+            outputs: Outputs {
+                accel: p.rates.a[SPRUNG],
+                dyn_load: load / self.weight,
+                deflection: q[SPRUNG] - q[WHEEL],
+                hvrs_stroke: q[HVRS] - q[WHEEL],
+            },
+            powers: Powers {
+                shock_absorber: power(Role::Suspension),
+                tyre: tyre + nl.power[role_index(Role::Tyre)],
+                hvrs: power(Role::Hvrs),
+                road: load * p.vr,
+            },
+            engaged: nl.engaged,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::metrics::TimeMetric;
-    use crate::time::measure::{Measured, measure};
+    use crate::time::measure::{Measured, measure, measure_reading};
     use crate::time::stepper::{Rk4, Rk4With};
     use crate::time::{
         EndStop, GasSpring, HvrsElement, ProfileSpec, ProgressiveSpring, RoadSamples, TimeModel,
@@ -239,31 +309,23 @@ mod tests {
                     (0.5, Some(3.3e-4), false),
                 ] {
                     let want = measure(&sys, &road, &mut Rk4::new(1e-4), warmup, record, comfort);
-                    let got = match separate {
-                        Some(car) => {
-                            let mut linked = Rk4With::new(1e-4, linked);
-                            let other = measure(&sys, &road, &mut linked, warmup, record, comfort);
-                            assert_eq!(bits(&other.unwrap()), bits(want.as_ref().unwrap()));
-                            measure(
-                                &sys,
-                                &road,
-                                &mut Rk4With::new(1e-4, car),
-                                warmup,
-                                record,
-                                comfort,
-                            )
-                        }
-                        None => measure(
-                            &sys,
-                            &road,
-                            &mut Rk4With::new(1e-4, linked),
-                            warmup,
-                            record,
-                            comfort,
-                        ),
+                    let want = want.unwrap();
+                    // The compiled forces and reading, each shape that compiles.
+                    let run = |car: &dyn Fn() -> Result<Measured, crate::ModelError>| {
+                        let got = car().unwrap();
+                        assert_eq!(bits(&got), bits(&want), "element {i}, {warmup} {record:?}");
                     };
-                    let (want, got) = (want.unwrap(), got.unwrap());
-                    assert_eq!(bits(&got), bits(&want), "element {i}, {warmup} {record:?}");
+                    let (w, r, c) = (warmup, record, comfort);
+                    run(&|| {
+                        let mut stepper = Rk4With::new(1e-4, linked);
+                        measure_reading(&sys, &linked, &road, &mut stepper, w, r, c)
+                    });
+                    if let Some(car) = separate {
+                        run(&|| {
+                            let mut stepper = Rk4With::new(1e-4, car);
+                            measure_reading(&sys, &car, &road, &mut stepper, w, r, c)
+                        });
+                    }
                     assert!(want.metrics.power_total.is_finite());
                     // The valve switched: the general path located the switches.
                     assert!(i == 2 || want.switches > 100, "{}", want.switches);

@@ -67,6 +67,25 @@ pub struct Instant {
     pub engaged: bool,
 }
 
+/// How the measuring loop reads a system's outputs and powers at a point:
+/// the general reading of any [`System`] (the one `measure` uses), or one
+/// compiled for a model's shape
+/// ([`HvrsCar`](super::compiled::HvrsCar)), bitwise the same numbers.
+pub(crate) trait Reading<const N: usize> {
+    /// The outputs and powers of `sys` at `p`.
+    fn instant(&self, sys: &System<N>, p: &Point<N>) -> Instant;
+}
+
+/// The general reading.
+struct General;
+
+impl<const N: usize> Reading<N> for General {
+    #[inline(always)]
+    fn instant(&self, sys: &System<N>, p: &Point<N>) -> Instant {
+        instant(sys, p)
+    }
+}
+
 #[inline(always)]
 fn instant<const N: usize>(sys: &System<N>, p: &Point<N>) -> Instant {
     let (q, v) = (&p.x.q, &p.x.v);
@@ -254,13 +273,27 @@ pub(crate) fn measure<const N: usize>(
     record_dt: Option<f64>,
     comfort: bool,
 ) -> Result<Measured> {
+    measure_reading(sys, &General, road, stepper, warmup, record_dt, comfort)
+}
+
+/// [`measure`] with each step's outputs and powers read by `reading`
+/// (bitwise the general reading's).
+pub(crate) fn measure_reading<const N: usize>(
+    sys: &System<N>,
+    reading: &impl Reading<N>,
+    road: &RoadSamples,
+    stepper: &mut impl Stepper<N>,
+    warmup: f64,
+    record_dt: Option<f64>,
+    comfort: bool,
+) -> Result<Measured> {
     let t_end = road.period();
     let mut comfort = warm_up(sys, road, stepper, warmup, comfort)?;
     let mut recorder = Recorder::new(record_dt, stepper.fixed_step(), t_end);
     let mut sums = Sums::default();
     let p = stepper.current();
     let e_start = sys.energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
-    let mut current = instant(sys, p);
+    let mut current = reading.instant(sys, p);
     let t_start = p.t;
     let mut pending = 0.0;
     stepper.advance(
@@ -282,7 +315,7 @@ pub(crate) fn measure<const N: usize>(
                     |t| interpolated(sys, road, before, now, h, t).rates.a[sys.sprung],
                 );
             }
-            current = instant(sys, now);
+            current = reading.instant(sys, now);
         },
     )?;
     sums.add(pending, &current);

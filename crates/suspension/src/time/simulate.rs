@@ -7,7 +7,7 @@ use super::comfort::WkFilter;
 use super::compiled::HvrsCar;
 pub use super::lanes::LANES;
 use super::lanes::{Shape, measure_lanes};
-use super::measure::{Measured, measure};
+use super::measure::{Measured, measure, measure_reading};
 use super::model::TimeModel;
 use super::road::RoadSamples;
 use super::stepper::{Dopri5, Rk4, Rk4Linear, Rk4With};
@@ -257,23 +257,11 @@ fn run<const N: usize>(
         Integrator::Rk4 { dt } => {
             let (warmup, record, comfort) = (cfg.warmup_s, cfg.record_dt, cfg.comfort);
             let m = if let Some(car) = HvrsCar::<false>::of(&sys) {
-                measure(
-                    &sys,
-                    road,
-                    &mut Rk4With::new(dt, car),
-                    warmup,
-                    record,
-                    comfort,
-                )?
+                let stepper = &mut Rk4With::new(dt, car);
+                measure_reading(&sys, &car, road, stepper, warmup, record, comfort)?
             } else if let Some(car) = HvrsCar::<true>::of(&sys) {
-                measure(
-                    &sys,
-                    road,
-                    &mut Rk4With::new(dt, car),
-                    warmup,
-                    record,
-                    comfort,
-                )?
+                let stepper = &mut Rk4With::new(dt, car);
+                measure_reading(&sys, &car, road, stepper, warmup, record, comfort)?
             } else {
                 measure(&sys, road, &mut Rk4::new(dt), warmup, record, comfort)?
             };

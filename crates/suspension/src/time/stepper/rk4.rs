@@ -58,17 +58,30 @@ fn rk4_on<const N: usize>(
     u: [(f64, f64); 3],
     h: f64,
 ) -> State<N> {
+    // The weighted sums of the stages' slopes, (((k₁ + 2k₂) + 2k₃) + k₄),
+    // accumulated as each stage ends (the same additions in the same order
+    // as the one expression, so a stage's values need not live to the end).
     let half = 0.5 * h;
     let x2 = x.axpy(half, &x.v, a0);
     let r2 = forces.accelerations_on(held, &x2.q, &x2.v, u[1].0, u[1].1);
+    let mut dq = [0.0; N];
+    let mut dv = [0.0; N];
+    for j in 0..N {
+        dq[j] = x.v[j] + 2.0 * x2.v[j];
+        dv[j] = a0[j] + 2.0 * r2[j];
+    }
     let x3 = x.axpy(half, &x2.v, &r2);
     let r3 = forces.accelerations_on(held, &x3.q, &x3.v, u[1].0, u[1].1);
+    for j in 0..N {
+        dq[j] += 2.0 * x3.v[j];
+        dv[j] += 2.0 * r3[j];
+    }
     let x4 = x.axpy(h, &x3.v, &r3);
     let r4 = forces.accelerations_on(held, &x4.q, &x4.v, u[2].0, u[2].1);
     let mut next = *x;
     for j in 0..N {
-        next.q[j] += h / 6.0 * (x.v[j] + 2.0 * x2.v[j] + 2.0 * x3.v[j] + x4.v[j]);
-        next.v[j] += h / 6.0 * (a0[j] + 2.0 * r2[j] + 2.0 * r3[j] + r4[j]);
+        next.q[j] += h / 6.0 * (dq[j] + x4.v[j]);
+        next.v[j] += h / 6.0 * (dv[j] + r4[j]);
     }
     next
 }

@@ -20,6 +20,7 @@
 
 use super::element::Laws;
 use super::measure::{Instant, Outputs, Powers, Reading};
+use super::road::RoadSamples;
 use super::stepper::Point;
 use super::system::{Forces, NonlinearState, Pieces, Rates, System, role_index};
 use crate::network::Role;
@@ -179,6 +180,12 @@ impl<const N: usize, const LINKED: bool> Forces<N> for HvrsCar<'_, LINKED> {
     #[inline(always)]
     fn pieces(&self, q: &[f64; N], v: &[f64; N], _zr: f64, _vr: f64) -> Pieces {
         self.laws.pieces(q[WHEEL] - q[HVRS], v[WHEEL] - v[HVRS]) as Pieces
+    }
+
+    /// The laws sit between two masses: no road.
+    #[inline(always)]
+    fn pieces_at_time(&self, _: &RoadSamples, _t: f64, q: &[f64; N], v: &[f64; N]) -> Pieces {
+        Forces::<N>::pieces(self, q, v, 0.0, 0.0)
     }
 
     #[inline(always)]

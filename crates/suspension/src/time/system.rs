@@ -74,6 +74,8 @@ pub(crate) struct NonlinearState {
 pub(crate) trait Forces<const N: usize> {
     /// [`System::pieces`].
     fn pieces(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Pieces;
+    /// [`System::pieces_at_time`].
+    fn pieces_at_time(&self, road: &RoadSamples, t: f64, q: &[f64; N], v: &[f64; N]) -> Pieces;
     /// [`System::accelerations_on`].
     fn accelerations_on(
         &self,
@@ -91,6 +93,10 @@ impl<const N: usize> Forces<N> for System<N> {
     #[inline(always)]
     fn pieces(&self, q: &[f64; N], v: &[f64; N], zr: f64, vr: f64) -> Pieces {
         System::pieces(self, q, v, zr, vr)
+    }
+    #[inline(always)]
+    fn pieces_at_time(&self, road: &RoadSamples, t: f64, q: &[f64; N], v: &[f64; N]) -> Pieces {
+        System::pieces_at_time(self, road, t, q, v)
     }
     #[inline(always)]
     fn accelerations_on(

@@ -211,7 +211,8 @@ impl Law {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Laws {
     gas: Option<GasTable>,
-    valve: Option<OneWayDamper>,
+    /// The valve and its pieces' dampings ([`OneWayDamper::dampings`]).
+    valve: Option<(OneWayDamper, [f64; 2])>,
     endstop: Option<EndStop>,
     rest: Vec<Law>,
 }
@@ -223,7 +224,9 @@ impl Laws {
             Law::Builtin(Builtin::Gas(g)) if self.gas.is_none() => {
                 self.gas = Some(GasTable::new(&g))
             }
-            Law::Builtin(Builtin::Valve(v)) if self.valve.is_none() => self.valve = Some(v),
+            Law::Builtin(Builtin::Valve(v)) if self.valve.is_none() => {
+                self.valve = Some((v, v.dampings()))
+            }
             Law::Builtin(Builtin::EndStop(e)) if self.endstop.is_none() => self.endstop = Some(e),
             other => self.rest.push(other),
         }
@@ -240,7 +243,7 @@ impl Laws {
     #[inline(always)]
     pub(crate) fn pieces(&self, s: f64, sd: f64) -> u16 {
         let mut code = 0u16;
-        if let Some(v) = &self.valve {
+        if let Some((v, _)) = &self.valve {
             code |= v.piece(s, sd) as u16;
         }
         if let Some(e) = &self.endstop {
@@ -272,8 +275,9 @@ impl Laws {
                 engaged: false,
             });
         }
-        if let Some(v) = &self.valve {
-            add(v.state_on((code & 3) as u8, s, sd));
+        if let Some((_, c)) = &self.valve {
+            // Its pieces are 0 and 1 (`OneWayDamper::state_on`).
+            add(OneWayDamper::state_damped(c[(code & 1) as usize], sd));
         }
         if let Some(e) = &self.endstop {
             add(e.state_on(((code >> 2) & 3) as u8, s, sd));

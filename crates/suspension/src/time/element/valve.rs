@@ -24,6 +24,28 @@ impl OneWayDamper {
     }
 }
 
+impl OneWayDamper {
+    /// The damping of each piece, N·s/m: [r·c (piece 0, the return
+    /// stroke), c (piece 1, the stroke growing)], what `state_on` weighs
+    /// the rate by (the inner loop computes it once, not at every stage).
+    #[inline(always)]
+    pub(crate) fn dampings(&self) -> [f64; 2] {
+        [self.damping * self.return_ratio, self.damping]
+    }
+
+    /// The state at rate `sd` (m/s) with damping `c` (N·s/m), one of
+    /// [`OneWayDamper::dampings`].
+    #[inline(always)]
+    pub(crate) fn state_damped(c: f64, sd: f64) -> ElementState {
+        ElementState {
+            force: c * sd,
+            power: c * sd * sd,
+            energy: 0.0,
+            engaged: false,
+        }
+    }
+}
+
 impl ForceElement for OneWayDamper {
     fn name(&self) -> &'static str {
         "one-way valve"
@@ -42,17 +64,8 @@ impl ForceElement for OneWayDamper {
     }
     #[inline]
     fn state_on(&self, piece: u8, _s: f64, sd: f64) -> ElementState {
-        let c = if piece == 1 {
-            self.damping
-        } else {
-            self.damping * self.return_ratio
-        };
-        ElementState {
-            force: c * sd,
-            power: c * sd * sd,
-            energy: 0.0,
-            engaged: false,
-        }
+        let [back, open] = self.dampings();
+        Self::state_damped(if piece == 1 { open } else { back }, sd)
     }
     /// The valve open (c, the design's ch): what a linear model of the
     /// element takes.

@@ -105,7 +105,7 @@ impl<const N: usize> Rk4<N> {
     #[inline(always)]
     fn next(
         &mut self,
-        (sys, forces): (&System<N>, &impl Forces<N>),
+        forces: &impl Forces<N>,
         road: &RoadSamples,
         p: &Point<N>,
         visit: &mut impl FnMut(&Point<N>, &Point<N>, f64),
@@ -131,7 +131,7 @@ impl<const N: usize> Rk4<N> {
             x1
         } else {
             let held = (&mut self.held, &mut self.switches);
-            split(sys, road, held, *p, x1, code, (t1, end), visit)
+            split(forces, road, held, *p, x1, code, (t1, end), visit)
         };
         Point {
             t: t1,
@@ -143,26 +143,21 @@ impl<const N: usize> Rk4<N> {
         }
     }
 
-    /// [`Stepper::step`] with the forces of `forces` (`sys`'s, bitwise).
+    /// [`Stepper::step`] stepping `forces` (a system's, or its compiled ones).
     #[inline(always)]
-    fn step_with(
-        &mut self,
-        sys: (&System<N>, &impl Forces<N>),
-        road: &RoadSamples,
-        stop: f64,
-    ) -> Step {
+    fn step_with(&mut self, forces: &impl Forces<N>, road: &RoadSamples, stop: f64) -> Step {
         if stop != self.stop.0 {
             self.stop = (stop, (stop / self.dt).round() as i64);
         }
         let p = self.current;
-        self.current = self.next(sys, road, &p, &mut |_, _, _| {});
+        self.current = self.next(forces, road, &p, &mut |_, _, _| {});
         Step {
             h: self.dt,
             reached: self.k >= self.stop.1,
         }
     }
 
-    /// [`Stepper::advance`] with the forces of `forces` (`sys`'s,
+    /// [`Stepper::advance`] stepping `forces` (a system's, or its compiled ones,
     /// bitwise): the same steps as [`Stepper::step`], in one loop that
     /// keeps the state in registers between the visits; a switch inside a
     /// step is visited as two points at its time (the step's end then
@@ -170,7 +165,7 @@ impl<const N: usize> Rk4<N> {
     #[inline(always)]
     fn advance_with(
         &mut self,
-        sys: (&System<N>, &impl Forces<N>),
+        forces: &impl Forces<N>,
         road: &RoadSamples,
         stop: f64,
         mut visit: impl FnMut(&Point<N>, &Point<N>, f64),
@@ -179,7 +174,7 @@ impl<const N: usize> Rk4<N> {
         let mut p = self.current;
         while self.k < k_stop {
             let mut last = None;
-            let end = self.next(sys, road, &p, &mut |a: &Point<N>, b: &Point<N>, h| {
+            let end = self.next(forces, road, &p, &mut |a: &Point<N>, b: &Point<N>, h| {
                 last = Some(*b);
                 visit(a, b, h)
             });
@@ -219,7 +214,7 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
 
     #[inline(always)]
     fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
-        Ok(self.step_with((sys, sys), road, stop))
+        Ok(self.step_with(sys, road, stop))
     }
 
     #[inline(always)]
@@ -230,7 +225,7 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
         stop: f64,
         visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
-        self.advance_with((sys, sys), road, stop, visit);
+        self.advance_with(sys, road, stop, visit);
         Ok(())
     }
 
@@ -247,13 +242,14 @@ impl<const N: usize> Stepper<N> for Rk4<N> {
     }
 }
 
-/// The step from `start` ended at `x_end` (time and road `end`) in the
-/// pieces `code`, not the ones `held` (`switches` counts them): locates each switch, steps to it
-/// and on from it, and returns the step's end state (the new pieces held).
+/// The step of `forces` from `start` ended at `x_end` (time and road
+/// `end`) in the pieces `code`, not the ones `held` (`switches` counts
+/// them): locates each switch, steps to it and on from it, and returns the
+/// step's end state (the new pieces held).
 #[allow(clippy::too_many_arguments)]
 #[cold]
-pub(crate) fn split<const N: usize>(
-    sys: &System<N>,
+fn split<const N: usize>(
+    forces: &impl Forces<N>,
     road: &RoadSamples,
     (held, switches): (&mut Pieces, &mut usize),
     mut start: Point<N>,
@@ -268,12 +264,12 @@ pub(crate) fn split<const N: usize>(
             return x_end;
         }
         let h = t1 - start.t;
-        let a_end = sys.accelerations_on(*held, &x_end.q, &x_end.v, u1.0, u1.1);
+        let a_end = forces.accelerations_on(*held, &x_end.q, &x_end.v, u1.0, u1.1);
         let (mut lo, mut hi, mut after) = (0.0, 1.0, code);
         while hi - lo > LOCATE_TOLERANCE {
             let mid = 0.5 * (lo + hi);
             let x = hermite(&start.x, &start.rates.a, &x_end, &a_end, h, mid);
-            let c = sys.pieces_at_time(road, start.t + mid * h, &x.q, &x.v);
+            let c = forces.pieces_at_time(road, start.t + mid * h, &x.q, &x.v);
             if c == *held {
                 lo = mid;
             } else {
@@ -285,11 +281,11 @@ pub(crate) fn split<const N: usize>(
         let ts = start.t + hs;
         let us = road.at_time(ts);
         let u = [(start.zr, start.vr), road.at_time(start.t + 0.5 * hs), us];
-        let xs = rk4_on(sys, *held, &start.x, &start.rates.a, u, hs);
+        let xs = rk4_on(forces, *held, &start.x, &start.rates.a, u, hs);
         let left = Point {
             t: ts,
             x: xs,
-            rates: sys.rates_on(*held, &xs.q, &xs.v, us.0, us.1),
+            rates: forces.rates_on(*held, &xs.q, &xs.v, us.0, us.1),
             zr: us.0,
             vr: us.1,
             pieces: *held,
@@ -299,15 +295,15 @@ pub(crate) fn split<const N: usize>(
         *held = after;
         *switches += 1;
         let right = Point {
-            rates: sys.rates_on(after, &xs.q, &xs.v, us.0, us.1),
+            rates: forces.rates_on(after, &xs.q, &xs.v, us.0, us.1),
             pieces: after,
             ..left
         };
         visit(&left, &right, 0.0);
         let h2 = t1 - ts;
         let u = [us, road.at_time(ts + 0.5 * h2), u1];
-        x_end = rk4_on(sys, after, &right.x, &right.rates.a, u, h2);
-        code = sys.pieces(&x_end.q, &x_end.v, u1.0, u1.1);
+        x_end = rk4_on(forces, after, &right.x, &right.rates.a, u, h2);
+        code = forces.pieces(&x_end.q, &x_end.v, u1.0, u1.1);
         start = right;
     }
     // More switches than located: the step ends in its end state's pieces.
@@ -318,9 +314,8 @@ pub(crate) fn split<const N: usize>(
 /// RK4 stepping another evaluation of a system's forces, `forces` (the
 /// compiled [`HvrsCar`](crate::time::compiled::HvrsCar)), where the system's
 /// own would run: the same steps, points and switches, bitwise, as
-/// [`Rk4`] when the two agree bitwise. A switch is still located and
-/// stepped to by the system's general evaluation (it is rare: 8143 of 10⁶
-/// steps on the paper's gas spring).
+/// [`Rk4`] when the two agree bitwise (a switch is located and stepped to
+/// on `forces` too).
 #[derive(Debug, Clone)]
 pub(crate) struct Rk4With<const N: usize, F> {
     rk4: Rk4<N>,
@@ -346,21 +341,21 @@ impl<const N: usize, F: Forces<N>> Stepper<N> for Rk4With<N, F> {
         &self.rk4.current
     }
 
+    /// The system's own forces give way to `forces` here.
     #[inline(always)]
-    fn step(&mut self, sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
-        Ok(self.rk4.step_with((sys, &self.forces), road, stop))
+    fn step(&mut self, _sys: &System<N>, road: &RoadSamples, stop: f64) -> Result<Step> {
+        Ok(self.rk4.step_with(&self.forces, road, stop))
     }
 
     #[inline(always)]
     fn advance(
         &mut self,
-        sys: &System<N>,
+        _sys: &System<N>,
         road: &RoadSamples,
         stop: f64,
         visit: impl FnMut(&Point<N>, &Point<N>, f64),
     ) -> Result<()> {
-        self.rk4
-            .advance_with((sys, &self.forces), road, stop, visit);
+        self.rk4.advance_with(&self.forces, road, stop, visit);
         Ok(())
     }
 

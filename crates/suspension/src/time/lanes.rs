@@ -382,7 +382,7 @@ fn window_start<const N: usize, const L: usize>(
     let mut corrections: [Sums; L] = std::array::from_fn(|_| Sums::default());
     if measuring {
         for l in 0..L {
-            corrections[l].correct(systems[l], road, &start[l], 0.0, dt);
+            corrections[l].correct((systems[l], systems[l]), road, &start[l], 0.0, dt);
         }
     }
     (e_start, corrections)
@@ -501,7 +501,7 @@ fn run<const N: usize, const L: usize>(
     std::array::from_fn(|l| {
         let p = point(systems[l], &q, &v, l, t_end, u);
         let mut s = sums.lane(l, corrections[l]);
-        s.correct(systems[l], road, &p, 2.0 * last, 0.0);
+        s.correct((systems[l], systems[l]), road, &p, 2.0 * last, 0.0);
         let e_end = systems[l].energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
         let mut metrics = s.finish(duration, e_end - e_start[l]);
         comfort.finish(l).write(&mut metrics);

@@ -24,7 +24,7 @@ use super::comfort::{ComfortValues, Sampler};
 use super::road::RoadSamples;
 use super::simulate::Series;
 use super::stepper::{Point, State, Stepper, interpolate};
-use super::system::{System, role_index};
+use super::system::{Forces, System, role_index};
 use crate::error::Result;
 use crate::metrics::TimeMetrics;
 
@@ -70,16 +70,16 @@ pub struct Instant {
 /// How the measuring loop reads a system's outputs and powers at a point:
 /// the general reading of any [`System`] (the one `measure` uses), or one
 /// compiled for a model's shape
-/// ([`HvrsCar`](super::compiled::HvrsCar)), bitwise the same numbers.
+/// ([`HvrsCar`](super::compiled::HvrsCar)), bitwise the same numbers. With
+/// the same object's [`Forces`] the loop takes the slopes of its end
+/// corrections.
 pub(crate) trait Reading<const N: usize> {
     /// The outputs and powers of `sys` at `p`.
     fn instant(&self, sys: &System<N>, p: &Point<N>) -> Instant;
 }
 
 /// The general reading.
-struct General;
-
-impl<const N: usize> Reading<N> for General {
+impl<const N: usize> Reading<N> for System<N> {
     #[inline(always)]
     fn instant(&self, sys: &System<N>, p: &Point<N>) -> Instant {
         instant(sys, p)
@@ -161,7 +161,12 @@ const SLOPE_STEP: f64 = 1e-6;
 
 /// The integrands' time derivatives at `p` ([`integrands`]).
 #[cold]
-fn slopes<const N: usize>(sys: &System<N>, road: &RoadSamples, p: &Point<N>) -> [f64; INTEGRANDS] {
+fn slopes<const N: usize>(
+    sys: &System<N>,
+    eval: &(impl Forces<N> + Reading<N>),
+    road: &RoadSamples,
+    p: &Point<N>,
+) -> [f64; INTEGRANDS] {
     let ar = road.acceleration_at_time(p.t);
     let at = |e: f64| {
         let x = p.x.axpy(e, &p.x.v, &p.rates.a);
@@ -169,12 +174,12 @@ fn slopes<const N: usize>(sys: &System<N>, road: &RoadSamples, p: &Point<N>) -> 
         let q = Point {
             t: p.t + e,
             x,
-            rates: sys.rates_on(p.pieces, &x.q, &x.v, zr, vr),
+            rates: eval.rates_on(p.pieces, &x.q, &x.v, zr, vr),
             zr,
             vr,
             pieces: p.pieces,
         };
-        integrands(&instant(sys, &q))
+        integrands(&eval.instant(sys, &q))
     };
     let (plus, minus) = (at(SLOPE_STEP), at(-SLOPE_STEP));
     std::array::from_fn(|i| (plus[i] - minus[i]) / (2.0 * SLOPE_STEP))
@@ -204,7 +209,7 @@ impl Sums {
     #[inline(always)]
     pub(super) fn correct<const N: usize>(
         &mut self,
-        sys: &System<N>,
+        (sys, eval): (&System<N>, &(impl Forces<N> + Reading<N>)),
         road: &RoadSamples,
         p: &Point<N>,
         before: f64,
@@ -212,7 +217,7 @@ impl Sums {
     ) {
         if before != after {
             let c = (after * after - before * before) / 12.0;
-            let f = slopes(sys, road, p);
+            let f = slopes(sys, eval, road, p);
             for (acc, f) in self.corrections.iter_mut().zip(f) {
                 *acc += c * f;
             }
@@ -273,14 +278,15 @@ pub(crate) fn measure<const N: usize>(
     record_dt: Option<f64>,
     comfort: bool,
 ) -> Result<Measured> {
-    measure_reading(sys, &General, road, stepper, warmup, record_dt, comfort)
+    measure_reading(sys, sys, road, stepper, warmup, record_dt, comfort)
 }
 
-/// [`measure`] with each step's outputs and powers read by `reading`
-/// (bitwise the general reading's).
+/// [`measure`] with each step's outputs and powers read by `reading`, and
+/// the end corrections' slopes taken on its forces (bitwise the general
+/// reading's and forces').
 pub(crate) fn measure_reading<const N: usize>(
     sys: &System<N>,
-    reading: &impl Reading<N>,
+    reading: &(impl Forces<N> + Reading<N>),
     road: &RoadSamples,
     stepper: &mut impl Stepper<N>,
     warmup: f64,
@@ -303,7 +309,7 @@ pub(crate) fn measure_reading<const N: usize>(
         |before: &Point<N>, now: &Point<N>, h: f64| {
             let half = 0.5 * h;
             sums.add(pending + half, &current);
-            sums.correct(sys, road, before, 2.0 * pending, h);
+            sums.correct((sys, reading), road, before, 2.0 * pending, h);
             pending = half;
             recorder.visit(sys, road, before, now, h, &current);
             if let Some(c) = comfort.as_mut() {
@@ -320,7 +326,7 @@ pub(crate) fn measure_reading<const N: usize>(
     )?;
     sums.add(pending, &current);
     let p = stepper.current();
-    sums.correct(sys, road, p, 2.0 * pending, 0.0);
+    sums.correct((sys, reading), road, p, 2.0 * pending, 0.0);
     let e_end = sys.energy(&p.x.q, &p.x.v, (p.zr, p.vr), p.pieces);
     let (steps, rejected) = stepper.counts();
     let duration = p.t - t_start;

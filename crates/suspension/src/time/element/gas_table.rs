@@ -95,8 +95,9 @@ impl GasTable {
         const FIRST: u64 = ((1023 - OCTAVES as u64) << 52) >> LOW;
         let d = 1.0 - a * self.inv_l0;
         let bits = d.to_bits();
-        // d ≥ 2⁻⁶ within the guard (1 − GAS_GUARD ≥ 2⁻⁶): no index below.
-        let i = ((bits >> LOW).saturating_sub(FIRST)) as usize;
+        // d ≥ 1 − GAS_GUARD > 2⁻⁶ within the guard, the only strokes asked:
+        // no index below the first (one would wrap past the table's end).
+        let i = ((bits >> LOW).wrapping_sub(FIRST)) as usize;
         if i >= CELLS {
             // d = 1 (no stroke) is the top of the last octave's last cell.
             return (CELLS - 1, OCTAVES - 1, 1.0);

@@ -30,10 +30,14 @@ const SPRUNG: usize = 0;
 const HVRS: usize = 1;
 const WHEEL: usize = 2;
 
-/// The HVRS car's forces, compiled (see the module). `LINKED` when linear
-/// elements (kh, ch) join the HVRS mass and the wheel beside the nonlinear
-/// ones (a progressive spring beside the design's kh and ch); without, those
-/// terms are exactly zero and left out.
+/// The HVRS car's forces, compiled (see the module). `LINKED` for any HVRS
+/// element: linear elements (kh, ch) may join the HVRS mass and the wheel
+/// beside the nonlinear ones (a progressive spring beside the design's kh
+/// and ch), and laws beyond the gas spring, valve and end-stop are summed
+/// (`Laws::others`). Without, the element is those three laws alone (the
+/// paper's gas spring and valve): the linear terms are exactly zero and
+/// left out, and the others' loop with them (its call through a trait
+/// object would keep the state out of registers across the stages).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct HvrsCar<'a, const LINKED: bool> {
     /// The stiffness (N/m) and damping (N·s/m) matrices' entries the shape
@@ -78,7 +82,7 @@ impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
             return None;
         }
         let (a, b, role, laws) = sys.single_group()?;
-        if (a, b, role) != (HVRS, Some(WHEEL), Role::Hvrs) {
+        if (a, b, role) != (HVRS, Some(WHEEL), Role::Hvrs) || (!LINKED && laws.others() > 0) {
             return None;
         }
         // The entries the evaluation leaves out must be exactly zero.
@@ -160,7 +164,7 @@ impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
             f1 -= self.c11 * v1;
         }
         f2 -= self.k22 * q2 + self.c22 * v2;
-        let st = self.laws.state_on(held as u16, q2 - q1, v2 - v1);
+        let st = self.laws.state_of::<LINKED>(held as u16, q2 - q1, v2 - v1);
         f1 += st.force;
         f2 -= st.force;
         let mut nonlinear = NonlinearState::default();
@@ -179,7 +183,8 @@ impl<'a, const LINKED: bool> HvrsCar<'a, LINKED> {
 impl<const N: usize, const LINKED: bool> Forces<N> for HvrsCar<'_, LINKED> {
     #[inline(always)]
     fn pieces(&self, q: &[f64; N], v: &[f64; N], _zr: f64, _vr: f64) -> Pieces {
-        self.laws.pieces(q[WHEEL] - q[HVRS], v[WHEEL] - v[HVRS]) as Pieces
+        self.laws
+            .pieces_of::<false>(q[WHEEL] - q[HVRS], v[WHEEL] - v[HVRS]) as Pieces
     }
 
     /// The laws sit between two masses: no road.
@@ -254,7 +259,8 @@ mod tests {
     use crate::time::measure::{Measured, measure, measure_reading};
     use crate::time::stepper::{Rk4, Rk4With};
     use crate::time::{
-        EndStop, GasSpring, HvrsElement, ProfileSpec, ProgressiveSpring, RoadSamples, TimeModel,
+        ElementState, EndStop, ForceElement, GasSpring, HvrsElement, Linearised, ProfileSpec,
+        ProgressiveSpring, RoadSamples, TimeModel,
     };
     use crate::{Design, FrequencyModel, Vehicle};
 
@@ -282,7 +288,8 @@ mod tests {
     }
 
     /// The HVRS car with the paper's gas spring and valve, with an end-stop
-    /// that engages, and with a progressive spring beside kh and ch: the
+    /// that engages, with a progressive spring beside kh and ch, and with a
+    /// law the inner loop does not list beside the gas spring: the
     /// compiled forces give the general evaluation's run bitwise, with and
     /// without the comfort metrics, records (the method's own points and
     /// interpolated ones) and a warm-up.
@@ -302,6 +309,9 @@ mod tests {
                 HvrsElement::linear(e.kh, e.ch)
                     .unwrap()
                     .with(ProgressiveSpring::new(0.3 * e.kh, 0.005).unwrap()),
+                HvrsElement::gas(GasSpring::paper(), e.ch, 0.1)
+                    .unwrap()
+                    .with(Unlisted(ProgressiveSpring::new(0.3 * e.kh, 0.005).unwrap())),
             ];
             for (i, element) in elements.into_iter().enumerate() {
                 let model = TimeModel::with_element(&h, element).unwrap();
@@ -338,6 +348,26 @@ mod tests {
                     assert!(i == 2 || want.switches > 100, "{}", want.switches);
                 }
             }
+        }
+    }
+
+    /// A law the inner loop does not list, summed through its trait object
+    /// (`Laws::others`): only the linked shape takes it.
+    #[derive(Debug)]
+    struct Unlisted(ProgressiveSpring);
+
+    impl ForceElement for Unlisted {
+        fn name(&self) -> &'static str {
+            "unlisted"
+        }
+        fn state(&self, s: f64, sd: f64) -> ElementState {
+            self.0.state(s, sd)
+        }
+        fn linearised(&self) -> Linearised {
+            self.0.linearised()
+        }
+        fn stiffest(&self, stroke: f64) -> Linearised {
+            self.0.stiffest(stroke)
         }
     }
 

@@ -242,6 +242,13 @@ impl Laws {
     /// laws from bit 4 on (the gas spring is smooth).
     #[inline(always)]
     pub(crate) fn pieces(&self, s: f64, sd: f64) -> u16 {
+        self.pieces_of::<true>(s, sd)
+    }
+
+    /// [`Laws::pieces`], the other laws read only with `OTHERS` (without,
+    /// the same code when there are none: [`Laws::others`] is 0).
+    #[inline(always)]
+    pub(crate) fn pieces_of<const OTHERS: bool>(&self, s: f64, sd: f64) -> u16 {
         let mut code = 0u16;
         if let Some((v, _)) = &self.valve {
             code |= v.piece(s, sd) as u16;
@@ -250,8 +257,10 @@ impl Laws {
             code |= (e.piece(s, sd) as u16) << 2;
         }
         // At most MAX_OTHER_LAWS of them (System::new refuses more).
-        for (k, l) in self.rest.iter().enumerate() {
-            code |= (l.piece(s, sd) as u16) << (4 + 2 * k);
+        if OTHERS {
+            for (k, l) in self.rest.iter().enumerate() {
+                code |= (l.piece(s, sd) as u16) << (4 + 2 * k);
+            }
         }
         code
     }
@@ -259,6 +268,13 @@ impl Laws {
     /// The summed state with the pieces of `code` ([`Laws::pieces`]) held.
     #[inline(always)]
     pub(crate) fn state_on(&self, code: u16, s: f64, sd: f64) -> ElementState {
+        self.state_of::<true>(code, s, sd)
+    }
+
+    /// [`Laws::state_on`], the other laws summed only with `OTHERS`
+    /// (without, the same state when there are none).
+    #[inline(always)]
+    pub(crate) fn state_of<const OTHERS: bool>(&self, code: u16, s: f64, sd: f64) -> ElementState {
         let mut out = ElementState::default();
         let mut add = |st: ElementState| {
             out.force += st.force;
@@ -282,8 +298,10 @@ impl Laws {
         if let Some(e) = &self.endstop {
             add(e.state_on(((code >> 2) & 3) as u8, s, sd));
         }
-        for (k, l) in self.rest.iter().enumerate() {
-            add(l.state_on(((code >> (4 + 2 * k)) & 3) as u8, s, sd));
+        if OTHERS {
+            for (k, l) in self.rest.iter().enumerate() {
+                add(l.state_on(((code >> (4 + 2 * k)) & 3) as u8, s, sd));
+            }
         }
         out
     }

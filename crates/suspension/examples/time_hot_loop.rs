@@ -2,7 +2,9 @@
 //! no warm-up), for profilers and before/after checks:
 //!
 //! - `cargo run --release -p suspension --example time_hot_loop -- 5` runs it
-//!   5 times and prints the time per run, the switches and the steps;
+//!   5 times and prints the time per run, the switches and the steps
+//!   (`-- 5 linear` and `-- 5 traditional` the linear HVRS and the
+//!   traditional car instead);
 //! - `… -- all` prints every metric of eight runs (the gas spring with and
 //!   without a warm-up, an end-stop, a progressive spring beside kh and ch,
 //!   comfort, records at the method's points and between them, the adaptive
@@ -21,7 +23,7 @@ use suspension::{Design, FrequencyModel, ModelError};
 fn main() -> Result<(), ModelError> {
     let model = FrequencyModel::paper()?;
     let d = Design::paper();
-    let (_, h) = model.networks(&d)?;
+    let (t, h) = model.networks(&d)?;
     let road = RoadSamples::generate(&ProfileSpec::paper(), 5e-5)?;
     let e = d.physical(model.vehicle());
     let gas = HvrsElement::gas(GasSpring::paper(), e.ch, 0.1)?;
@@ -97,6 +99,11 @@ fn main() -> Result<(), ModelError> {
         return Ok(());
     }
     let n: u32 = mode.parse().unwrap_or(1).max(1);
+    let m = match std::env::args().nth(2).as_deref() {
+        Some("linear") => TimeModel::linear(&h),
+        Some("traditional") => TimeModel::linear(&t),
+        _ => m,
+    };
     let t0 = std::time::Instant::now();
     let mut last = simulate(&m, &road, &cfg)?;
     for _ in 1..n {

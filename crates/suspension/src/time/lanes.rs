@@ -79,6 +79,9 @@ type Masses<const N: usize, const L: usize> = [[f64; L]; N];
 
 /// `L` linear systems and their RK4 maps, lane by lane.
 struct Lanes<const N: usize, const L: usize> {
+    /// The map's blocks by columns: `qq[j][i]` is [`Rk4Linear`]'s
+    /// `qq[i][j]` (the step takes a column at a time for all the masses,
+    /// each mass's sum still in the order of its row).
     qq: [[[f64; L]; N]; N],
     qv: [[[f64; L]; N]; N],
     vq: [[[f64; L]; N]; N],
@@ -188,10 +191,10 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         };
         let sp = s0.sprung;
         Self {
-            qq: block(&|l, i, j| maps[l].qq[i][j]),
-            qv: block(&|l, i, j| maps[l].qv[i][j]),
-            vq: block(&|l, i, j| maps[l].vq[i][j]),
-            vv: block(&|l, i, j| maps[l].vv[i][j]),
+            qq: block(&|l, j, i| maps[l].qq[i][j]),
+            qv: block(&|l, j, i| maps[l].qv[i][j]),
+            vq: block(&|l, j, i| maps[l].vq[i][j]),
+            vv: block(&|l, j, i| maps[l].vv[i][j]),
             g: std::array::from_fn(|s| {
                 std::array::from_fn(|c| {
                     (
@@ -234,25 +237,26 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         v: &[[f64; L]; N],
         u: [(f64, f64); 3],
     ) -> ([[f64; L]; N], [[f64; L]; N]) {
+        // Each mass's sums in the order of its row (the masses, then the
+        // road's three samples), a column at a time across the masses.
         let mut nq = [[0.0; L]; N];
         let mut nv = [[0.0; L]; N];
-        for i in 0..N {
-            let (mut a, mut b) = ([0.0; L], [0.0; L]);
-            for j in 0..N {
+        for j in 0..N {
+            for i in 0..N {
                 for l in 0..L {
-                    a[l] += self.qq[i][j][l] * q[j][l] + self.qv[i][j][l] * v[j][l];
-                    b[l] += self.vq[i][j][l] * q[j][l] + self.vv[i][j][l] * v[j][l];
+                    nq[i][l] += self.qq[j][i][l] * q[j][l] + self.qv[j][i][l] * v[j][l];
+                    nv[i][l] += self.vq[j][i][l] * q[j][l] + self.vv[j][i][l] * v[j][l];
                 }
             }
-            for (s, us) in u.iter().enumerate() {
-                let (gz, gv) = (&self.g[s][0], &self.g[s][1]);
+        }
+        for (s, us) in u.iter().enumerate() {
+            let (gz, gv) = (&self.g[s][0], &self.g[s][1]);
+            for i in 0..N {
                 for l in 0..L {
-                    a[l] += gz.0[i][l] * us.0 + gv.0[i][l] * us.1;
-                    b[l] += gz.1[i][l] * us.0 + gv.1[i][l] * us.1;
+                    nq[i][l] += gz.0[i][l] * us.0 + gv.0[i][l] * us.1;
+                    nv[i][l] += gz.1[i][l] * us.0 + gv.1[i][l] * us.1;
                 }
             }
-            nq[i] = a;
-            nv[i] = b;
         }
         (nq, nv)
     }

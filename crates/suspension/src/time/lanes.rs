@@ -273,6 +273,8 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         i: &mut usize,
     ) -> (f64, f64) {
         let n = z.len();
+        // The velocities cut to the displacements' length: one bound for both.
+        let zv = &zv[..n];
         let wrap = |i: usize| if i >= n { i - n } else { i };
         let at = |i: usize| (z[i], zv[i]);
         let u0 = at(*i);

@@ -4,7 +4,8 @@
 //! - `cargo run --release -p suspension --example time_hot_loop -- 5` runs it
 //!   5 times and prints the time per run, the switches and the steps
 //!   (`-- 5 linear` and `-- 5 traditional` the linear HVRS and the
-//!   traditional car instead);
+//!   traditional car instead, `-- 5 adaptive` the gas spring by the adaptive
+//!   method);
 //! - `… -- all` prints every metric of eight runs (the gas spring with and
 //!   without a warm-up, an end-stop, a progressive spring beside kh and ch,
 //!   comfort, records at the method's points and between them, the adaptive
@@ -99,10 +100,22 @@ fn main() -> Result<(), ModelError> {
         return Ok(());
     }
     let n: u32 = mode.parse().unwrap_or(1).max(1);
-    let m = match std::env::args().nth(2).as_deref() {
+    let which = std::env::args().nth(2);
+    let m = match which.as_deref() {
         Some("linear") => TimeModel::linear(&h),
         Some("traditional") => TimeModel::linear(&t),
         _ => m,
+    };
+    let cfg = match which.as_deref() {
+        Some("adaptive") => SimulationConfig {
+            integrator: Integrator::Adaptive {
+                rtol: 1e-6,
+                atol: 1e-9,
+                dt_max: 1e-3,
+            },
+            ..cfg
+        },
+        _ => cfg,
     };
     let t0 = std::time::Instant::now();
     let mut last = simulate(&m, &road, &cfg)?;

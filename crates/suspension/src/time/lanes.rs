@@ -238,9 +238,36 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
         u: [(f64, f64); 3],
     ) -> ([[f64; L]; N], [[f64; L]; N]) {
         // Each mass's sums in the order of its row (the masses, then the
-        // road's three samples), a column at a time across the masses.
+        // road's three samples), either a column at a time across the
+        // masses or a row at a time: the same operations, bitwise. Measured
+        // (`cargo bench -p suspension --bench time_domain`): columns are
+        // faster for one design (its scalars pair up in SIMD registers) and
+        // for batches of three masses (72.5 against 89.5 ms for 4 linear
+        // HVRS cars), rows for batches of two (47.5 against 57.7 ms for 4
+        // traditional cars, whose row sums then stay in registers).
         let mut nq = [[0.0; L]; N];
         let mut nv = [[0.0; L]; N];
+        if L > 1 && N <= 2 {
+            for i in 0..N {
+                let (mut a, mut b) = ([0.0; L], [0.0; L]);
+                for j in 0..N {
+                    for l in 0..L {
+                        a[l] += self.qq[j][i][l] * q[j][l] + self.qv[j][i][l] * v[j][l];
+                        b[l] += self.vq[j][i][l] * q[j][l] + self.vv[j][i][l] * v[j][l];
+                    }
+                }
+                for (s, us) in u.iter().enumerate() {
+                    let (gz, gv) = (&self.g[s][0], &self.g[s][1]);
+                    for l in 0..L {
+                        a[l] += gz.0[i][l] * us.0 + gv.0[i][l] * us.1;
+                        b[l] += gz.1[i][l] * us.0 + gv.1[i][l] * us.1;
+                    }
+                }
+                nq[i] = a;
+                nv[i] = b;
+            }
+            return (nq, nv);
+        }
         for j in 0..N {
             for i in 0..N {
                 for l in 0..L {

@@ -5,7 +5,8 @@
 //!   5 times and prints the time per run, the switches and the steps
 //!   (`-- 5 linear` and `-- 5 traditional` the linear HVRS and the
 //!   traditional car instead, `-- 5 adaptive` the gas spring by the adaptive
-//!   method);
+//!   method, `-- 5 linear-lanes` and `-- 5 traditional-lanes` four such cars
+//!   in one batch, `simulate_many`);
 //! - `… -- all` prints every metric of eight runs (the gas spring with and
 //!   without a warm-up, an end-stop, a progressive spring beside kh and ch,
 //!   comfort, records at the method's points and between them, the adaptive
@@ -16,8 +17,8 @@
 //! Instruction counts: `valgrind --tool=callgrind
 //! --toggle-collect='suspension::time::simulate::simulate' <binary> 1`.
 use suspension::time::{
-    EndStop, GasSpring, HvrsElement, Integrator, ProfileSpec, ProgressiveSpring, RoadSamples,
-    SimulationConfig, TimeModel, simulate,
+    EndStop, GasSpring, HvrsElement, Integrator, LANES, ProfileSpec, ProgressiveSpring,
+    RoadSamples, SimulationConfig, TimeModel, simulate, simulate_many,
 };
 use suspension::{Design, FrequencyModel, ModelError};
 
@@ -100,6 +101,22 @@ fn main() -> Result<(), ModelError> {
         return Ok(());
     }
     let n: u32 = mode.parse().unwrap_or(1).max(1);
+    let batch = match std::env::args().nth(2).as_deref() {
+        Some("linear-lanes") => Some(TimeModel::linear(&h)),
+        Some("traditional-lanes") => Some(TimeModel::linear(&t)),
+        _ => None,
+    };
+    if let Some(model) = batch {
+        let models = [&model; LANES];
+        let t0 = std::time::Instant::now();
+        for _ in 0..n {
+            for s in simulate_many(&models, &road, &cfg) {
+                s?;
+            }
+        }
+        eprintln!("{:?} per batch of {LANES}", t0.elapsed() / n);
+        return Ok(());
+    }
     let which = std::env::args().nth(2);
     let m = match which.as_deref() {
         Some("linear") => TimeModel::linear(&h),

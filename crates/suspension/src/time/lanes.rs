@@ -74,6 +74,122 @@ impl Shape {
 /// Linear dampers between masses a batch holds (one a pair of 5 masses).
 const MAX_DAMPERS: usize = 10;
 
+/// Where a batch's masses and links sit, as the loop reads them: from its
+/// [`Shape`] at run time, or fixed for the two shipped cars ([`TwoMass`],
+/// [`ThreeMass`]), whose indices are then constants (no bounds checks, the
+/// links' loops unrolled). The same indices in the same order either way.
+trait Layout {
+    /// The sprung and wheel masses.
+    fn masses(&self) -> (usize, usize);
+    /// The HVRS stroke's ends (HVRS mass, wheel).
+    fn stroke(&self) -> Option<(usize, usize)>;
+    /// Tyre links, and the mass of link `t`.
+    fn tyres(&self) -> usize;
+    fn tyre(&self, t: usize) -> usize;
+    /// Linear dampers between masses, and damper `d`'s ends and role index.
+    fn dampers(&self) -> usize;
+    fn damper(&self, d: usize) -> (usize, usize, usize);
+}
+
+/// The layout a batch's systems give at run time.
+impl<const N: usize, const L: usize> Layout for Lanes<N, L> {
+    fn masses(&self) -> (usize, usize) {
+        (self.sprung, self.wheel)
+    }
+    fn stroke(&self) -> Option<(usize, usize)> {
+        self.stroke
+    }
+    fn tyres(&self) -> usize {
+        self.tyres
+    }
+    fn tyre(&self, t: usize) -> usize {
+        self.tyre[t].0
+    }
+    fn dampers(&self) -> usize {
+        self.n_dampers
+    }
+    fn damper(&self, d: usize) -> (usize, usize, usize) {
+        let (a, b, _, r) = self.dampers[d];
+        (a, b, r)
+    }
+}
+
+/// The traditional car's shape: body 0, wheel 1, the tyre on the wheel,
+/// the shock absorber from the body to the wheel.
+struct TwoMass;
+
+impl Layout for TwoMass {
+    #[inline(always)]
+    fn masses(&self) -> (usize, usize) {
+        (0, 1)
+    }
+    #[inline(always)]
+    fn stroke(&self) -> Option<(usize, usize)> {
+        None
+    }
+    #[inline(always)]
+    fn tyres(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn tyre(&self, _: usize) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn dampers(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn damper(&self, _: usize) -> (usize, usize, usize) {
+        (0, 1, role_index(Role::Suspension))
+    }
+}
+
+/// The linear HVRS car's shape: body 0, HVRS mass 1, wheel 2, the tyre on
+/// the wheel, the shock absorber from the body to the HVRS mass and the
+/// HVRS damper from the HVRS mass to the wheel.
+struct ThreeMass;
+
+impl Layout for ThreeMass {
+    #[inline(always)]
+    fn masses(&self) -> (usize, usize) {
+        (0, 2)
+    }
+    #[inline(always)]
+    fn stroke(&self) -> Option<(usize, usize)> {
+        Some((1, 2))
+    }
+    #[inline(always)]
+    fn tyres(&self) -> usize {
+        1
+    }
+    #[inline(always)]
+    fn tyre(&self, _: usize) -> usize {
+        2
+    }
+    #[inline(always)]
+    fn dampers(&self) -> usize {
+        2
+    }
+    #[inline(always)]
+    fn damper(&self, d: usize) -> (usize, usize, usize) {
+        match d {
+            0 => (0, 1, role_index(Role::Suspension)),
+            _ => (1, 2, role_index(Role::Hvrs)),
+        }
+    }
+}
+
+/// Whether two layouts put the masses and links in the same places.
+fn same(x: &impl Layout, y: &impl Layout) -> bool {
+    x.masses() == y.masses()
+        && x.stroke() == y.stroke()
+        && x.tyres() == y.tyres()
+        && (0..x.tyres()).all(|t| x.tyre(t) == y.tyre(t))
+        && x.dampers() == y.dampers()
+        && (0..x.dampers()).all(|d| x.damper(d) == y.damper(d))
+}
+
 /// A vector of the N masses, lane by lane.
 type Masses<const N: usize, const L: usize> = [[f64; L]; N];
 
@@ -330,20 +446,29 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
     /// The integrands at state (q, v) under road (zr, vr), as `instant`
     /// forms them for a linear model (whose nonlinear terms are zeros).
     #[inline(always)]
-    fn observe(&self, q: &[[f64; L]; N], v: &[[f64; L]; N], zr: f64, vr: f64) -> Observed<L> {
-        let sp = self.sprung;
+    fn observe(
+        &self,
+        y: &impl Layout,
+        q: &[[f64; L]; N],
+        v: &[[f64; L]; N],
+        zr: f64,
+        vr: f64,
+    ) -> Observed<L> {
+        let (sp, wheel) = y.masses();
         let accel = self.accel(q, v, zr, vr);
         let (mut load, mut tyre) = ([0.0; L], [0.0; L]);
-        for (i, k, c) in &self.tyre[..self.tyres] {
+        for t in 0..y.tyres() {
+            let (i, (_, k, c)) = (y.tyre(t), &self.tyre[t]);
             for l in 0..L {
-                load[l] += k[l] * (zr - q[*i][l]) + c[l] * (vr - v[*i][l]);
-                tyre[l] += c[l] * (v[*i][l] - vr) * (v[*i][l] - vr);
+                load[l] += k[l] * (zr - q[i][l]) + c[l] * (vr - v[i][l]);
+                tyre[l] += c[l] * (v[i][l] - vr) * (v[i][l] - vr);
             }
         }
         let mut power = [[0.0; L]; 3];
-        for (a, b, c, r) in &self.dampers[..self.n_dampers] {
+        for d in 0..y.dampers() {
+            let ((a, b, r), (_, _, c, _)) = (y.damper(d), &self.dampers[d]);
             for l in 0..L {
-                power[*r][l] += c[l] * (v[*a][l] - v[*b][l]) * (v[*a][l] - v[*b][l]);
+                power[r][l] += c[l] * (v[a][l] - v[b][l]) * (v[a][l] - v[b][l]);
             }
         }
         let mut o = Observed {
@@ -361,8 +486,8 @@ impl<const N: usize, const L: usize> Lanes<N, L> {
             // The nonlinear elements' zeros, added as `instant` adds them.
             let load = load[l] + 0.0;
             o.dyn_load[l] = load / self.weight[l];
-            o.deflection[l] = q[sp][l] - q[self.wheel][l];
-            o.hvrs_stroke[l] = self.stroke.map_or(0.0, |(h, w)| q[h][l] - q[w][l]);
+            o.deflection[l] = q[sp][l] - q[wheel][l];
+            o.hvrs_stroke[l] = y.stroke().map_or(0.0, |(h, w)| q[h][l] - q[w][l]);
             o.shock_absorber[l] = power[shock][l] + 0.0;
             o.tyre[l] = tyre[l] + 0.0;
             o.hvrs[l] = power[hv][l] + 0.0;
@@ -455,33 +580,50 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
             .all(|s| Shape::of(s) == Shape::of(systems[0]))
     );
     debug_assert!(wk.is_none_or(|w| w.step_s() == dt));
-    match wk {
-        Some(wk) => run(
-            systems,
-            maps,
-            road,
-            dt,
-            warmup,
-            record_dt,
-            Comfort::<L>::new(wk),
-        ),
-        None => run(systems, maps, road, dt, warmup, record_dt, Unweighted),
+    let lanes = Lanes::new(systems, maps);
+    // The comfort weighting and the layout, each a type of its own.
+    macro_rules! run {
+        ($layout:expr) => {
+            match wk {
+                Some(wk) => run(
+                    &lanes,
+                    systems,
+                    road,
+                    dt,
+                    warmup,
+                    record_dt,
+                    Comfort::<L>::new(wk),
+                    $layout,
+                ),
+                None => run(
+                    &lanes, systems, road, dt, warmup, record_dt, Unweighted, $layout,
+                ),
+            }
+        };
+    }
+    if N == 2 && same(&lanes, &TwoMass) {
+        run!(&TwoMass)
+    } else if N == 3 && same(&lanes, &ThreeMass) {
+        run!(&ThreeMass)
+    } else {
+        run!(&lanes)
     }
 }
 
 /// [`measure_lanes`], its sprung accelerations handed to `comfort` (a
 /// type of its own for each choice, so that the loop without the
 /// weighting compiles as it did before it).
+#[allow(clippy::too_many_arguments)]
 fn run<const N: usize, const L: usize>(
+    lanes: &Lanes<N, L>,
     systems: &[&System<N>; L],
-    maps: &[&Rk4Linear<N>; L],
     road: &RoadSamples,
     dt: f64,
     warmup: f64,
     record_dt: Option<f64>,
     mut comfort: impl Weigh<L>,
+    layout: &impl Layout,
 ) -> [Measured; L] {
-    let lanes = Lanes::new(systems, maps);
     let samples = road.samples();
     // As `Rk4Linear::init`: time in whole steps, two road samples a step.
     let mut k = (-warmup / dt).round() as i64;
@@ -513,7 +655,7 @@ fn run<const N: usize, const L: usize>(
     let mut w = 0.0 + half;
     let mut k_window = 0usize;
     while k < k_stop {
-        let o = lanes.observe(&q, &v, u.0, u.1);
+        let o = lanes.observe(layout, &q, &v, u.0, u.1);
         sums.add(w, &o);
         comfort.measure(&o.accel);
         if let Some(e) = every {
@@ -528,7 +670,7 @@ fn run<const N: usize, const L: usize>(
         k_window += 1;
     }
     let last = if k_window == 0 { 0.0 } else { half };
-    sums.add(last, &lanes.observe(&q, &v, u.0, u.1));
+    sums.add(last, &lanes.observe(layout, &q, &v, u.0, u.1));
     let t_end = k as f64 * dt;
     let duration = t_end - t_start;
     std::array::from_fn(|l| {
@@ -623,6 +765,69 @@ mod tests {
             one_lane::<3>(&h, &road, None);
             one_lane::<3>(&h, &road, Some(5e-4));
         }
+    }
+
+    /// The shipped cars take the fixed layouts, and the layout read at run
+    /// time gives the same numbers on them, bitwise (one design and a
+    /// batch of four, with and without the comfort weighting and records).
+    #[test]
+    fn fixed_layouts_are_the_run_time_layout() {
+        fn check<const N: usize, const L: usize>(models: [&TimeModel; L], fixed: &impl Layout) {
+            let road = road();
+            let systems: [System<N>; L] = models.map(|m| System::<N>::new(m).unwrap());
+            let substeps =
+                |m: &TimeModel| crate::time::simulate::rk4_substeps(m.fastest_mode(), 1e-4);
+            let maps: [Rk4Linear<N>; L] =
+                std::array::from_fn(|l| Rk4Linear::new(&systems[l], 1e-4, substeps(models[l])));
+            let (systems, maps) = (systems.each_ref(), maps.each_ref());
+            let lanes = Lanes::new(&systems, &maps);
+            assert!(same(&lanes, fixed));
+            let wk = WkFilter::new(1e-4).unwrap();
+            for record in [None, Some(1e-3)] {
+                let a = run(
+                    &lanes,
+                    &systems,
+                    &road,
+                    1e-4,
+                    0.5,
+                    record,
+                    Comfort::<L>::new(&wk),
+                    fixed,
+                );
+                let b = run(
+                    &lanes,
+                    &systems,
+                    &road,
+                    1e-4,
+                    0.5,
+                    record,
+                    Comfort::<L>::new(&wk),
+                    &lanes,
+                );
+                let c = run(
+                    &lanes, &systems, &road, 1e-4, 0.5, record, Unweighted, &lanes,
+                );
+                for l in 0..L {
+                    assert_eq!(bits(&a[l].metrics), bits(&b[l].metrics));
+                    assert_eq!(a[l].series, b[l].series);
+                    assert!(a[l].metrics.power_total.is_finite());
+                    assert!(weighted(&a[l].metrics) && !weighted(&c[l].metrics));
+                }
+            }
+        }
+        let models = models();
+        let (t, h) = &models[0];
+        check::<2, 1>([t], &TwoMass);
+        check::<3, 1>([h], &ThreeMass);
+        let hs: Vec<&TimeModel> = models.iter().map(|m| &m.1).take(4).collect();
+        check::<3, 4>([hs[0], hs[1], hs[2], hs[3]], &ThreeMass);
+        let ts: Vec<&TimeModel> = models.iter().map(|m| &m.0).take(4).collect();
+        check::<2, 4>([ts[0], ts[1], ts[2], ts[3]], &TwoMass);
+        // Another layout is not taken for them.
+        let sys = System::<3>::new(h).unwrap();
+        let map = Rk4Linear::new(&sys, 1e-4, 1);
+        let lanes = Lanes::new(&[&sys], &[&map]);
+        assert!(!same(&lanes, &TwoMass) && same(&lanes, &ThreeMass));
     }
 
     /// Designs in lanes give the numbers each gives alone, bitwise, however

@@ -106,34 +106,41 @@ impl GasTable {
         (i, i >> CELL_BITS, t)
     }
 
+    /// The force's magnitude (N) in the cell `(i, o, t)` ([`GasTable::cell`]).
+    #[inline(always)]
+    fn force_in(&self, (i, o, t): (usize, usize, f64)) -> f64 {
+        let c = &self.slopes[i];
+        let de_dt = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * 5.0 * c[4])));
+        de_dt * self.dt_da[o]
+    }
+
     /// Force (N, with the sign of `s`) at stroke `s` (m): the inner loop's
     /// stages, which need no energy.
     #[inline(always)]
     pub fn force(&self, s: f64) -> f64 {
         let a = s.abs();
         let f = if a <= self.guard {
-            let (i, o, t) = self.cell(a);
-            let c = &self.slopes[i];
-            let de_dt = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * 5.0 * c[4])));
-            de_dt * self.dt_da[o]
+            self.force_in(self.cell(a))
         } else {
             beyond_guard(self.at_guard, a - self.guard).0
         };
         f.copysign(s)
     }
 
-    /// Force (N, with the sign of `s`) and stored energy (J) at stroke `s` (m).
+    /// Force (N, with the sign of `s`) and stored energy (J) at stroke `s`
+    /// (m), from the one cell.
     #[inline(always)]
     pub fn force_energy(&self, s: f64) -> (f64, f64) {
         let a = s.abs();
-        let e = if a <= self.guard {
-            let (i, _, t) = self.cell(a);
+        let (f, e) = if a <= self.guard {
+            let (i, o, t) = self.cell(a);
             let c = &self.cells[i];
-            c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))))
+            let e = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))));
+            (self.force_in((i, o, t)), e)
         } else {
-            beyond_guard(self.at_guard, a - self.guard).1
+            beyond_guard(self.at_guard, a - self.guard)
         };
-        (self.force(s), e)
+        (f.copysign(s), e)
     }
 }
 

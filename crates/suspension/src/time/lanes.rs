@@ -580,12 +580,49 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
             .all(|s| Shape::of(s) == Shape::of(systems[0]))
     );
     debug_assert!(wk.is_none_or(|w| w.step_s() == dt));
+    measure_lanes_on(
+        Isa::Detected,
+        systems,
+        maps,
+        road,
+        (dt, wk),
+        warmup,
+        record_dt,
+    )
+}
+
+/// The instruction sets [`run`] is compiled for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Isa {
+    /// AVX2 where the processor has it (detected at run time), else the
+    /// baseline.
+    Detected,
+    /// The baseline instruction set only (SSE2 on x86-64): the bits every
+    /// build must give.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Baseline,
+}
+
+/// [`measure_lanes`] with [`run`] compiled for `isa`. No build contracts a
+/// multiply and an add into an FMA, so every `isa` gives the same bits
+/// (tested); AVX2 holds four lanes in one register where SSE2 takes two.
+fn measure_lanes_on<const N: usize, const L: usize>(
+    isa: Isa,
+    systems: &[&System<N>; L],
+    maps: &[&Rk4Linear<N>; L],
+    road: &RoadSamples,
+    (dt, wk): (f64, Option<&WkFilter>),
+    warmup: f64,
+    record_dt: Option<f64>,
+) -> [Measured; L] {
     let lanes = Lanes::new(systems, maps);
-    // The comfort weighting and the layout, each a type of its own.
+    // The comfort weighting and the layout, each a type of its own; the
+    // loop compiled for AVX2 where it runs and `isa` allows it.
     macro_rules! run {
         ($layout:expr) => {
             match wk {
-                Some(wk) => run(
+                Some(wk) => dispatch(
+                    isa,
                     &lanes,
                     systems,
                     road,
@@ -595,8 +632,8 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
                     Comfort::<L>::new(wk),
                     $layout,
                 ),
-                None => run(
-                    &lanes, systems, road, dt, warmup, record_dt, Unweighted, $layout,
+                None => dispatch(
+                    isa, &lanes, systems, road, dt, warmup, record_dt, Unweighted, $layout,
                 ),
             }
         };
@@ -610,10 +647,50 @@ pub(crate) fn measure_lanes<const N: usize, const L: usize>(
     }
 }
 
+/// [`run`] compiled for AVX2 where `isa` allows it and the processor has
+/// it, else for the baseline instruction set.
+#[allow(clippy::too_many_arguments)]
+fn dispatch<const N: usize, const L: usize>(
+    isa: Isa,
+    lanes: &Lanes<N, L>,
+    systems: &[&System<N>; L],
+    road: &RoadSamples,
+    dt: f64,
+    warmup: f64,
+    record_dt: Option<f64>,
+    comfort: impl Weigh<L>,
+    layout: &impl Layout,
+) -> [Measured; L] {
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        #[allow(clippy::too_many_arguments)]
+        unsafe fn avx2<const N: usize, const L: usize>(
+            lanes: &Lanes<N, L>,
+            systems: &[&System<N>; L],
+            road: &RoadSamples,
+            dt: f64,
+            warmup: f64,
+            record_dt: Option<f64>,
+            comfort: impl Weigh<L>,
+            layout: &impl Layout,
+        ) -> [Measured; L] {
+            run(lanes, systems, road, dt, warmup, record_dt, comfort, layout)
+        }
+        if isa == Isa::Detected && std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor supports AVX2, checked just above.
+            return unsafe { avx2(lanes, systems, road, dt, warmup, record_dt, comfort, layout) };
+        }
+    }
+    run(lanes, systems, road, dt, warmup, record_dt, comfort, layout)
+}
+
 /// [`measure_lanes`], its sprung accelerations handed to `comfort` (a
 /// type of its own for each choice, so that the loop without the
-/// weighting compiles as it did before it).
+/// weighting compiles as it did before it). Always inlined, so that it is
+/// compiled for the instruction set of the [`dispatch`] that calls it.
 #[allow(clippy::too_many_arguments)]
+#[inline(always)]
 fn run<const N: usize, const L: usize>(
     lanes: &Lanes<N, L>,
     systems: &[&System<N>; L],
@@ -828,6 +905,42 @@ mod tests {
         let map = Rk4Linear::new(&sys, 1e-4, 1);
         let lanes = Lanes::new(&[&sys], &[&map]);
         assert!(!same(&lanes, &TwoMass) && same(&lanes, &ThreeMass));
+    }
+
+    /// The loop compiled for AVX2 (where the processor has it) gives the
+    /// baseline build's bits: every metric and record of one design and of
+    /// batches of four, with and without comfort and records.
+    #[test]
+    fn every_instruction_set_gives_the_baseline_bits() {
+        fn check<const N: usize, const L: usize>(models: [&TimeModel; L]) {
+            let road = road();
+            let systems: [System<N>; L] = models.map(|m| System::<N>::new(m).unwrap());
+            let substeps =
+                |m: &TimeModel| crate::time::simulate::rk4_substeps(m.fastest_mode(), 1e-4);
+            let maps: [Rk4Linear<N>; L] =
+                std::array::from_fn(|l| Rk4Linear::new(&systems[l], 1e-4, substeps(models[l])));
+            let (systems, maps) = (systems.each_ref(), maps.each_ref());
+            let wk = WkFilter::new(1e-4).unwrap();
+            for (wk, record) in [(None, None), (Some(&wk), Some(1e-3))] {
+                let on =
+                    |isa| measure_lanes_on(isa, &systems, &maps, &road, (1e-4, wk), 0.5, record);
+                let (a, b) = (on(Isa::Detected), on(Isa::Baseline));
+                for l in 0..L {
+                    assert_eq!(bits(&a[l].metrics), bits(&b[l].metrics));
+                    assert_eq!(a[l].series, b[l].series);
+                    assert!(a[l].metrics.power_total.is_finite());
+                    assert_eq!(weighted(&a[l].metrics), wk.is_some());
+                }
+            }
+        }
+        let models = models();
+        let (t, h) = &models[0];
+        check::<2, 1>([t]);
+        check::<3, 1>([h]);
+        let hs: Vec<&TimeModel> = models.iter().map(|m| &m.1).take(4).collect();
+        check::<3, 4>([hs[0], hs[1], hs[2], hs[3]]);
+        let ts: Vec<&TimeModel> = models.iter().map(|m| &m.0).take(4).collect();
+        check::<2, 4>([ts[0], ts[1], ts[2], ts[3]]);
     }
 
     /// Designs in lanes give the numbers each gives alone, bitwise, however

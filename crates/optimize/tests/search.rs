@@ -390,48 +390,54 @@ fn three_objectives_give_a_surface_with_its_exact_hypervolume() {
 }
 
 /// Issue 23 item 6: the paper's method has feasible non-dominated designs
-/// all along 3562–3637 W (δ leaving its upper bound toward 4.5, χ rising
-/// from 13 to 17); its main branch used to stop at 3561.7 W with δ on that
-/// bound and report a discontinuity up to 3639.1 W.
+/// all along 3562–3639 W (δ on its upper bound, ς on its lower, χ rising
+/// from 13 to 17); its main branch used to stop at 3561.7 W and report a
+/// discontinuity up to 3639.1 W (seed 1), and seed 2's stopped at 3575 W
+/// on a local branch beside it (ς on its upper bound), reporting the same
+/// false discontinuity, until a gap's rescue also started from the nearest
+/// front point on other bounds than its neighbour.
 #[test]
-fn paper_method_front_follows_the_branch_where_delta_leaves_its_bound() {
+fn paper_method_front_follows_its_branch_from_3562_to_3639_w_on_seeds_1_and_2() {
     let mut v: Value = serde_json::from_str(
         &std::fs::read_to_string(repo().join("studies/paper-method.json")).unwrap(),
     )
     .unwrap();
     v["verify"] = Value::Bool(false);
-    let r = run_text(&v.to_string());
-    let (lo, hi) = (3565.0, 3635.0);
-    let gaps: Vec<[f64; 2]> = r["spacing"]["discontinuities"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|g| [g[0].as_f64().unwrap(), g[1].as_f64().unwrap()])
-        .collect();
-    assert!(
-        gaps.iter().all(|g| g[1] <= lo || g[0] >= hi),
-        "a discontinuity inside {lo}–{hi} W: {gaps:?}"
-    );
-    let inside: Vec<&Value> = r["front"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|p| (lo..hi).contains(&p["objectives"]["power_total"].as_f64().unwrap()))
-        .collect();
-    assert!(
-        inside.len() >= 5,
-        "{} front points inside {lo}–{hi} W",
-        inside.len()
-    );
-    // The branch reaches 3635 W at no worse than the 2.486 m/s² known there.
-    assert!(
-        inside.iter().any(|p| {
-            let o = &p["objectives"];
-            o["power_total"].as_f64().unwrap() <= 3635.0
-                && o["accel_rms"].as_f64().unwrap() <= 2.4865
-        }),
-        "the branch toward 3637 W is missing"
-    );
+    for seed in [1, 2] {
+        v["seed"] = serde_json::json!(seed);
+        let r = run_text(&v.to_string());
+        let (lo, hi) = (3565.0, 3635.0);
+        let gaps: Vec<[f64; 2]> = r["spacing"]["discontinuities"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|g| [g[0].as_f64().unwrap(), g[1].as_f64().unwrap()])
+            .collect();
+        assert!(
+            gaps.iter().all(|g| g[1] <= lo || g[0] >= hi),
+            "seed {seed}: a discontinuity inside {lo}–{hi} W: {gaps:?}"
+        );
+        let inside: Vec<&Value> = r["front"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|p| (lo..hi).contains(&p["objectives"]["power_total"].as_f64().unwrap()))
+            .collect();
+        assert!(
+            inside.len() >= 5,
+            "seed {seed}: {} front points inside {lo}–{hi} W",
+            inside.len()
+        );
+        // The branch reaches 3635 W at no worse than the 2.486 m/s² known there.
+        assert!(
+            inside.iter().any(|p| {
+                let o = &p["objectives"];
+                o["power_total"].as_f64().unwrap() <= 3635.0
+                    && o["accel_rms"].as_f64().unwrap() <= 2.4865
+            }),
+            "seed {seed}: the branch toward 3637 W is missing"
+        );
+    }
 }
 
 /// Issue 24: `refinement.max_evaluations` stops a pareto study's search with

@@ -135,8 +135,9 @@ impl<P: Problem> Gap<'_, '_, P> {
     /// normal's reach), then the samples best for this subproblem (another
     /// basin or branch), then the design halfway between the neighbours
     /// aimed at a third and two thirds of the gap, then the ε-constraints
-    /// from the neighbours with a variable moved off its bound, before
-    /// calling the gap a discontinuity. The first that splits it goes into
+    /// from the neighbours with a variable moved off its bound, then from
+    /// the nearest front point on each side on other bounds than its
+    /// neighbour (another branch), before calling the gap a discontinuity. The first that splits it goes into
     /// `r`; every attempt's work is counted there.
     fn rescue(
         &self,
@@ -189,9 +190,94 @@ impl<P: Problem> Gap<'_, '_, P> {
             for (dir, p) in [(vec![0.0, 1.0], &front[i - 1]), (vec![1.0, 0.0], &front[i])] {
                 let off = off_bounds(self.space, p);
                 if retry(z.to_vec(), dir, off.iter().collect()) {
+                    split = true;
                     break;
                 }
             }
         }
+        if !split {
+            // The same from the nearest front point on each side whose
+            // bounds are active otherwise than its neighbour's: the
+            // neighbour may end a local branch (a variable on one bound)
+            // beside the branch that goes on (the same variable on the
+            // other), as `paper-method.json`'s seed 2 did at 3575 W.
+            let left = front[..i - 1].iter().rev();
+            let right = front[i + 1..].iter();
+            let others = [
+                (vec![0.0, 1.0], other_branch(&front[i - 1], left)),
+                (vec![1.0, 0.0], other_branch(&front[i], right)),
+            ];
+            for (dir, p) in others {
+                if let Some(p) = p
+                    && retry(z.to_vec(), dir, vec![p])
+                {
+                    break;
+                }
+            }
+        }
+    }
+}
+
+/// Which bound each scaled variable of `x` lies on: −1 the lower, 1 the
+/// upper, 0 neither (within 1e-6 of the unit box's faces, as
+/// [`off_bounds`] reads them).
+fn active_bounds(x: &[f64]) -> Vec<i8> {
+    x.iter()
+        .map(|&v| {
+            if v <= 1e-6 {
+                -1
+            } else if v >= 1.0 - 1e-6 {
+                1
+            } else {
+                0
+            }
+        })
+        .collect()
+}
+
+/// The first of `side` (front points in order away from `neighbour`) whose
+/// bounds are active otherwise than `neighbour`'s.
+fn other_branch<'a, T: 'a>(
+    neighbour: &Point<T>,
+    mut side: impl Iterator<Item = &'a Point<T>>,
+) -> Option<&'a Point<T>> {
+    let bounds = active_bounds(&neighbour.x);
+    side.find(|p| active_bounds(&p.x) != bounds)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(x: Vec<f64>) -> Point<()> {
+        Point {
+            x,
+            objectives: Vec::new(),
+            constraints: Vec::new(),
+            payload: (),
+        }
+    }
+
+    #[test]
+    fn the_other_branch_is_the_nearest_point_on_other_bounds() {
+        // The neighbour has its second variable on the upper bound; the
+        // next point too (the same local branch); the one after has it on
+        // the lower bound (the branch beside it), and so has the last.
+        let neighbour = at(vec![1.0, 1.0, 0.3]);
+        let side = [
+            at(vec![1.0, 1.0 - 1e-7, 0.31]),
+            at(vec![1.0, 0.0, 0.32]),
+            at(vec![1.0, 0.0, 0.33]),
+        ];
+        let found = other_branch(&neighbour, side.iter()).map(|p| p.x.clone());
+        assert_eq!(found, Some(vec![1.0, 0.0, 0.32]));
+        // A variable leaving its bound is another branch too.
+        assert_eq!(
+            other_branch(&neighbour, [at(vec![0.5, 1.0, 0.3])].iter()).map(|p| p.x[0]),
+            Some(0.5)
+        );
+        // None when every point is on the neighbour's bounds.
+        assert!(other_branch(&neighbour, side[..1].iter()).is_none());
+        assert_eq!(active_bounds(&[0.0, 1e-7, 0.5, 1.0]), vec![-1, -1, 0, 1]);
     }
 }

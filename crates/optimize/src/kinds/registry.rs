@@ -39,14 +39,37 @@ struct KindOnly {
     kind: Option<serde_json::Value>,
 }
 
+/// The value of `kind` when it is the object's first key (as every shipped
+/// study and `optimize schema`'s examples have it), read without scanning
+/// the rest: the kind's own parse reads the whole text, its syntax
+/// included, next. None when the text does not open so.
+fn leading_kind(text: &str) -> Option<serde_json::Value> {
+    let rest = text.trim_start().strip_prefix('{')?;
+    let mut key = serde_json::Deserializer::from_str(rest).into_iter::<String>();
+    if key.next()?.ok()? != "kind" {
+        return None;
+    }
+    let rest = rest[key.byte_offset()..].trim_start().strip_prefix(':')?;
+    serde_json::Deserializer::from_str(rest)
+        .into_iter::<serde_json::Value>()
+        .next()?
+        .ok()
+}
+
 /// Parses and validates study text; `path` is used in messages only.
 pub fn parse(text: &str, path: &Path) -> Result<Box<dyn Study>, StudyError> {
     let ctx = Ctx::new(path).with_schema(schema);
-    // Syntax, then the top level's type, without holding the whole file as
-    // a `Value` (a study of 10^5 designs would take ~100 MB as one): a
-    // JSON object that parses is read once here. Only a file that is not
-    // one is parsed again, and whole, for the message (serde_json's `Value`
-    // names trailing commas and the like).
+    // A study that opens with its kind is read once, by its kind (a 20 000-
+    // design study's scan for the kind alone took 40 % of its parse); when
+    // that fails, a syntax error anywhere in the file is the error, as for
+    // any other file. Otherwise syntax, then the top level's type, without
+    // holding the whole file as a `Value` (a study of 10^5 designs would
+    // take ~100 MB as one): a JSON object that parses is read once here.
+    // Only a file that is not one is parsed again, and whole, for the
+    // message (serde_json's `Value` names trailing commas and the like).
+    if let Some(kind) = leading_kind(text) {
+        return of_kind(Some(kind), text, &ctx).map_err(|e| syntax(text, &ctx).unwrap_or(e));
+    }
     let kind = match serde_json::from_str::<KindOnly>(text) {
         Ok(k) if text.trim_start().starts_with('{') => k.kind,
         _ => {
@@ -62,6 +85,25 @@ pub fn parse(text: &str, path: &Path) -> Result<Box<dyn Study>, StudyError> {
             ctx.typed::<KindOnly>(text)?.kind
         }
     };
+    of_kind(kind, text, &ctx)
+}
+
+/// The syntax error of `text`, if it has one, in serde_json's words for a
+/// `Value` (which names trailing commas and the like); None when it parses.
+fn syntax(text: &str, ctx: &Ctx) -> Option<StudyError> {
+    serde_json::from_str::<serde::de::IgnoredAny>(text)
+        .is_err()
+        .then(|| serde_json::from_str::<serde_json::Value>(text).err())
+        .flatten()
+        .map(|e| ctx.syntax(String::new(), e))
+}
+
+/// `text` parsed by the kind `kind` names.
+fn of_kind(
+    kind: Option<serde_json::Value>,
+    text: &str,
+    ctx: &Ctx,
+) -> Result<Box<dyn Study>, StudyError> {
     let name = match &kind {
         Some(serde_json::Value::String(s)) => s.as_str(),
         Some(other) => return Err(ctx.value("kind", "must be a string", other)),
@@ -74,7 +116,7 @@ pub fn parse(text: &str, path: &Path) -> Result<Box<dyn Study>, StudyError> {
         }
     };
     match KINDS.iter().find(|k| k.name == name) {
-        Some(k) => (k.parse)(text, &ctx),
+        Some(k) => (k.parse)(text, ctx),
         None => Err(ctx.value(
             "kind",
             &format!("unknown study kind; one of {}", names()),
@@ -119,6 +161,55 @@ mod tests {
             Ok(_) => panic!("{text} parsed"),
             Err(e) => e.to_string(),
         }
+    }
+
+    #[test]
+    fn the_kind_is_read_from_the_first_key_alone() {
+        let kind = |t: &str| leading_kind(t).map(|v| v.to_string());
+        assert_eq!(
+            kind(r#" { "kind" : "evaluate", "designs": [1,"#).as_deref(),
+            Some(r#""evaluate""#)
+        );
+        assert_eq!(kind(r#"{"kind": 3}"#).as_deref(), Some("3"));
+        assert_eq!(kind(r#"{"designs": [], "kind": "evaluate"}"#), None);
+        assert_eq!(kind(r#"["kind", "evaluate"]"#), None);
+        assert_eq!(kind(r#"{"kind" "evaluate"}"#), None);
+    }
+
+    /// A study read by its leading kind gives the errors of one that is
+    /// not: a syntax error anywhere (after a kind error too), characters
+    /// after the object.
+    #[test]
+    fn a_leading_kind_keeps_the_syntax_errors() {
+        let d = r#"{"delta": 1, "chi": 5, "varsigma": 0.01, "u_h": 0.1, "xi": 0.3}"#;
+        let first = format!(r#"{{"kind": "evaluate", "designs": [{d},]}}"#);
+        let last = format!(r#"{{"designs": [{d},], "kind": "evaluate"}}"#);
+        assert!(
+            error(&first).contains("trailing comma"),
+            "{}",
+            error(&first)
+        );
+        assert!(error(&last).contains("trailing comma"), "{}", error(&last));
+        let after = format!(r#"{{"kind": "evaluate", "designs": [{d}]}} x"#);
+        assert!(
+            error(&after).contains("trailing characters"),
+            "{}",
+            error(&after)
+        );
+        let truncated = format!(r#"{{"kind": "evaluate", "designs": [{d}"#);
+        assert!(
+            error(&truncated).contains("EOF while parsing"),
+            "{}",
+            error(&truncated)
+        );
+        let unknown = r#"{"kind": "nope", "designs": [1,]}"#;
+        assert!(
+            error(unknown).contains("trailing comma"),
+            "{}",
+            error(unknown)
+        );
+        let valid = format!(r#"{{"kind": "evaluate", "designs": [{d}]}}"#);
+        assert!(parse(&valid, Path::new("s.json")).is_ok());
     }
 
     #[test]

@@ -133,18 +133,24 @@ impl<'a> Ctx<'a> {
     /// A file that parses is read once, without tracking paths (a study of
     /// 10⁵ designs reads in a third of the time); only a failing one is
     /// read again, tracking the path, for the message.
+    /// Characters after the value are an error too (the first read's).
     pub fn typed<T: serde::de::DeserializeOwned>(&self, text: &str) -> Result<T, StudyError> {
-        if let Ok(value) = serde_json::from_str(text) {
-            return Ok(value);
-        }
+        let first = match serde_json::from_str(text) {
+            Ok(value) => return Ok(value),
+            Err(e) => e,
+        };
         let mut de = serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(&mut de).map_err(|e| {
-            let field = e.path().to_string();
-            self.syntax(
-                if field == "." { String::new() } else { field },
-                e.into_inner(),
-            )
-        })
+        match serde_path_to_error::deserialize::<_, T>(&mut de) {
+            // The value reads: what failed is after it.
+            Ok(_) => Err(self.syntax(String::new(), first)),
+            Err(e) => {
+                let field = e.path().to_string();
+                Err(self.syntax(
+                    if field == "." { String::new() } else { field },
+                    e.into_inner(),
+                ))
+            }
+        }
     }
 }
 

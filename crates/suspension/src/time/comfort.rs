@@ -270,11 +270,17 @@ impl<const L: usize> Meter<L> {
         }
     }
 
+    /// Each lane's window sum again, in window order (every lane's sum at
+    /// once; the same additions as a sum over the lane alone, from −0.0).
     #[cold]
     fn resync(&mut self) {
-        for l in 0..L {
-            self.window_sum[l] = self.window.iter().map(|w| w[l]).sum();
+        let mut sum = [-0.0; L];
+        for w in &self.window {
+            for l in 0..L {
+                sum[l] += w[l];
+            }
         }
+        self.window_sum = sum;
     }
 }
 

@@ -3,9 +3,9 @@
 //! the baseline measured in the same run, a straightforward RK4 on nalgebra's
 //! dynamic vectors and matrices for the gas-spring model.
 //!
-//! The `*_lanes` benches simulate `LANES` designs of that kind in one batch
+//! The `*_lanes` benches simulate `batch_lanes()` designs (8 where AVX2 runs the loop, else 4) of that kind in one batch
 //! (`simulate_many`, one design per SIMD lane on the shared road): their time
-//! divided by `LANES` is the cost per design in a batch, beside the single
+//! divided by that number is the cost per design in a batch, beside the single
 //! design's bench.
 //!
 //! `progressive_listed` and `progressive_unlisted` run the HVRS car with the
@@ -23,8 +23,8 @@
 use divan::{Bencher, black_box};
 use nalgebra::DVector;
 use suspension::time::{
-    ElementState, ForceElement, GasSpring, HvrsElement, LANES, Linearised, ProfileSpec,
-    ProgressiveSpring, RoadSamples, SimulationConfig, TimeModel, simulate, simulate_many,
+    ElementState, ForceElement, GasSpring, HvrsElement, Linearised, ProfileSpec, ProgressiveSpring,
+    RoadSamples, SimulationConfig, TimeModel, batch_lanes, simulate, simulate_many,
 };
 use suspension::{Design, FrequencyModel, Network};
 
@@ -71,21 +71,21 @@ fn hvrs_linear(b: Bencher) {
     b.bench(|| simulate(black_box(&m), &road, &cfg()).unwrap().metrics);
 }
 
-/// `LANES` traditional cars in one batch.
+/// `batch_lanes()` traditional cars in one batch.
 #[divan::bench(sample_count = 10)]
 fn traditional_lanes(b: Bencher) {
     let (t, _, road, _) = setup();
     let m = TimeModel::linear(&t);
-    let batch = vec![&m; LANES];
+    let batch = vec![&m; batch_lanes()];
     b.bench(|| simulate_many(black_box(&batch), &road, &cfg()).len());
 }
 
-/// `LANES` linear HVRS cars in one batch.
+/// `batch_lanes()` linear HVRS cars in one batch.
 #[divan::bench(sample_count = 10)]
 fn hvrs_linear_lanes(b: Bencher) {
     let (_, h, road, _) = setup();
     let m = TimeModel::linear(&h);
-    let batch = vec![&m; LANES];
+    let batch = vec![&m; batch_lanes()];
     b.bench(|| simulate_many(black_box(&batch), &road, &cfg()).len());
 }
 
@@ -199,12 +199,12 @@ fn hvrs_linear_comfort(b: Bencher) {
     b.bench(|| simulate(black_box(&m), &road, &comfort()).unwrap().metrics);
 }
 
-/// `LANES` linear HVRS cars in one batch, with the comfort metrics.
+/// `batch_lanes()` linear HVRS cars in one batch, with the comfort metrics.
 #[divan::bench(sample_count = 10)]
 fn hvrs_linear_lanes_comfort(b: Bencher) {
     let (_, h, road, _) = setup();
     let m = TimeModel::linear(&h);
-    let batch = vec![&m; LANES];
+    let batch = vec![&m; batch_lanes()];
     b.bench(|| simulate_many(black_box(&batch), &road, &comfort()).len());
 }
 

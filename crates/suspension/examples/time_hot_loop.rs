@@ -5,8 +5,10 @@
 //!   5 times and prints the time per run, the switches and the steps
 //!   (`-- 5 linear` and `-- 5 traditional` the linear HVRS and the
 //!   traditional car instead, `-- 5 adaptive` the gas spring by the adaptive
-//!   method, `-- 5 linear-lanes` and `-- 5 traditional-lanes` four such cars
-//!   in one batch, `simulate_many`);
+//!   method, `-- 5 linear-lanes` and `-- 5 traditional-lanes` a batch of
+//!   such cars, `simulate_many`, as many as it batches on this processor,
+//!   `-- 5 linear-lanes-comfort` and `-- 5 traditional-lanes-comfort` the
+//!   same with the comfort weighting, as a search's verification runs them);
 //! - `… -- all` prints every metric of eight runs (the gas spring with and
 //!   without a warm-up, an end-stop, a progressive spring beside kh and ch,
 //!   comfort, records at the method's points and between them, the adaptive
@@ -17,8 +19,8 @@
 //! Instruction counts: `valgrind --tool=callgrind
 //! --toggle-collect='suspension::time::simulate::simulate' <binary> 1`.
 use suspension::time::{
-    EndStop, GasSpring, HvrsElement, Integrator, LANES, ProfileSpec, ProgressiveSpring,
-    RoadSamples, SimulationConfig, TimeModel, simulate, simulate_many,
+    EndStop, GasSpring, HvrsElement, Integrator, ProfileSpec, ProgressiveSpring, RoadSamples,
+    SimulationConfig, TimeModel, batch_lanes, simulate, simulate_many,
 };
 use suspension::{Design, FrequencyModel, ModelError};
 
@@ -101,20 +103,24 @@ fn main() -> Result<(), ModelError> {
         return Ok(());
     }
     let n: u32 = mode.parse().unwrap_or(1).max(1);
-    let batch = match std::env::args().nth(2).as_deref() {
-        Some("linear-lanes") => Some(TimeModel::linear(&h)),
-        Some("traditional-lanes") => Some(TimeModel::linear(&t)),
+    let lanes_mode = std::env::args().nth(2);
+    let batch = match lanes_mode.as_deref() {
+        Some("linear-lanes" | "linear-lanes-comfort") => Some(TimeModel::linear(&h)),
+        Some("traditional-lanes" | "traditional-lanes-comfort") => Some(TimeModel::linear(&t)),
         _ => None,
     };
     if let Some(model) = batch {
-        let models = [&model; LANES];
+        // The verification's weighting: Wk at every step.
+        let comfort = lanes_mode.is_some_and(|m| m.ends_with("-comfort"));
+        let cfg = SimulationConfig { comfort, ..cfg };
+        let models = vec![&model; batch_lanes()];
         let t0 = std::time::Instant::now();
         for _ in 0..n {
             for s in simulate_many(&models, &road, &cfg) {
                 s?;
             }
         }
-        eprintln!("{:?} per batch of {LANES}", t0.elapsed() / n);
+        eprintln!("{:?} per batch of {}", t0.elapsed() / n, batch_lanes());
         return Ok(());
     }
     let which = std::env::args().nth(2);

@@ -33,9 +33,37 @@ use super::stepper::{Point, Rk4Linear, State};
 use super::system::{System, role_index};
 use crate::network::Role;
 
-/// Designs per batch of [`super::simulate::simulate_many`]: four lanes fill
-/// two SSE2 or one AVX2 register per quantity.
-pub const LANES: usize = 4;
+/// Designs per batch of [`super::simulate::simulate_many`] where the loop
+/// runs on AVX2: eight lanes, two AVX2 registers per quantity (per design
+/// of a linear HVRS car, 81 M instructions per 10⁶ steps against 129 M in
+/// batches of four; a traditional car 53 M either way).
+pub(crate) const WIDE: usize = 8;
+
+/// Designs per batch on the baseline instruction set: four lanes, two SSE2
+/// registers per quantity (eight take 221 M instructions per design of a
+/// linear HVRS car against 213 M, and 146 M against 125 M for a
+/// traditional one).
+pub(crate) const NARROW: usize = 4;
+
+/// Designs per batch of [`super::simulate::simulate_many`] on this
+/// processor: [`WIDE`] where it has AVX2 (detected at run time), else
+/// [`NARROW`]. Callers that split work into batches use it; the results
+/// do not depend on it.
+pub fn batch_lanes() -> usize {
+    if avx2() { WIDE } else { NARROW }
+}
+
+/// True when the processor runs the AVX2 build of the loop.
+fn avx2() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::arch::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
 
 /// What a batch's lanes must share to run together: the indices of the
 /// sprung, wheel and HVRS masses, of the tyre's links and of the linear
@@ -941,6 +969,10 @@ mod tests {
         check::<3, 4>([hs[0], hs[1], hs[2], hs[3]]);
         let ts: Vec<&TimeModel> = models.iter().map(|m| &m.0).take(4).collect();
         check::<2, 4>([ts[0], ts[1], ts[2], ts[3]]);
+        // Eight lanes, as `simulate_many` batches them on AVX2.
+        let k = models.len();
+        check::<3, 8>(std::array::from_fn(|l| &models[l % k].1));
+        check::<2, 8>(std::array::from_fn(|l| &models[(l + 1) % k].0));
     }
 
     /// Designs in lanes give the numbers each gives alone, bitwise, however
@@ -955,9 +987,14 @@ mod tests {
             ..SimulationConfig::default()
         };
         let all = models();
-        // Interleaved: 2- and 3-mass models, six of each (a full batch and
-        // a short one).
-        let list: Vec<&TimeModel> = all.iter().flat_map(|(t, h)| [t, h]).collect();
+        // Interleaved: 2- and 3-mass models, six of each and again the first
+        // five (a full batch and a short one at 8 lanes and at 4).
+        let list: Vec<&TimeModel> = all
+            .iter()
+            .chain(&all[..5])
+            .flat_map(|(t, h)| [t, h])
+            .collect();
+        assert_eq!(all.len(), 6);
         let many = simulate_many(&list, &road, &cfg);
         let mut stiff = false;
         for (m, got) in list.iter().zip(many) {

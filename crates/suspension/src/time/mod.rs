@@ -38,6 +38,6 @@ pub use measured::MeasuredProfile;
 pub use model::{Connection, TimeModel};
 pub use road::{Generator, ProfileSpec, RoadSamples};
 pub use simulate::{
-    ENERGY_TOLERANCE, Integrator, LANES, Series, Simulation, SimulationConfig, Spectra,
+    ENERGY_TOLERANCE, Integrator, Series, Simulation, SimulationConfig, Spectra, batch_lanes,
     energy_warning, simulate, simulate_many,
 };

@@ -5,8 +5,8 @@
 
 use super::comfort::WkFilter;
 use super::compiled::HvrsCar;
-pub use super::lanes::LANES;
-use super::lanes::{Shape, measure_lanes};
+pub use super::lanes::batch_lanes;
+use super::lanes::{NARROW, Shape, WIDE, measure_lanes};
 use super::measure::{Measured, measure, measure_reading};
 use super::model::TimeModel;
 use super::road::RoadSamples;
@@ -363,7 +363,7 @@ fn finish(measured: Measured, cfg: &SimulationConfig, substeps: usize) -> Result
 
 /// Simulates each of `models` on the one `road` with the one `cfg`, as
 /// [`simulate`] does one at a time and with the same results, bitwise: the
-/// linear models under RK4 run [`LANES`] at a time, one per SIMD lane of
+/// linear models under RK4 run [`batch_lanes`] at a time, one per SIMD lane of
 /// the measuring loop (the step maps, accelerations and powers each
 /// design's own, the road and the loop shared); the others, and models
 /// whose masses or links are arranged differently from their neighbours',
@@ -393,7 +393,7 @@ pub fn simulate_many(
 }
 
 /// The linear models `group` (indices into `models`, all of N masses) under
-/// RK4, [`LANES`] at a time where they share a [`Shape`]; each result into
+/// RK4, [`batch_lanes`] at a time where they share a [`Shape`]; each result into
 /// `out`. Models that cannot join a batch are left for [`simulate`].
 fn batches<const N: usize>(
     models: &[&TimeModel],
@@ -428,9 +428,10 @@ fn batches<const N: usize>(
             None => shapes.push((shape, vec![k])),
         }
     }
+    let width = batch_lanes();
     for (_, members) in shapes {
         // A lone design runs alone (one lane), not in a batch of copies.
-        for chunk in members.chunks(LANES).filter(|c| c.len() > 1) {
+        for chunk in members.chunks(width).filter(|c| c.len() > 1) {
             let maps: Vec<(usize, Rk4Linear<N>)> = chunk
                 .iter()
                 .map(|&k| {
@@ -439,24 +440,34 @@ fn batches<const N: usize>(
                     (substeps, Rk4Linear::new(sys, dt, substeps))
                 })
                 .collect();
-            // A short last batch fills its lanes with its first design
-            // (computed and dropped).
-            let lane = |l: usize| chunk.get(l).map_or(0, |_| l);
-            let systems: [&System<N>; LANES] = std::array::from_fn(|l| &ready[chunk[lane(l)]].1);
-            let lane_maps: [&Rk4Linear<N>; LANES] = std::array::from_fn(|l| &maps[lane(l)].1);
-            let measured = measure_lanes::<N, LANES>(
-                &systems,
-                &lane_maps,
-                road,
-                (dt, wk.as_ref()),
-                cfg.warmup_s,
-                cfg.record_dt,
-            );
+            let systems: Vec<&System<N>> = chunk.iter().map(|&k| &ready[k].1).collect();
+            let lane_maps: Vec<&Rk4Linear<N>> = maps.iter().map(|m| &m.1).collect();
+            let run = (road, (dt, wk.as_ref()), cfg);
+            let measured: Vec<Measured> = if width == WIDE {
+                in_lanes::<N, WIDE>(&systems, &lane_maps, run).into()
+            } else {
+                in_lanes::<N, NARROW>(&systems, &lane_maps, run).into()
+            };
             for ((m, &k), (substeps, _)) in measured.into_iter().zip(chunk).zip(&maps) {
                 out[ready[k].0] = Some(finish(m, cfg, *substeps));
             }
         }
     }
+}
+
+/// At most `L` linear systems (of N masses, one [`Shape`]) and their maps
+/// measured in one batch of `L` lanes: a short batch fills its lanes with
+/// its first design (computed and dropped). The results of `systems`, in
+/// order (the fillers' after them).
+fn in_lanes<const N: usize, const L: usize>(
+    systems: &[&System<N>],
+    maps: &[&Rk4Linear<N>],
+    (road, wk, cfg): (&RoadSamples, (f64, Option<&WkFilter>), &SimulationConfig),
+) -> [Measured; L] {
+    let lane = |l: usize| if l < systems.len() { l } else { 0 };
+    let systems: [&System<N>; L] = std::array::from_fn(|l| systems[lane(l)]);
+    let maps: [&Rk4Linear<N>; L] = std::array::from_fn(|l| maps[lane(l)]);
+    measure_lanes::<N, L>(&systems, &maps, road, wk, cfg.warmup_s, cfg.record_dt)
 }
 
 #[cfg(test)]

@@ -207,7 +207,7 @@ impl Pareto {
         // Batches of front points per model: a batch's linear
         // designs run one per SIMD lane (bitwise each one's own run,
         // so the checks do not depend on the batching or threads).
-        let batch = suspension::time::LANES;
+        let batch = suspension::time::batch_lanes();
         let jobs: Vec<(usize, usize)> = (0..front.len())
             .step_by(batch)
             .flat_map(|q| (0..models.len()).map(move |i| (q, i)))

@@ -156,7 +156,7 @@ impl Simulate {
     ) -> anyhow::Result<Vec<Vec<Done>>> {
         let (obs, csv) = (env.observer, env.csv);
         chunk
-            .par_chunks(suspension::time::LANES)
+            .par_chunks(suspension::time::batch_lanes())
             .map(|batch| {
                 if obs.interrupted() {
                     return Ok(vec![None]);

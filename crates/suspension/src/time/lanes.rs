@@ -46,9 +46,9 @@ pub(crate) const WIDE: usize = 8;
 pub(crate) const NARROW: usize = 4;
 
 /// Designs per batch of [`super::simulate::simulate_many`] on this
-/// processor: [`WIDE`] where it has AVX2 (detected at run time), else
-/// [`NARROW`]. Callers that split work into batches use it; the results
-/// do not depend on it.
+/// processor: 8 where it has AVX2 (detected at run time; the loop then runs
+/// on AVX2), else 4. Callers that split work into batches use it; the
+/// results do not depend on it.
 pub fn batch_lanes() -> usize {
     if avx2() { WIDE } else { NARROW }
 }

@@ -65,6 +65,19 @@ macro_rules! define_metrics {
                 match self { $( $Metric::$variant => $short, )+ }
             }
         }
+
+        impl $Metrics {
+            /// Every metric from its measure's value (`value` is called once
+            /// per metric, in the order of the metrics' list): one line a
+            /// metric, so that each measure is a constant where it is read.
+            #[inline]
+            pub fn from_measures(mut value: impl FnMut(Measure) -> f64) -> Self {
+                use Measure::*;
+                use OutputKind::*;
+                $( let $field = value($measure); )+
+                Self { $( $field, )+ }
+            }
+        }
     };
     ($(#[doc = $sdoc:literal])+ $Metrics:ident, $(#[doc = $edoc:literal])+ $Metric:ident;
      $( $(#[doc = $doc:literal])+ $field:ident => $variant:ident, $unit:literal; )+) => {
@@ -281,22 +294,13 @@ impl Metric {
 }
 
 impl Metrics {
-    /// Every metric from its measure's value (`value` is called once per
-    /// metric, in the order of [`Metric::ALL`]).
-    pub fn from_measures(mut value: impl FnMut(Measure) -> f64) -> Self {
-        let mut m = Metrics::default();
-        for &metric in Metric::ALL {
-            metric.set(&mut m, value(metric.measure()));
-        }
-        m
-    }
-
     /// Every metric from its parts, each [`Measure`] evaluated the one way
     /// every model does: `power(role)` the mean power of that role's
     /// dampers, W, summed over a metric's roles in their order (from 0.0);
     /// `mean_square(output)` an output's mean square, whose root is its RMS;
     /// `mean(output)` its average amplitude; `comfort_mean_square` the
     /// Wk-weighted mean square of the sprung acceleration, (m/s²)².
+    #[inline]
     pub fn from_parts(
         power: impl Fn(Role) -> f64,
         mean_square: impl Fn(OutputKind) -> f64,

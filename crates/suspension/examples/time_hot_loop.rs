@@ -103,15 +103,15 @@ fn main() -> Result<(), ModelError> {
         return Ok(());
     }
     let n: u32 = mode.parse().unwrap_or(1).max(1);
-    let lanes_mode = std::env::args().nth(2);
-    let batch = match lanes_mode.as_deref() {
+    let which = std::env::args().nth(2);
+    let batch = match which.as_deref() {
         Some("linear-lanes" | "linear-lanes-comfort") => Some(TimeModel::linear(&h)),
         Some("traditional-lanes" | "traditional-lanes-comfort") => Some(TimeModel::linear(&t)),
         _ => None,
     };
     if let Some(model) = batch {
         // The verification's weighting: Wk at every step.
-        let comfort = lanes_mode.is_some_and(|m| m.ends_with("-comfort"));
+        let comfort = which.as_deref().is_some_and(|m| m.ends_with("-comfort"));
         let cfg = SimulationConfig { comfort, ..cfg };
         let models = vec![&model; batch_lanes()];
         let t0 = std::time::Instant::now();
@@ -123,7 +123,6 @@ fn main() -> Result<(), ModelError> {
         eprintln!("{:?} per batch of {}", t0.elapsed() / n, batch_lanes());
         return Ok(());
     }
-    let which = std::env::args().nth(2);
     let m = match which.as_deref() {
         Some("linear") => TimeModel::linear(&h),
         Some("traditional") => TimeModel::linear(&t),

@@ -693,7 +693,7 @@ fn dispatch<const N: usize, const L: usize>(
     {
         #[target_feature(enable = "avx2")]
         #[allow(clippy::too_many_arguments)]
-        unsafe fn avx2<const N: usize, const L: usize>(
+        unsafe fn on_avx2<const N: usize, const L: usize>(
             lanes: &Lanes<N, L>,
             systems: &[&System<N>; L],
             road: &RoadSamples,
@@ -705,9 +705,11 @@ fn dispatch<const N: usize, const L: usize>(
         ) -> [Measured; L] {
             run(lanes, systems, road, dt, warmup, record_dt, comfort, layout)
         }
-        if isa == Isa::Detected && std::arch::is_x86_feature_detected!("avx2") {
+        if isa == Isa::Detected && avx2() {
             // SAFETY: the processor supports AVX2, checked just above.
-            return unsafe { avx2(lanes, systems, road, dt, warmup, record_dt, comfort, layout) };
+            return unsafe {
+                on_avx2(lanes, systems, road, dt, warmup, record_dt, comfort, layout)
+            };
         }
     }
     run(lanes, systems, road, dt, warmup, record_dt, comfort, layout)
@@ -937,7 +939,7 @@ mod tests {
 
     /// The loop compiled for AVX2 (where the processor has it) gives the
     /// baseline build's bits: every metric and record of one design and of
-    /// batches of four, with and without comfort and records.
+    /// batches of four and eight, with and without comfort and records.
     #[test]
     fn every_instruction_set_gives_the_baseline_bits() {
         fn check<const N: usize, const L: usize>(models: [&TimeModel; L]) {

@@ -186,18 +186,27 @@ fn warm_of<'a, T>(warms: &'a Warms, p: &Point<T>) -> Option<&'a sqp::Warm> {
 /// Steps a variable on a bound takes off it, in scaled units.
 const OFF_BOUND: f64 = 0.05;
 
+/// Which bound a scaled variable `v` lies on: −1 the lower, 1 the upper, 0
+/// neither (within 1e-6 of the unit box's faces).
+fn bound_of(v: f64) -> i8 {
+    if v <= 1e-6 {
+        -1
+    } else if v >= 1.0 - 1e-6 {
+        1
+    } else {
+        0
+    }
+}
+
 /// `p` with each variable that lies on a bound moved [`OFF_BOUND`] inside,
 /// one at a time, evaluated (those the problem refuses left out).
 fn off_bounds<P: Problem>(space: &Space<P>, p: &Point<P::Payload>) -> Vec<Point<P::Payload>> {
     let xs: Vec<Vec<f64>> = (0..p.x.len())
         .filter_map(|k| {
-            let v = p.x[k];
-            let moved = if v <= 1e-6 {
-                OFF_BOUND
-            } else if v >= 1.0 - 1e-6 {
-                1.0 - OFF_BOUND
-            } else {
-                return None;
+            let moved = match bound_of(p.x[k]) {
+                -1 => OFF_BOUND,
+                1 => 1.0 - OFF_BOUND,
+                _ => return None,
             };
             let mut x = p.x.clone();
             x[k] = moved;

@@ -137,8 +137,9 @@ impl<P: Problem> Gap<'_, '_, P> {
     /// aimed at a third and two thirds of the gap, then the ε-constraints
     /// from the neighbours with a variable moved off its bound, then from
     /// the nearest front point on each side on other bounds than its
-    /// neighbour (another branch), before calling the gap a discontinuity. The first that splits it goes into
-    /// `r`; every attempt's work is counted there.
+    /// neighbour (another branch), before calling the gap a discontinuity.
+    /// The first that splits it goes into `r`; every attempt's work is
+    /// counted there.
     fn rescue(
         &self,
         i: usize,
@@ -218,21 +219,10 @@ impl<P: Problem> Gap<'_, '_, P> {
     }
 }
 
-/// Which bound each scaled variable of `x` lies on: −1 the lower, 1 the
-/// upper, 0 neither (within 1e-6 of the unit box's faces, as
+/// Which bound each scaled variable of `x` lies on ([`bound_of`], as
 /// [`off_bounds`] reads them).
 fn active_bounds(x: &[f64]) -> Vec<i8> {
-    x.iter()
-        .map(|&v| {
-            if v <= 1e-6 {
-                -1
-            } else if v >= 1.0 - 1e-6 {
-                1
-            } else {
-                0
-            }
-        })
-        .collect()
+    x.iter().map(|&v| bound_of(v)).collect()
 }
 
 /// The first of `side` (front points in order away from `neighbour`) whose
